@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.16)
+project(elbench VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: elbench exists to run many studies fast.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_TESTING "Build the Catch2 test suite" ON)
+option(ELBENCH_BUILD_BENCHMARKS "Build the Google Benchmark timings in bench/" OFF)
+option(ELBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.9 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings live in one INTERFACE target that every target links.
+add_library(elbench_warnings INTERFACE)
+target_compile_options(elbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+if(ELBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(lib)
+add_subdirectory(apps/elbench)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(test)
+endif()
+if(ELBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

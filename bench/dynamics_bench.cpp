@@ -1,0 +1,32 @@
+// Forward dynamics of the arm: mass matrix, Coriolis, gravity and the solve.
+#include <benchmark/benchmark.h>
+
+#include "elbench/model/two_link_arm.hpp"
+
+using elbench::model::TwoLinkArm;
+using elbench::model::TwoLinkParameters;
+using elbench::model::Variant;
+using V2 = elbench::Vec<2>;
+
+namespace {
+
+void forward_dynamics(benchmark::State& state, Variant variant, double payload) {
+  TwoLinkParameters p;
+  p.variant = variant;
+  const TwoLinkArm arm(p, payload);
+  V2 q(0.3, -1.2), qd(0.5, -0.4), tau(3.0, 1.0);
+  double t = 12.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(t);
+    V2 qdd = arm.forward_dynamics(t, q, qd, tau);
+    benchmark::DoNotOptimize(qdd);
+  }
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(forward_dynamics, consistent_unloaded, Variant::consistent, 0.0);
+BENCHMARK_CAPTURE(forward_dynamics, consistent_payload, Variant::consistent, 1.5);
+BENCHMARK_CAPTURE(forward_dynamics, as_printed_unloaded, Variant::as_printed, 0.0);
+BENCHMARK_CAPTURE(forward_dynamics, as_printed_payload, Variant::as_printed, 1.5);

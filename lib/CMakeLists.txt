@@ -1,0 +1,29 @@
+# elbench::core — plants, controllers, simulator, metrics, scenarios, output.
+
+# Provenance: the commit the binary was built from (re-read after each commit).
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE ELBENCH_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} status --porcelain --untracked-files=no
+                OUTPUT_VARIABLE ELBENCH_GIT_DIRTY OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ELBENCH_GIT)
+  set(ELBENCH_GIT "unknown")
+elseif(ELBENCH_GIT_DIRTY)
+  string(APPEND ELBENCH_GIT "-dirty")
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
+endif()
+configure_file(elbench/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/elbench/version.hpp @ONLY)
+
+add_library(elbench_core
+  elbench/model/two_link_arm.cpp
+  elbench/control/gains.cpp
+)
+add_library(elbench::core ALIAS elbench_core)
+target_include_directories(elbench_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_features(elbench_core PUBLIC cxx_std_17)
+target_link_libraries(elbench_core
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE elbench_warnings)

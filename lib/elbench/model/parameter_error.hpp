@@ -1,0 +1,22 @@
+// The error a plant or controller throws when a parameter breaks its rule.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace elbench {
+
+/// Bad user-supplied parameter: `key` names it (e.g. "mass.1"), what() says
+/// the rule and the value. The scenario layer adds the file position.
+class ParameterError : public std::invalid_argument {
+ public:
+  ParameterError(std::string key, const std::string& message)
+      : std::invalid_argument(message), key_(std::move(key)) {}
+  /// Dotted key, relative to the object that was being built.
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+}  // namespace elbench

@@ -1,0 +1,157 @@
+// Each controller's law at a hand-checked state, and its adaptive rates.
+#include <catch2/catch.hpp>
+
+#include "elbench/control/factory.hpp"
+#include "elbench/model/two_link_arm.hpp"
+#include "test_support.hpp"
+
+using namespace elbench::control;
+using elbench::ParameterError;
+using elbench::model::TwoLinkArm;
+using elbench::test::V2;
+
+namespace {
+
+/// e = (0.1, −0.2) rad, ė = (0.3, 0.1) rad/s, b = (0.5, 0.5) rad,
+/// ḃ = (−0.05, −0.1) rad/s, with q = 0 and q̇ = 0 so model terms are simple.
+ControlInput<2> hand_state() {
+  ControlInput<2> in;
+  in.t = 1.0;
+  in.x.q = V2(0.0, 0.0);
+  in.x.qd = V2(0.0, 0.0);
+  in.ref.q = V2(-0.1, 0.2);
+  in.ref.qd = V2(-0.3, -0.1);
+  in.ref.qdd = V2(1.0, 0.0);
+  in.bound.b = V2(0.5, 0.5);
+  in.bound.bd = V2(-0.05, -0.1);
+  return in;
+}
+
+AdaptiveState adaptive(std::initializer_list<double> v) {
+  AdaptiveState z(static_cast<int>(v.size()));
+  int i = 0;
+  for (double x : v) z[i++] = x;
+  return z;
+}
+
+ControlOutput<2> evaluate(const std::string& type, const AdaptiveState& z, const TwoLinkArm& arm = TwoLinkArm()) {
+  const auto c = make_controller(type, {}, arm);
+  ControlOutput<2> out;
+  REQUIRE(c->evaluate(hand_state(), z, out) == ControlStatus::ok);
+  return out;
+}
+
+// The hand values below carry 9+ significant digits; 1e-9 relative is far
+// above double round-off and far below any formula slip.
+constexpr double kRel = 1e-9;
+
+}  // namespace
+
+TEST_CASE("proposed: the paper's eqs. 3-12 at a hand-checked state", "[control]") {
+  // ζ = (1/(0.25−0.01), 1/(0.25−0.04)) = (4.1666667, 4.7619048)
+  // s = ė + Φ ζ e = (0.3 + 1.2·4.1666667·0.1, 0.1 − 1.2·4.7619048·0.2) = (0.8, −1.0428571)
+  // ‖s‖ = 1.3143634, ‖ξ‖ = sqrt(0.01+0.04+0.09+0.01) = 0.38729833, ‖ζ‖ = 4.7619048
+  // χ = (1, 0.38729833, 1.8442778, 8.7822752, 1.3173413)
+  // Σ K̂χ with K̂ = (0.1..0.5) = 4.9023237
+  // τ = −4 s − 4.9023237 s/‖s‖ = (−6.1838469, 8.0610861)
+  // K̂̇_j = ‖s‖ χ_j − 0.1 K̂_j = (1.3043634, 0.48905074, 2.3940511, 11.503101, 1.6814651)
+  const auto out = evaluate("proposed", adaptive({0.1, 0.2, 0.3, 0.4, 0.5}));
+  CHECK(out.tau[0] == Approx(-6.183846862308543).epsilon(kRel));
+  CHECK(out.tau[1] == Approx(8.061086088366494).epsilon(kRel));
+  const double rates[] = {1.304363351744168, 0.4890507372170524, 2.3940511296050113, 11.503100617166721,
+                          1.6814650925750079};
+  REQUIRE(out.z_rate.size() == 5);
+  for (int j = 0; j < 5; ++j) CHECK(out.z_rate[j] == Approx(rates[j]).epsilon(kRel));
+}
+
+TEST_CASE("asmc: leakage-type adaptive sliding mode at a hand-checked state", "[control]") {
+  // s = ė + 1.2 e = (0.42, −0.14), ‖s‖ = 0.44271887, K̂ = 0.7
+  // τ = −4 s − 0.7 s/‖s‖ = (−2.3440783, 0.78135944); K̂̇ = 5·0.44271887 − 0.07 = 2.1435944
+  const auto out = evaluate("asmc", adaptive({0.7}));
+  CHECK(out.tau[0] == Approx(-2.3440783086353596).epsilon(kRel));
+  CHECK(out.tau[1] == Approx(0.7813594362117865).epsilon(kRel));
+  CHECK(out.z_rate[0] == Approx(2.1435943621178657).epsilon(kRel));
+}
+
+TEST_CASE("ablf: log-BLF backstepping at a hand-checked state", "[control]") {
+  // k̄ = sqrt((ḃ/b)² + 1e−3) = (sqrt(0.01+0.001), sqrt(0.04+0.001)) = (0.10488088, 0.20248457)
+  // z = ė + (1.2 + k̄) e = (0.43048809, −0.18049691), ‖z‖ = 0.46679667, K̂ = 0.7
+  // τ = −4 z − e/(b² − e²) − 0.7 z/‖z‖ = (−2.7841713, 1.9450386); K̂̇ = 5‖z‖ − 0.07 = 2.2639833
+  const auto out = evaluate("ablf", adaptive({0.7}));
+  CHECK(out.tau[0] == Approx(-2.784171317803863).epsilon(kRel));
+  CHECK(out.tau[1] == Approx(1.9450385742116576).epsilon(kRel));
+  CHECK(out.z_rate[0] == Approx(2.2639833444894513).epsilon(kRel));
+}
+
+TEST_CASE("pd_gravity: PD plus payload-free gravity", "[control]") {
+  // q = 0: G₀ = g (m1 r1 + m2 l1 + m2 r2, m2 r2) = (19.62, 4.905) whatever the payload.
+  // τ = −100 e − 20 ė + G₀ = (−10 − 6 + 19.62, 20 − 2 + 4.905) = (3.62, 22.905)
+  const auto out = evaluate("pd_gravity", AdaptiveState(0), TwoLinkArm({}, 1.5));
+  CHECK(out.tau[0] == Approx(3.62).epsilon(kRel));
+  CHECK(out.tau[1] == Approx(22.905).epsilon(kRel));
+  CHECK(out.z_rate.size() == 0);
+}
+
+TEST_CASE("computed_torque: the true model, current payload included", "[control]") {
+  // v = q̈_d − 20 ė − 100 e = (1 − 6 − 10, 0 − 2 + 20) = (−15, 18); q = 0, q̇ = 0, m_p = 0.5:
+  // M = [[4.6679167, 1.8339583], [1.8339583, 0.8339583]], G = g (1.5 + 1.5, 1.0) = (29.43, 9.81)
+  // τ = M v + G = (−7.5775, −2.688125)
+  TwoLinkArm arm({}, 0.0);
+  const auto c = make_controller("computed_torque", {}, arm);
+  arm.set_payload(0.5);  // read live: set after construction on purpose
+  ControlOutput<2> out;
+  REQUIRE(c->evaluate(hand_state(), AdaptiveState(0), out) == ControlStatus::ok);
+  CHECK(out.tau[0] == Approx(-7.5775).epsilon(kRel));
+  CHECK(out.tau[1] == Approx(-2.688125).epsilon(kRel));
+}
+
+TEST_CASE("barrier laws report leaving their domain, never NaN", "[control]") {
+  for (const char* type : {"proposed", "ablf"}) {
+    const auto c = make_controller(type, {}, TwoLinkArm());
+    REQUIRE(c->has_domain());
+    ControlInput<2> in = hand_state();
+    ControlOutput<2> out;
+    const AdaptiveState z = c->z0();
+    in.ref.q = V2(-0.5, 0.2);  // e1 = 0.5 = b1: on the boundary, ζ1 = 1/0
+    CHECK(c->evaluate(in, z, out) == ControlStatus::outside_domain);
+    in.ref.q = V2(-0.1, -0.7);  // e2 = 0.7 > b2
+    CHECK(c->evaluate(in, z, out) == ControlStatus::outside_domain);
+    in.ref.q = V2(-0.1, 0.499);  // just inside: finite, however large
+    CHECK(c->evaluate(in, z, out) == ControlStatus::ok);
+    CHECK(out.tau.allFinite());
+  }
+}
+
+TEST_CASE("error bound follows paper eq. 2", "[control]") {
+  ErrorBound<2> bound{V2(2.0, 3.0), V2(0.05, 0.05), V2(0.1, 0.5)};
+  const auto at0 = bound.at(0.0);
+  CHECK(at0.b[0] == Approx(2.0));
+  CHECK(at0.b[1] == Approx(3.0));
+  const auto at10 = bound.at(10.0);
+  // b1(10) = 1.95 e^{−1} + 0.05 = 0.71736491 + 0.05 = 0.76736491; ḃ1 = −0.1 · 1.95 e^{−1} = −0.071736491
+  CHECK(at10.b[0] == Approx(0.7673649103).epsilon(1e-9));
+  CHECK(at10.bd[0] == Approx(-0.07173649103).epsilon(1e-9));
+  // ḃ is the derivative of b: central difference, truncation ≈ 1e-10 at h = 1e-4.
+  const double h = 1e-4;
+  CHECK((bound.at(10 + h).b[1] - bound.at(10 - h).b[1]) / (2 * h) == Approx(at10.bd[1]).epsilon(1e-7));
+}
+
+TEST_CASE("gains: defaults, rules and unknown keys", "[control]") {
+  const TwoLinkArm arm;
+  CHECK_NOTHROW(make_controller("proposed", {{"eta", {0.5}}}, arm));
+  CHECK_NOTHROW(make_controller("proposed", {{"eta", {0.1, 0.2, 0.3, 0.4, 0.5}}}, arm));
+  const auto key_of = [&](const std::string& type, const GainValues& g) {
+    try {
+      make_controller(type, g, arm);
+    } catch (const ParameterError& e) {
+      return e.key() + ": " + e.what();
+    }
+    return std::string("accepted");
+  };
+  CHECK(key_of("proposed", {{"eta", {-1}}}) == "eta: must be > 0, got -1");
+  CHECK(key_of("proposed", {{"eta", {0.1, 0.2}}}) == "eta: must be a list of 5 numbers or one number, got 2");
+  CHECK(key_of("proposed", {{"Phi", {1, -2}}}) == "Phi.1: must be > 0, got -2");
+  CHECK(key_of("asmc", {{"Lambda", {4, 4}}}).rfind("Lambda: unknown key; valid keys: K, K0,", 0) == 0);
+  CHECK(key_of("lqr", {}) ==
+        "type: unknown controller type 'lqr'; valid types: proposed, ablf, asmc, pd_gravity, computed_torque");
+}
