@@ -18,6 +18,14 @@ configure_file(elbench/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/elbe
 add_library(elbench_core
   elbench/model/two_link_arm.cpp
   elbench/control/gains.cpp
+  elbench/scenario/yaml_node.cpp
+  elbench/scenario/overrides.cpp
+  elbench/scenario/load_scenario.cpp
+  elbench/study/run_study.cpp
+  elbench/study/improvement.cpp
+  elbench/io/csv_trace.cpp
+  elbench/io/table.cpp
+  elbench/io/json_summary.cpp
 )
 add_library(elbench::core ALIAS elbench_core)
 target_include_directories(elbench_core PUBLIC
@@ -25,5 +33,5 @@ target_include_directories(elbench_core PUBLIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_features(elbench_core PUBLIC cxx_std_17)
 target_link_libraries(elbench_core
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE elbench_warnings)
+  PUBLIC Eigen3::Eigen Boost::headers Threads::Threads
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto elbench_warnings)

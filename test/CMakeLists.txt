@@ -20,3 +20,36 @@ add_test(NAME cli.no_arguments_exit_2 COMMAND elbench)
 set_tests_properties(cli.no_arguments_exit_2 PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.unknown_option_exit_2 COMMAND elbench --frobnicate)
 set_tests_properties(cli.unknown_option_exit_2 PROPERTIES WILL_FAIL TRUE)
+
+# Bad input, as a new user makes it: exit 2 and FILE:LINE:COL: key.path: rule.
+# Each file's first line reads "# expect: REGEX" for the message.
+function(expect_exit name code regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" -DEXIT_CODE=${code} "-DEXPECT=${regex}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/data/expect_exit.cmake)
+endfunction()
+file(GLOB bad_scenarios CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/data/bad ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/*.yaml)
+foreach(bad IN LISTS bad_scenarios)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${bad} first LIMIT_COUNT 1)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/${bad})
+  string(REGEX REPLACE "^# expect: " "" regex "${first}")
+  get_filename_component(stem ${bad} NAME_WE)
+  expect_exit(bad.${stem} 2 "^${regex}" $<TARGET_FILE:elbench> run ${bad})
+  set_tests_properties(bad.${stem} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+endforeach()
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(configs ${PROJECT_SOURCE_DIR}/configs)
+expect_exit(bad.binary_file 2 "binary.bin:1:1: not a text file" $<TARGET_FILE:elbench> run ${data}/binary.bin)
+expect_exit(bad.missing_file 2 "no_such.yaml: cannot open the scenario file" $<TARGET_FILE:elbench> run ${data}/no_such.yaml)
+expect_exit(bad.directory 2 "bad: is a directory" $<TARGET_FILE:elbench> run ${data}/bad)
+expect_exit(bad.set_negative_eta 2 "^--set controllers.proposed.eta=-1: controllers.proposed.eta: must be > 0, got -1"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set controllers.proposed.eta=-1)
+expect_exit(bad.set_unknown_path 2 "^--set payloads.7.mass=3: payloads.7.mass: no element '7'"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set payloads.7.mass=3)
+expect_exit(bad.set_without_value 2 "^--set plant.mass: expected key.path=value"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set plant.mass)
+expect_exit(bad.unknown_selected_controller 2 "--controllers: unknown controller 'pid'; this scenario has: proposed, ablf"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers proposed,pid)
+expect_exit(bad.run_without_scenario 2 "run needs a SCENARIO.yaml" $<TARGET_FILE:elbench> run)
+expect_exit(bad.unwritable_json 1 "cannot write /nonexistent-dir/x.json"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers pd_gravity
+            --set simulation.duration=1 --set metrics.window=[0,1] --json /nonexistent-dir/x.json --quiet)

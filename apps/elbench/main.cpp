@@ -1,11 +1,23 @@
 // The elbench command line: wires arguments to the library, nothing more.
+// Exit codes: 0 every controller ran (whatever its outcome); 1 the run could
+// not start or its output could not be written; 2 bad command line or scenario.
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <boost/program_options.hpp>
 
+#include "elbench/control/factory.hpp"
+#include "elbench/io/json_summary.hpp"
+#include "elbench/io/table.hpp"
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/scenario_error.hpp"
+#include "elbench/study/run_study.hpp"
 #include "elbench/version.hpp"
 
 namespace po = boost::program_options;
+using namespace elbench;
 
 namespace {
 
@@ -14,31 +26,112 @@ constexpr const char* kUsage =
     "                                 [--json FILE] [--csv DIR] [--quiet]\n"
     "       elbench --help | --version\n";
 
-void print_version() {
-  std::cout << "elbench " << elbench::kVersion << " (git " << elbench::kGitCommit << ", " << elbench::kCompiler
-            << ", " << elbench::kBuildType << ")\n";
+/// Bad command-line usage: exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<std::string> split_commas(const std::string& list) {
+  std::vector<std::string> out;
+  std::istringstream is(list);
+  for (std::string item; std::getline(is, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+po::options_description run_options() {
+  po::options_description o("run options");
+  o.add_options()("controllers", po::value<std::string>(), "comma-separated controller names to run, in this order")(
+      "set", po::value<std::vector<std::string>>()->composing(),
+      "override a scenario value: --set key.path=value (YAML flow syntax; list indices from 0; "
+      "controllers by name), repeatable")("json", po::value<std::string>(), "write the JSON summary to FILE")(
+      "csv", po::value<std::string>(), "write DIR/NAME.csv traces at the log rate")(
+      "threads", po::value<unsigned>()->default_value(0), "worker threads (0: one per core)")(
+      "quiet,q", "print no table")("help,h", "print this help");
+  return o;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+int run(const std::vector<std::string>& args) {
+  po::options_description opts = run_options();
+  po::options_description hidden;
+  hidden.add_options()("scenario", po::value<std::string>());
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description positional;
+  positional.add("scenario", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts << "\ncontroller types: " << control::controller_type_list<model::TwoLinkArm>()
+              << "\n";
+    return 0;
+  }
+  if (!vm.count("scenario")) throw UsageError("run needs a SCENARIO.yaml");
+  const std::string file = vm["scenario"].as<std::string>();
+  const std::vector<std::string> sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+
+  const std::string text = scenario::read_scenario_file(file);
+  const scenario::Scenario s = scenario::parse_scenario(text, file, sets);
+  study::StudyOptions options;
+  if (vm.count("controllers")) options.only = split_commas(vm["controllers"].as<std::string>());
+  options.threads = vm["threads"].as<unsigned>();
+  try {
+    study::select_controllers(s, options.only);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--controllers: ") + e.what());
+  }
+  if (vm.count("csv")) {
+    options.csv_dir = vm["csv"].as<std::string>();
+    std::error_code ec;
+    std::filesystem::create_directories(options.csv_dir, ec);
+    if (ec) throw std::runtime_error("cannot create " + options.csv_dir + ": " + ec.message());
+  }
+  const auto runs = study::run_study(s, options);
+  if (!vm.count("quiet")) io::print_table(std::cout, s, runs);
+  if (vm.count("json")) write_file(vm["json"].as<std::string>(), io::json_summary(s, runs, {io::sha256_hex(text), sets}));
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (!args.empty() && args[0] == "run") return run({args.begin() + 1, args.end()});
     po::options_description global("Options");
     global.add_options()("help,h", "print this help and exit")("version", "print the version and exit");
     po::variables_map vm;
-    po::store(po::command_line_parser(argc, argv).options(global).run(), vm);
+    po::store(po::command_line_parser(args).options(global).run(), vm);
     if (vm.count("help")) {
-      std::cout << "elbench — benchmark controllers of Euler–Lagrange systems\n\n" << kUsage << "\n" << global;
+      std::cout << "elbench — benchmark controllers of Euler–Lagrange systems\n\n"
+                << kUsage << "\n" << global << "\n" << run_options();
       return 0;
     }
     if (vm.count("version")) {
-      print_version();
+      std::cout << "elbench " << kVersion << " (git " << kGitCommit << ", " << kCompiler << ", " << kBuildType << ")\n";
       return 0;
     }
-    std::cerr << kUsage;
+    throw UsageError(args.empty() ? "no command given" : "unknown command '" + args[0] + "'");
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
     return 2;
   } catch (const po::error& e) {
     std::cerr << "elbench: " << e.what() << "\n" << kUsage;
     return 2;
+  } catch (const UsageError& e) {
+    std::cerr << "elbench: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "elbench: " << e.what() << "\n";
+    return 1;
   }
 }

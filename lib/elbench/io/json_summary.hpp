@@ -1,0 +1,27 @@
+// The machine-readable summary of a run (shared/spec/cli.md, --json).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "elbench/scenario/scenario.hpp"
+#include "elbench/study/run_study.hpp"
+
+namespace elbench::io {
+
+/// Where the numbers came from.
+struct Provenance {
+  std::string scenario_sha256;         ///< of the scenario file's bytes
+  std::vector<std::string> overrides;  ///< the --set options, as typed
+};
+
+/// The summary as JSON text: scenario, controllers (name, type, status,
+/// t_fail, metrics in deg / deg/s / N·m, steps, wall_s), improvement_pct,
+/// provenance. Window metrics are null when the run failed before the window.
+std::string json_summary(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,
+                         const Provenance& provenance);
+
+/// SHA-256 of `bytes`, lower-case hex (OpenSSL).
+std::string sha256_hex(const std::string& bytes);
+
+}  // namespace elbench::io

@@ -1,0 +1,19 @@
+// `--set key.path=value`: overrides applied to the YAML tree before validation.
+#pragma once
+
+#include <string>
+#include <vector>
+#include <yaml-cpp/yaml.h>
+
+#include "elbench/scenario/yaml_node.hpp"
+
+namespace elbench::scenario {
+
+/// Applies each "key.path=value" (value in YAML flow syntax) to `root`.
+/// List elements are addressed by index from 0; `controllers.NAME` by an
+/// entry's name (or type, when it has no name). Records each override's
+/// canonical path in `source` so later errors point at the --set.
+/// Throws ScenarioError for a malformed override or a path that does not fit.
+void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Source& source);
+
+}  // namespace elbench::scenario

@@ -1,0 +1,129 @@
+#include "elbench/scenario/yaml_node.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "elbench/scenario/scenario_error.hpp"
+
+namespace elbench::scenario {
+namespace {
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::string kind(const YAML::Node& n) {
+  if (n.IsMap()) return "mapping";
+  if (n.IsSequence()) return "list";
+  if (n.IsNull()) return "null";
+  return "'" + n.Scalar() + "'";
+}
+
+}  // namespace
+
+std::string YamlNode::location() const {
+  for (const auto& o : source_->overrides) {
+    if (path_ == o.path || path_.rfind(o.path + ".", 0) == 0) return "--set " + o.text;
+  }
+  YAML::Mark m = (node_ && !node_.Mark().is_null()) ? node_.Mark() : fallback_;
+  if (m.is_null()) m = YAML::Mark();  // line 0, column 0
+  std::ostringstream os;
+  os << source_->file << ":" << m.line + 1 << ":" << m.column + 1;
+  return os.str();
+}
+
+void YamlNode::fail(const std::string& message) const { throw ScenarioError(location(), path_, message); }
+
+YamlNode YamlNode::child(YAML::Node n, const std::string& key) const {
+  const YAML::Mark here = (node_ && !node_.Mark().is_null()) ? node_.Mark() : fallback_;
+  return YamlNode(std::move(n), join(path_, key), *source_, here);
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  if (!is_map()) fail("must be a mapping, got " + kind(node_));
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+void YamlNode::expect_keys(std::initializer_list<const char*> allowed) const {
+  if (!is_map()) fail("must be a mapping, got " + kind(node_));
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (known) continue;
+    std::string valid;
+    for (const char* a : allowed) valid += (valid.empty() ? "" : ", ") + std::string(a);
+    YamlNode(kv.first, join(path_, key), *source_, fallback_).fail("unknown key; valid keys: " + valid);
+  }
+}
+
+std::optional<YamlNode> YamlNode::find(const std::string& key) const {
+  if (!is_map()) fail("must be a mapping, got " + kind(node_));
+  const YAML::Node& self = node_;
+  YAML::Node n = self[key];
+  if (!n.IsDefined()) return std::nullopt;
+  return child(n, key);
+}
+
+YamlNode YamlNode::get(const std::string& key) const {
+  auto n = find(key);
+  if (!n) throw ScenarioError(location(), join(path_, key), "missing required key");
+  return *n;
+}
+
+std::vector<YamlNode> YamlNode::elements() const {
+  if (!is_sequence()) fail("must be a list, got " + kind(node_));
+  std::vector<YamlNode> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back(child(node_[i], std::to_string(i)));
+  return out;
+}
+
+double YamlNode::number() const {
+  if (!node_.IsScalar()) fail("must be a number, got " + kind(node_));
+  double v = 0.0;
+  try {
+    v = node_.as<double>();
+  } catch (const YAML::Exception&) {
+    fail("must be a finite number, got '" + node_.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) fail("must be a finite number, got '" + node_.Scalar() + "'");
+  return v;
+}
+
+std::vector<double> YamlNode::numbers(std::size_t n) const {
+  if (!is_sequence()) fail("must be a list of " + (n ? std::to_string(n) + " numbers" : "numbers") + ", got " + kind(node_));
+  if (n ? node_.size() != n : node_.size() == 0) {
+    fail("must be a list of " + (n ? std::to_string(n) : std::string("at least 1")) + " numbers, got " +
+         std::to_string(node_.size()));
+  }
+  std::vector<double> out;
+  for (const auto& e : elements()) out.push_back(e.number());
+  return out;
+}
+
+std::vector<double> YamlNode::number_or_list() const { return is_sequence() ? numbers() : std::vector<double>{number()}; }
+
+std::string YamlNode::text() const {
+  if (!node_.IsScalar()) fail("must be a text, got " + kind(node_));
+  return node_.Scalar();
+}
+
+YamlNode YamlNode::locate(const std::string& relative) const {
+  // Recursive on purpose: assigning a YAML::Node writes into the tree
+  // instead of rebinding the handle, so a loop variable cannot be reused.
+  if (relative.empty()) return *this;
+  const auto dot = relative.find('.');
+  const std::string part = relative.substr(0, dot);
+  const std::string rest = dot == std::string::npos ? "" : relative.substr(dot + 1);
+  if (is_map()) {
+    const auto next = find(part);
+    return next ? next->locate(rest) : *this;
+  }
+  const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+  if (is_sequence() && index && std::stoul(part) < node_.size()) {
+    return child(node_[std::stoul(part)], part).locate(rest);
+  }
+  return *this;
+}
+
+}  // namespace elbench::scenario

@@ -1,0 +1,95 @@
+#include "elbench/study/run_study.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+
+#include "elbench/control/factory.hpp"
+#include "elbench/io/csv_trace.hpp"
+#include "elbench/sim/simulate.hpp"
+
+namespace elbench::study {
+namespace {
+
+/// Sends each sample to the metrics and, when tracing, to the CSV file.
+class FanOut final : public sim::SampleObserver<2> {
+ public:
+  FanOut(sim::SampleObserver<2>& a, sim::SampleObserver<2>* b) : a_(a), b_(b) {}
+  void on_sample(const sim::Sample<2>& s) override {
+    a_.on_sample(s);
+    if (b_) b_->on_sample(s);
+  }
+
+ private:
+  sim::SampleObserver<2>& a_;
+  sim::SampleObserver<2>* b_;
+};
+
+}  // namespace
+
+std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenario& s,
+                                                         const std::vector<std::string>& only) {
+  if (only.empty()) return s.controllers;
+  std::vector<scenario::ControllerSpec> out;
+  for (const std::string& name : only) {
+    const auto it = std::find_if(s.controllers.begin(), s.controllers.end(),
+                                 [&](const scenario::ControllerSpec& c) { return c.name == name; });
+    if (it == s.controllers.end()) {
+      std::string valid;
+      for (const auto& c : s.controllers) valid += (valid.empty() ? "" : ", ") + c.name;
+      throw std::invalid_argument("unknown controller '" + name + "'; this scenario has: " + valid);
+    }
+    out.push_back(*it);
+  }
+  return out;
+}
+
+ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
+                             const std::string& csv_dir) {
+  const auto start = std::chrono::steady_clock::now();
+  model::TwoLinkArm plant(s.plant);  // this run's own plant: its payload changes
+  const auto controller = control::make_controller(spec.type, spec.gains, plant);
+  metrics::MetricsAccumulator<2> metrics(s.window_start, s.window_end);
+  std::unique_ptr<io::CsvTrace> trace;
+  if (!csv_dir.empty()) trace = std::make_unique<io::CsvTrace>(csv_dir + "/" + spec.name + ".csv", controller->adaptive_size());
+  FanOut observer(metrics, trace.get());
+  ControllerRun run;
+  run.name = spec.name;
+  run.type = spec.type;
+  run.result = sim::simulate(plant, s.problem, *controller, s.simulation, observer);
+  if (trace) trace->close();
+  run.metrics = metrics.result();
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+std::vector<ControllerRun> run_study(const scenario::Scenario& s, const StudyOptions& options) {
+  const std::vector<scenario::ControllerSpec> chosen = select_controllers(s, options.only);
+  std::vector<ControllerRun> runs(chosen.size());
+  std::vector<std::exception_ptr> errors(chosen.size());
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i; (i = next++) < chosen.size();) {
+      try {
+        runs[i] = run_controller(s, chosen[i], options.csv_dir);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t n_threads = std::min<std::size_t>(options.threads ? options.threads : cores, chosen.size());
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < n_threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  return runs;
+}
+
+}  // namespace elbench::study

@@ -1,0 +1,41 @@
+// Runs every controller of a scenario on its own copy of the plant, in
+// parallel, and collects outcomes and metrics.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "elbench/metrics/tracking_metrics.hpp"
+#include "elbench/scenario/scenario.hpp"
+#include "elbench/sim/run_result.hpp"
+
+namespace elbench::study {
+
+struct ControllerRun {
+  std::string name;
+  std::string type;
+  sim::RunResult result;
+  metrics::TrackingMetrics<2> metrics;
+  double wall_s = 0.0;  ///< this controller's simulation, wall clock (s)
+};
+
+struct StudyOptions {
+  std::vector<std::string> only;  ///< controller names to run, in this order; empty: all
+  std::string csv_dir;            ///< write DIR/NAME.csv traces when set
+  unsigned threads = 0;           ///< 0: one per core, at most one per controller
+};
+
+/// The controllers `options.only` picks, in its order (throws
+/// std::invalid_argument naming the unknown one and the valid names).
+std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenario& s,
+                                                         const std::vector<std::string>& only);
+
+/// Runs the chosen controllers; results come back in selection order and do
+/// not depend on the thread count (each run is independent and serial).
+std::vector<ControllerRun> run_study(const scenario::Scenario& s, const StudyOptions& options);
+
+/// One controller of `s` (the unit of work of run_study).
+ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
+                             const std::string& csv_dir = "");
+
+}  // namespace elbench::study

@@ -1,0 +1,1 @@
+# expect: empty.yaml:1:1: empty scenario
