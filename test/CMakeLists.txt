@@ -7,8 +7,11 @@ add_executable(elbench_tests
   second_formulation_test.cpp
   controller_test.cpp
   controller_contract_test.cpp
+  sim_test.cpp
+  scenario_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
+target_compile_definitions(elbench_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(elbench_tests)
 
 # The CLI as a user runs it.
@@ -53,3 +56,16 @@ expect_exit(bad.run_without_scenario 2 "run needs a SCENARIO.yaml" $<TARGET_FILE
 expect_exit(bad.unwritable_json 1 "cannot write /nonexistent-dir/x.json"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers pd_gravity
             --set simulation.duration=1 --set metrics.window=[0,1] --json /nonexistent-dir/x.json --quiet)
+
+# The table's numbers, guarded: each shipped scenario against its golden summary.
+add_executable(golden_compare golden_compare.cpp)
+target_link_libraries(golden_compare PRIVATE nlohmann_json::nlohmann_json elbench_warnings)
+target_compile_features(golden_compare PRIVATE cxx_std_17)
+foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz)
+  add_test(NAME golden.${scenario}
+           COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/${scenario}.yaml
+                   -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${scenario}.json
+                   -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/${scenario}.fresh.json
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+endforeach()

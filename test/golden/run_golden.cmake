@@ -1,0 +1,9 @@
+# Reruns a shipped scenario and compares its JSON summary with the golden one.
+execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --json ${FRESH} --quiet RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "elbench run ${SCENARIO} exited ${rc}")
+endif()
+execute_process(COMMAND ${COMPARE} ${GOLDEN} ${FRESH} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "golden comparison failed (regenerate on purpose with scripts/update-golden)")
+endif()

@@ -1,0 +1,108 @@
+// Compares a fresh `elbench run --json` summary with the stored golden one,
+// metric by metric with stated tolerances; or (--write) stores a new golden.
+//   golden_compare GOLDEN.json FRESH.json
+//   golden_compare --write GOLDEN.json FRESH.json
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+/// Relative tolerance per metric, with an absolute floor for values near 0.
+struct Tolerance {
+  double rel;
+  double abs;
+};
+
+// Where the numbers come from: rerunning configs/pick_place.yaml with
+// rtol 1e-8 / atol 1e-10 instead of 1e-7 / 1e-9 moved every error metric of
+// every controller by < 0.4% (proposed's velocity errors most), rms_tau by
+// 3.7%, tv_tau by 27% and peak_tau by 64% (proposed: its torque chatters in
+// the boundary layer, so single-sample spikes depend on where steps fall).
+// The other controllers moved by < 0.01% everywhere. A golden run repeats
+// the same settings, so only round-off differs between builds; the bars sit
+// above the integrator's own sensitivity so they flag changes of the model,
+// the laws or the integrator, not of the compiler.
+Tolerance tolerance_for(const std::string& metric) {
+  if (metric == "outside_share") return {0.0, 0.005};        // half a percentage point of samples
+  if (metric == "rms_tau") return {0.05, 1e-6};
+  if (metric == "tv_tau") return {0.40, 1e-6};
+  if (metric == "peak_tau") return {1.00, 1e-6};             // within a factor of two
+  return {0.01, 1e-6};                                       // error metrics, bound use: the 1%
+}
+
+Json read(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return Json::parse(in);
+}
+
+/// The golden file keeps what the code computes, not when or where it ran.
+Json normalised(Json j) {
+  j.erase("provenance");
+  for (auto& c : j["controllers"]) c.erase("wall_s");
+  return j;
+}
+
+int compare(const Json& golden, const Json& fresh) {
+  int failures = 0;
+  const auto fail = [&](const std::string& what) {
+    std::cout << "MISMATCH " << what << "\n";
+    ++failures;
+  };
+  if (golden["controllers"].size() != fresh["controllers"].size()) fail("number of controllers");
+  for (std::size_t i = 0; i < std::min(golden["controllers"].size(), fresh["controllers"].size()); ++i) {
+    const Json& g = golden["controllers"][i];
+    const Json& f = fresh["controllers"][i];
+    const std::string name = g["name"];
+    if (f["name"] != g["name"]) fail(name + ": name " + f["name"].dump());
+    if (f["status"] != g["status"]) fail(name + ": status " + f["status"].dump() + " vs golden " + g["status"].dump());
+    if (!g["t_fail"].is_null() && (f["t_fail"].is_null() ||
+                                   std::abs(f["t_fail"].get<double>() - g["t_fail"].get<double>()) > 1e-3)) {
+      fail(name + ": t_fail " + f["t_fail"].dump() + " vs golden " + g["t_fail"].dump());
+    }
+    for (const auto& [metric, gv] : g["metrics"].items()) {
+      const Json& fv = f["metrics"][metric];
+      if (gv.is_null() || fv.is_null()) {
+        if (gv.is_null() != fv.is_null()) fail(name + "." + metric + ": null in one summary only");
+        continue;
+      }
+      const Tolerance tol = tolerance_for(metric);
+      for (std::size_t j = 0; j < gv.size(); ++j) {
+        const double a = gv[j], b = fv[j];
+        const double allowed = std::max(tol.abs, tol.rel * std::abs(a));
+        const bool ok = std::abs(a - b) <= allowed;
+        std::cout << (ok ? "ok       " : "") << name << "." << metric << "[" << j << "] = " << b << " (golden " << a
+                  << ", allowed ±" << allowed << ")\n";
+        if (!ok) fail(name + "." + metric + "[" + std::to_string(j) + "]");
+      }
+    }
+  }
+  std::cout << (failures ? "golden comparison FAILED: " + std::to_string(failures) + " mismatches\n"
+                         : "golden comparison passed\n");
+  return failures ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc == 4 && std::string(argv[1]) == "--write") {
+      std::ofstream out(argv[2]);
+      out << normalised(read(argv[3])).dump(2) << "\n";
+      return out ? 0 : 1;
+    }
+    if (argc != 3) {
+      std::cerr << "usage: golden_compare [--write] GOLDEN.json FRESH.json\n";
+      return 2;
+    }
+    return compare(read(argv[1]), read(argv[2]));
+  } catch (const std::exception& e) {
+    std::cerr << "golden_compare: " << e.what() << "\n";
+    return 2;
+  }
+}
