@@ -24,6 +24,9 @@ target_compile_options(elbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 if(ELBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++'s
+  # <regex> (pulled in by Catch2) when instrumenting; the Release build keeps it.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 add_subdirectory(lib)

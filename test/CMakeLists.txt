@@ -19,10 +19,6 @@ add_test(NAME cli.help COMMAND elbench --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: elbench run SCENARIO.yaml")
 add_test(NAME cli.version COMMAND elbench --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^elbench [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ")
-add_test(NAME cli.no_arguments_exit_2 COMMAND elbench)
-set_tests_properties(cli.no_arguments_exit_2 PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli.unknown_option_exit_2 COMMAND elbench --frobnicate)
-set_tests_properties(cli.unknown_option_exit_2 PROPERTIES WILL_FAIL TRUE)
 
 # Bad input, as a new user makes it: exit 2 and FILE:LINE:COL: key.path: rule.
 # Each file's first line reads "# expect: REGEX" for the message.
@@ -52,6 +48,9 @@ expect_exit(bad.set_without_value 2 "^--set plant.mass: expected key.path=value"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set plant.mass)
 expect_exit(bad.unknown_selected_controller 2 "--controllers: unknown controller 'pid'; this scenario has: proposed, ablf"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers proposed,pid)
+expect_exit(cli.no_arguments_exit_2 2 "no command given" $<TARGET_FILE:elbench>)
+expect_exit(cli.unknown_option_exit_2 2 "unrecognised option '--frobnicate'" $<TARGET_FILE:elbench> --frobnicate)
+expect_exit(cli.unknown_command_exit_2 2 "unknown command 'walk'" $<TARGET_FILE:elbench> walk)
 expect_exit(bad.run_without_scenario 2 "run needs a SCENARIO.yaml" $<TARGET_FILE:elbench> run)
 expect_exit(bad.unwritable_json 1 "cannot write /nonexistent-dir/x.json"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers pd_gravity
@@ -69,3 +68,14 @@ foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz)
                    -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/${scenario}.fresh.json
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
+
+# The CLI's outputs as a user reads them.
+add_test(NAME cli.csv_traces
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/csv_out -P ${data}/check_csv.cmake)
+add_test(NAME cli.run_prints_table COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque
+                                           --set simulation.duration=25 --set metrics.window=[20,25])
+set_tests_properties(cli.run_prints_table PROPERTIES PASS_REGULAR_EXPRESSION
+  "RMS error \\(deg\\).*pd_gravity +ok .*computed_torque +ok .*% improvement")
+add_test(NAME cli.run_help COMMAND elbench run --help)
+set_tests_properties(cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controllers.*controller types: proposed, ablf, asmc")
