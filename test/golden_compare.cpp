@@ -18,21 +18,30 @@ struct Tolerance {
   double abs;
 };
 
-// Where the numbers come from: rerunning configs/pick_place.yaml with
+// Where the numbers come from. Rerunning configs/pick_place.yaml with
 // rtol 1e-8 / atol 1e-10 instead of 1e-7 / 1e-9 moved every error metric of
-// every controller by < 0.4% (proposed's velocity errors most), rms_tau by
-// 3.7%, tv_tau by 27% and peak_tau by 64% (proposed: its torque chatters in
-// the boundary layer, so single-sample spikes depend on where steps fall).
-// The other controllers moved by < 0.01% everywhere. A golden run repeats
-// the same settings, so only round-off differs between builds; the bars sit
-// above the integrator's own sensitivity so they flag changes of the model,
-// the laws or the integrator, not of the compiler.
-Tolerance tolerance_for(const std::string& metric) {
-  if (metric == "outside_share") return {0.0, 0.005};        // half a percentage point of samples
-  if (metric == "rms_tau") return {0.05, 1e-6};
-  if (metric == "tv_tau") return {0.40, 1e-6};
-  if (metric == "peak_tau") return {1.00, 1e-6};             // within a factor of two
-  return {0.01, 1e-6};                                       // error metrics, bound use: the 1%
+// every controller by < 0.4%, and every torque metric of ablf, asmc,
+// pd_gravity and computed_torque by < 0.01%. The proposed law is different:
+// in the boundary layer its closed loop bursts now and then (ė jumps by
+// ~1 deg/s within 1 ms, τ spikes past 2000 N·m; the bursts are there with
+// rk4 at 1e-5 s and dopri5 at rtol 1e-10 too, so they are dynamics, not
+// integrator noise). Their timing is chaotic: a round-off-level change
+// (cos(θ1+θ2) by the addition theorem) moved its rms_tau by 6% (14% on the
+// printed model), tv_tau by 36% and peak_tau by 22%. A golden run repeats
+// the same settings, so only round-off differs between builds and CPUs; the
+// bars sit above each figure's own sensitivity so they flag changes of the
+// model, the laws or the integrator, not of the compiler or libm.
+const char* const kBurstingTorque[] = {"proposed"};
+
+Tolerance tolerance_for(const std::string& type, const std::string& metric) {
+  if (metric == "outside_share") return {0.0, 0.005};  // half a percentage point of samples
+  const bool torque = metric == "rms_tau" || metric == "peak_tau" || metric == "tv_tau";
+  if (!torque) return {0.01, 1e-6};  // error metrics and bound use: the 1%
+  bool bursting = false;
+  for (const char* t : kBurstingTorque) bursting = bursting || type == t;
+  if (!bursting) return {0.02, 1e-6};
+  if (metric == "rms_tau") return {0.25, 1e-6};
+  return {1.0, 1e-6};  // peak and total variation: within a factor of two
 }
 
 Json read(const std::string& path) {
@@ -71,7 +80,7 @@ int compare(const Json& golden, const Json& fresh) {
         if (gv.is_null() != fv.is_null()) fail(name + "." + metric + ": null in one summary only");
         continue;
       }
-      const Tolerance tol = tolerance_for(metric);
+      const Tolerance tol = tolerance_for(g["type"], metric);
       for (std::size_t j = 0; j < gv.size(); ++j) {
         const double a = gv[j], b = fv[j];
         const double allowed = std::max(tol.abs, tol.rel * std::abs(a));

@@ -23,8 +23,11 @@ struct ErrorBound {
 
   BoundPoint<N> at(double t) const {
     BoundPoint<N> p;
+    double decay = 1.0;
     for (int i = 0; i < N; ++i) {
-      const double decaying = (rho0[i] - rho_ss[i]) * std::exp(-omega[i] * t);
+      // Joints usually share ω: reuse the exponential (called in every stage).
+      if (i == 0 || omega[i] != omega[i - 1]) decay = std::exp(-omega[i] * t);
+      const double decaying = (rho0[i] - rho_ss[i]) * decay;
       p.b[i] = decaying + rho_ss[i];
       p.bd[i] = -omega[i] * decaying;
     }

@@ -92,16 +92,17 @@ class TwoLinkArm {
 
   /// q̈ = M⁻¹ (τ − C q̇ − G − F − d(t)) (rad/s²); closed-form 2×2 solve.
   V forward_dynamics(double t, const V& q, const V& qd, const V& tau) const {
-    const double s2 = std::sin(q[1]);
-    const double c2 = std::cos(q[1]);
-    const double c12 = std::cos(q[0] + q[1]);
+    // Two sincos calls instead of four trigonometric ones: this is the
+    // simulator's innermost function. cos(θ1+θ2) by the addition theorem.
+    const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
+    const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+    const double c12 = c1 * c2 - s1 * s2;
     const double h = -l1_a_ * s2;
     const double wt = p_.disturbance_frequency * t;
-    const double rhs0 = tau[0] - h * qd[1] * qd[0] - h * (qd[0] + qd[1]) * qd[1] -
-                        (g_link1_ * std::cos(q[0]) + g_a_ * c12) - p_.viscous_friction[0] * qd[0] -
-                        p_.disturbance_amplitude[0] * std::sin(wt);
-    const double rhs1 = tau[1] - c21_sign_ * h * qd[0] * qd[0] - g_a_ * c12 -
-                        p_.viscous_friction[1] * qd[1] - p_.disturbance_amplitude[1] * std::cos(wt);
+    const double rhs0 = tau[0] - h * qd[1] * qd[0] - h * (qd[0] + qd[1]) * qd[1] - (g_link1_ * c1 + g_a_ * c12) -
+                        p_.viscous_friction[0] * qd[0] - p_.disturbance_amplitude[0] * std::sin(wt);
+    const double rhs1 = tau[1] - c21_sign_ * h * qd[0] * qd[0] - g_a_ * c12 - p_.viscous_friction[1] * qd[1] -
+                        p_.disturbance_amplitude[1] * std::cos(wt);
     const double m11 = m11_const_ + 2.0 * l1_a_ * c2;
     const double m12 = m22_ + l1_a_ * c2;
     const double inv_det = 1.0 / (m11 * m22_ - m12 * m12);
