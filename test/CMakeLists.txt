@@ -79,3 +79,7 @@ set_tests_properties(cli.run_prints_table PROPERTIES PASS_REGULAR_EXPRESSION
   "RMS error \\(deg\\).*pd_gravity +ok .*computed_torque +ok .*% improvement")
 add_test(NAME cli.run_help COMMAND elbench run --help)
 set_tests_properties(cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controllers.*controller types: proposed, ablf, asmc")
+
+# scripts/plot on a short run: every figure, its size and pixels; bad CSVs exit 2.
+add_test(NAME plot.figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py
+                                   $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})

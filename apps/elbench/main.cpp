@@ -97,7 +97,10 @@ int run(const std::vector<std::string>& args) {
   }
   const auto runs = study::run_study(s, options);
   if (!vm.count("quiet")) io::print_table(std::cout, s, runs);
-  if (vm.count("json")) write_file(vm["json"].as<std::string>(), io::json_summary(s, runs, {io::sha256_hex(text), sets}));
+  const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets});
+  if (vm.count("json")) write_file(vm["json"].as<std::string>(), summary);
+  // Beside the traces, so scripts/plot knows outcomes, payloads and the window.
+  if (!options.csv_dir.empty()) write_file(options.csv_dir + "/summary.json", summary);
   return 0;
 }
 

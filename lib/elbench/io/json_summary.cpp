@@ -61,9 +61,13 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
   }
   Json improvement = Json::array();
   for (const auto& v : study::improvement_pct(runs)) improvement.push_back(v ? Json(*v) : Json(nullptr));
+  Json payloads = Json::array();
+  for (const auto& p : s.problem.payloads) payloads.push_back({{"attach", p.attach}, {"detach", p.detach}, {"mass", p.mass}});
   const Json doc = {
       {"scenario", s.name},
       {"window_s", {s.window_start, s.window_end}},
+      {"duration_s", s.simulation.duration},
+      {"payloads", payloads},
       {"controllers", controllers},
       {"improvement_pct", improvement},
       {"provenance",

@@ -15,7 +15,7 @@ struct Provenance {
   std::vector<std::string> overrides;  ///< the --set options, as typed
 };
 
-/// The summary as JSON text: scenario, controllers (name, type, status,
+/// The summary as JSON text: scenario, window, duration, payloads, controllers (name, type, status,
 /// t_fail, metrics in deg / deg/s / N·m, steps, wall_s), improvement_pct,
 /// provenance. Window metrics are null when the run failed before the window.
 std::string json_summary(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,

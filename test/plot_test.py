@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""scripts/plot as CI runs it: a short scenario, every figure checked for
+existence, size and pixel dimensions; a malformed CSV must exit 2."""
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+
+elbench, root = sys.argv[1], sys.argv[2]
+plot = os.path.join(root, "scripts", "plot")
+FIGURES = ["angles", "errors", "velocity_errors", "torques", "adaptive_estimates"]
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    return struct.unpack(">II", head[16:24])
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    csv, figs = os.path.join(tmp, "csv"), os.path.join(tmp, "figs")
+    subprocess.run([elbench, "run", os.path.join(root, "configs", "pick_place.yaml"), "--quiet", "--csv", csv,
+                    "--set", "simulation.duration=4", "--set", "metrics.window=[1,4]",
+                    "--set", "payloads.0.attach=1", "--set", "payloads.0.detach=3"], check=True)
+    r = subprocess.run([plot, csv, figs, "--svg"], capture_output=True, text=True)
+    check(r.returncode == 0, f"plot exits 0 ({r.stderr.strip()})")
+    for name in FIGURES:
+        png = os.path.join(figs, name + ".png")
+        check(os.path.exists(png), f"{name}.png exists")
+        if os.path.exists(png):
+            check(os.path.getsize(png) > 20000, f"{name}.png is a real picture ({os.path.getsize(png)} bytes)")
+            check(png_size(png) == (1000, 650), f"{name}.png is 1000x650 (got {png_size(png)})")
+        check(os.path.exists(os.path.join(figs, name + ".svg")), f"{name}.svg exists")
+
+    bad = os.path.join(tmp, "bad")
+    os.makedirs(bad)
+    with open(os.path.join(bad, "proposed.csv"), "w") as f:
+        f.write("t,q1,q2,qd1,qd2,e1,e2,ed1,ed2,b1,b2,tau1,tau2\n0,1,2,3\n")
+    r = subprocess.run([plot, bad, os.path.join(tmp, "out")], capture_output=True, text=True)
+    check(r.returncode == 2 and r.stderr.count("\n") == 1 and "proposed.csv" in r.stderr,
+          f"malformed CSV: exit 2 with one line ({r.returncode}: {r.stderr.strip()})")
+    r = subprocess.run([plot, os.path.join(tmp, "missing"), os.path.join(tmp, "out")], capture_output=True, text=True)
+    check(r.returncode == 2 and "no such directory" in r.stderr, f"missing directory: exit 2 ({r.stderr.strip()})")
+    with open(os.path.join(bad, "proposed.csv"), "w") as f:
+        f.write("time,angle\n0,1\n")
+    r = subprocess.run([plot, bad, os.path.join(tmp, "out")], capture_output=True, text=True)
+    check(r.returncode == 2 and "not an elbench trace" in r.stderr, f"foreign CSV: exit 2 ({r.stderr.strip()})")
+
+print(f"{len(failures)} failed")
+sys.exit(1 if failures else 0)
