@@ -21,6 +21,10 @@ add_library(elbench_core
   elbench/scenario/yaml_node.cpp
   elbench/scenario/overrides.cpp
   elbench/scenario/load_scenario.cpp
+  elbench/scenario/sweep_plan.cpp
+  elbench/sweep/run_sweep.cpp
+  elbench/sweep/sweep_rows.cpp
+  elbench/sweep/sweep_summary.cpp
   elbench/study/run_study.cpp
   elbench/study/improvement.cpp
   elbench/io/csv_trace.cpp

@@ -9,6 +9,7 @@ add_executable(elbench_tests
   controller_contract_test.cpp
   sim_test.cpp
   scenario_test.cpp
+  sweep_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
 target_compile_definitions(elbench_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -83,3 +84,19 @@ set_tests_properties(cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controll
 # scripts/plot on a short run: every figure, its size and pixels; bad CSVs exit 2.
 add_test(NAME plot.figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py
                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
+
+# Sweeps: thread, shard and GNU-parallel independence; bad sweep blocks exit 2.
+add_test(NAME sweep.identical_across_threads_and_shards
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/sweep_small.yaml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DPARALLEL=${PROJECT_SOURCE_DIR}/scripts/sweep-parallel
+                 -P ${data}/check_sweep.cmake)
+file(GLOB bad_sweeps CONFIGURE_DEPENDS RELATIVE ${data}/bad_sweep ${data}/bad_sweep/*.yaml)
+foreach(bad IN LISTS bad_sweeps)
+  file(STRINGS ${data}/bad_sweep/${bad} first LIMIT_COUNT 1)
+  string(REGEX REPLACE "^# expect: " "" regex "${first}")
+  get_filename_component(stem ${bad} NAME_WE)
+  expect_exit(bad_sweep.${stem} 2 "^${regex}" $<TARGET_FILE:elbench> sweep ${bad} --out ${CMAKE_CURRENT_BINARY_DIR}/bad_sweep_out)
+  set_tests_properties(bad_sweep.${stem} PROPERTIES WORKING_DIRECTORY ${data}/bad_sweep)
+endforeach()
+expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N, got '3/3'"
+            $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 3/3)

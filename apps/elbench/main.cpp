@@ -13,8 +13,12 @@
 #include "elbench/io/table.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_error.hpp"
+#include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/run_study.hpp"
+#include "elbench/sweep/run_sweep.hpp"
 #include "elbench/version.hpp"
+
+#include <unistd.h>
 
 namespace po = boost::program_options;
 using namespace elbench;
@@ -24,6 +28,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: elbench run SCENARIO.yaml [--controllers a,b,...] [--set key.path=value ...]\n"
     "                                 [--json FILE] [--csv DIR] [--quiet]\n"
+    "       elbench sweep SCENARIO.yaml [--out DIR] [--threads N] [--shard K/N] [--set ...] [--controllers ...]\n"
+    "       elbench merge DIR... [--out DIR]\n"
     "       elbench --help | --version\n";
 
 /// Bad command-line usage: exit code 2.
@@ -104,19 +110,119 @@ int run(const std::vector<std::string>& args) {
   return 0;
 }
 
+po::options_description sweep_options() {
+  po::options_description o("sweep options");
+  o.add_options()("out", po::value<std::string>(), "output directory (default: sweep-NAME)")(
+      "threads", po::value<unsigned>()->default_value(0), "worker threads (0: one per core)")(
+      "shard", po::value<std::string>(), "run only shard K of N (K from 0): --shard K/N")(
+      "set", po::value<std::vector<std::string>>()->composing(), "override a scenario or sweep value, repeatable")(
+      "controllers", po::value<std::string>(), "comma-separated controller names")("quiet,q", "print no table")(
+      "help,h", "print this help");
+  return o;
+}
+
+/// Parses "K/N" with 0 <= K < N.
+std::pair<long, long> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    std::size_t used_k = 0, used_n = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    const long k = std::stol(text.substr(0, slash), &used_k), n = std::stol(text.substr(slash + 1), &used_n);
+    if (used_k != slash || used_n != text.size() - slash - 1 || n < 1 || k < 0 || k >= n) throw std::invalid_argument("range");
+    return {k, n};
+  } catch (const std::exception&) {
+    throw UsageError("--shard: expected K/N with 0 <= K < N, got '" + text + "'");
+  }
+}
+
+int run_sweep_command(const std::vector<std::string>& args) {
+  po::options_description opts = sweep_options();
+  po::options_description all;
+  all.add(opts).add_options()("scenario", po::value<std::string>());
+  po::positional_options_description positional;
+  positional.add("scenario", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts;
+    return 0;
+  }
+  if (!vm.count("scenario")) throw UsageError("sweep needs a SCENARIO.yaml");
+  const std::string file = vm["scenario"].as<std::string>();
+  const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  const std::string text = scenario::read_scenario_file(file);
+  const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, file, sets);
+  sweep::SweepOptions o;
+  o.out_dir = vm.count("out") ? vm["out"].as<std::string>() : "sweep-" + plan.name();
+  o.threads = vm["threads"].as<unsigned>();
+  if (vm.count("controllers")) {
+    o.only = split_commas(vm["controllers"].as<std::string>());
+    for (const auto& name : o.only) {
+      const auto& known = plan.controller_names();
+      if (std::find(known.begin(), known.end(), name) == known.end()) throw UsageError("--controllers: unknown controller '" + name + "'");
+    }
+  }
+  if (vm.count("shard")) std::tie(o.shard, o.shards) = parse_shard(vm["shard"].as<std::string>());
+  o.progress = !vm.count("quiet") && isatty(STDERR_FILENO);
+  std::string identity = text;
+  for (const auto& s : sets) identity += '\0' + s;
+  o.fingerprint = io::sha256_hex(identity);
+  const sweep::SweepResult r = sweep::run_sweep(plan, o);
+  if (r.skipped) {
+    std::cerr << "elbench: shard " << o.shard << "/" << o.shards << " is already complete in " << o.out_dir << "\n";
+  } else if (o.shards > 1) {
+    std::cerr << "elbench: wrote shard " << o.shard << "/" << o.shards << " to " << o.out_dir << "\n";
+  } else if (!vm.count("quiet")) {
+    sweep::print_summary(std::cout, r.info, r.rows);
+    std::cout << "wrote " << o.out_dir << "/runs.csv, summary.json, meta.json\n";
+  }
+  return 0;
+}
+
+int run_merge_command(const std::vector<std::string>& args) {
+  po::options_description opts("merge options");
+  opts.add_options()("out", po::value<std::string>(), "output directory (default: the first DIR)")("quiet,q", "print no table")(
+      "help,h", "print this help");
+  po::options_description all;
+  all.add(opts).add_options()("dirs", po::value<std::vector<std::string>>());
+  po::positional_options_description positional;
+  positional.add("dirs", -1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts;
+    return 0;
+  }
+  if (!vm.count("dirs")) throw UsageError("merge needs at least one DIR of shards");
+  const auto dirs = vm["dirs"].as<std::vector<std::string>>();
+  const std::string out = vm.count("out") ? vm["out"].as<std::string>() : dirs.front();
+  sweep::SweepResult r;
+  try {
+    r = sweep::merge_sweep(dirs, out);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  if (!vm.count("quiet")) sweep::print_summary(std::cout, r.info, r.rows);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (!args.empty() && args[0] == "run") return run({args.begin() + 1, args.end()});
+    if (!args.empty() && args[0] == "sweep") return run_sweep_command({args.begin() + 1, args.end()});
+    if (!args.empty() && args[0] == "merge") return run_merge_command({args.begin() + 1, args.end()});
     po::options_description global("Options");
     global.add_options()("help,h", "print this help and exit")("version", "print the version and exit");
     po::variables_map vm;
     po::store(po::command_line_parser(args).options(global).run(), vm);
     if (vm.count("help")) {
       std::cout << "elbench — benchmark controllers of Euler–Lagrange systems\n\n"
-                << kUsage << "\n" << global << "\n" << run_options();
+                << kUsage << "\n" << global << "\n" << run_options() << "\n" << sweep_options();
       return 0;
     }
     if (vm.count("version")) {

@@ -11,6 +11,7 @@
 #include "elbench/control/factory.hpp"
 #include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_error.hpp"
+#include "elbench/scenario/scenario_tree.hpp"
 #include "elbench/scenario/yaml_node.hpp"
 
 namespace elbench::scenario {
@@ -264,7 +265,7 @@ std::string default_name(const std::string& file) {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+YAML::Node parse_yaml_document(const std::string& text, const std::string& file) {
   const std::string whole_file = file + ":1:1";
   if (text.find('\0') != std::string::npos) throw ScenarioError(whole_file, "", "not a text file (it contains NUL bytes)");
   YAML::Node root;
@@ -278,14 +279,15 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   }
   if (!root || root.IsNull()) throw ScenarioError(whole_file, "", "empty scenario (expected a YAML mapping)");
   if (!root.IsMap()) throw ScenarioError(whole_file, "", "a scenario must be a YAML mapping of sections");
+  return root;
+}
 
-  Source source{file, {}};
-  apply_overrides(root, overrides, source);
+Scenario build_scenario(const YAML::Node& root, const Source& source) {
   const YamlNode top(root, "", source, root.Mark());
   top.expect_keys({"name", "plant", "initial", "reference", "payloads", "bounds", "simulation", "metrics",
                    "controllers", "published", "sweep"});
   Scenario s;
-  s.name = top.find("name") ? top.get("name").text() : default_name(file);
+  s.name = top.find("name") ? top.get("name").text() : default_name(source.file);
   optional(top, "plant", [&](const YamlNode& n) { read_plant(n, s); });
   optional(top, "initial", [&](const YamlNode& n) { read_initial(n, s); });
   optional(top, "reference", [&](const YamlNode& n) { read_reference(n, s); });
@@ -296,6 +298,13 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   read_controllers(top.get("controllers"), s);
   optional(top, "published", [&](const YamlNode& n) { read_published(n, s); });
   return s;
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  YAML::Node root = parse_yaml_document(text, file);
+  Source source{file, {}};
+  apply_overrides(root, overrides, source);
+  return build_scenario(root, source);
 }
 
 std::string read_scenario_file(const std::string& file) {

@@ -21,9 +21,10 @@ std::string entry_name(const YAML::Node& entry) {
 
 }  // namespace
 
-void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Source& source) {
+void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Source& source,
+                     const std::string& origin) {
   for (const std::string& text : sets) {
-    const std::string where = "--set " + text;
+    const std::string where = origin + " " + text;
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0) throw ScenarioError(where, "", "expected key.path=value");
     const std::string path = text.substr(0, eq);
@@ -80,7 +81,7 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
         cur.reset(next);
       }
     }
-    source.overrides.push_back({canonical, text});
+    source.overrides.push_back({canonical, text, origin});
   }
 }
 

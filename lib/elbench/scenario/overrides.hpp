@@ -14,6 +14,7 @@ namespace elbench::scenario {
 /// entry's name (or type, when it has no name). Records each override's
 /// canonical path in `source` so later errors point at the --set.
 /// Throws ScenarioError for a malformed override or a path that does not fit.
-void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Source& source);
+void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Source& source,
+                     const std::string& origin = "--set");
 
 }  // namespace elbench::scenario

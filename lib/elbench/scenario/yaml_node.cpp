@@ -21,7 +21,7 @@ std::string kind(const YAML::Node& n) {
 
 std::string YamlNode::location() const {
   for (const auto& o : source_->overrides) {
-    if (path_ == o.path || path_.rfind(o.path + ".", 0) == 0) return "--set " + o.text;
+    if (path_ == o.path || path_.rfind(o.path + ".", 0) == 0) return o.origin + " " + o.text;
   }
   YAML::Mark m = (node_ && !node_.Mark().is_null()) ? node_.Mark() : fallback_;
   if (m.is_null()) m = YAML::Mark();  // line 0, column 0

@@ -15,8 +15,9 @@ namespace elbench::scenario {
 struct Source {
   std::string file;
   struct Override {
-    std::string path;  ///< canonical key path it replaced
-    std::string text;  ///< as typed, "path=value"
+    std::string path;             ///< canonical key path it replaced
+    std::string text;             ///< as typed, "path=value"
+    std::string origin = "--set";  ///< who set it: "--set", "sweep draw", "sweep grid"
   };
   std::vector<Override> overrides;
 };

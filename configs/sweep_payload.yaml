@@ -1,0 +1,55 @@
+# Robustness of the pick-and-place study: payload masses and disturbance
+# amplitudes drawn at random, 200 paired runs (every controller sees the
+# same draw in run i). elbench sweep configs/sweep_payload.yaml
+name: sweep_payload
+plant:
+  model: two_link
+  variant: consistent          # consistent | as_printed (the paper's equations with their typos)
+  mass: [1.0, 1.0]             # kg
+  length: [1.0, 1.0]           # m
+  com: [0.5, 0.5]              # m from the joint
+  radius: 0.05                 # m
+  gravity: 9.81                # m/s²
+  viscous_friction: [0.1, 0.1] # N·m·s/rad
+  disturbance: {amplitude: [2.0, 2.0], angular_frequency: 0.1}   # d = [A1 sin(w t), A2 cos(w t)]
+  torque_limit: null           # N·m per joint, optional actuator saturation
+initial: {q_deg: [0, 0], qd_deg_s: [0, 0]}
+reference:
+  start_deg: [90, -180]        # the paper's "initial orientation" (home)
+  moves:                       # rest-to-rest quintic moves, in time order
+    - {at: 10, duration: 10, to_deg: [45, -135]}    # home -> A
+    # cycle 0 (payload 0.5 kg on [30, 52) s)
+    - {at: 32, duration: 8, to_deg: [90, -90]}      # A -> B
+    - {at: 42, duration: 8, to_deg: [45, -135]}     # B -> C (printed with A's angles)
+    - {at: 54, duration: 6, to_deg: [90, -90]}      # C -> B
+    - {at: 62, duration: 6, to_deg: [45, -135]}     # B -> A
+    # cycle 1 (payload 1.0 kg on [70, 92) s)
+    - {at: 72, duration: 8, to_deg: [90, -90]}
+    - {at: 82, duration: 8, to_deg: [45, -135]}
+    - {at: 94, duration: 6, to_deg: [90, -90]}
+    - {at: 102, duration: 6, to_deg: [45, -135]}
+    # cycle 2 (payload 1.5 kg on [110, 132) s)
+    - {at: 112, duration: 8, to_deg: [90, -90]}
+    - {at: 122, duration: 8, to_deg: [45, -135]}
+    - {at: 134, duration: 6, to_deg: [90, -90]}
+    - {at: 142, duration: 6, to_deg: [45, -135]}
+payloads:                      # tip point masses, present on [attach, detach)
+  - {attach: 30, detach: 52, mass: 0.5}
+  - {attach: 70, detach: 92, mass: 1.0}
+  - {attach: 110, detach: 132, mass: 1.5}
+bounds: {rho0_deg: [120, 185], rho_ss_deg: [3, 3], omega: [0.1, 0.1]}   # paper eq. 2
+simulation: {duration: 150, integrator: dopri5, rtol: 1.0e-7, atol: 1.0e-9,
+             max_step: 0.01, dt: 1.0e-4, control_rate: 1000, log_rate: 1000}
+metrics: {window: [20, 150]}   # the paper's "after t = 20 s", for every controller
+controllers:                   # run in this order
+  - {type: proposed, Phi: [1.2, 1.2], Lambda: [4, 4], K0: 0.1, eta: 0.1, boundary_layer: 0.05}
+  - {type: ablf, k1: [1.2, 1.2], k2: [4, 4], beta: 1.0e-3, gamma: 5, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
+  - {type: asmc, lambda: [1.2, 1.2], K: [4, 4], gamma: 5, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
+  - {type: pd_gravity, Kp: [100, 100], Kd: [20, 20]}
+  - {type: computed_torque, Kp: [100, 100], Kd: [20, 20]}
+sweep:
+  runs: 200
+  seed: 20231
+  draws:                                          # a draw sets the value, it is no offset
+    payloads.*.mass: {uniform: [0.25, 3.0]}       # kg, each of the three payloads
+    plant.disturbance.amplitude.*: {uniform: [0, 5]}   # N·m, per joint

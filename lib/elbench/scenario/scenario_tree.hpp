@@ -1,0 +1,20 @@
+// The scenario as a YAML tree, for code inside scenario/ that edits the tree
+// before it is validated (sweeps). Sees yaml-cpp; not for use outside scenario/.
+#pragma once
+
+#include <string>
+#include <yaml-cpp/yaml.h>
+
+#include "elbench/scenario/scenario.hpp"
+#include "elbench/scenario/yaml_node.hpp"
+
+namespace elbench::scenario {
+
+/// The YAML document of a scenario file: a mapping (ScenarioError otherwise,
+/// with FILE:LINE:COL for syntax errors, NUL bytes, an empty file).
+YAML::Node parse_yaml_document(const std::string& text, const std::string& file);
+
+/// Validates a (possibly overridden) tree into a Scenario.
+Scenario build_scenario(const YAML::Node& root, const Source& source);
+
+}  // namespace elbench::scenario

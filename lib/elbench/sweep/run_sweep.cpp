@@ -1,0 +1,250 @@
+#include "elbench/sweep/run_sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "elbench/scenario/scenario_error.hpp"
+#include "elbench/study/run_study.hpp"
+#include "elbench/version.hpp"
+
+namespace elbench::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+constexpr double kDeg = 180.0 / M_PI;
+
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+std::string read_all(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::array<double, kMetricColumns.size()> metric_values(const study::ControllerRun& run) {
+  const auto& m = run.metrics;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool win = m.window_samples > 0, all = m.run_samples > 0;
+  const auto w = [&](double v, double scale) { return win ? v * scale : nan; };
+  const auto a = [&](double v) { return all ? v : nan; };
+  return {w(m.rms_e[0], kDeg),  w(m.rms_e[1], kDeg),  w(m.rms_ed[0], kDeg), w(m.rms_ed[1], kDeg),
+          w(m.peak_e[0], kDeg), w(m.peak_e[1], kDeg), w(m.peak_ed[0], kDeg), w(m.peak_ed[1], kDeg),
+          a(m.max_bound_ratio[0]), a(m.max_bound_ratio[1]), a(m.outside_share[0]), a(m.outside_share[1]),
+          w(m.rms_tau[0], 1),   w(m.rms_tau[1], 1),   w(m.peak_tau[0], 1), w(m.peak_tau[1], 1),
+          w(m.tv_tau[0], 1),    w(m.tv_tau[1], 1)};
+}
+
+/// Every controller of one (run, grid point), or one `invalid` row each.
+std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vector<std::string>& controllers, long run,
+                               long grid) {
+  SweepRow base;
+  base.run = run;
+  base.grid = grid;
+  base.grid_values = plan.grid_values(static_cast<std::size_t>(grid));
+  base.drawn = plan.drawn_values(run);
+  std::vector<SweepRow> rows;
+  try {
+    const scenario::Scenario s = plan.scenario(run, static_cast<std::size_t>(grid));
+    for (const auto& spec : study::select_controllers(s, controllers)) {
+      const study::ControllerRun r = study::run_controller(s, spec);
+      SweepRow row = base;
+      row.controller = spec.name;
+      row.outcome = sim::to_string(r.result.outcome);
+      row.t_fail = r.result.t_fail;
+      row.metrics = metric_values(r);
+      rows.push_back(std::move(row));
+    }
+  } catch (const scenario::ScenarioError& e) {
+    for (const auto& name : controllers) {
+      SweepRow row = base;
+      row.controller = name;
+      row.outcome = "invalid";
+      row.metrics.fill(std::numeric_limits<double>::quiet_NaN());
+      row.message = e.what();
+      rows.push_back(std::move(row));
+    }
+  }
+  return rows;
+}
+
+Json info_json(const SweepInfo& i) {
+  return {{"scenario", i.scenario}, {"runs", i.runs}, {"seed", i.seed}, {"grid_points", i.grid_points},
+          {"grid_paths", i.grid_paths}, {"draw_paths", i.draw_paths}, {"controllers", i.controllers}};
+}
+
+SweepInfo info_from(const Json& j) {
+  SweepInfo i;
+  i.scenario = j.at("scenario");
+  i.runs = j.at("runs");
+  i.seed = j.at("seed");
+  i.grid_points = j.at("grid_points");
+  i.grid_paths = j.at("grid_paths").get<std::vector<std::string>>();
+  i.draw_paths = j.at("draw_paths").get<std::vector<std::string>>();
+  i.controllers = j.at("controllers").get<std::vector<std::string>>();
+  return i;
+}
+
+std::string rows_csv(const SweepInfo& info, const std::vector<SweepRow>& rows) {
+  std::string text = csv_header(info.grid_paths, info.draw_paths);
+  for (const auto& r : rows) text += csv_line(r);
+  return text;
+}
+
+Json provenance() {
+  return {{"version", kVersion}, {"git", kGitCommit}, {"compiler", kCompiler}, {"build_type", kBuildType}};
+}
+
+std::string shard_stem(long k, long n) { return "shard-" + std::to_string(k) + "-of-" + std::to_string(n); }
+
+void write_outputs(const fs::path& dir, const SweepResult& r, Json meta) {
+  write_atomically(dir / "runs.csv", rows_csv(r.info, r.rows));
+  write_atomically(dir / "summary.json", summary_json(r.info, r.rows));
+  write_atomically(dir / "meta.json", meta.dump(2) + "\n");
+}
+
+}  // namespace
+
+SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  SweepResult result;
+  SweepInfo& info = result.info;
+  info.scenario = plan.name();
+  info.runs = plan.runs();
+  info.seed = plan.seed();
+  info.grid_points = static_cast<long>(plan.grid_points());
+  for (const auto& a : plan.grid()) info.grid_paths.push_back(a.path);
+  for (const auto& d : plan.draws()) info.draw_paths.push_back(d.path);
+  info.controllers = o.only.empty() ? plan.controller_names() : o.only;
+
+  const fs::path dir(o.out_dir);
+  fs::create_directories(dir);
+  const bool sharded = o.shards > 1;
+  const fs::path marker = dir / (shard_stem(o.shard, o.shards) + ".json");
+  if (sharded && fs::exists(marker)) {
+    const Json m = Json::parse(read_all(marker));
+    if (m.value("fingerprint", "") == o.fingerprint && info_from(m.at("info")).controllers == info.controllers) {
+      result.skipped = true;
+      return result;
+    }
+  }
+
+  // Units of work: (run, grid point), runs of this shard only.
+  std::vector<std::pair<long, long>> units;
+  for (long i = o.shard; i < plan.runs(); i += o.shards) {
+    for (long g = 0; g < info.grid_points; ++g) units.emplace_back(i, g);
+  }
+  std::vector<std::vector<SweepRow>> out(units.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex progress_lock;
+  const auto report = [&] {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = static_cast<double>(done) / std::max(s, 1e-9);
+    std::fprintf(stderr, "\r%zu/%zu runs, %.2f runs/s, ETA %.0f s   ", done.load(), units.size(), rate,
+                 rate > 0 ? static_cast<double>(units.size() - done) / rate : 0.0);
+  };
+  const auto worker = [&] {
+    for (std::size_t u; (u = next++) < units.size();) {
+      out[u] = run_unit(plan, info.controllers, units[u].first, units[u].second);
+      ++done;
+      if (o.progress) {
+        std::lock_guard<std::mutex> lock(progress_lock);
+        report();
+      }
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t n_threads = std::max<std::size_t>(1, std::min<std::size_t>(o.threads ? o.threads : cores, units.size()));
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < n_threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (o.progress) std::fprintf(stderr, "\n");
+  for (auto& rows : out) {
+    for (auto& r : rows) result.rows.push_back(std::move(r));
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  Json meta = {{"wall_s", result.wall_s}, {"threads", n_threads}, {"units", units.size()},
+               {"fingerprint", o.fingerprint}, {"provenance", provenance()}};
+  if (!sharded) {
+    write_outputs(dir, result, meta);
+  } else {
+    write_atomically(dir / (shard_stem(o.shard, o.shards) + ".csv"), rows_csv(info, result.rows));
+    meta["shard"] = o.shard;
+    meta["shards"] = o.shards;
+    meta["info"] = info_json(info);
+    write_atomically(marker, meta.dump(2) + "\n");  // last: the shard is complete
+  }
+  return result;
+}
+
+SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  SweepResult result;
+  std::vector<std::pair<long, fs::path>> shards;  // (index, csv path)
+  std::string fingerprint;
+  long count = -1;
+  for (const auto& d : dirs) {
+    if (!fs::is_directory(d)) throw std::runtime_error(d + ": not a directory");
+    for (const auto& entry : fs::directory_iterator(d)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("shard-", 0) != 0 || entry.path().extension() != ".json") continue;
+      const Json m = Json::parse(read_all(entry.path()));
+      const SweepInfo info = info_from(m.at("info"));
+      if (count < 0) {
+        count = m.at("shards");
+        fingerprint = m.value("fingerprint", "");
+        result.info = info;
+      } else if (m.value("fingerprint", "") != fingerprint || m.at("shards") != count ||
+                 info.controllers != result.info.controllers) {
+        throw std::runtime_error(entry.path().string() + ": from another sweep (scenario, overrides or shard count differ)");
+      }
+      fs::path csv = entry.path();
+      shards.emplace_back(m.at("shard").get<long>(), csv.replace_extension(".csv"));
+    }
+  }
+  if (count < 0) throw std::runtime_error("no complete shard (shard-K-of-N.json) in the given directories");
+  std::sort(shards.begin(), shards.end());
+  for (long k = 0; k < count; ++k) {
+    const long found = std::count_if(shards.begin(), shards.end(), [&](const auto& s) { return s.first == k; });
+    if (found != 1) {
+      throw std::runtime_error("shard " + std::to_string(k) + " of " + std::to_string(count) +
+                               (found ? " appears twice" : " is missing or incomplete"));
+    }
+  }
+  for (const auto& [k, csv] : shards) {
+    auto rows = parse_rows(read_all(csv), csv.string(), result.info.grid_paths.size(), result.info.draw_paths.size());
+    for (auto& r : rows) result.rows.push_back(std::move(r));
+  }
+  // The order an unsharded run writes: run, grid point, then controller order
+  // (stable: each unit's rows are already in controller order).
+  std::stable_sort(result.rows.begin(), result.rows.end(),
+                   [](const SweepRow& a, const SweepRow& b) { return std::tie(a.run, a.grid) < std::tie(b.run, b.grid); });
+  fs::create_directories(out_dir);
+  write_outputs(out_dir, result,
+                {{"merged_shards", count}, {"fingerprint", fingerprint}, {"provenance", provenance()}});
+  return result;
+}
+
+}  // namespace elbench::sweep

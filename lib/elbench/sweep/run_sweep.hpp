@@ -1,0 +1,40 @@
+// Runs a sweep (all of it, or one shard) in parallel, and merges shards.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_summary.hpp"
+
+namespace elbench::sweep {
+
+struct SweepOptions {
+  std::string out_dir;
+  unsigned threads = 0;            ///< 0: one per core
+  long shard = 0, shards = 1;      ///< run only runs with index % shards == shard
+  std::vector<std::string> only;   ///< controller names; empty: all
+  bool progress = false;           ///< a progress line on stderr
+  std::string fingerprint;         ///< identifies the sweep (scenario bytes + overrides)
+};
+
+struct SweepResult {
+  SweepInfo info;
+  std::vector<SweepRow> rows;  ///< sorted by run, grid point, controller order
+  bool skipped = false;        ///< a complete shard file was already there
+  double wall_s = 0.0;
+};
+
+/// Runs every (run, grid point) of the plan that belongs to this shard, each
+/// controller in turn, on `threads` threads. With shards == 1 writes
+/// DIR/runs.csv, DIR/summary.json and DIR/meta.json; otherwise
+/// DIR/shard-K-of-N.csv and its marker DIR/shard-K-of-N.json (last, so a
+/// shard is complete exactly when its marker exists; a rerun skips it).
+SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& options);
+
+/// Combines the complete shards found in `dirs` into OUT/runs.csv and
+/// OUT/summary.json, byte for byte what an unsharded run writes. Throws
+/// std::runtime_error when shards are missing, doubled or from another sweep.
+SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string& out_dir);
+
+}  // namespace elbench::sweep

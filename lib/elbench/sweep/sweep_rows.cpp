@@ -1,0 +1,100 @@
+#include "elbench/sweep/sweep_rows.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "elbench/scenario/sweep_plan.hpp"
+
+namespace elbench::sweep {
+namespace {
+
+std::string quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
+std::string number(double v) { return std::isnan(v) ? "" : scenario::exact_text(v); }
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool in_quotes = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_quotes) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
+      else if (c == '"') in_quotes = false;
+      else out.back() += c;
+    } else if (c == '"') {
+      in_quotes = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+double parse_number(const std::string& s) {
+  if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double v = 0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (r.ec != std::errc() || r.ptr != s.data() + s.size()) throw std::invalid_argument("not a number: " + s);
+  return v;
+}
+
+}  // namespace
+
+std::string csv_header(const std::vector<std::string>& grid_paths, const std::vector<std::string>& draw_paths) {
+  std::string h = "run,grid";
+  for (const auto& p : grid_paths) h += "," + quoted(p);
+  for (const auto& p : draw_paths) h += "," + quoted(p);
+  h += ",controller,outcome,t_fail";
+  for (const char* m : kMetricColumns) h += std::string(",") + m;
+  return h + ",message\n";
+}
+
+std::string csv_line(const SweepRow& r) {
+  std::string l = std::to_string(r.run) + "," + std::to_string(r.grid);
+  for (const auto& v : r.grid_values) l += "," + quoted(v);
+  for (const auto& v : r.drawn) l += "," + quoted(v);
+  l += "," + quoted(r.controller) + "," + r.outcome + "," + number(r.t_fail);
+  for (double m : r.metrics) l += "," + number(m);
+  return l + "," + quoted(r.message) + "\n";
+}
+
+std::vector<SweepRow> parse_rows(const std::string& text, const std::string& file, std::size_t grid_axes,
+                                 std::size_t draws) {
+  std::vector<SweepRow> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // header
+  const std::size_t width = 2 + grid_axes + draws + 3 + kMetricColumns.size() + 1;
+  for (long n = 2; std::getline(in, line); ++n) {
+    const auto f = split_csv(line);
+    try {
+      if (f.size() != width) throw std::invalid_argument(std::to_string(f.size()) + " fields, expected " + std::to_string(width));
+      SweepRow r;
+      std::size_t k = 0;
+      r.run = std::stol(f[k++]);
+      r.grid = std::stol(f[k++]);
+      for (std::size_t a = 0; a < grid_axes; ++a) r.grid_values.push_back(f[k++]);
+      for (std::size_t d = 0; d < draws; ++d) r.drawn.push_back(f[k++]);
+      r.controller = f[k++];
+      r.outcome = f[k++];
+      r.t_fail = parse_number(f[k++]);
+      for (double& m : r.metrics) m = parse_number(f[k++]);
+      r.message = f[k++];
+      rows.push_back(std::move(r));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file + ":" + std::to_string(n) + ": malformed sweep row (" + e.what() + ")");
+    }
+  }
+  return rows;
+}
+
+}  // namespace elbench::sweep

@@ -1,0 +1,40 @@
+// Per controller and grid point: how often the bound held, how often the
+// run failed, and the distribution of the errors.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "elbench/sweep/sweep_rows.hpp"
+
+namespace elbench::sweep {
+
+/// What a sweep is, independent of how it was run (threads, shards).
+struct SweepInfo {
+  std::string scenario;
+  long runs = 0;
+  std::uint64_t seed = 0;
+  long grid_points = 1;
+  std::vector<std::string> grid_paths, draw_paths, controllers;
+};
+
+/// Order statistics of one column over the runs that finished ok.
+struct Distribution {
+  long n = 0;
+  double median = 0, p95 = 0, worst = 0, cvar90 = 0;  ///< cvar90: mean of the worst 10% (at least one run)
+};
+
+/// Distribution of `values` (NaNs dropped). p95 interpolates linearly
+/// between order statistics.
+Distribution distribution_of(std::vector<double> values);
+
+/// summary.json text: one group per controller and grid point, in the
+/// order of `info.controllers` then grid point. Rows must be sorted.
+std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& rows);
+
+/// The same as a terminal table.
+void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<SweepRow>& rows);
+
+}  // namespace elbench::sweep

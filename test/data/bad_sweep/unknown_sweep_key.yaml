@@ -1,0 +1,3 @@
+# expect: unknown_sweep_key.yaml:3:9: sweep.draw: unknown key; valid keys: runs, seed, draws, grid
+controllers: [{type: pd_gravity}]
+sweep: {draw: {}}

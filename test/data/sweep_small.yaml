@@ -1,0 +1,24 @@
+# A sweep small enough for CI: 2 s runs, three fast controllers, 7 runs × 2 grid points.
+name: sweep_small
+plant: {disturbance: {amplitude: [2, 2], angular_frequency: 0.1}}
+initial: {q_deg: [0, 0]}
+reference:
+  start_deg: [0, 0]
+  moves: [{at: 0.5, duration: 1, to_deg: [20, -30]}]
+payloads: [{attach: 0.8, detach: 1.6, mass: 0.5}]
+bounds: {rho0_deg: [30, 40], rho_ss_deg: [5, 5], omega: [1, 1]}
+simulation: {duration: 2, integrator: dopri5}
+metrics: {window: [0.5, 2]}
+controllers:
+  - {type: ablf}
+  - {type: asmc}
+  - {type: pd_gravity}
+sweep:
+  runs: 7
+  seed: 5
+  draws:
+    payloads.*.mass: {uniform: [0.25, 3.0]}
+    plant.disturbance.amplitude.*: {normal: [2, 1]}
+    initial.q_deg.1: {choice: [0, 10, 45]}     # 45° > rho0 40°: an invalid draw, recorded as such
+  grid:
+    simulation.integrator: [dopri5, rk4]

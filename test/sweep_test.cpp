@@ -1,0 +1,73 @@
+// Sweep draws: reproducible from (seed, run) alone, inside their ranges,
+// with the distributions they name; and the summary's order statistics.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_summary.hpp"
+
+using namespace elbench;
+
+namespace {
+
+scenario::SweepPlan small_plan(const std::vector<std::string>& sets = {}) {
+  const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/test/data/sweep_small.yaml";
+  return scenario::SweepPlan::parse(scenario::read_scenario_file(file), file, sets);
+}
+
+}  // namespace
+
+TEST_CASE("a run's draws depend on (seed, run) only", "[sweep]") {
+  const auto a = small_plan(), b = small_plan();
+  REQUIRE(a.draws().size() == 4);  // payloads.0.mass, amplitude.0, amplitude.1, initial.q_deg.1
+  CHECK(a.draws()[1].path == "plant.disturbance.amplitude.0");
+  for (long i : {0L, 1L, 6L, 1000000L}) CHECK(a.drawn_values(i) == b.drawn_values(i));  // separately parsed plans
+  CHECK(a.drawn_values(3) == a.drawn_values(3));  // no hidden generator state
+  CHECK(a.drawn_values(0) != a.drawn_values(1));
+  CHECK(small_plan({"sweep.seed=6"}).drawn_values(0) != a.drawn_values(0));
+  CHECK(a.grid_points() == 2);
+  CHECK(a.grid_values(1) == std::vector<std::string>{"rk4"});
+  // The drawn value reaches the scenario, at every grid point alike.
+  const std::string mass = a.drawn_values(0)[0];
+  for (std::size_t g = 0; g < 2; ++g) CHECK(scenario::exact_text(a.scenario(0, g).problem.payloads[0].mass) == mass);
+}
+
+TEST_CASE("draws follow their distributions", "[sweep]") {
+  const auto plan = small_plan();
+  constexpr int kRuns = 4000;
+  double sum_normal = 0, sum_sq = 0;
+  int choice_45 = 0;
+  for (long i = 0; i < kRuns; ++i) {
+    const auto v = plan.drawn_values(i);
+    const double mass = std::stod(v[0]);
+    CHECK(mass >= 0.25);
+    CHECK(mass < 3.0);
+    const double amp = std::stod(v[1]);
+    sum_normal += amp;
+    sum_sq += amp * amp;
+    CHECK((v[3] == "0" || v[3] == "10" || v[3] == "45"));
+    choice_45 += v[3] == "45";
+  }
+  // normal(2, 1): the sample mean of 4000 draws is within 4 standard errors (4/sqrt(4000) = 0.063).
+  const double mean = sum_normal / kRuns, var = sum_sq / kRuns - mean * mean;
+  CHECK(std::abs(mean - 2.0) < 0.063);
+  CHECK(std::abs(var - 1.0) < 0.1);  // standard error of the variance ≈ sqrt(2/4000) = 0.022
+  // choice of three: 1/3 of the runs, ± 4 binomial standard errors (4 · 0.0075).
+  CHECK(std::abs(choice_45 / double(kRuns) - 1.0 / 3) < 0.03);
+}
+
+TEST_CASE("summary order statistics", "[sweep]") {
+  // 1..20: median 10.5, p95 at position 0.95 · 19 = 18.05 → 19.05, worst 20,
+  // CVaR(0.9) the mean of the worst ceil(2) = 2 values: 19.5.
+  std::vector<double> v;
+  for (int k = 20; k >= 1; --k) v.push_back(k);
+  v.push_back(std::nan(""));  // failed runs carry NaN and are left out
+  const auto d = sweep::distribution_of(v);
+  CHECK(d.n == 20);
+  CHECK(d.median == Approx(10.5));
+  CHECK(d.p95 == Approx(19.05));
+  CHECK(d.worst == 20.0);
+  CHECK(d.cvar90 == Approx(19.5));
+  CHECK(sweep::distribution_of({}).n == 0);
+}
