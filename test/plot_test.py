@@ -55,5 +55,18 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([plot, bad, os.path.join(tmp, "out")], capture_output=True, text=True)
     check(r.returncode == 2 and "not an elbench trace" in r.stderr, f"foreign CSV: exit 2 ({r.stderr.strip()})")
 
+    # A sweep's figures.
+    sweep = os.path.join(tmp, "sweep")
+    subprocess.run([elbench, "sweep", os.path.join(root, "test", "data", "sweep_small.yaml"), "--out", sweep, "--quiet"],
+                   check=True)
+    r = subprocess.run([plot, "--sweep", sweep, figs], capture_output=True, text=True)
+    check(r.returncode == 0, f"plot --sweep exits 0 ({r.stderr.strip()})")
+    for name in ["sweep_errors", "sweep_bound"]:
+        png = os.path.join(figs, name + ".png")
+        check(os.path.exists(png) and png_size(png) == (1000, 650) and os.path.getsize(png) > 20000,
+              f"{name}.png exists, 1000x650, > 20 kB")
+    r = subprocess.run([plot, "--sweep", csv, os.path.join(tmp, "out2")], capture_output=True, text=True)
+    check(r.returncode == 2 and "not an elbench sweep" in r.stderr, f"--sweep on a run's traces: exit 2 ({r.stderr.strip()})")
+
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)
