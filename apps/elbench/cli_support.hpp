@@ -1,0 +1,44 @@
+// What the elbench commands share: usage text, errors, option parsing.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace elbench::cli {
+
+namespace po = boost::program_options;
+
+inline constexpr const char* kUsage =
+    "usage: elbench run SCENARIO.yaml [--controllers a,b,...] [--set key.path=value ...]\n"
+    "                                 [--json FILE] [--csv DIR] [--quiet]\n"
+    "       elbench sweep SCENARIO.yaml [--out DIR] [--threads N] [--shard K/N] [--set ...] [--controllers ...]\n"
+    "       elbench merge DIR... [--out DIR]\n"
+    "       elbench --help | --version\n";
+
+/// Bad command-line usage: exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// "a,b,,c" → {a, b, c}.
+std::vector<std::string> split_commas(const std::string& list);
+
+/// Writes `text` to `path` (std::runtime_error when it cannot).
+void write_file(const std::string& path, const std::string& text);
+
+/// Parses a command's options; `positional` takes `count` values (−1: all
+/// the rest) and is declared in `hidden` so --help does not list it.
+po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& visible,
+                                const po::options_description& hidden, const char* positional, int count);
+
+/// The commands, each taking the arguments after its name; they return the
+/// exit code and throw UsageError, ScenarioError or std::exception.
+int run_command(const std::vector<std::string>& args);
+int sweep_command(const std::vector<std::string>& args);
+int merge_command(const std::vector<std::string>& args);
+po::options_description run_options();
+po::options_description sweep_options();
+
+}  // namespace elbench::cli

@@ -1,0 +1,65 @@
+// elbench run: one scenario, every controller, the table and its files.
+#include <filesystem>
+#include <iostream>
+
+#include "cli_support.hpp"
+#include "elbench/control/factory.hpp"
+#include "elbench/io/json_summary.hpp"
+#include "elbench/io/table.hpp"
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/study/run_study.hpp"
+
+namespace elbench::cli {
+
+po::options_description run_options() {
+  po::options_description o("run options");
+  o.add_options()("controllers", po::value<std::string>(), "comma-separated controller names to run, in this order")(
+      "set", po::value<std::vector<std::string>>()->composing(),
+      "override a scenario value: --set key.path=value (YAML flow syntax; list indices from 0; "
+      "controllers by name), repeatable")("json", po::value<std::string>(), "write the JSON summary to FILE")(
+      "csv", po::value<std::string>(), "write DIR/NAME.csv traces at the log rate")(
+      "threads", po::value<unsigned>()->default_value(0), "worker threads (0: one per core)")(
+      "quiet,q", "print no table")("help,h", "print this help");
+  return o;
+}
+
+int run_command(const std::vector<std::string>& args) {
+  const po::options_description opts = run_options();
+  po::options_description hidden;
+  hidden.add_options()("scenario", po::value<std::string>());
+  const po::variables_map vm = parse_command(args, opts, hidden, "scenario", 1);
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts << "\ncontroller types: " << control::controller_type_list<model::TwoLinkArm>()
+              << "\n";
+    return 0;
+  }
+  if (!vm.count("scenario")) throw UsageError("run needs a SCENARIO.yaml");
+  const std::string file = vm["scenario"].as<std::string>();
+  const std::vector<std::string> sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+
+  const std::string text = scenario::read_scenario_file(file);
+  const scenario::Scenario s = scenario::parse_scenario(text, file, sets);
+  study::StudyOptions options;
+  if (vm.count("controllers")) options.only = split_commas(vm["controllers"].as<std::string>());
+  options.threads = vm["threads"].as<unsigned>();
+  try {
+    study::select_controllers(s, options.only);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--controllers: ") + e.what());
+  }
+  if (vm.count("csv")) {
+    options.csv_dir = vm["csv"].as<std::string>();
+    std::error_code ec;
+    std::filesystem::create_directories(options.csv_dir, ec);
+    if (ec) throw std::runtime_error("cannot create " + options.csv_dir + ": " + ec.message());
+  }
+  const auto runs = study::run_study(s, options);
+  if (!vm.count("quiet")) io::print_table(std::cout, s, runs);
+  const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets});
+  if (vm.count("json")) write_file(vm["json"].as<std::string>(), summary);
+  // Beside the traces, so scripts/plot knows outcomes, payloads and the window.
+  if (!options.csv_dir.empty()) write_file(options.csv_dir + "/summary.json", summary);
+  return 0;
+}
+
+}  // namespace elbench::cli

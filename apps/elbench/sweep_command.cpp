@@ -1,0 +1,108 @@
+// elbench sweep and elbench merge: robustness sweeps, whole or in shards.
+#include <algorithm>
+#include <iostream>
+#include <tuple>
+#include <unistd.h>
+
+#include "cli_support.hpp"
+#include "elbench/io/json_summary.hpp"
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/run_sweep.hpp"
+
+namespace elbench::cli {
+namespace {
+
+/// Parses "K/N" with 0 <= K < N.
+std::pair<long, long> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    std::size_t used_k = 0, used_n = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    const long k = std::stol(text.substr(0, slash), &used_k), n = std::stol(text.substr(slash + 1), &used_n);
+    if (used_k != slash || used_n != text.size() - slash - 1 || n < 1 || k < 0 || k >= n) throw std::invalid_argument("range");
+    return {k, n};
+  } catch (const std::exception&) {
+    throw UsageError("--shard: expected K/N with 0 <= K < N, got '" + text + "'");
+  }
+}
+
+}  // namespace
+
+po::options_description sweep_options() {
+  po::options_description o("sweep options");
+  o.add_options()("out", po::value<std::string>(), "output directory (default: sweep-NAME)")(
+      "threads", po::value<unsigned>()->default_value(0), "worker threads (0: one per core)")(
+      "shard", po::value<std::string>(), "run only shard K of N (K from 0): --shard K/N")(
+      "set", po::value<std::vector<std::string>>()->composing(), "override a scenario or sweep value, repeatable")(
+      "controllers", po::value<std::string>(), "comma-separated controller names")("quiet,q", "print no table")(
+      "help,h", "print this help");
+  return o;
+}
+
+int sweep_command(const std::vector<std::string>& args) {
+  const po::options_description opts = sweep_options();
+  po::options_description hidden;
+  hidden.add_options()("scenario", po::value<std::string>());
+  const po::variables_map vm = parse_command(args, opts, hidden, "scenario", 1);
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts;
+    return 0;
+  }
+  if (!vm.count("scenario")) throw UsageError("sweep needs a SCENARIO.yaml");
+  const std::string file = vm["scenario"].as<std::string>();
+  const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  const std::string text = scenario::read_scenario_file(file);
+  const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, file, sets);
+  sweep::SweepOptions o;
+  o.out_dir = vm.count("out") ? vm["out"].as<std::string>() : "sweep-" + plan.name();
+  o.threads = vm["threads"].as<unsigned>();
+  if (vm.count("controllers")) {
+    o.only = split_commas(vm["controllers"].as<std::string>());
+    for (const auto& name : o.only) {
+      const auto& known = plan.controller_names();
+      if (std::find(known.begin(), known.end(), name) == known.end()) throw UsageError("--controllers: unknown controller '" + name + "'");
+    }
+  }
+  if (vm.count("shard")) std::tie(o.shard, o.shards) = parse_shard(vm["shard"].as<std::string>());
+  o.progress = !vm.count("quiet") && isatty(STDERR_FILENO);
+  std::string identity = text;
+  for (const auto& s : sets) identity += '\0' + s;
+  o.fingerprint = io::sha256_hex(identity);
+  const sweep::SweepResult r = sweep::run_sweep(plan, o);
+  if (r.skipped) {
+    std::cerr << "elbench: shard " << o.shard << "/" << o.shards << " is already complete in " << o.out_dir << "\n";
+  } else if (o.shards > 1) {
+    std::cerr << "elbench: wrote shard " << o.shard << "/" << o.shards << " to " << o.out_dir << "\n";
+  } else if (!vm.count("quiet")) {
+    sweep::print_summary(std::cout, r.info, r.rows);
+    std::cout << "wrote " << o.out_dir << "/runs.csv, summary.json, meta.json\n";
+  }
+  return 0;
+}
+
+int merge_command(const std::vector<std::string>& args) {
+  po::options_description opts("merge options");
+  opts.add_options()("out", po::value<std::string>(), "output directory (default: the first DIR)")("quiet,q", "print no table")(
+      "help,h", "print this help");
+  po::options_description hidden;
+  hidden.add_options()("dirs", po::value<std::vector<std::string>>());
+  const po::variables_map vm = parse_command(args, opts, hidden, "dirs", -1);
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts;
+    return 0;
+  }
+  if (!vm.count("dirs")) throw UsageError("merge needs at least one DIR of shards");
+  const auto dirs = vm["dirs"].as<std::vector<std::string>>();
+  const std::string out = vm.count("out") ? vm["out"].as<std::string>() : dirs.front();
+  sweep::SweepResult r;
+  try {
+    r = sweep::merge_sweep(dirs, out);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  if (!vm.count("quiet")) sweep::print_summary(std::cout, r.info, r.rows);
+  return 0;
+}
+
+}  // namespace elbench::cli
