@@ -117,12 +117,11 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
     }
   }
   const auto imp = study::improvement_pct(runs);
-  row(out, "% improvement", "(RMS, vs best of", {cell(imp[0], 2), cell(imp[1], 2), cell(imp[2], 2), cell(imp[3], 2)});
+  // The paper's row: RMS columns only, against the better of ablf and asmc.
+  row(out, "% improvement", "vs best of ablf/asmc", {cell(imp[0], 2), cell(imp[1], 2), cell(imp[2], 2), cell(imp[3], 2)});
   if (s.published && s.published->improvement_pct.size() == 4) {
     const auto& p = s.published->improvement_pct;
-    row(out, "  paper", " ablf, asmc)", {fixed(p[0], 2), fixed(p[1], 2), fixed(p[2], 2), fixed(p[3], 2)});
-  } else {
-    row(out, "", " ablf, asmc)", {});
+    row(out, "  paper", "", {fixed(p[0], 2), fixed(p[1], 2), fixed(p[2], 2), fixed(p[3], 2)});
   }
   if (s.published && !s.published->source.empty()) out << "paper: " << s.published->source << "\n";
   if (s.published && !s.published->note.empty()) out << "       " << s.published->note << "\n";
