@@ -100,3 +100,6 @@ foreach(bad IN LISTS bad_sweeps)
 endforeach()
 expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N, got '3/3'"
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 3/3)
+add_test(NAME cli.json_summary_shape
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/shape.json -P ${data}/check_json.cmake)
