@@ -1,18 +1,13 @@
 #include "elbench/control/gains.hpp"
 
 #include <cmath>
-#include <sstream>
 
 namespace elbench::control {
 namespace {
 
 void check(const std::string& key, double v, Rule rule) {
   const bool ok = std::isfinite(v) && (rule == Rule::positive ? v > 0 : v >= 0);
-  if (!ok) {
-    std::ostringstream os;
-    os << "must be " << (rule == Rule::positive ? "> 0" : ">= 0") << ", got " << v;
-    throw ParameterError(key, os.str());
-  }
+  if (!ok) throw ParameterError(key, std::string("must be ") + (rule == Rule::positive ? "> 0" : ">= 0") + ", got " + describe(v));
 }
 
 }  // namespace

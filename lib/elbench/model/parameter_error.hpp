@@ -1,6 +1,7 @@
 // The error a plant or controller throws when a parameter breaks its rule.
 #pragma once
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -18,5 +19,12 @@ class ParameterError : public std::invalid_argument {
  private:
   std::string key_;
 };
+
+/// A number as messages show it (the stream's default, shortest form).
+inline std::string describe(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 }  // namespace elbench

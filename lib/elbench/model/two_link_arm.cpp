@@ -8,12 +8,6 @@
 namespace elbench::model {
 namespace {
 
-std::string describe(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 void require(bool ok, const std::string& key, const std::string& rule, double value) {
   if (!ok) throw ParameterError(key, "must be " + rule + ", got " + describe(value));
 }

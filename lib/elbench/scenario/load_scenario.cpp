@@ -20,12 +20,6 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 using V2 = Vec<2>;
 
-std::string describe(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 V2 vec2(const std::vector<double>& v, double scale = 1.0) { return V2(v[0], v[1]) * scale; }
 std::array<double, 2> arr2(const std::vector<double>& v) { return {v[0], v[1]}; }
 

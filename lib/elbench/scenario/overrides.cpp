@@ -45,7 +45,7 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
       const std::string& part = parts[i];
       if (part.empty()) throw ScenarioError(where, path, "empty key in path");
       const bool last = i + 1 == parts.size();
-      const std::string here = canonical.empty() ? "" : canonical;
+      const std::string here = canonical;  // the path so far, for messages
       if (cur.IsSequence()) {
         std::size_t index = cur.size();
         if (is_index(part)) {
@@ -70,7 +70,9 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
         }
         continue;
       }
-      if (cur.IsNull()) cur = YAML::Node(YAML::NodeType::Map);  // a new section
+      // A null section (e.g. `torque_limit:` left empty) becomes a mapping:
+      // assigning through `cur` writes into the tree, which is what is meant here.
+      if (cur.IsNull()) cur = YAML::Node(YAML::NodeType::Map);
       if (!cur.IsMap()) throw ScenarioError(where, path, "'" + here + "' is not a mapping, cannot set '" + part + "'");
       canonical += (canonical.empty() ? "" : ".") + part;
       if (last) {

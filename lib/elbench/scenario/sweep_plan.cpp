@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "elbench/model/parameter_error.hpp"
 #include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_tree.hpp"
@@ -19,12 +20,6 @@ struct SweepPlan::Tree {
 };
 
 namespace {
-
-std::string describe(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 /// Concrete paths of a pattern whose `*` segments stand for every list
 /// element; an empty result with `why` set when the pattern does not fit.
