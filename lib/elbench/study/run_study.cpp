@@ -1,15 +1,13 @@
 #include "elbench/study/run_study.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <stdexcept>
-#include <thread>
 
 #include "elbench/control/factory.hpp"
 #include "elbench/io/csv_trace.hpp"
 #include "elbench/sim/simulate.hpp"
+#include "elbench/study/parallel_for.hpp"
 
 namespace elbench::study {
 namespace {
@@ -69,26 +67,8 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
 std::vector<ControllerRun> run_study(const scenario::Scenario& s, const StudyOptions& options) {
   const std::vector<scenario::ControllerSpec> chosen = select_controllers(s, options.only);
   std::vector<ControllerRun> runs(chosen.size());
-  std::vector<std::exception_ptr> errors(chosen.size());
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t i; (i = next++) < chosen.size();) {
-      try {
-        runs[i] = run_controller(s, chosen[i], options.csv_dir);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t n_threads = std::min<std::size_t>(options.threads ? options.threads : cores, chosen.size());
-  std::vector<std::thread> pool;
-  for (std::size_t k = 1; k < n_threads; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  parallel_for(chosen.size(), thread_count(options.threads, chosen.size()),
+               [&](std::size_t i) { runs[i] = run_controller(s, chosen[i], options.csv_dir); });
   return runs;
 }
 

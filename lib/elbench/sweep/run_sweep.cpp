@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "elbench/scenario/scenario_error.hpp"
+#include "elbench/study/parallel_for.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/version.hpp"
 
@@ -156,7 +156,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
     for (long g = 0; g < info.grid_points; ++g) units.emplace_back(i, g);
   }
   std::vector<std::vector<SweepRow>> out(units.size());
-  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::size_t> done{0};
   std::mutex progress_lock;
   const auto report = [&] {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -164,22 +164,15 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
     std::fprintf(stderr, "\r%zu/%zu runs, %.2f runs/s, ETA %.0f s   ", done.load(), units.size(), rate,
                  rate > 0 ? static_cast<double>(units.size() - done) / rate : 0.0);
   };
-  const auto worker = [&] {
-    for (std::size_t u; (u = next++) < units.size();) {
-      out[u] = run_unit(plan, info.controllers, units[u].first, units[u].second);
-      ++done;
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(progress_lock);
-        report();
-      }
+  const std::size_t n_threads = study::thread_count(o.threads, units.size());
+  study::parallel_for(units.size(), n_threads, [&](std::size_t u) {
+    out[u] = run_unit(plan, info.controllers, units[u].first, units[u].second);
+    ++done;
+    if (o.progress) {
+      std::lock_guard<std::mutex> lock(progress_lock);
+      report();
     }
-  };
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t n_threads = std::max<std::size_t>(1, std::min<std::size_t>(o.threads ? o.threads : cores, units.size()));
-  std::vector<std::thread> pool;
-  for (std::size_t k = 1; k < n_threads; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  });
   if (o.progress) std::fprintf(stderr, "\n");
   for (auto& rows : out) {
     for (auto& r : rows) result.rows.push_back(std::move(r));
