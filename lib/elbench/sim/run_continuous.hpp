@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "elbench/sim/closed_loop.hpp"
+#include "elbench/sim/equal_steps.hpp"
 #include "elbench/sim/log_grid.hpp"
 #include "elbench/sim/run_result.hpp"
 #include "elbench/sim/sample.hpp"
@@ -151,15 +152,13 @@ RunResult run_rk4(Plant& plant, const Problem<Plant::dofs>& problem, const contr
   Sample<N> sample;
 
   double t = 0.0;
-  State x = loop.initial_state(), x_new{}, x_log{};
+  State x = loop.initial_state(), x_new{};
   plant.set_payload(payload_at(problem.payloads, t));
   grid.emit_until(t, [&](double tl) { detail::emit_sample(loop, x, tl, sample, observer); return true; });
   for (const double t_end : segment_ends(problem.payloads, opt.duration)) {
-    const double t_start = t;
-    const long steps = std::max(1L, static_cast<long>(std::ceil((t_end - t_start) / opt.dt - 1e-9)));
-    const double h = (t_end - t_start) / static_cast<double>(steps);
-    for (long k = 0; k < steps; ++k) {
-      const double t_new = k + 1 == steps ? t_end : t_start + static_cast<double>(k + 1) * h;
+    const EqualSteps steps(t, t_end, opt.dt);
+    for (long k = 0; k < steps.count(); ++k) {
+      const double t_new = steps.end(k);
       loop.clear_failure();
       stepper.do_step(std::ref(loop), x, t, x_new, t_new - t);
       StageFailure failure = loop.failure();
@@ -172,9 +171,7 @@ RunResult run_rk4(Plant& plant, const Problem<Plant::dofs>& problem, const contr
       }
       ++result.accepted_steps;
       grid.emit_until(t_new, [&](double tl) {
-        const double w = std::clamp((tl - t) / (t_new - t), 0.0, 1.0);
-        for (std::size_t i = 0; i < x.size(); ++i) x_log[i] = (1.0 - w) * x[i] + w * x_new[i];
-        detail::emit_sample(loop, x_log, tl, sample, observer);
+        detail::emit_sample(loop, interpolate(x, t, x_new, t_new, tl), tl, sample, observer);
         return true;
       });
       t = t_new;

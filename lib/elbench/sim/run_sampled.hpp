@@ -72,18 +72,14 @@ RunResult run_sampled(Plant& plant, const Problem<Plant::dofs>& problem, const c
       const auto ev = std::upper_bound(events.begin(), events.end(), t);
       const double piece_end = (ev != events.end() && *ev < t_next) ? *ev : t_next;
       plant.set_payload(payload_at(problem.payloads, t));
-      const long steps = std::max(1L, static_cast<long>(std::ceil((piece_end - t) / opt.dt - 1e-9)));
-      const double t0 = t, h = (piece_end - t0) / static_cast<double>(steps);
-      for (long s = 0; s < steps; ++s) {
-        const double t_new = s + 1 == steps ? piece_end : t0 + static_cast<double>(s + 1) * h;
+      const EqualSteps steps(t, piece_end, opt.dt);
+      for (long s = 0; s < steps.count(); ++s) {
+        const double t_new = steps.end(s);
         stepper.do_step(std::ref(plant_rhs), x, t, x_new, t_new - t);
         if (!detail::sane(x_new)) return finish(Outcome::diverged, t_k);
         ++result.accepted_steps;
         grid.emit_until(t_new, [&](double tl) {
-          const double w = std::clamp((tl - t) / (t_new - t), 0.0, 1.0);
-          PlantState xl;
-          for (std::size_t i = 0; i < xl.size(); ++i) xl[i] = (1.0 - w) * x[i] + w * x_new[i];
-          emit(xl, tl);
+          emit(interpolate(x, t, x_new, t_new, tl), tl);
           return true;
         });
         t = t_new;
