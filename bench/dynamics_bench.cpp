@@ -1,4 +1,6 @@
-// Forward dynamics of the arm: mass matrix, Coriolis, gravity and the solve.
+// Forward dynamics of the arm through the Plant interface: mass matrix,
+// Coriolis, gravity, friction and the solve (the disturbance is the run's,
+// no longer inside the plant: it is timed in the closed-loop benchmarks).
 #include <benchmark/benchmark.h>
 
 #include "elbench/model/two_link_arm.hpp"
@@ -13,13 +15,13 @@ namespace {
 void forward_dynamics(benchmark::State& state, Variant variant, double payload) {
   TwoLinkParameters p;
   p.variant = variant;
-  const TwoLinkArm arm(p, payload);
-  V2 q(0.3, -1.2), qd(0.5, -0.4), tau(3.0, 1.0);
-  double t = 12.0;
+  const TwoLinkArm arm(p);
+  const elbench::model::Plant& plant = arm;  // the virtual call the simulator makes
+  V2 q(0.3, -1.2), qd(0.5, -0.4), tau(3.0, 1.0), qdd;
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
-    benchmark::DoNotOptimize(t);
-    V2 qdd = arm.forward_dynamics(t, q, qd, tau);
+    benchmark::DoNotOptimize(payload);
+    plant.forward_dynamics(q, qd, tau, payload, qdd);
     benchmark::DoNotOptimize(qdd);
   }
 }

@@ -21,7 +21,7 @@ void pick_place_run(benchmark::State& state, const char* name) {
   study::ControllerRun run;
   for (auto _ : state) {
     run = study::run_controller(s, spec);
-    benchmark::DoNotOptimize(run.metrics.rms_e);
+    benchmark::DoNotOptimize(run.metrics[metrics::rms_e]);
   }
   state.counters["accepted_steps"] = static_cast<double>(run.result.accepted_steps);
   state.counters["rejected_steps"] = static_cast<double>(run.result.rejected_steps);

@@ -6,7 +6,6 @@
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <functional>
 
-#include "elbench/control/factory.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/sim/closed_loop.hpp"
 
@@ -16,24 +15,24 @@ namespace {
 
 struct Fixture {
   scenario::Scenario s = scenario::load_scenario(std::string(ELBENCH_SOURCE_DIR) + "/configs/pick_place.yaml");
-  model::TwoLinkArm arm{s.plant, 1.0};
-  control::ControllerPtr<model::TwoLinkArm> law = control::make_controller("proposed", s.controllers[0].gains, arm);
-  sim::ClosedLoop<model::TwoLinkArm> loop{arm, *law, s.problem};
-  sim::LoopState<2> x{};
+  sim::ClosedLoop<2> loop{*s.plant, *s.controllers[0].law, s.problem};
+  sim::OdeSystem::State x;
   double t = 75.0;  // payload 1.0 kg attached, arm moving (A -> B starts at 72 s)
 
   Fixture() {
+    loop.set_payload(1.0);
     // A state just off the reference, inside the bound: e = (0.004°, −0.003°).
-    const auto ref = s.problem.reference.at(t);
+    Vector q(2), qd(2), qdd(2);
+    s.problem.reference.at(t, q, qd, qdd);
     const double deg = M_PI / 180;
-    x = {ref.q[0] + 0.004 * deg, ref.q[1] - 0.003 * deg, ref.qd[0], ref.qd[1], 0.9, 0.3, 0.5, 2.3, 0.1};
+    x = {q[0] + 0.004 * deg, q[1] - 0.003 * deg, qd[0], qd[1], 0.9, 0.3, 0.5, 2.3, 0.1};
   }
 };
 
 void dopri5_step(benchmark::State& state) {
   Fixture f;
-  boost::numeric::odeint::runge_kutta_dopri5<sim::LoopState<2>> stepper;
-  sim::LoopState<2> dxdt{}, x_new{}, dxdt_new{}, err{};
+  boost::numeric::odeint::runge_kutta_dopri5<sim::OdeSystem::State> stepper;
+  sim::OdeSystem::State dxdt(f.x.size()), x_new(f.x.size()), dxdt_new(f.x.size()), err(f.x.size());
   f.loop(f.x, dxdt, f.t);
   const double h = 8e-5;  // the run's typical accepted step
   for (auto _ : state) {
@@ -45,8 +44,8 @@ void dopri5_step(benchmark::State& state) {
 
 void rk4_step(benchmark::State& state) {
   Fixture f;
-  boost::numeric::odeint::runge_kutta4<sim::LoopState<2>> stepper;
-  sim::LoopState<2> x_new{};
+  boost::numeric::odeint::runge_kutta4<sim::OdeSystem::State> stepper;
+  sim::OdeSystem::State x_new(f.x.size());
   for (auto _ : state) {
     stepper.do_step(std::ref(f.loop), f.x, f.t, x_new, 1e-4);
     benchmark::DoNotOptimize(x_new);
@@ -55,7 +54,7 @@ void rk4_step(benchmark::State& state) {
 
 void closed_loop_rhs(benchmark::State& state) {
   Fixture f;
-  sim::LoopState<2> dxdt{};
+  sim::OdeSystem::State dxdt(f.x.size());
   for (auto _ : state) {
     benchmark::DoNotOptimize(f.x);
     f.loop(f.x, dxdt, f.t);

@@ -12,7 +12,6 @@ plant:
   radius: 0.05                 # m
   gravity: 9.81                # m/s²
   viscous_friction: [0.1, 0.1] # N·m·s/rad
-  disturbance: {amplitude: [2.0, 2.0], angular_frequency: 0.1}   # d = [A1 sin(w t), A2 cos(w t)]
   torque_limit: null           # N·m per joint, optional actuator saturation
 initial: {q_deg: [0, 0], qd_deg_s: [0, 0]}
 reference:
@@ -38,8 +37,9 @@ payloads:                      # tip point masses, present on [attach, detach)
   - {attach: 30, detach: 52, mass: 0.5}
   - {attach: 70, detach: 92, mass: 1.0}
   - {attach: 110, detach: 132, mass: 1.5}
+disturbance: {amplitude: [2.0, 2.0], angular_frequency: 0.1, phase_deg: [0, 90]}   # d_i = A_i sin(w t + φ_i): the paper's [A1 sin(w t), A2 cos(w t)]
 bounds: {rho0_deg: [120, 185], rho_ss_deg: [3, 3], omega: [0.1, 0.1]}   # paper eq. 2
-simulation: {duration: 150, integrator: sampled, rtol: 1.0e-7, atol: 1.0e-9,
+simulation: {duration: 150, integrator: rk4, control: sampled, rtol: 1.0e-7, atol: 1.0e-9,
              max_step: 0.01, dt: 1.0e-4, control_rate: 1000, log_rate: 1000}
 metrics: {window: [20, 150]}   # the paper's "after t = 20 s", for every controller
 controllers:                   # run in this order

@@ -16,18 +16,28 @@ endif()
 configure_file(elbench/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/elbench/version.hpp @ONLY)
 
 add_library(elbench_core
+  elbench/model/parameters.cpp
+  elbench/model/plant.cpp
+  elbench/model/plant_types.cpp
   elbench/model/two_link_arm.cpp
-  elbench/control/gains.cpp
+  elbench/model/three_link_arm.cpp
+  elbench/control/controller_types.cpp
+  elbench/sim/dopri5.cpp
+  elbench/sim/rk4.cpp
+  elbench/sim/scheme_types.cpp
+  elbench/sim/simulate.cpp
+  elbench/metrics/metric_schema.cpp
+  elbench/metrics/tracking_metrics.cpp
+  elbench/metrics/csv_trace.cpp
   elbench/scenario/yaml_node.cpp
   elbench/scenario/overrides.cpp
   elbench/scenario/load_scenario.cpp
   elbench/scenario/sweep_plan.cpp
+  elbench/study/run_study.cpp
+  elbench/study/improvement.cpp
   elbench/sweep/run_sweep.cpp
   elbench/sweep/sweep_rows.cpp
   elbench/sweep/sweep_summary.cpp
-  elbench/study/run_study.cpp
-  elbench/study/improvement.cpp
-  elbench/io/csv_trace.cpp
   elbench/io/table.cpp
   elbench/io/json_summary.cpp
 )

@@ -4,6 +4,7 @@ include(Catch)
 add_executable(elbench_tests
   test_main.cpp
   model_test.cpp
+  plant_properties_test.cpp
   second_formulation_test.cpp
   controller_test.cpp
   controller_contract_test.cpp
@@ -14,6 +15,12 @@ add_executable(elbench_tests
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
 target_compile_definitions(elbench_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(elbench_tests)
+
+# Its own binary: it replaces the global operator new to count allocations.
+add_executable(elbench_allocation_tests test_main.cpp allocation_test.cpp)
+target_link_libraries(elbench_allocation_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
+target_compile_definitions(elbench_allocation_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(elbench_allocation_tests)
 
 # The CLI as a user runs it.
 add_test(NAME cli.help COMMAND elbench --help)

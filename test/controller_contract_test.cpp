@@ -1,48 +1,217 @@
-// One contract every controller of the factory must meet; a new controller
-// is tested here for free.
+// One contract every registered controller must meet, on plants of 2, 3 and
+// 4 joints (the fixed-size laws and the Eigen::Dynamic one); a new
+// controller is tested here for free. Then the Eigen::Dynamic instantiation
+// of each law against the fixed-size one the registry builds.
 #include <catch2/catch.hpp>
 
-#include "elbench/control/factory.hpp"
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "elbench/control/ablf.hpp"
+#include "elbench/control/asmc.hpp"
+#include "elbench/control/computed_torque.hpp"
+#include "elbench/control/controller_types.hpp"
+#include "elbench/control/error_bound.hpp"
+#include "elbench/control/pd_gravity.hpp"
+#include "elbench/control/proposed.hpp"
+#include "elbench/model/three_link_arm.hpp"
 #include "elbench/model/two_link_arm.hpp"
+#include "planar_chain_plant.hpp"
 #include "test_support.hpp"
 
 using namespace elbench::control;
-using elbench::model::TwoLinkArm;
-using elbench::test::V2;
-using elbench::test::uniform2;
+using elbench::ParameterReader;
+using elbench::ParameterValues;
+using elbench::Vector;
+using elbench::model::Plant;
+using elbench::test::ControlData;
+using elbench::test::ControlResult;
+using elbench::test::numbers;
+using elbench::test::uniform;
 
-TEST_CASE("every controller: finite, deterministic, sized adaptive state", "[control][contract]") {
-  const TwoLinkArm arm({}, 1.0);
-  const ErrorBound<2> bound{V2(2.0, 3.2), V2(0.05, 0.05), V2(0.1, 0.1)};
-  for (const auto& entry : kControllerTypes<TwoLinkArm>) {
-    DYNAMIC_SECTION(entry.name) {
-      const auto c = make_controller(entry.name, {}, arm);
-      CHECK(c->type() == entry.name);
-      REQUIRE(c->adaptive_size() >= 0);
-      REQUIRE(c->adaptive_size() <= kMaxAdaptiveStates);
-      const AdaptiveState z = c->z0();
-      CHECK(z.size() == c->adaptive_size());
-      CHECK(c->z0() == z);  // a fresh start is the same start
-      std::mt19937 rng{42};
-      for (int k = 0; k < 200; ++k) {
-        ControlInput<2> in;
-        in.t = std::uniform_real_distribution<double>(0, 150)(rng);
-        in.bound = bound.at(in.t);
-        in.ref.q = uniform2(rng, -M_PI, M_PI);
-        in.ref.qd = uniform2(rng, -2, 2);
-        in.ref.qdd = uniform2(rng, -5, 5);
-        // A grid of errors strictly inside the bound: |e_i| ≤ 0.99 b_i.
-        const V2 frac = uniform2(rng, -0.99, 0.99);
-        in.x.q = in.ref.q + (frac.array() * in.bound.b.array()).matrix();
-        in.x.qd = in.ref.qd + uniform2(rng, -3, 3);
-        ControlOutput<2> a, b;
-        REQUIRE(c->evaluate(in, z, a) == ControlStatus::ok);
-        CHECK(a.tau.allFinite());
-        CHECK(a.z_rate.size() == c->adaptive_size());
-        CHECK(a.z_rate.allFinite());
-        c->evaluate(in, z, b);
-        CHECK(a.tau == b.tau);  // deterministic: bit for bit
-        CHECK(a.z_rate == b.z_rate);
+namespace {
+
+struct PlantCase {
+  std::string name;
+  std::shared_ptr<const Plant> plant;
+};
+
+/// 2 and 3 joints run the fixed-size laws, 4 the Eigen::Dynamic ones.
+std::vector<PlantCase> plants() {
+  return {
+      {"two_link", std::make_shared<elbench::model::TwoLinkArm>()},
+      {"three_link", std::make_shared<elbench::model::ThreeLinkArm>()},
+      {"planar_chain n=4", std::make_shared<elbench::test::PlanarChain>(
+                               std::vector<double>{1.2, 0.9, 0.6, 0.3}, std::vector<double>{0.9, 0.7, 0.5, 0.3},
+                               std::vector<double>{0.4, 0.35, 0.2, 0.15}, 0.04, 9.81,
+                               std::vector<double>{0.1, 0.08, 0.05, 0.03})},
+  };
+}
+
+/// A payload on [10, 60) s, so seeded times in [0, 150] s see it both ways.
+const std::vector<elbench::model::PayloadEvent> kSchedule{{10.0, 60.0, 1.0}};
+
+/// What a scenario gives a type that says nothing: its default knowledge.
+PayloadKnowledge default_knowledge(const ControllerType& type) {
+  if (type.default_payload == "none") return PayloadKnowledge::none();
+  if (type.default_payload == "true") return PayloadKnowledge::exact(kSchedule);
+  return PayloadKnowledge::nominal(std::stod(type.default_payload));
+}
+
+/// The context a scenario builds: a model only for model-based types.
+ControllerContext context_for(const ControllerType& type, const std::shared_ptr<const Plant>& plant) {
+  ControllerContext ctx;
+  ctx.dofs = plant->dofs();
+  if (type.uses_model) {
+    ctx.model = plant;
+    ctx.payload = default_knowledge(type);
+  }
+  return ctx;
+}
+
+/// A seeded input: references anywhere, errors strictly inside the bound
+/// (|e_i| ≤ 0.99 b_i), b from paper eq. 2.
+ControlData sample_input(std::mt19937& rng, const ErrorBound& bound, int n) {
+  ControlData in;
+  in.t = std::uniform_real_distribution<double>(0, 150)(rng);
+  in.b.resize(n);
+  in.bd.resize(n);
+  bound.at(in.t, in.b, in.bd);
+  in.q_ref = uniform(rng, n, -M_PI, M_PI);
+  in.qd_ref = uniform(rng, n, -2, 2);
+  in.qdd_ref = uniform(rng, n, -5, 5);
+  const Vector frac = uniform(rng, n, -0.99, 0.99);
+  in.q = in.q_ref + (frac.array() * in.b.array()).matrix();
+  in.qd = in.qd_ref + uniform(rng, n, -3, 3);
+  return in;
+}
+
+ErrorBound bound_for(int n) {
+  return {Vector::LinSpaced(n, 2.0, 3.2), Vector::Constant(n, 0.05), Vector::Constant(n, 0.1)};
+}
+
+}  // namespace
+
+TEST_CASE("every controller: finite, deterministic, sized, on every joint count", "[control][contract]") {
+  for (const PlantCase& pc : plants()) {
+    const int n = pc.plant->dofs();
+    const ErrorBound bound = bound_for(n);
+    for (const ControllerType& entry : controller_types().entries()) {
+      DYNAMIC_SECTION(entry.name << " on " << pc.name) {
+        const auto c = make_controller(entry.name, {}, context_for(entry, pc.plant));
+        CHECK(c->type() == entry.name);
+        CHECK(c->dofs() == n);
+        REQUIRE(c->adaptive_size() >= 0);
+        const Vector z = c->z0();
+        CHECK(z.size() == c->adaptive_size());
+        CHECK(c->z0() == z);  // a fresh start is the same start, bit for bit
+        std::mt19937 rng{42};
+        for (int k = 0; k < 200; ++k) {
+          const ControlData in = sample_input(rng, bound, n);
+          // evaluate() sizes τ as dofs() and ż as adaptive_size(), starts
+          // them as NaN and guards the entry past each end.
+          const ControlResult a = elbench::test::evaluate(*c, in, z);
+          REQUIRE(a.status == ControlStatus::ok);
+          CHECK_FALSE(a.wrote_past_end);
+          CHECK(a.tau.allFinite());  // also: every entry was written
+          CHECK(a.z_rate.allFinite());
+          const ControlResult b = elbench::test::evaluate(*c, in, z);
+          CHECK(a.tau == b.tau);  // deterministic: bit for bit
+          CHECK(a.z_rate == b.z_rate);
+        }
+      }
+    }
+  }
+}
+
+namespace {
+
+/// How to build one law directly as Law<Eigen::Dynamic>, and per-joint
+/// gains that differ between joints (a joint mix-up would show).
+struct DynamicLaw {
+  std::string type;
+  std::function<ParameterValues(int n)> gains;
+  std::function<std::unique_ptr<const Controller>(ParameterReader&, const ControllerContext&)> make_dynamic;
+};
+
+ParameterValues per_joint(const std::string& a, const std::string& b, int n, double a0, double b0) {
+  ParameterValues g;
+  for (int i = 0; i < n; ++i) {
+    g[a].numbers.push_back(a0 + 0.3 * i);
+    g[b].numbers.push_back(b0 - 0.5 * i);
+  }
+  return g;
+}
+
+template <template <int> class Law, class Gains>
+std::unique_ptr<const Controller> dynamic(ParameterReader& r, const ControllerContext& ctx) {
+  return std::make_unique<Law<Eigen::Dynamic>>(Gains(r, ctx.dofs), ctx);
+}
+
+std::vector<DynamicLaw> dynamic_laws() {
+  return {
+      {"proposed",
+       [](int n) {
+         ParameterValues g = per_joint("Phi", "Lambda", n, 1.1, 4.5);
+         g["eta"] = numbers({0.1, 0.2, 0.3, 0.4, 0.5});
+         return g;
+       },
+       dynamic<Proposed, ProposedGains>},
+      {"ablf", [](int n) { return per_joint("k1", "k2", n, 1.1, 4.5); }, dynamic<Ablf, AblfGains>},
+      {"asmc", [](int n) { return per_joint("lambda", "K", n, 1.1, 4.5); }, dynamic<Asmc, AsmcGains>},
+      {"pd_gravity", [](int n) { return per_joint("Kp", "Kd", n, 90.0, 21.0); }, dynamic<PdGravity, PdGains>},
+      {"computed_torque", [](int n) { return per_joint("Kp", "Kd", n, 90.0, 21.0); },
+       dynamic<ComputedTorque, PdGains>},
+  };
+}
+
+}  // namespace
+
+TEST_CASE("Law<Eigen::Dynamic> gives the fixed-size law's torque", "[control][contract]") {
+  // For n = 2 and 3 the registry builds Law<2> and Law<3>. Both
+  // instantiations run the same coefficient-wise expressions on the same
+  // numbers (the model-based laws call the same plant); only a reduction
+  // (squaredNorm, norm) could add in another order, Eigen unrolling it for
+  // fixed sizes and looping for dynamic ones. With n = 2 a reduction is one
+  // addition, and IEEE addition commutes. With n = 3 Eigen 3.4 sums
+  // predux(x0, x1) + x2 on both paths whenever a packet holds two doubles
+  // (SSE2, NEON; Redux.h: the fixed unroller takes one packet and the tail,
+  // the dynamic loop one aligned packet and the tail; with AVX the dynamic
+  // loop falls back to ((x0 + x1) + x2), the same order). So: bit for bit.
+  // Only a build without vectorisation (EIGEN_DONT_VECTORIZE: the fixed
+  // unroller then sums x0 + (x1 + x2)) or with FMA contraction (-mfma) could
+  // differ, by an ulp per reduction; compare to 1e-15 relative there.
+  const std::vector<PlantCase> cases = plants();
+  for (const DynamicLaw& law : dynamic_laws()) {
+    for (int which = 0; which < 2; ++which) {  // two_link, three_link
+      const PlantCase& pc = cases[static_cast<std::size_t>(which)];
+      const int n = pc.plant->dofs();
+      DYNAMIC_SECTION(law.type << " on " << pc.name) {
+        const ControllerType* type = controller_types().find(law.type);
+        REQUIRE(type);
+        ControllerContext ctx = context_for(*type, pc.plant);
+        const auto fixed = make_controller(law.type, law.gains(n), ctx);
+        ParameterReader reader(law.gains(n));
+        const auto dyn = law.make_dynamic(reader, ctx);
+        reader.reject_unused();
+        REQUIRE(dyn->adaptive_size() == fixed->adaptive_size());
+        CHECK(dyn->z0() == fixed->z0());
+        std::mt19937 rng{42};
+        std::uniform_real_distribution<double> gain(0.0, 5.0);
+        const ErrorBound bound = bound_for(n);
+        for (int k = 0; k < 200; ++k) {
+          const ControlData in = sample_input(rng, bound, n);
+          Vector z = fixed->z0();
+          for (Eigen::Index j = 0; j < z.size(); ++j) z[j] = gain(rng);  // adaptive gains K̂ ≥ 0
+          const ControlResult a = elbench::test::evaluate(*fixed, in, z);
+          const ControlResult b = elbench::test::evaluate(*dyn, in, z);
+          REQUIRE(a.status == ControlStatus::ok);
+          REQUIRE(b.status == ControlStatus::ok);
+          CHECK(a.tau == b.tau);
+          CHECK(a.z_rate == b.z_rate);
+        }
       }
     }
   }

@@ -1,43 +1,71 @@
-// Each controller's law at a hand-checked state, and its adaptive rates.
+// Each controller's law at a hand-checked state, its adaptive rates, what a
+// model-based law's payload knowledge makes it assume, and gain errors.
 #include <catch2/catch.hpp>
 
-#include "elbench/control/factory.hpp"
+#include <memory>
+#include <vector>
+
+#include "elbench/control/controller_types.hpp"
+#include "elbench/control/error_bound.hpp"
 #include "elbench/model/two_link_arm.hpp"
 #include "test_support.hpp"
 
 using namespace elbench::control;
 using elbench::ParameterError;
+using elbench::ParameterValues;
+using elbench::Vector;
+using elbench::model::PayloadEvent;
 using elbench::model::TwoLinkArm;
+using elbench::test::ControlData;
+using elbench::test::ControlResult;
+using elbench::test::numbers;
 using elbench::test::V2;
 
 namespace {
 
 /// e = (0.1, −0.2) rad, ė = (0.3, 0.1) rad/s, b = (0.5, 0.5) rad,
 /// ḃ = (−0.05, −0.1) rad/s, with q = 0 and q̇ = 0 so model terms are simple.
-ControlInput<2> hand_state() {
-  ControlInput<2> in;
+ControlData hand_state() {
+  ControlData in;
   in.t = 1.0;
-  in.x.q = V2(0.0, 0.0);
-  in.x.qd = V2(0.0, 0.0);
-  in.ref.q = V2(-0.1, 0.2);
-  in.ref.qd = V2(-0.3, -0.1);
-  in.ref.qdd = V2(1.0, 0.0);
-  in.bound.b = V2(0.5, 0.5);
-  in.bound.bd = V2(-0.05, -0.1);
+  in.q = V2(0.0, 0.0);
+  in.qd = V2(0.0, 0.0);
+  in.q_ref = V2(-0.1, 0.2);
+  in.qd_ref = V2(-0.3, -0.1);
+  in.qdd_ref = V2(1.0, 0.0);
+  in.b = V2(0.5, 0.5);
+  in.bd = V2(-0.05, -0.1);
   return in;
 }
 
-AdaptiveState adaptive(std::initializer_list<double> v) {
-  AdaptiveState z(static_cast<int>(v.size()));
+Vector adaptive(std::initializer_list<double> v) {
+  Vector z(static_cast<int>(v.size()));
   int i = 0;
   for (double x : v) z[i++] = x;
   return z;
 }
 
-ControlOutput<2> evaluate(const std::string& type, const AdaptiveState& z, const TwoLinkArm& arm = TwoLinkArm()) {
-  const auto c = make_controller(type, {}, arm);
-  ControlOutput<2> out;
-  REQUIRE(c->evaluate(hand_state(), z, out) == ControlStatus::ok);
+/// A model-free law for the two-link arm: it is never given the plant.
+ControllerContext model_free() {
+  ControllerContext ctx;
+  ctx.dofs = 2;
+  return ctx;
+}
+
+/// A model-based law whose own model is the paper's arm, told `payload`.
+ControllerContext with_model(PayloadKnowledge payload) {
+  ControllerContext ctx;
+  ctx.dofs = 2;
+  ctx.model = std::make_shared<TwoLinkArm>();
+  ctx.payload = std::move(payload);
+  return ctx;
+}
+
+ControlResult evaluate(const std::string& type, const Vector& z, const ControllerContext& ctx = model_free()) {
+  const auto c = make_controller(type, {}, ctx);
+  const ControlResult out = elbench::test::evaluate(*c, hand_state(), z);
+  REQUIRE(out.status == ControlStatus::ok);
+  REQUIRE_FALSE(out.wrote_past_end);
   return out;
 }
 
@@ -84,74 +112,127 @@ TEST_CASE("ablf: log-BLF backstepping at a hand-checked state", "[control]") {
 }
 
 TEST_CASE("pd_gravity: PD plus payload-free gravity", "[control]") {
-  // q = 0: G₀ = g (m1 r1 + m2 l1 + m2 r2, m2 r2) = (19.62, 4.905) whatever the payload.
+  // Told nothing (its default), its model carries no payload, whatever the
+  // run's: at q = 0, G₀ = g (m1 r1 + m2 l1 + m2 r2, m2 r2) = (19.62, 4.905).
   // τ = −100 e − 20 ė + G₀ = (−10 − 6 + 19.62, 20 − 2 + 4.905) = (3.62, 22.905)
-  const auto out = evaluate("pd_gravity", AdaptiveState(0), TwoLinkArm({}, 1.5));
+  const auto out = evaluate("pd_gravity", Vector(0), with_model(PayloadKnowledge::none()));
   CHECK(out.tau[0] == Approx(3.62).epsilon(kRel));
   CHECK(out.tau[1] == Approx(22.905).epsilon(kRel));
   CHECK(out.z_rate.size() == 0);
 }
 
-TEST_CASE("computed_torque: the true model, current payload included", "[control]") {
+TEST_CASE("computed_torque: its model with the payload it is told", "[control]") {
   // v = q̈_d − 20 ė − 100 e = (1 − 6 − 10, 0 − 2 + 20) = (−15, 18); q = 0, q̇ = 0, m_p = 0.5:
   // M = [[4.6679167, 1.8339583], [1.8339583, 0.8339583]], G = g (1.5 + 1.5, 1.0) = (29.43, 9.81)
   // τ = M v + G = (−7.5775, −2.688125)
-  TwoLinkArm arm({}, 0.0);
-  const auto c = make_controller("computed_torque", {}, arm);
-  arm.set_payload(0.5);  // read live: set after construction on purpose
-  ControlOutput<2> out;
-  REQUIRE(c->evaluate(hand_state(), AdaptiveState(0), out) == ControlStatus::ok);
-  CHECK(out.tau[0] == Approx(-7.5775).epsilon(kRel));
-  CHECK(out.tau[1] == Approx(-2.688125).epsilon(kRel));
+  // Told 0.5 kg either way: the true schedule, which attaches it after t = 0
+  // (so the law reads the payload at in.t = 1 s), or a nominal mass.
+  const std::vector<PayloadEvent> schedule{{0.5, 2.0, 0.5}};
+  for (const PayloadKnowledge& knows : {PayloadKnowledge::exact(schedule), PayloadKnowledge::nominal(0.5)}) {
+    const auto out = evaluate("computed_torque", Vector(0), with_model(knows));
+    CHECK(out.tau[0] == Approx(-7.5775).epsilon(kRel));
+    CHECK(out.tau[1] == Approx(-2.688125).epsilon(kRel));
+  }
+}
+
+TEST_CASE("model-based laws assume the payload their knowledge says", "[control]") {
+  // Two overlapping payloads: 0.5 kg on [2, 6) s and 1.0 kg on [4, 8) s.
+  const std::vector<PayloadEvent> schedule{{2.0, 6.0, 0.5}, {4.0, 8.0, 1.0}};
+  struct Case {
+    const char* name;
+    PayloadKnowledge knows;
+    double (*payload)(double t);  // what the law's model must assume at t (kg)
+  };
+  const Case cases[] = {
+      {"none", PayloadKnowledge::none(), [](double) { return 0.0; }},
+      {"nominal 1.5 kg", PayloadKnowledge::nominal(1.5), [](double) { return 1.5; }},
+      // The schedule by hand: attach times are inside, detach times outside.
+      {"exact schedule", PayloadKnowledge::exact(schedule),
+       [](double t) { return (2.0 <= t && t < 6.0 ? 0.5 : 0.0) + (4.0 <= t && t < 8.0 ? 1.0 : 0.0); }},
+  };
+  const TwoLinkArm plant;  // the same arm the laws' model is
+  for (const Case& c : cases) {
+    const ControllerContext ctx = with_model(c.knows);
+    const auto pd = make_controller("pd_gravity", {}, ctx);
+    const auto ct = make_controller("computed_torque", {}, ctx);
+    for (double t : {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 100.0}) {
+      INFO(c.name << " at t = " << t << " s");
+      ControlData in = hand_state();
+      in.t = t;
+      in.q = V2(0.4, -0.7);  // away from q = 0, so G and M depend on both angles
+      in.qd = V2(0.2, -0.3);
+      const double mp = c.payload(t);
+      const Vector e = in.q - in.q_ref, ed = in.qd - in.qd_ref;
+      // Defaults Kp = 100, Kd = 20.
+      const Vector pd_expected = -100.0 * e - 20.0 * ed + elbench::test::gravity(plant, in.q, mp);
+      const Vector v = in.qdd_ref - 20.0 * ed - 100.0 * e;
+      const Vector ct_expected = elbench::test::inverse_dynamics(plant, in.q, in.qd, v, mp);
+      // The same terms (of order 1e2 N·m) summed in another order: a few
+      // ulps, ≈ 1e-13 N·m. 1e-12 N·m is far below what 0.1 kg more or less
+      // changes (g·0.1 kg·l ≈ 1 N·m).
+      CHECK((elbench::test::evaluate(*pd, in, Vector(0)).tau - pd_expected).cwiseAbs().maxCoeff() < 1e-12);
+      CHECK((elbench::test::evaluate(*ct, in, Vector(0)).tau - ct_expected).cwiseAbs().maxCoeff() < 1e-12);
+    }
+  }
 }
 
 TEST_CASE("barrier laws report leaving their domain, never NaN", "[control]") {
   for (const char* type : {"proposed", "ablf"}) {
-    const auto c = make_controller(type, {}, TwoLinkArm());
-    REQUIRE(c->has_domain());
-    ControlInput<2> in = hand_state();
-    ControlOutput<2> out;
-    const AdaptiveState z = c->z0();
-    in.ref.q = V2(-0.5, 0.2);  // e1 = 0.5 = b1: on the boundary, ζ1 = 1/0
-    CHECK(c->evaluate(in, z, out) == ControlStatus::outside_domain);
-    in.ref.q = V2(-0.1, -0.7);  // e2 = 0.7 > b2
-    CHECK(c->evaluate(in, z, out) == ControlStatus::outside_domain);
-    in.ref.q = V2(-0.1, 0.499);  // just inside: finite, however large
-    CHECK(c->evaluate(in, z, out) == ControlStatus::ok);
+    const auto c = make_controller(type, {}, model_free());
+    ControlData in = hand_state();
+    const Vector z = c->z0();
+    in.q_ref = V2(-0.5, 0.2);  // e1 = 0.5 = b1: on the boundary, ζ1 = 1/0
+    CHECK(elbench::test::evaluate(*c, in, z).status == ControlStatus::outside_domain);
+    in.q_ref = V2(-0.1, -0.7);  // e2 = 0.7 > b2
+    CHECK(elbench::test::evaluate(*c, in, z).status == ControlStatus::outside_domain);
+    in.q_ref = V2(-0.1, 0.499);  // just inside: finite, however large
+    const ControlResult out = elbench::test::evaluate(*c, in, z);
+    CHECK(out.status == ControlStatus::ok);
     CHECK(out.tau.allFinite());
   }
 }
 
 TEST_CASE("error bound follows paper eq. 2", "[control]") {
-  ErrorBound<2> bound{V2(2.0, 3.0), V2(0.05, 0.05), V2(0.1, 0.5)};
-  const auto at0 = bound.at(0.0);
+  const ErrorBound bound{V2(2.0, 3.0), V2(0.05, 0.05), V2(0.1, 0.5)};
+  struct Values {
+    Vector b = Vector(2), bd = Vector(2);  // rad, rad/s
+  };
+  const auto at = [&](double t) {
+    Values out;
+    bound.at(t, out.b, out.bd);
+    return out;
+  };
+  const Values at0 = at(0.0);
   CHECK(at0.b[0] == Approx(2.0));
   CHECK(at0.b[1] == Approx(3.0));
-  const auto at10 = bound.at(10.0);
+  const Values at10 = at(10.0);
   // b1(10) = 1.95 e^{−1} + 0.05 = 0.71736491 + 0.05 = 0.76736491; ḃ1 = −0.1 · 1.95 e^{−1} = −0.071736491
   CHECK(at10.b[0] == Approx(0.7673649103).epsilon(1e-9));
   CHECK(at10.bd[0] == Approx(-0.07173649103).epsilon(1e-9));
   // ḃ is the derivative of b: central difference, truncation ≈ 1e-10 at h = 1e-4.
   const double h = 1e-4;
-  CHECK((bound.at(10 + h).b[1] - bound.at(10 - h).b[1]) / (2 * h) == Approx(at10.bd[1]).epsilon(1e-7));
+  CHECK((at(10 + h).b[1] - at(10 - h).b[1]) / (2 * h) == Approx(at10.bd[1]).epsilon(1e-7));
 }
 
 TEST_CASE("gains: defaults, rules and unknown keys", "[control]") {
-  const TwoLinkArm arm;
-  CHECK_NOTHROW(make_controller("proposed", {{"eta", {0.5}}}, arm));
-  CHECK_NOTHROW(make_controller("proposed", {{"eta", {0.1, 0.2, 0.3, 0.4, 0.5}}}, arm));
-  const auto key_of = [&](const std::string& type, const GainValues& g) {
+  CHECK_NOTHROW(make_controller("proposed", {{"eta", numbers({0.5})}}, model_free()));
+  CHECK_NOTHROW(make_controller("proposed", {{"eta", numbers({0.1, 0.2, 0.3, 0.4, 0.5})}}, model_free()));
+  const auto key_of = [&](const std::string& type, const ParameterValues& g) {
     try {
-      make_controller(type, g, arm);
+      make_controller(type, g, model_free());
     } catch (const ParameterError& e) {
       return e.key() + ": " + e.what();
     }
     return std::string("accepted");
   };
-  CHECK(key_of("proposed", {{"eta", {-1}}}) == "eta: must be > 0, got -1");
-  CHECK(key_of("proposed", {{"eta", {0.1, 0.2}}}) == "eta: must be a list of 5 numbers or one number, got 2");
-  CHECK(key_of("proposed", {{"Phi", {1, -2}}}) == "Phi.1: must be > 0, got -2");
-  CHECK(key_of("asmc", {{"Lambda", {4, 4}}}).rfind("Lambda: unknown key; valid keys: K, K0,", 0) == 0);
-  CHECK(key_of("lqr", {}) ==
-        "type: unknown controller type 'lqr'; valid types: proposed, ablf, asmc, pd_gravity, computed_torque");
+  CHECK(key_of("proposed", {{"eta", numbers({-1})}}) == "eta: must be > 0, got -1");
+  CHECK(key_of("proposed", {{"eta", numbers({0.1, 0.2})}}) ==
+        "eta: must be a list of 5 numbers or one number, got 2");
+  CHECK(key_of("proposed", {{"Phi", numbers({1, -2})}}) == "Phi.1: must be > 0, got -2");
+  CHECK(key_of("asmc", {{"Lambda", numbers({4, 4})}}).rfind("Lambda: unknown key; valid keys: K, K0,", 0) == 0);
+  // The registry is open: the message lists the library's five, in the
+  // study's order, then whatever else this binary registered.
+  const std::string names = controller_types().names();
+  CHECK(names.rfind("proposed, ablf, asmc, pd_gravity, computed_torque", 0) == 0);
+  CHECK(key_of("lqr", {}) == "type: unknown controller type 'lqr'; valid types: " + names);
 }

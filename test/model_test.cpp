@@ -1,5 +1,11 @@
-// The two-link arm against independent facts: SPD inertia, skew symmetry,
-// G = ∇V, power balance, energy conservation, forward dynamics residual.
+// The two-link arm's own facts: hand-computed values at the paper's
+// parameters, the as_printed variant's printed terms, parameter errors; and
+// the generic properties where this file is stricter than the property
+// suite (plant_properties_test.cpp): M's mirrored entries bit-identical,
+// skew symmetry to 1e-7 absolute (tighter than the suite's relative bound
+// from 1.5 kg up), a 5 s free swing to 1e-9 J, both variants' dynamics
+// against their own M, C, G, F; each at every payload the scenarios combine.
+// G = ∇V and the power balance are the suite's alone.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -9,30 +15,34 @@
 #include "elbench/model/two_link_arm.hpp"
 #include "test_support.hpp"
 
+using elbench::Matrix;
 using elbench::ParameterError;
+using elbench::Vector;
 using elbench::model::TwoLinkArm;
 using elbench::model::TwoLinkParameters;
 using elbench::model::Variant;
-using elbench::test::V2;
+using elbench::test::coriolis_matrix;
+using elbench::test::friction;
+using elbench::test::gravity;
+using elbench::test::inverse_dynamics;
+using elbench::test::mass_matrix;
 using elbench::test::uniform2;
-using M2 = elbench::Mat<2>;
+using elbench::test::V2;
 
 namespace {
 
 constexpr int kRandomStates = 300;
 const double kPayloads[] = {0.0, 0.5, 1.5, 0.5 + 1.0 + 1.5};  // the last: all three attached at once
 
-TwoLinkArm arm(TwoLinkParameters p, double payload) { return TwoLinkArm(p, payload); }
-
 }  // namespace
 
 TEST_CASE("mass matrix is symmetric positive definite", "[model]") {
   std::mt19937 rng{42};
   for (const auto& params : {TwoLinkParameters{}, elbench::test::asymmetric()}) {
+    const TwoLinkArm a(params);
     for (double payload : kPayloads) {
-      const TwoLinkArm a = arm(params, payload);
       for (int k = 0; k < kRandomStates; ++k) {
-        const M2 m = a.mass_matrix(uniform2(rng, -M_PI, M_PI));
+        const Matrix m = mass_matrix(a, uniform2(rng, -M_PI, M_PI), payload);
         CHECK(m(0, 1) == m(1, 0));  // both entries come from one expression: exact
         CHECK(m(0, 0) > 0.0);
         CHECK(m.determinant() > 0.0);  // with m11 > 0: both eigenvalues positive (Sylvester)
@@ -45,7 +55,7 @@ TEST_CASE("mass matrix at the paper's values matches a hand computation", "[mode
   // I = m (3 r² + l²)/12 = (3·0.0025 + 1)/12 = 0.0839583; q = 0, m_p = 0.5:
   // M11 = 2I + 0.25 + (1 + 0.25 + 1) + 0.5 (1 + 1 + 2) = 4.6679167
   // M12 = I + (0.25 + 0.5) + 0.5 (1 + 1) = 1.8339583, M22 = I + 0.25 + 0.5 = 0.8339583
-  const M2 m = arm({}, 0.5).mass_matrix(V2(0.0, 0.0));
+  const Matrix m = mass_matrix(TwoLinkArm(), V2(0.0, 0.0), 0.5);
   // 1e-12: the sums above are exact to a few ulps of numbers of order 5.
   CHECK(m(0, 0) == Approx(4.6679166666666667).epsilon(1e-12));
   CHECK(m(0, 1) == Approx(1.8339583333333333).epsilon(1e-12));
@@ -58,12 +68,13 @@ TEST_CASE("Mdot - 2C is skew-symmetric for the consistent model (Property 3)", "
   // round-off ≈ ε |M| / h ≈ 1e-9 with h = 1e-6, so 1e-7 leaves two decades.
   constexpr double h = 1e-6, tolerance = 1e-7;
   for (const auto& params : {TwoLinkParameters{}, elbench::test::asymmetric()}) {
+    const TwoLinkArm a(params);
     for (double payload : kPayloads) {
-      const TwoLinkArm a = arm(params, payload);
       for (int k = 0; k < kRandomStates; ++k) {
         const V2 q = uniform2(rng, -M_PI, M_PI), qd = uniform2(rng, -3, 3), x = uniform2(rng, -1, 1);
-        const M2 mdot = (a.mass_matrix(q + h * qd) - a.mass_matrix(q - h * qd)) / (2 * h);
-        CHECK(std::abs(x.dot((mdot - 2 * a.coriolis(q, qd)) * x)) < tolerance);
+        const V2 q_plus = q + h * qd, q_minus = q - h * qd;
+        const Matrix mdot = (mass_matrix(a, q_plus, payload) - mass_matrix(a, q_minus, payload)) / (2 * h);
+        CHECK(std::abs(x.dot((mdot - 2 * coriolis_matrix(a, q, qd, payload)) * x)) < tolerance);
       }
     }
   }
@@ -77,83 +88,56 @@ TEST_CASE("the as_printed model breaks skew symmetry", "[model]") {
   // With the printed C21 = +h θ̇1 the quadratic form is 4 a l1 sin θ2 θ̇1 x1 x2:
   // at θ2 = π/2, θ̇1 = 1, x = (1, 1): 4 · 0.5 · 1 = 2 (instead of 0).
   const V2 q(0.3, M_PI / 2), qd(1.0, 0.0), x(1.0, 1.0);
-  const M2 mdot = (a.mass_matrix(q + h * qd) - a.mass_matrix(q - h * qd)) / (2 * h);
-  CHECK(x.dot((mdot - 2 * a.coriolis(q, qd)) * x) == Approx(2.0).epsilon(1e-6));
+  const V2 q_plus = q + h * qd, q_minus = q - h * qd;
+  const Matrix mdot = (mass_matrix(a, q_plus, 0.0) - mass_matrix(a, q_minus, 0.0)) / (2 * h);
+  CHECK(x.dot((mdot - 2 * coriolis_matrix(a, q, qd, 0.0)) * x) == Approx(2.0).epsilon(1e-6));
 }
 
-TEST_CASE("gravity is the gradient of the potential energy", "[model]") {
+TEST_CASE("forward and inverse dynamics solve M qdd + C qd + G + F = tau", "[model]") {
+  // The closed-form solves against the arm's own M, C, G, F, for both
+  // variants (plant_properties_test.cpp covers only the consistent one).
   std::mt19937 rng{42};
-  // Central differences: truncation O(h² |V'''|) ≈ 3e-11, round-off ≈ ε |V| / h ≈ 1e-9.
-  constexpr double h = 1e-6, tolerance = 1e-7;
-  for (const auto& params : {TwoLinkParameters{}, elbench::test::asymmetric()}) {
-    for (double payload : kPayloads) {
-      const TwoLinkArm a = arm(params, payload);
-      for (int k = 0; k < kRandomStates; ++k) {
-        const V2 q = uniform2(rng, -M_PI, M_PI);
-        const V2 d0(h, 0), d1(0, h);
-        const V2 grad((a.potential_energy(q + d0) - a.potential_energy(q - d0)) / (2 * h),
-                      (a.potential_energy(q + d1) - a.potential_energy(q - d1)) / (2 * h));
-        CHECK((grad - a.gravity(q)).norm() < tolerance);
-      }
-    }
-  }
-}
-
-TEST_CASE("power balance dE/dt = qd'(tau - F - d)", "[model]") {
-  std::mt19937 rng{42};
-  // dE/dt = ∂E/∂q · q̇ + (M q̇) · q̈, the first term by a central difference of E
-  // along q̇ (error ≈ 1e-8 at h = 1e-6 for energies of order 100 J).
-  constexpr double h = 1e-6, tolerance = 1e-6;
-  for (double payload : kPayloads) {
-    const TwoLinkArm a = arm(elbench::test::asymmetric(), payload);
-    for (int k = 0; k < kRandomStates; ++k) {
-      const double t = std::uniform_real_distribution<double>(0, 150)(rng);
-      const V2 q = uniform2(rng, -M_PI, M_PI), qd = uniform2(rng, -3, 3), tau = uniform2(rng, -20, 20);
-      const auto energy = [&](const V2& qq) { return a.kinetic_energy(qq, qd) + a.potential_energy(qq); };
-      const V2 qdd = a.forward_dynamics(t, q, qd, tau);
-      const double de_dt = (energy(q + h * qd) - energy(q - h * qd)) / (2 * h) + (a.mass_matrix(q) * qd).dot(qdd);
-      const double power = qd.dot(tau - a.friction(qd) - a.disturbance(t));
-      CHECK(de_dt == Approx(power).margin(tolerance).epsilon(1e-8));
-    }
-  }
-}
-
-TEST_CASE("forward dynamics solves M qdd + C qd + G + F + d = tau", "[model]") {
-  std::mt19937 rng{42};
+  constexpr double payload = 1.0;
   for (const Variant variant : {Variant::consistent, Variant::as_printed}) {
     TwoLinkParameters p = elbench::test::asymmetric();
     p.variant = variant;
-    const TwoLinkArm a(p, 1.0);
+    const TwoLinkArm a(p);
     for (int k = 0; k < kRandomStates; ++k) {
-      const double t = std::uniform_real_distribution<double>(0, 150)(rng);
       const V2 q = uniform2(rng, -M_PI, M_PI), qd = uniform2(rng, -3, 3), tau = uniform2(rng, -20, 20);
-      const V2 qdd = a.forward_dynamics(t, q, qd, tau);
-      const V2 residual = a.mass_matrix(q) * qdd + a.coriolis(q, qd) * qd + a.gravity(q) + a.friction(qd) +
-                          a.disturbance(t) - tau;
+      const Vector qdd = elbench::test::forward_dynamics(a, q, qd, tau, payload);
+      const Vector lhs = mass_matrix(a, q, payload) * qdd + coriolis_matrix(a, q, qd, payload) * qd +
+                         gravity(a, q, payload) + friction(a, qd);
       // Round-off of a 2×2 solve with cond(M) ≲ 1e2 on numbers of order 1e2.
-      CHECK(residual.norm() < 1e-10);
+      CHECK((lhs - tau).norm() < 1e-10);
+      // Inverse dynamics is a second closed form of the same sum: it differs
+      // from lhs only in the order of its roundings, on numbers of order 1e2.
+      CHECK((inverse_dynamics(a, q, qd, qdd, payload) - lhs).norm() < 1e-10);
     }
   }
 }
 
 TEST_CASE("a free swing conserves energy", "[model]") {
-  const TwoLinkArm a(elbench::test::conservative(), 1.0);
+  const TwoLinkArm a(elbench::test::conservative());
+  constexpr double payload = 1.0;
   V2 q(0.3, 1.0), qd(0.0, 0.0);
   const V2 zero = V2::Zero();
-  const auto energy = [&] { return a.kinetic_energy(q, qd) + a.potential_energy(q); };
+  const auto energy = [&] { return a.kinetic_energy(q, qd, payload) + a.potential_energy(q, payload); };
   const double e0 = energy();
   // Classical RK4 on (q, q̇), dt = 1e-4 s for 5 s: global error O(dt⁴ · T · |f⁽⁵⁾|),
   // measured drift ≈ 1e-12 J; 1e-9 J of a ≈ 30 J swing is a loose but meaningful bar
   // (a sign error in C or G gives drifts of order 1 J).
   constexpr double dt = 1e-4;
   double max_drift = 0.0;
+  const auto f = [&](const V2& qq, const V2& vv) {
+    V2 qdd;
+    a.forward_dynamics(qq, vv, zero, payload, qdd);
+    return qdd;
+  };
   for (int k = 0; k < 50000; ++k) {
-    const double t = k * dt;
-    const auto f = [&](const V2& qq, const V2& vv, double tt) { return a.forward_dynamics(tt, qq, vv, zero); };
-    const V2 k1q = qd, k1v = f(q, qd, t);
-    const V2 k2q = qd + 0.5 * dt * k1v, k2v = f(q + 0.5 * dt * k1q, k2q, t + 0.5 * dt);
-    const V2 k3q = qd + 0.5 * dt * k2v, k3v = f(q + 0.5 * dt * k2q, k3q, t + 0.5 * dt);
-    const V2 k4q = qd + dt * k3v, k4v = f(q + dt * k3q, k4q, t + dt);
+    const V2 k1q = qd, k1v = f(q, qd);
+    const V2 k2q = qd + 0.5 * dt * k1v, k2v = f(q + 0.5 * dt * k1q, k2q);
+    const V2 k3q = qd + 0.5 * dt * k2v, k3v = f(q + 0.5 * dt * k2q, k3q);
+    const V2 k4q = qd + dt * k3v, k4v = f(q + dt * k3q, k4q);
     q += dt / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
     qd += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
     max_drift = std::max(max_drift, std::abs(energy() - e0));
@@ -166,18 +150,19 @@ TEST_CASE("as_printed uses the printed inertia and gravity terms", "[model]") {
   TwoLinkParameters p;
   p.variant = Variant::as_printed;
   const TwoLinkArm printed(p), consistent{TwoLinkParameters{}};
+  const V2 zero = V2::Zero();
   // Printed I_i = m (3 r² + l²) = 1.0075, twelve times the consistent 0.0839583.
   CHECK(printed.link_inertia(0) == Approx(1.0075).epsilon(1e-14));
   CHECK(consistent.link_inertia(0) == Approx(1.0075 / 12).epsilon(1e-14));
   // Printed G1 at q = 0: g (m1 + m2 l1 + m2 r2) = 9.81 · 2.5; consistent: g (m1 r1 + m2 l1 + m2 r2) = 9.81 · 2.
-  CHECK(printed.gravity(V2::Zero())[0] == Approx(9.81 * 2.5).epsilon(1e-14));
-  CHECK(consistent.gravity(V2::Zero())[0] == Approx(9.81 * 2.0).epsilon(1e-14));
+  CHECK(gravity(printed, zero, 0.0)[0] == Approx(9.81 * 2.5).epsilon(1e-14));
+  CHECK(gravity(consistent, zero, 0.0)[0] == Approx(9.81 * 2.0).epsilon(1e-14));
 }
 
 TEST_CASE("bad parameters are rejected with the parameter's name", "[model]") {
-  const auto key_of = [](TwoLinkParameters p, double payload = 0) {
+  const auto key_of = [](const TwoLinkParameters& p) {
     try {
-      TwoLinkArm a(p, payload);
+      TwoLinkArm a(p);
     } catch (const ParameterError& e) {
       return e.key();
     }
@@ -199,5 +184,4 @@ TEST_CASE("bad parameters are rejected with the parameter's name", "[model]") {
   p = {};
   p.viscous_friction[0] = -0.1;
   CHECK(key_of(p) == "viscous_friction.0");
-  CHECK(key_of({}, -0.5) == "payload");
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""scripts/plot as CI runs it: a short scenario, every figure checked for
-existence, size and pixel dimensions; a malformed CSV must exit 2."""
+"""scripts/plot as CI runs it: short two- and three-joint scenarios, every
+figure checked for existence, size and pixel dimensions; a malformed or
+foreign CSV must exit 2."""
 import os
 import struct
 import subprocess
@@ -26,6 +27,17 @@ def png_size(path):
     return struct.unpack(">II", head[16:24])
 
 
+def check_figures(figs, svg=True):
+    for name in FIGURES:
+        png = os.path.join(figs, name + ".png")
+        check(os.path.exists(png), f"{name}.png exists")
+        if os.path.exists(png):
+            check(os.path.getsize(png) > 20000, f"{name}.png is a real picture ({os.path.getsize(png)} bytes)")
+            check(png_size(png) == (1000, 650), f"{name}.png is 1000x650 (got {png_size(png)})")
+        if svg:
+            check(os.path.exists(os.path.join(figs, name + ".svg")), f"{name}.svg exists")
+
+
 with tempfile.TemporaryDirectory() as tmp:
     csv, figs = os.path.join(tmp, "csv"), os.path.join(tmp, "figs")
     subprocess.run([elbench, "run", os.path.join(root, "configs", "pick_place.yaml"), "--quiet", "--csv", csv,
@@ -33,18 +45,20 @@ with tempfile.TemporaryDirectory() as tmp:
                     "--set", "payloads.0.attach=1", "--set", "payloads.0.detach=3"], check=True)
     r = subprocess.run([plot, csv, figs, "--svg"], capture_output=True, text=True)
     check(r.returncode == 0, f"plot exits 0 ({r.stderr.strip()})")
-    for name in FIGURES:
-        png = os.path.join(figs, name + ".png")
-        check(os.path.exists(png), f"{name}.png exists")
-        if os.path.exists(png):
-            check(os.path.getsize(png) > 20000, f"{name}.png is a real picture ({os.path.getsize(png)} bytes)")
-            check(png_size(png) == (1000, 650), f"{name}.png is 1000x650 (got {png_size(png)})")
-        check(os.path.exists(os.path.join(figs, name + ".svg")), f"{name}.svg exists")
+    check_figures(figs)
+
+    # Three joints: one row per joint, from the same script.
+    csv3, figs3 = os.path.join(tmp, "csv3"), os.path.join(tmp, "figs3")
+    subprocess.run([elbench, "run", os.path.join(root, "configs", "three_link_pick_place.yaml"), "--quiet",
+                    "--csv", csv3, "--set", "simulation.duration=4", "--set", "metrics.window=[0,4]"], check=True)
+    r = subprocess.run([plot, csv3, figs3], capture_output=True, text=True)
+    check(r.returncode == 0, f"plot exits 0 on three_link_pick_place ({r.stderr.strip()})")
+    check_figures(figs3, svg=False)
 
     bad = os.path.join(tmp, "bad")
     os.makedirs(bad)
     with open(os.path.join(bad, "proposed.csv"), "w") as f:
-        f.write("t,q1,q2,qd1,qd2,e1,e2,ed1,ed2,b1,b2,tau1,tau2\n0,1,2,3\n")
+        f.write("t,q1,q2,q3,q_ref1,q_ref2,q_ref3,e1,e2,e3,ed1,ed2,ed3,b1,b2,b3,tau1,tau2,tau3\n0,1,2,3\n")
     r = subprocess.run([plot, bad, os.path.join(tmp, "out")], capture_output=True, text=True)
     check(r.returncode == 2 and r.stderr.count("\n") == 1 and "proposed.csv" in r.stderr,
           f"malformed CSV: exit 2 with one line ({r.returncode}: {r.stderr.strip()})")
@@ -54,6 +68,14 @@ with tempfile.TemporaryDirectory() as tmp:
         f.write("time,angle\n0,1\n")
     r = subprocess.run([plot, bad, os.path.join(tmp, "out")], capture_output=True, text=True)
     check(r.returncode == 2 and "not an elbench trace" in r.stderr, f"foreign CSV: exit 2 ({r.stderr.strip()})")
+    with open(os.path.join(bad, "proposed.csv"), "w") as f:  # the old two-joint header, qd for the reference
+        f.write("t,q1,q2,qd1,qd2,e1,e2,ed1,ed2,b1,b2,tau1,tau2\n" + ",".join(["0"] * 13) + "\n")
+    r = subprocess.run([plot, bad, os.path.join(tmp, "out")], capture_output=True, text=True)
+    check(r.returncode == 2 and "not an elbench trace" in r.stderr, f"old-format CSV: exit 2 ({r.stderr.strip()})")
+    with open(os.path.join(bad, "proposed.csv"), "w") as f:  # groups of unequal size
+        f.write("t,q1,q2,q_ref1,q_ref2,e1,e2,ed1,ed2,b1,b2,tau1,tau2,tau3\n" + ",".join(["0"] * 14) + "\n")
+    r = subprocess.run([plot, bad, os.path.join(tmp, "out")], capture_output=True, text=True)
+    check(r.returncode == 2 and "not an elbench trace" in r.stderr, f"ragged joint groups: exit 2 ({r.stderr.strip()})")
 
     # A sweep's figures.
     sweep = os.path.join(tmp, "sweep")

@@ -3,14 +3,27 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "elbench/base/units.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 
+using namespace elbench;
 using namespace elbench::scenario;
 
 namespace {
 std::string path(const std::string& name) { return std::string(ELBENCH_SOURCE_DIR) + "/configs/" + name; }
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = 1 / kDegPerRad;
+
+/// τ and ż of `law` on the reference (e = 0) at velocity error `ed`, bound
+/// 1 rad, adaptive state `z`: a window onto the gains it was built with.
+std::pair<Vector, Vector> respond(const control::Controller& law, const Vector& ed, const Vector& z) {
+  const auto n = ed.size();
+  const Vector zero = Vector::Zero(n), one = Vector::Ones(n);
+  Vector tau(n), z_rate(law.adaptive_size());
+  const control::ControlInput in{0.0, zero, ed, zero, zero, zero, one, zero};
+  REQUIRE(law.evaluate(in, z, tau, z_rate) == control::ControlStatus::ok);
+  return {tau, z_rate};
+}
 }  // namespace
 
 TEST_CASE("the shipped scenarios load with the paper's values", "[scenario]") {
@@ -35,16 +48,18 @@ TEST_CASE("overrides (--set) reach any value by its path", "[scenario]") {
   const Scenario s = load_scenario(path("pick_place.yaml"),
                                    {"controllers.proposed.eta=0.5", "payloads.2.mass=3", "bounds.rho_ss_deg=[2,2]",
                                     "plant.variant=as_printed", "metrics.window=[20,69]", "plant.torque_limit=[50,60]",
-                                    "controllers.1.k2=[5,6]", "simulation.integrator=sampled"});
-  CHECK(s.controllers[0].gains.at("eta") == std::vector<double>{0.5});
-  CHECK(s.controllers[1].gains.at("k2") == std::vector<double>{5, 6});
+                                    "controllers.1.k2=[5,6]", "simulation.control=sampled"});
+  // proposed on the reference at rest: s = 0, χ0 = 1, so K̂̇_j = −η K̂_j.
+  CHECK(respond(*s.controllers[0].law, Vector::Zero(2), Vector::Ones(5)).second == -0.5 * Vector::Ones(5));
+  // ablf with e = 0, K̂ = 0: z = ė, τ = −k2 ⊙ ė.
+  CHECK(respond(*s.controllers[1].law, Vector::Ones(2), Vector::Zero(1)).first == Vector{{-5.0, -6.0}});
   CHECK(s.problem.payloads[2].mass == 3.0);
   CHECK(s.problem.bound.rho_ss[0] == Approx(2 * kDeg));
-  CHECK(s.plant.variant == elbench::model::Variant::as_printed);
+  CHECK(s.plant_label == "two_link, variant as_printed");
   CHECK(s.window_end == 69.0);
   REQUIRE(s.problem.torque_limit);
   CHECK((*s.problem.torque_limit)[1] == 60.0);
-  CHECK(s.simulation.integrator == elbench::sim::Integrator::sampled);
+  CHECK(s.simulation.control == sim::ControlMode::sampled);
 }
 
 TEST_CASE("an error in an overridden value points at the --set", "[scenario]") {
@@ -62,5 +77,28 @@ TEST_CASE("named controllers: one type twice with other gains", "[scenario]") {
       {"controllers.proposed_fast.Lambda=[8,8]"});
   REQUIRE(s.controllers.size() == 2);
   CHECK(s.controllers[1].name == "proposed_fast");
-  CHECK(s.controllers[1].gains.at("Lambda") == std::vector<double>{8, 8});
+  // On the reference with ė = 1 and K̂ = 0: s = ė, τ = −Λ s.
+  CHECK(respond(*s.controllers[1].law, Vector::Ones(2), Vector::Zero(5)).first == Vector{{-8.0, -8.0}});
+  CHECK(respond(*s.controllers[0].law, Vector::Ones(2), Vector::Zero(5)).first == Vector{{-4.0, -4.0}});
+}
+
+TEST_CASE("the three-link scenario: every per-joint key has three entries", "[scenario]") {
+  const Scenario s = load_scenario(path("three_link_pick_place.yaml"));
+  CHECK(s.dofs() == 3);
+  CHECK(s.plant->type() == "three_link");
+  CHECK(s.problem.bound.rho0.size() == 3);
+  CHECK(s.controllers.size() == 5);
+  for (const auto& c : s.controllers) CHECK(c.law->dofs() == 3);
+}
+
+TEST_CASE("what a model-based controller knows of the payload is said in the scenario", "[scenario]") {
+  const Scenario s = load_scenario(path("pick_place.yaml"), {"controllers.pd_gravity.model_payload=1.5"});
+  CHECK(s.controllers[3].model_payload == "nominal");
+  CHECK(s.controllers[4].model_payload == "true");  // computed_torque's default: the oracle
+  try {
+    load_scenario(path("pick_place.yaml"), {"controllers.asmc.model_payload=true"});
+    FAIL("a model-free law accepted a model_payload");
+  } catch (const ScenarioError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("asmc is model-free"));
+  }
 }

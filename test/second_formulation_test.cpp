@@ -5,6 +5,7 @@
 #include "elbench/model/two_link_arm.hpp"
 #include "test_support.hpp"
 
+using elbench::Vector;
 using elbench::model::TwoLinkArm;
 using elbench::model::TwoLinkParameters;
 using elbench::test::V2;
@@ -16,7 +17,7 @@ double cross(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
 V2 along(double angle) { return V2(std::cos(angle), std::sin(angle)); }
 V2 normal(double angle) { return V2(-std::sin(angle), std::cos(angle)); }
 
-/// Inverse dynamics τ = ID(q, q̇, q̈) without friction or disturbance, by
+/// Inverse dynamics τ = ID(q, q̇, q̈) without friction, by
 /// recursive Newton–Euler: gravity enters as an upward base acceleration g;
 /// the payload is a point mass at the tip of link 2.
 V2 newton_euler(const TwoLinkParameters& p, double payload, const V2& q, const V2& qd, const V2& qdd) {
@@ -52,14 +53,21 @@ V2 newton_euler(const TwoLinkParameters& p, double payload, const V2& q, const V
 TEST_CASE("closed-form model equals recursive Newton-Euler", "[model][second_formulation]") {
   std::mt19937 rng{42};
   for (const auto& params : {TwoLinkParameters{}, elbench::test::asymmetric()}) {
+    const TwoLinkArm arm(params);
     for (double payload : {0.0, 1.5, 3.0}) {
-      const TwoLinkArm arm(params, payload);
       for (int k = 0; k < 300; ++k) {
         const V2 q = uniform2(rng, -M_PI, M_PI), qd = uniform2(rng, -3, 3), qdd = uniform2(rng, -10, 10);
-        const V2 closed_form = arm.mass_matrix(q) * qdd + arm.coriolis(q, qd) * qd + arm.gravity(q);
+        const Vector closed_form = elbench::test::mass_matrix(arm, q, payload) * qdd +
+                                   elbench::test::coriolis_matrix(arm, q, qd, payload) * qd +
+                                   elbench::test::gravity(arm, q, payload);
         const V2 reference = newton_euler(params, payload, q, qd, qdd);
         // Two exact formulas differing only in round-off on terms of order 1e2.
         CHECK((closed_form - reference).norm() < 1e-10 * (1.0 + reference.norm()));
+        // The arm's own inverse dynamics (the computed-torque law's model) is
+        // a third closed form of the same sum, friction added: same bar.
+        const Vector by_inverse =
+            elbench::test::inverse_dynamics(arm, q, qd, qdd, payload) - elbench::test::friction(arm, qd);
+        CHECK((by_inverse - reference).norm() < 1e-10 * (1.0 + reference.norm()));
       }
     }
   }

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <vector>
 
-#include "elbench/control/factory.hpp"
 #include "elbench/metrics/tracking_metrics.hpp"
+#include "elbench/model/three_link_arm.hpp"
+#include "elbench/model/two_link_arm.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/sim/simulate.hpp"
 #include "elbench/study/run_study.hpp"
+#include "planar_chain_plant.hpp"
 #include "test_support.hpp"
 
 using namespace elbench;
@@ -19,93 +21,149 @@ using model::TwoLinkArm;
 namespace {
 
 /// A test-only law: a constant torque (possibly NaN), no adaptive state.
-class ConstantTorque final : public control::Controller<2> {
+class ConstantTorque final : public control::Controller {
  public:
-  explicit ConstantTorque(V2 tau) : tau_(tau) {}
+  explicit ConstantTorque(Vector tau) : tau_(std::move(tau)) {}
   std::string type() const override { return "constant"; }
+  int dofs() const override { return static_cast<int>(tau_.size()); }
   int adaptive_size() const override { return 0; }
-  control::AdaptiveState z0() const override { return control::AdaptiveState(0); }
-  control::ControlStatus evaluate(const control::ControlInput<2>&, const control::AdaptiveState&,
-                                  control::ControlOutput<2>& out) const override {
-    out.tau = tau_;
-    out.z_rate.resize(0);
+  Vector z0() const override { return Vector(0); }
+  control::ControlStatus evaluate(const control::ControlInput&, ConstVecRef, VecRef tau, VecRef) const override {
+    tau = tau_;
     return control::ControlStatus::ok;
   }
 
  private:
-  V2 tau_;
+  Vector tau_;
 };
 
 /// Keeps every sample (tests only: runs here are short).
-struct Recorder final : sim::SampleObserver<2> {
-  std::vector<sim::Sample<2>> samples;
-  void on_sample(const sim::Sample<2>& s) override { samples.push_back(s); }
+struct Recorder final : sim::SampleObserver {
+  std::vector<sim::Sample> samples;
+  void on_sample(const sim::Sample& s) override { samples.push_back(s); }
 };
 
-sim::Problem<2> wide_problem(V2 q0) {
-  sim::Problem<2> p;
-  p.initial.q = q0;
-  p.reference = sim::ReferenceTrajectory<2>(q0, {});
-  p.bound = {V2(10, 10), V2(10, 10), V2(0, 0)};  // never binding
+/// At rest at q0, tracking q0, with a bound that never binds.
+sim::Problem wide_problem(const Vector& q0) {
+  const auto n = q0.size();
+  sim::Problem p;
+  p.initial = {q0, Vector::Zero(n)};
+  p.reference = sim::ReferenceTrajectory(q0, {});
+  p.bound = {Vector::Constant(n, 10), Vector::Constant(n, 10), Vector::Zero(n)};
+  return p;
+}
+
+/// Friction off: a conservative plant.
+model::TwoLinkParameters frictionless() {
+  model::TwoLinkParameters p;
+  p.viscous_friction = {0.0, 0.0};
   return p;
 }
 
 std::string scenario_path(const std::string& name) { return std::string(ELBENCH_SOURCE_DIR) + "/configs/" + name; }
 
+/// Every (scheme, control mode) pair the library ships.
+std::vector<std::pair<std::string, sim::ControlMode>> modes() {
+  return {{"dopri5", sim::ControlMode::continuous},
+          {"rk4", sim::ControlMode::continuous},
+          {"rk4", sim::ControlMode::sampled},
+          {"dopri5", sim::ControlMode::sampled}};
+}
+
 }  // namespace
 
 TEST_CASE("quintic reference: derivatives, rest to rest, holds between moves", "[sim]") {
-  const sim::ReferenceTrajectory<2> ref(V2(1.0, -2.0), {{10, 10, V2(0.5, -1.5)}, {25, 5, V2(1.0, -1.0)}});
+  const sim::ReferenceTrajectory ref(V2(1.0, -2.0), {{10, 10, V2(0.5, -1.5)}, {25, 5, V2(1.0, -1.0)}});
+  struct Point {
+    Vector q = Vector(2), qd = Vector(2), qdd = Vector(2);
+  };
+  const auto at = [&](double t) {
+    Point p;
+    ref.at(t, p.q, p.qd, p.qdd);
+    return p;
+  };
   // Rest at both ends of each move, exact positions.
-  for (double t : {0.0, 10.0, 20.0, 22.0, 25.0, 30.0, 40.0}) CHECK(ref.at(t).qd.norm() < 1e-15);
-  CHECK((ref.at(5.0).q - V2(1.0, -2.0)).norm() == 0.0);
-  CHECK((ref.at(22.0).q - V2(0.5, -1.5)).norm() < 1e-15);
-  CHECK((ref.at(40.0).q - V2(1.0, -1.0)).norm() == 0.0);
-  CHECK((ref.at(15.0).q - V2(0.75, -1.75)).norm() < 1e-15);  // p(1/2) = 1/2 by symmetry
+  for (double t : {0.0, 10.0, 20.0, 22.0, 25.0, 30.0, 40.0}) CHECK(at(t).qd.norm() < 1e-15);
+  CHECK((at(5.0).q - V2(1.0, -2.0)).norm() == 0.0);
+  CHECK((at(22.0).q - V2(0.5, -1.5)).norm() < 1e-15);
+  CHECK((at(40.0).q - V2(1.0, -1.0)).norm() == 0.0);
+  CHECK((at(15.0).q - V2(0.75, -1.75)).norm() < 1e-15);  // p(1/2) = 1/2 by symmetry
   // q̇_d, q̈_d are derivatives of q_d: central differences, truncation ≈ h² |q⁽³⁾| ≈ 1e-10.
   const double h = 1e-5;
   for (double t : {10.3, 13.0, 17.7, 25.4, 28.9}) {
-    const auto r = ref.at(t);
-    CHECK(((ref.at(t + h).q - ref.at(t - h).q) / (2 * h) - r.qd).norm() < 1e-8);
-    CHECK(((ref.at(t + h).qd - ref.at(t - h).qd) / (2 * h) - r.qdd).norm() < 1e-8);
+    const auto r = at(t);
+    CHECK(((at(t + h).q - at(t - h).q) / (2 * h) - r.qd).norm() < 1e-8);
+    CHECK(((at(t + h).qd - at(t - h).qd) / (2 * h) - r.qdd).norm() < 1e-8);
   }
+}
+
+TEST_CASE("the disturbance: the paper's sin/cos pair exactly, any phase", "[sim]") {
+  const sim::Disturbance paper(V2(2.0, 3.0), 0.1, V2(0.0, M_PI / 2));
+  Vector d(2);
+  for (double t : {0.0, 1.7, 42.0, 149.9}) {
+    paper.at(t, d);
+    CHECK(d[0] == 2.0 * std::sin(0.1 * t));  // quarter-turn phases are exact: bit for bit
+    CHECK(d[1] == 3.0 * std::cos(0.1 * t));
+  }
+  const sim::Disturbance shifted(V2(1.5, 0.5), 2.0, V2(0.3, -2.0));
+  shifted.at(0.8, d);
+  // The addition theorem's few roundings: within 1e-14 relative.
+  CHECK(d[0] == Approx(1.5 * std::sin(2.0 * 0.8 + 0.3)).epsilon(1e-14));
+  CHECK(d[1] == Approx(0.5 * std::sin(2.0 * 0.8 - 2.0)).epsilon(1e-14));
+  const sim::Disturbance none;
+  none.at(3.0, d);
+  CHECK(d == V2::Zero());  // built without amplitudes: d = 0 for any n
 }
 
 TEST_CASE("payloads add while present and their times split the run", "[sim]") {
-  const std::vector<sim::PayloadEvent> p{{30, 52, 0.5}, {40, 60, 1.0}, {0, 5, 2.0}};
-  CHECK(sim::payload_at(p, 29.999) == 0.0);
-  CHECK(sim::payload_at(p, 30.0) == 0.5);  // present on [attach, detach)
-  CHECK(sim::payload_at(p, 45.0) == 1.5);
-  CHECK(sim::payload_at(p, 52.0) == 1.0);
-  CHECK(sim::payload_at(p, 0.0) == 2.0);
-  CHECK(sim::event_times(p, 55.0) == std::vector<double>{5, 30, 40, 52});  // 0 and 60 are outside (0, 55)
+  const std::vector<model::PayloadEvent> p{{30, 52, 0.5}, {40, 60, 1.0}, {0, 5, 2.0}};
+  CHECK(model::payload_at(p, 29.999) == 0.0);
+  CHECK(model::payload_at(p, 30.0) == 0.5);  // present on [attach, detach)
+  CHECK(model::payload_at(p, 45.0) == 1.5);
+  CHECK(model::payload_at(p, 52.0) == 1.0);
+  CHECK(model::payload_at(p, 0.0) == 2.0);
+  CHECK(model::event_times(p, 55.0) == std::vector<double>{5, 30, 40, 52});  // 0 and 60 are outside (0, 55)
 }
 
 TEST_CASE("dopri5 conserves a free swing's energy, exactly across a payload event", "[sim]") {
-  TwoLinkArm arm(test::conservative());
-  sim::Problem<2> problem = wide_problem(V2(0.3, 1.0));
-  problem.payloads = {{1.2345, 10.0, 0.8}};  // attached mid-swing, at no log time
-  sim::SimulationOptions opt;
-  opt.duration = 3.0;
-  const ConstantTorque zero(V2::Zero());
-  Recorder rec;
-  const auto result = sim::simulate(arm, problem, zero, opt, rec);
-  REQUIRE(result.outcome == sim::Outcome::ok);
-  REQUIRE(rec.samples.size() == 3001);
-  // Energy is conserved on each side of the event, but its value jumps there
-  // (the tip gains mass at unchanged velocity). A step straddling the event
-  // would mix the two plants and drift. rtol 1e-7 over ~1e4 steps: ≈ 1e-6 J.
-  const TwoLinkArm before(test::conservative(), 0.0), after(test::conservative(), 0.8);
-  const auto energy = [](const TwoLinkArm& a, const sim::Sample<2>& s) {
-    return a.kinetic_energy(s.x.q, s.x.qd) + a.potential_energy(s.x.q);
+  // Every path of the simulator: n = 2 and 3 fixed-size, n = 4 sized at run time.
+  const std::vector<std::pair<std::string, std::shared_ptr<const model::Plant>>> plants{
+      {"two_link", std::make_shared<TwoLinkArm>(frictionless())},
+      {"three_link", std::make_shared<model::ThreeLinkArm>(model::ThreeLinkParameters{
+                         {1.0, 1.0, 0.5}, {1.0, 0.8, 0.4}, {0.5, 0.4, 0.2}, 0.05, 9.81, {0.0, 0.0, 0.0}})},
+      {"planar_chain n=4", std::make_shared<test::PlanarChain>(std::vector<double>{1.0, 0.8, 0.6, 0.4},
+                                                                 std::vector<double>{0.6, 0.5, 0.4, 0.3},
+                                                                 std::vector<double>{0.3, 0.25, 0.2, 0.15}, 0.03, 9.81,
+                                                                 std::vector<double>{0.0, 0.0, 0.0, 0.0})},
   };
-  const double e_before = energy(before, rec.samples.front()), e_after = energy(after, rec.samples[1300]);
-  for (const auto& s : rec.samples) {
-    if (s.t < 1.2345) CHECK(energy(before, s) == Approx(e_before).margin(1e-5));
-    if (s.t > 1.2345) CHECK(energy(after, s) == Approx(e_after).margin(1e-5));
+  for (const auto& [name, plant] : plants) {
+    DYNAMIC_SECTION(name) {
+      const int n = plant->dofs();
+      Vector q0 = Vector::LinSpaced(n, 0.3, 1.0);
+      sim::Problem problem = wide_problem(q0);
+      problem.payloads = {{1.2345, 10.0, 0.8}};  // attached mid-swing, at no log time
+      sim::SimulationOptions opt;
+      opt.duration = 3.0;
+      const ConstantTorque zero(Vector::Zero(n));
+      Recorder rec;
+      const auto result = sim::simulate(*plant, zero, problem, opt, rec);
+      REQUIRE(result.outcome == sim::Outcome::ok);
+      REQUIRE(rec.samples.size() == 3001);
+      // Energy is conserved on each side of the event, but its value jumps
+      // there (the tip gains mass at unchanged velocity). A step straddling
+      // the event would mix the two plants and drift. rtol 1e-7 over ~1e4
+      // steps: ≈ 1e-6 J.
+      const auto energy = [&](double payload, const sim::Sample& s) {
+        return plant->kinetic_energy(s.q, s.qd, payload) + plant->potential_energy(s.q, payload);
+      };
+      const double e_before = energy(0.0, rec.samples.front()), e_after = energy(0.8, rec.samples[1300]);
+      for (const auto& s : rec.samples) {
+        if (s.t < 1.2345) CHECK(energy(0.0, s) == Approx(e_before).margin(1e-5));
+        if (s.t > 1.2345) CHECK(energy(0.8, s) == Approx(e_after).margin(1e-5));
+      }
+      CHECK(std::abs(e_after - e_before) > 0.1);  // the event really changed the plant
+    }
   }
-  CHECK(std::abs(e_after - e_before) > 0.1);  // the event really changed the plant
-  CHECK(arm.payload() == 0.8);
 }
 
 TEST_CASE("dopri5 and rk4 agree on a smooth closed loop", "[sim]") {
@@ -113,9 +171,9 @@ TEST_CASE("dopri5 and rk4 agree on a smooth closed loop", "[sim]") {
                                    {"simulation.duration=40", "metrics.window=[20,40]"});
   for (const char* name : {"computed_torque", "pd_gravity", "ablf"}) {
     const auto spec = study::select_controllers(s, {name}).front();
-    s.simulation.integrator = sim::Integrator::dopri5;
+    s.simulation.integrator = "dopri5";
     const auto a = study::run_controller(s, spec);
-    s.simulation.integrator = sim::Integrator::rk4;
+    s.simulation.integrator = "rk4";
     const auto b = study::run_controller(s, spec);
     REQUIRE(a.result.outcome == sim::Outcome::ok);
     REQUIRE(b.result.outcome == sim::Outcome::ok);
@@ -123,23 +181,24 @@ TEST_CASE("dopri5 and rk4 agree on a smooth closed loop", "[sim]") {
     // relative is far tighter than any modelling slip, looser than either's
     // own error (dopri5 rtol 1e-7; rk4 at 1e-4 s, error ≈ 1e-10).
     for (int j = 0; j < 2; ++j) {
-      CHECK(a.metrics.rms_e[j] == Approx(b.metrics.rms_e[j]).epsilon(1e-4));
-      CHECK(a.metrics.peak_ed[j] == Approx(b.metrics.peak_ed[j]).epsilon(1e-4));
+      CHECK(a.metrics[metrics::rms_e][j] == Approx(b.metrics[metrics::rms_e][j]).epsilon(1e-4));
+      CHECK(a.metrics[metrics::peak_ed][j] == Approx(b.metrics[metrics::peak_ed][j]).epsilon(1e-4));
     }
   }
 }
 
 TEST_CASE("a barrier law pushed out of its domain is 'violated' with partial metrics", "[sim]") {
-  for (const auto integrator : {sim::Integrator::dopri5, sim::Integrator::rk4, sim::Integrator::sampled}) {
+  for (const auto& [integrator, control] : modes()) {
     auto s = scenario::load_scenario(scenario_path("pick_place.yaml"),
-                                     {"plant.disturbance.amplitude=[400,400]", "simulation.duration=30", "metrics.window=[20,30]"});
+                                     {"disturbance.amplitude=[400,400]", "simulation.duration=30", "metrics.window=[20,30]"});
     s.simulation.integrator = integrator;
+    s.simulation.control = control;
     const auto run = study::run_controller(s, study::select_controllers(s, {"ablf"}).front());
     CHECK(run.result.outcome == sim::Outcome::violated);
     CHECK(run.result.t_fail > 0.0);
     CHECK(run.result.t_fail < 30.0);
     CHECK(run.metrics.run_samples > 0);
-    CHECK(run.metrics.max_bound_ratio.allFinite());
+    CHECK(run.metrics[metrics::max_bound_ratio].allFinite());
   }
 }
 
@@ -154,13 +213,14 @@ TEST_CASE("proposed as a 1 kHz digital controller leaves its domain within 5 ms"
 
 TEST_CASE("non-finite torque is 'diverged', never a crash", "[sim]") {
   const ConstantTorque nan_law(V2(std::nan(""), 0.0));
-  for (const auto integrator : {sim::Integrator::dopri5, sim::Integrator::rk4, sim::Integrator::sampled}) {
-    TwoLinkArm arm;
+  for (const auto& [integrator, control] : modes()) {
+    const TwoLinkArm arm;
     sim::SimulationOptions opt;
     opt.duration = 1.0;
     opt.integrator = integrator;
+    opt.control = control;
     Recorder rec;
-    const auto r = sim::simulate(arm, wide_problem(V2(0.1, 0.2)), nan_law, opt, rec);
+    const auto r = sim::simulate(arm, nan_law, wide_problem(V2(0.1, 0.2)), opt, rec);
     CHECK(r.outcome == sim::Outcome::diverged);
     CHECK(r.t_fail == 0.0);
   }
@@ -170,10 +230,8 @@ TEST_CASE("every controller keeps its adaptive state bounded on the nominal plan
   auto s = scenario::load_scenario(scenario_path("pick_place.yaml"), {"simulation.duration=35", "metrics.window=[20,35]"});
   for (const auto& spec : s.controllers) {
     DYNAMIC_SECTION(spec.name) {
-      TwoLinkArm arm(s.plant);
-      const auto c = control::make_controller(spec.type, spec.gains, arm);
       Recorder rec;
-      const auto r = sim::simulate(arm, s.problem, *c, s.simulation, rec);
+      const auto r = sim::simulate(*s.plant, *spec.law, s.problem, s.simulation, rec);
       CHECK(r.outcome == sim::Outcome::ok);
       double largest = 0.0;
       for (const auto& smp : rec.samples) largest = std::max(largest, smp.z.size() ? smp.z.cwiseAbs().maxCoeff() : 0.0);
@@ -194,31 +252,34 @@ TEST_CASE("results do not depend on the number of threads", "[sim][study]") {
   for (std::size_t i = 0; i < a.size(); ++i) {
     CHECK(a[i].name == b[i].name);
     CHECK(a[i].result.accepted_steps == b[i].result.accepted_steps);
-    CHECK(a[i].metrics.rms_e == b[i].metrics.rms_e);  // bit for bit
-    CHECK(a[i].metrics.tv_tau == b[i].metrics.tv_tau);
+    CHECK(a[i].metrics[metrics::rms_e] == b[i].metrics[metrics::rms_e]);  // bit for bit
+    CHECK(a[i].metrics[metrics::tv_tau] == b[i].metrics[metrics::tv_tau]);
   }
 }
 
 TEST_CASE("metrics on a synthetic signal", "[metrics]") {
-  metrics::MetricsAccumulator<2> acc(1.0, 3.0);
+  metrics::MetricsAccumulator acc(2, 1.0, 3.0);
+  sim::Sample s(2, 0);
+  s.q_ref.setZero();
+  s.qd.setZero();
+  s.qd_ref.setZero();
   for (int k = 0; k <= 400; ++k) {
-    sim::Sample<2> s;
     s.t = k * 0.01;  // 0..4 s; the window [1, 3] holds k = 100..300: 201 samples
-    s.x.q = V2(0.02, (k % 2 ? 0.03 : -0.03));
-    s.bound.b = V2(0.04, 0.03);
+    s.q = V2(0.02, (k % 2 ? 0.03 : -0.03));
+    s.b = V2(0.04, 0.03);
     s.tau = V2(k % 2 ? 1.0 : -1.0, 2.0);
     acc.on_sample(s);
   }
   const auto m = acc.result();
   CHECK(m.window_samples == 201);
-  CHECK(m.rms_e[0] == Approx(0.02));
-  CHECK(m.rms_e[1] == Approx(0.03));
-  CHECK(m.peak_e[1] == Approx(0.03));
-  CHECK(m.tv_tau[0] == Approx(2.0 * 200));  // ±1 alternating: 200 jumps of 2 inside the window
-  CHECK(m.tv_tau[1] == 0.0);
-  CHECK(m.rms_tau[1] == Approx(2.0));
-  CHECK(m.max_bound_ratio[0] == Approx(0.5));
-  CHECK(m.max_bound_ratio[1] == Approx(1.0));
-  CHECK(m.outside_share[1] == Approx(1.0));  // |e2| = b2 counts as outside
-  CHECK(m.outside_share[0] == 0.0);
+  CHECK(m[metrics::rms_e][0] == Approx(0.02));
+  CHECK(m[metrics::rms_e][1] == Approx(0.03));
+  CHECK(m[metrics::peak_e][1] == Approx(0.03));
+  CHECK(m[metrics::tv_tau][0] == Approx(2.0 * 200));  // ±1 alternating: 200 jumps of 2 inside the window
+  CHECK(m[metrics::tv_tau][1] == 0.0);
+  CHECK(m[metrics::rms_tau][1] == Approx(2.0));
+  CHECK(m[metrics::max_bound_ratio][0] == Approx(0.5));
+  CHECK(m[metrics::max_bound_ratio][1] == Approx(1.0));
+  CHECK(m[metrics::outside_share][1] == Approx(1.0));  // |e2| = b2 counts as outside
+  CHECK(m[metrics::outside_share][0] == 0.0);
 }

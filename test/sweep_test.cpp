@@ -21,7 +21,7 @@ scenario::SweepPlan small_plan(const std::vector<std::string>& sets = {}) {
 TEST_CASE("a run's draws depend on (seed, run) only", "[sweep]") {
   const auto a = small_plan(), b = small_plan();
   REQUIRE(a.draws().size() == 4);  // payloads.0.mass, amplitude.0, amplitude.1, initial.q_deg.1
-  CHECK(a.draws()[1].path == "plant.disturbance.amplitude.0");
+  CHECK(a.draws()[1].path == "disturbance.amplitude.0");
   for (long i : {0L, 1L, 6L, 1000000L}) CHECK(a.drawn_values(i) == b.drawn_values(i));  // separately parsed plans
   CHECK(a.drawn_values(3) == a.drawn_values(3));  // no hidden generator state
   CHECK(a.drawn_values(0) != a.drawn_values(1));

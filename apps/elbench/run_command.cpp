@@ -3,7 +3,8 @@
 #include <iostream>
 
 #include "cli_support.hpp"
-#include "elbench/control/factory.hpp"
+#include "elbench/control/controller_types.hpp"
+#include "elbench/sim/scheme.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/table.hpp"
 #include "elbench/scenario/load_scenario.hpp"
@@ -29,8 +30,9 @@ int run_command(const std::vector<std::string>& args) {
   hidden.add_options()("scenario", po::value<std::string>());
   const po::variables_map vm = parse_command(args, opts, hidden, "scenario", 1);
   if (vm.count("help")) {
-    std::cout << kUsage << "\n" << opts << "\ncontroller types: " << control::controller_type_list<model::TwoLinkArm>()
-              << "\n";
+    std::cout << kUsage << "\n" << opts << "\ncontroller types: " << control::controller_types().names()
+              << "\nplant models: " << model::plant_types().names()
+              << "\nintegrators: " << sim::scheme_types().names() << "\n";
     return 0;
   }
   if (!vm.count("scenario")) throw UsageError("run needs a SCENARIO.yaml");

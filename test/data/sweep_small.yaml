@@ -1,6 +1,6 @@
 # A sweep small enough for CI: 2 s runs, three fast controllers, 7 runs × 2 grid points.
 name: sweep_small
-plant: {disturbance: {amplitude: [2, 2], angular_frequency: 0.1}}
+disturbance: {amplitude: [2, 2], angular_frequency: 0.1}
 initial: {q_deg: [0, 0]}
 reference:
   start_deg: [0, 0]
@@ -18,7 +18,7 @@ sweep:
   seed: 5
   draws:
     payloads.*.mass: {uniform: [0.25, 3.0]}
-    plant.disturbance.amplitude.*: {normal: [2, 1]}
+    disturbance.amplitude.*: {normal: [2, 1]}
     initial.q_deg.1: {choice: [0, 10, 45]}     # 45° > rho0 40°: an invalid draw, recorded as such
   grid:
     simulation.integrator: [dopri5, rk4]

@@ -1,42 +1,44 @@
-// Reference baseline (not in the paper): computed torque with the true model.
+// Reference baseline (not in the paper): computed torque with its own model.
 #pragma once
 
-#include "elbench/control/controller.hpp"
-#include "elbench/control/gains.hpp"
+#include "elbench/control/pd_gravity.hpp"
 
 namespace elbench::control {
 
-/// τ = M(q)(q̈_d − Kd ė − Kp e) + C(q, q̇) q̇ + G(q) + F(q̇), with the live
-/// plant, current payload included: it knows everything but d(t), the
-/// oracle a model-free controller is measured against.
-template <class Plant>
-class ComputedTorque final : public Controller<Plant::dofs> {
-  static constexpr int N = Plant::dofs;
-
+/// τ = M̂(q)(q̈_d − Kd ė − Kp e) + Ĉ(q, q̇) q̇ + Ĝ(q) + F̂(q̇) by its model's
+/// inverse dynamics. Told the true payload (the default), it knows
+/// everything but d(t): the oracle a model-free controller is measured against.
+template <int N>
+class ComputedTorque final : public Controller {
  public:
-  /// `plant` must outlive the controller; its payload is read at every call.
-  ComputedTorque(GainReader& g, const Plant& plant)
-      : kp_(g.per_joint<N>("Kp", 100.0, Rule::positive)),
-        kd_(g.per_joint<N>("Kd", 20.0, Rule::positive)),
-        plant_(plant) {}
+  ComputedTorque(const PdGains& g, const ControllerContext& ctx)
+      : kp_(g.kp), kd_(g.kd), model_(ctx.model), payload_(ctx.payload) {}
 
   std::string type() const override { return "computed_torque"; }
+  int dofs() const override { return model_->dofs(); }
   int adaptive_size() const override { return 0; }
-  AdaptiveState z0() const override { return AdaptiveState(0); }
+  Vector z0() const override { return Vector(0); }
 
-  ControlStatus evaluate(const ControlInput<N>& in, const AdaptiveState&, ControlOutput<N>& out) const override {
-    const TrackingError<N> err(in);
-    const Vec<N>& q = in.x.q;
-    const Vec<N>& qd = in.x.qd;
-    const Vec<N> v = in.ref.qdd - (kd_.array() * err.ed.array()).matrix() - (kp_.array() * err.e.array()).matrix();
-    out.tau = plant_.mass_matrix(q) * v + plant_.coriolis(q, qd) * qd + plant_.gravity(q) + plant_.friction(qd);
-    out.z_rate.resize(0);
+  ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
+    const Vec<N> v = sized<N>(in.qdd_ref) -
+                     (kd_.array() * (sized<N>(in.qd) - sized<N>(in.qd_ref)).array()).matrix() -
+                     (kp_.array() * (sized<N>(in.q) - sized<N>(in.q_ref)).array()).matrix();
+    model_->inverse_dynamics(in.q, in.qd, v, payload_.at(in.t), tau);
     return ControlStatus::ok;
   }
 
  private:
   Vec<N> kp_, kd_;
-  const Plant& plant_;
+  std::shared_ptr<const model::Plant> model_;
+  PayloadKnowledge payload_;
 };
+
+/// The registry entry "computed_torque" (by default told the true payload).
+inline ControllerType computed_torque_type() {
+  return {"computed_torque", "reference: computed torque by its model's inverse dynamics", true, "true",
+          [](ParameterReader& g, const ControllerContext& ctx) {
+            return make_sized<ComputedTorque>(PdGains(g, ctx.dofs), ctx);
+          }};
+}
 
 }  // namespace elbench::control

@@ -7,31 +7,22 @@
 
 namespace elbench::control {
 
-/// b(t) and ḃ(t) at one instant, per joint (rad, rad/s).
-template <int N>
-struct BoundPoint {
-  Vec<N> b = Vec<N>::Ones();
-  Vec<N> bd = Vec<N>::Zero();
-};
-
-/// b_i(t) = (ρ0_i − ρss_i) exp(−ω_i t) + ρss_i (paper eq. 2).
-template <int N>
+/// b_i(t) = (ρ0_i − ρss_i) exp(−ω_i t) + ρss_i (paper eq. 2), dim n each.
 struct ErrorBound {
-  Vec<N> rho0;    ///< initial bound ρ0 (rad), > 0
-  Vec<N> rho_ss;  ///< steady-state bound ρss (rad), 0 < ρss ≤ ρ0
-  Vec<N> omega;   ///< convergence rate ω (1/s), ≥ 0
+  Vector rho0;    ///< initial bound ρ0 (rad), > 0
+  Vector rho_ss;  ///< steady-state bound ρss (rad), 0 < ρss ≤ ρ0
+  Vector omega;   ///< convergence rate ω (1/s), ≥ 0
 
-  BoundPoint<N> at(double t) const {
-    BoundPoint<N> p;
+  /// Writes b(t) and ḃ(t) (rad, rad/s).
+  void at(double t, VecRef b, VecRef bd) const {
     double decay = 1.0;
-    for (int i = 0; i < N; ++i) {
+    for (Eigen::Index i = 0; i < rho0.size(); ++i) {
       // Joints usually share ω: reuse the exponential (called in every stage).
       if (i == 0 || omega[i] != omega[i - 1]) decay = std::exp(-omega[i] * t);
       const double decaying = (rho0[i] - rho_ss[i]) * decay;
-      p.b[i] = decaying + rho_ss[i];
-      p.bd[i] = -omega[i] * decaying;
+      b[i] = decaying + rho_ss[i];
+      bd[i] = -omega[i] * decaying;
     }
-    return p;
   }
 };
 

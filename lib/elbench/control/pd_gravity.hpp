@@ -1,40 +1,50 @@
 // Reference baseline (not in the paper): PD plus gravity compensation.
 #pragma once
 
-#include "elbench/control/controller.hpp"
-#include "elbench/control/gains.hpp"
+#include "elbench/control/controller_types.hpp"
 
 namespace elbench::control {
 
-/// τ = −Kp e − Kd ė + G₀(q), G₀ the gravity of the payload-free arm: a
-/// classical model-based baseline that knows the arm but not the payload.
-template <class Plant>
-class PdGravity final : public Controller<Plant::dofs> {
-  static constexpr int N = Plant::dofs;
+/// Gains, validated once: Kp, Kd per joint (> 0). Shared by the two
+/// model-based references.
+struct PdGains {
+  PdGains(ParameterReader& g, int n);
+  Vector kp, kd;
+};
 
+/// τ = −Kp e − Kd ė + Ĝ(q), Ĝ the gravity of its own model with the payload
+/// it is told of (by default none): a classical baseline that knows the arm.
+template <int N>
+class PdGravity final : public Controller {
  public:
-  PdGravity(GainReader& g, const Plant& plant)
-      : kp_(g.per_joint<N>("Kp", 100.0, Rule::positive)),
-        kd_(g.per_joint<N>("Kd", 20.0, Rule::positive)),
-        unloaded_(plant) {
-    unloaded_.set_payload(0.0);
-  }
+  PdGravity(const PdGains& g, const ControllerContext& ctx)
+      : kp_(g.kp), kd_(g.kd), model_(ctx.model), payload_(ctx.payload) {}
 
   std::string type() const override { return "pd_gravity"; }
+  int dofs() const override { return model_->dofs(); }
   int adaptive_size() const override { return 0; }
-  AdaptiveState z0() const override { return AdaptiveState(0); }
+  Vector z0() const override { return Vector(0); }
 
-  ControlStatus evaluate(const ControlInput<N>& in, const AdaptiveState&, ControlOutput<N>& out) const override {
-    const TrackingError<N> err(in);
-    out.tau = -(kp_.array() * err.e.array()).matrix() - (kd_.array() * err.ed.array()).matrix() +
-              unloaded_.gravity(in.x.q);
-    out.z_rate.resize(0);
+  ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
+    model_->gravity(in.q, payload_.at(in.t), tau);
+    sized<N>(tau) -= (kp_.array() * (sized<N>(in.q) - sized<N>(in.q_ref)).array() +
+            kd_.array() * (sized<N>(in.qd) - sized<N>(in.qd_ref)).array()).matrix();
     return ControlStatus::ok;
   }
 
  private:
   Vec<N> kp_, kd_;
-  Plant unloaded_;  // its own copy, payload fixed at zero
+  std::shared_ptr<const model::Plant> model_;
+  PayloadKnowledge payload_;
 };
+
+inline PdGains::PdGains(ParameterReader& g, int n)
+    : kp(g.per_joint("Kp", n, 100.0, Rule::positive)), kd(g.per_joint("Kd", n, 20.0, Rule::positive)) {}
+
+/// The registry entry "pd_gravity" (by default its model knows no payload).
+inline ControllerType pd_gravity_type() {
+  return {"pd_gravity", "reference: PD plus its model's gravity", true, "none",
+          [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<PdGravity>(PdGains(g, ctx.dofs), ctx); }};
+}
 
 }  // namespace elbench::control

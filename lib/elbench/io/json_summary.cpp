@@ -11,11 +11,14 @@ namespace elbench::io {
 namespace {
 
 using Json = nlohmann::ordered_json;
-constexpr double kDeg = 180.0 / M_PI;
 
-Json pair(const Vec<2>& v, double scale, bool present) {
-  if (!present) return nullptr;
-  return Json::array({v[0] * scale, v[1] * scale});
+/// A per-joint metric in the file's unit, null when it has no samples.
+Json joints(const metrics::TrackingMetrics& m, metrics::Metric id) {
+  if (!m.available(id)) return nullptr;
+  Json out = Json::array();
+  const double scale = metrics::file_scale(metrics::kMetrics[id].unit);
+  for (const double v : m[id]) out.push_back(v * scale);
+  return out;
 }
 
 }  // namespace
@@ -37,15 +40,10 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
                          const Provenance& provenance) {
   Json controllers = Json::array();
   for (const auto& r : runs) {
-    const auto& m = r.metrics;
-    const bool win = m.window_samples > 0, all = m.run_samples > 0;
-    Json metrics = {
-        {"rms_e_deg", pair(m.rms_e, kDeg, win)},       {"rms_ed_deg", pair(m.rms_ed, kDeg, win)},
-        {"peak_e_deg", pair(m.peak_e, kDeg, win)},     {"peak_ed_deg", pair(m.peak_ed, kDeg, win)},
-        {"max_bound_ratio", pair(m.max_bound_ratio, 1, all)}, {"outside_share", pair(m.outside_share, 1, all)},
-        {"rms_tau", pair(m.rms_tau, 1, win)},          {"peak_tau", pair(m.peak_tau, 1, win)},
-        {"tv_tau", pair(m.tv_tau, 1, win)},
-    };
+    Json metrics = Json::object();
+    for (int id = 0; id < metrics::kMetricCount; ++id) {
+      metrics[metrics::kMetrics[id].json_key] = joints(r.metrics, static_cast<metrics::Metric>(id));
+    }
     controllers.push_back({
         {"name", r.name},
         {"type", r.type},
@@ -60,11 +58,13 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
     });
   }
   Json improvement = Json::array();
-  for (const auto& v : study::improvement_pct(runs)) improvement.push_back(v ? Json(*v) : Json(nullptr));
+  for (const auto& v : study::improvement_pct(runs, s.dofs())) improvement.push_back(v ? Json(*v) : Json(nullptr));
   Json payloads = Json::array();
   for (const auto& p : s.problem.payloads) payloads.push_back({{"attach", p.attach}, {"detach", p.detach}, {"mass", p.mass}});
   const Json doc = {
       {"scenario", s.name},
+      {"plant", s.plant_label},
+      {"joints", s.plant->joint_names()},
       {"window_s", {s.window_start, s.window_end}},
       {"duration_s", s.simulation.duration},
       {"payloads", payloads},

@@ -5,19 +5,44 @@
 
 namespace elbench {
 
-/// Joint-space vector of N entries (rad, rad/s, N·m, … as the name says).
+/// Joint-space vector, sized at run time (rad, rad/s, N·m, … as the name says).
+using Vector = Eigen::VectorXd;
+/// Joint-space matrix, sized at run time.
+using Matrix = Eigen::MatrixXd;
+
+/// A read-only view of a contiguous joint-space vector: binds to a Vector, a
+/// fixed-size Vec<N>, a Map or a segment, never copies. Unlike
+/// Eigen::Ref<const VectorXd>, which carries a hidden VectorXd for the copy
+/// case (built and freed on every call, measured at ~2 ns a view in the
+/// control-law benchmarks), it holds a pointer and a size only; an
+/// expression without storage (a − b) must be evaluated first.
+class ConstVecRef : public Eigen::Map<const Eigen::VectorXd> {
+ public:
+  template <class Derived>
+  ConstVecRef(const Eigen::DenseBase<Derived>& v)  // NOLINT: implicit, like Eigen::Ref
+      : Eigen::Map<const Eigen::VectorXd>(v.derived().data(), v.size()) {
+    static_assert(Derived::InnerStrideAtCompileTime == 1, "ConstVecRef views contiguous vectors only");
+    static_assert(Derived::IsVectorAtCompileTime, "ConstVecRef views vectors only");
+  }
+};
+/// A writable view of a joint-space vector of the right size.
+using VecRef = Eigen::Ref<Eigen::VectorXd>;
+/// A writable view of a joint-space matrix of the right size.
+using MatRef = Eigen::Ref<Eigen::MatrixXd>;
+
+/// Fixed-size vector of N entries, the fast path inside plants, laws and the
+/// simulator for small joint counts (N = Eigen::Dynamic: any count).
 template <int N>
 using Vec = Eigen::Matrix<double, N, 1>;
 
-/// N×N joint-space matrix.
+/// Fixed-size N×N matrix.
 template <int N>
 using Mat = Eigen::Matrix<double, N, N>;
 
-/// Measured joint state: angles q (rad) and velocities qd (rad/s), dim N each.
-template <int N>
+/// Measured joint state: angles q (rad) and velocities qd (rad/s), dim n each.
 struct JointState {
-  Vec<N> q = Vec<N>::Zero();
-  Vec<N> qd = Vec<N>::Zero();
+  Vector q;
+  Vector qd;
 };
 
 }  // namespace elbench

@@ -20,6 +20,12 @@ class ParameterError : public std::invalid_argument {
   std::string key_;
 };
 
+/// A key no reader asked for (a misspelling): reported at the key itself.
+class UnknownKeyError : public ParameterError {
+ public:
+  using ParameterError::ParameterError;
+};
+
 /// A number as messages show it (the stream's default, shortest form).
 inline std::string describe(double v) {
   std::ostringstream os;

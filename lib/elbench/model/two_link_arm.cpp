@@ -1,7 +1,6 @@
 #include "elbench/model/two_link_arm.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "elbench/model/parameter_error.hpp"
 
@@ -12,7 +11,7 @@ void require(bool ok, const std::string& key, const std::string& rule, double va
   if (!ok) throw ParameterError(key, "must be " + rule + ", got " + describe(value));
 }
 
-void require_finite(const std::string& key, double v) { require(std::isfinite(v), key, "finite", v); }
+std::array<double, 2> pair(const std::vector<double>& v) { return {v[0], v[1]}; }
 
 }  // namespace
 
@@ -25,23 +24,29 @@ void validate(const TwoLinkParameters& p) {
             "within the link [0, " + describe(p.length[i]) + "] m", p.com[i]);
     require(std::isfinite(p.viscous_friction[i]) && p.viscous_friction[i] >= 0, "viscous_friction" + idx,
             ">= 0", p.viscous_friction[i]);
-    require_finite("disturbance.amplitude" + idx, p.disturbance_amplitude[i]);
   }
   require(std::isfinite(p.radius) && p.radius >= 0, "radius", ">= 0", p.radius);
   require(std::isfinite(p.gravity) && p.gravity >= 0, "gravity", ">= 0", p.gravity);
-  require(std::isfinite(p.disturbance_frequency) && p.disturbance_frequency >= 0,
-          "disturbance.angular_frequency", ">= 0", p.disturbance_frequency);
 }
 
-TwoLinkArm::TwoLinkArm(const TwoLinkParameters& p, double payload_kg) : p_(p) {
+TwoLinkArm::TwoLinkArm(const TwoLinkParameters& p) : Plant({"shoulder", "elbow"}), p_(p) {
   validate(p_);
-  set_payload(payload_kg);
-}
-
-void TwoLinkArm::set_payload(double payload_kg) {
-  require(std::isfinite(payload_kg) && payload_kg >= 0, "payload", ">= 0 kg", payload_kg);
-  payload_ = payload_kg;
-  cache();
+  const auto& [m1, m2] = p_.mass;
+  const auto& [l1, l2] = p_.length;
+  const auto& [r1, r2] = p_.com;
+  const bool printed = p_.variant == Variant::as_printed;
+  const double g = p_.gravity;
+  // Unloaded: a = m2 r2. Per kilogram of payload: a gains l2, M22 gains l2²,
+  // M11 gains l1² + l2² (link 1 carries the payload's mass at l1).
+  unloaded_.m22 = link_inertia(1) + m2 * r2 * r2;
+  unloaded_.m11 = link_inertia(0) + m1 * r1 * r1 + m2 * l1 * l1 + unloaded_.m22;
+  unloaded_.l1_a = l1 * m2 * r2;
+  unloaded_.g_a = g * m2 * r2;
+  // Printed G1 link-1 part is m1 g cos θ1 (no r1): a typo, kept for fidelity.
+  unloaded_.g_link1 = g * ((printed ? m1 : m1 * r1) + m2 * l1);
+  per_kg_ = {l1 * l1 + l2 * l2, l2 * l2, l1 * l2, g * l1, g * l2};
+  friction_ = p_.viscous_friction;
+  c21_sign_ = printed ? 1.0 : -1.0;
 }
 
 double TwoLinkArm::link_inertia(int i) const {
@@ -49,20 +54,22 @@ double TwoLinkArm::link_inertia(int i) const {
   return p_.variant == Variant::consistent ? solid_cylinder / 12.0 : solid_cylinder;
 }
 
-void TwoLinkArm::cache() {
-  const auto& [m1, m2] = p_.mass;
-  const auto& [l1, l2] = p_.length;
-  const auto& [r1, r2] = p_.com;
-  const double mp = payload_;
-  const double a = m2 * r2 + mp * l2;
-  m22_ = link_inertia(1) + m2 * r2 * r2 + mp * l2 * l2;
-  m11_const_ = link_inertia(0) + m1 * r1 * r1 + (m2 + mp) * l1 * l1 + m22_;
-  l1_a_ = l1 * a;
-  g_a_ = p_.gravity * a;
-  const bool printed = p_.variant == Variant::as_printed;
-  // Printed G1 link-1 part is m1 g cos θ1 (no r1): a typo, kept for fidelity.
-  g_link1_ = p_.gravity * ((printed ? m1 : m1 * r1) + (m2 + mp) * l1);
-  c21_sign_ = printed ? 1.0 : -1.0;
+PlantType two_link_arm_type() {
+  return {"two_link", "the seed paper's planar 2-link arm, closed form (variant: consistent | as_printed)",
+          [](ParameterReader& r) -> std::shared_ptr<const Plant> {
+            TwoLinkParameters p;
+            p.variant = r.choice("variant", "consistent", {"consistent", "as_printed"}, "variant") == "as_printed"
+                            ? Variant::as_printed
+                            : Variant::consistent;
+            // Validation (> 0, within the link) is validate()'s, with its keys.
+            p.mass = pair(r.list("mass", {p.mass[0], p.mass[1]}, Rule::finite));
+            p.length = pair(r.list("length", {p.length[0], p.length[1]}, Rule::finite));
+            p.com = pair(r.list("com", {p.com[0], p.com[1]}, Rule::finite));
+            p.radius = r.scalar("radius", p.radius, Rule::finite);
+            p.gravity = r.scalar("gravity", p.gravity, Rule::finite);
+            p.viscous_friction = pair(r.list("viscous_friction", {0.1, 0.1}, Rule::finite));
+            return std::make_shared<TwoLinkArm>(p);
+          }};
 }
 
 }  // namespace elbench::model

@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "elbench/model/joint_types.hpp"
+#include "elbench/model/plant.hpp"
 
 namespace elbench::model {
 
@@ -24,109 +24,114 @@ struct TwoLinkParameters {
   double radius = 0.05;                              ///< r, link cylinder radius (m)
   double gravity = 9.81;                             ///< g (m/s²), acting along −y
   std::array<double, 2> viscous_friction{0.1, 0.1};  ///< γ_i (N·m·s/rad)
-  std::array<double, 2> disturbance_amplitude{2.0, 2.0};  ///< A_i (N·m)
-  double disturbance_frequency = 0.1;  ///< w (rad/s): d = [A1 sin(w t), A2 cos(w t)]
 };
 
 /// Throws ParameterError naming the first parameter that breaks its rule.
 void validate(const TwoLinkParameters& p);
 
-/// The arm: validated parameters plus the tip payload mass, the one thing
-/// that changes during a run (payload events). Every dynamics function is
-/// pure given those; derived coefficients are cached when either changes.
-class TwoLinkArm {
+/// The arm in closed form. Every coefficient of M and G is affine in the
+/// tip payload m_p, so both parts are computed once and each evaluation
+/// combines them: the payload is an argument, not state.
+class TwoLinkArm final : public Plant {
  public:
-  static constexpr int dofs = 2;
   using V = Vec<2>;
-  using M = Mat<2>;
 
-  /// Validates `p` (throws ParameterError) and attaches `payload_kg` ≥ 0.
-  explicit TwoLinkArm(const TwoLinkParameters& p = {}, double payload_kg = 0.0);
+  /// Validates `p` (throws ParameterError).
+  explicit TwoLinkArm(const TwoLinkParameters& p = {});
 
-  const TwoLinkParameters& parameters() const { return p_; }
-  /// Total tip point mass m_p (kg); several payloads add up.
-  double payload() const { return payload_; }
-  /// Attach a new total tip mass (kg, ≥ 0; throws ParameterError otherwise).
-  void set_payload(double payload_kg);
+  std::string type() const override { return "two_link"; }
 
   /// Inertia I_i of link i about its centre of mass (kg·m²), per variant.
   double link_inertia(int i) const;
 
-  /// M(q), 2×2 (kg·m²).
-  M mass_matrix(const V& q) const {
+  void mass_matrix(ConstVecRef q, double payload, MatRef m) const override {
+    const Coefficients k = at(payload);
     const double c2 = std::cos(q[1]);
-    M m;
-    m(0, 0) = m11_const_ + 2.0 * l1_a_ * c2;
-    m(0, 1) = m(1, 0) = m22_ + l1_a_ * c2;
-    m(1, 1) = m22_;
-    return m;
+    m(0, 0) = k.m11 + 2.0 * k.l1_a * c2;
+    m(0, 1) = m(1, 0) = k.m22 + k.l1_a * c2;
+    m(1, 1) = k.m22;
   }
 
-  /// C(q, q̇) with the Christoffel factorisation of the spec (N·m·s/rad).
-  M coriolis(const V& q, const V& qd) const {
-    const double h = -l1_a_ * std::sin(q[1]);
-    M c;
+  void coriolis_matrix(ConstVecRef q, ConstVecRef qd, double payload, MatRef c) const override {
+    const double h = -at(payload).l1_a * std::sin(q[1]);
     c(0, 0) = h * qd[1];
     c(0, 1) = h * (qd[0] + qd[1]);
     c(1, 0) = c21_sign_ * h * qd[0];
     c(1, 1) = 0.0;
-    return c;
   }
 
-  /// G(q) (N·m).
-  V gravity(const V& q) const {
+  void gravity(ConstVecRef q, double payload, VecRef g) const override {
+    const Coefficients k = at(payload);
     const double c12 = std::cos(q[0] + q[1]);
-    return V(g_link1_ * std::cos(q[0]) + g_a_ * c12, g_a_ * c12);
+    g[0] = k.g_link1 * std::cos(q[0]) + k.g_a * c12;
+    g[1] = k.g_a * c12;
   }
 
-  /// F(q̇) = diag(γ) q̇ (N·m).
-  V friction(const V& qd) const {
-    return V(p_.viscous_friction[0] * qd[0], p_.viscous_friction[1] * qd[1]);
+  void friction(ConstVecRef qd, VecRef f) const override {
+    f[0] = friction_[0] * qd[0];
+    f[1] = friction_[1] * qd[1];
   }
 
-  /// d(t) = [A1 sin(w t), A2 cos(w t)] (N·m).
-  V disturbance(double t) const {
-    const double wt = p_.disturbance_frequency * t;
-    return V(p_.disturbance_amplitude[0] * std::sin(wt), p_.disturbance_amplitude[1] * std::cos(wt));
+  /// Zero with both links horizontal. Its gradient is G for `consistent`;
+  /// for `as_printed` the printed G1 has no potential.
+  double potential_energy(ConstVecRef q, double payload) const override {
+    const Coefficients k = at(payload);
+    return k.g_link1 * std::sin(q[0]) + k.g_a * std::sin(q[0] + q[1]);
   }
 
-  /// q̈ = M⁻¹ (τ − C q̇ − G − F − d(t)) (rad/s²); closed-form 2×2 solve.
-  V forward_dynamics(double t, const V& q, const V& qd, const V& tau) const {
-    // Two sincos calls instead of four trigonometric ones: this is the
-    // simulator's innermost function. cos(θ1+θ2) by the addition theorem.
+  /// Closed-form 2×2 solve: this is the simulator's innermost function.
+  void forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, VecRef qdd) const override {
+    // Two sincos calls instead of four trigonometric ones; cos(θ1+θ2) by
+    // the addition theorem.
+    const Coefficients k = at(payload);
     const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
     const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
     const double c12 = c1 * c2 - s1 * s2;
-    const double h = -l1_a_ * s2;
-    const double wt = p_.disturbance_frequency * t;
-    const double rhs0 = tau[0] - h * qd[1] * qd[0] - h * (qd[0] + qd[1]) * qd[1] - (g_link1_ * c1 + g_a_ * c12) -
-                        p_.viscous_friction[0] * qd[0] - p_.disturbance_amplitude[0] * std::sin(wt);
-    const double rhs1 = tau[1] - c21_sign_ * h * qd[0] * qd[0] - g_a_ * c12 - p_.viscous_friction[1] * qd[1] -
-                        p_.disturbance_amplitude[1] * std::cos(wt);
-    const double m11 = m11_const_ + 2.0 * l1_a_ * c2;
-    const double m12 = m22_ + l1_a_ * c2;
-    const double inv_det = 1.0 / (m11 * m22_ - m12 * m12);
-    return V((m22_ * rhs0 - m12 * rhs1) * inv_det, (m11 * rhs1 - m12 * rhs0) * inv_det);
+    const double h = -k.l1_a * s2;
+    const double rhs0 = tau[0] - h * qd[1] * qd[0] - h * (qd[0] + qd[1]) * qd[1] - (k.g_link1 * c1 + k.g_a * c12) -
+                        friction_[0] * qd[0];
+    const double rhs1 = tau[1] - c21_sign_ * h * qd[0] * qd[0] - k.g_a * c12 - friction_[1] * qd[1];
+    const double m11 = k.m11 + 2.0 * k.l1_a * c2;
+    const double m12 = k.m22 + k.l1_a * c2;
+    const double inv_det = 1.0 / (m11 * k.m22 - m12 * m12);
+    qdd[0] = (k.m22 * rhs0 - m12 * rhs1) * inv_det;
+    qdd[1] = (m11 * rhs1 - m12 * rhs0) * inv_det;
   }
 
-  /// T = ½ q̇ᵀ M q̇ (J).
-  double kinetic_energy(const V& q, const V& qd) const { return 0.5 * qd.dot(mass_matrix(q) * qd); }
-
-  /// V(q), zero with both links horizontal (J). Its gradient is G for
-  /// `consistent`; for `as_printed` the printed G1 has no potential.
-  double potential_energy(const V& q) const {
-    return g_link1_ * std::sin(q[0]) + g_a_ * std::sin(q[0] + q[1]);
+  void inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd, double payload, VecRef tau) const override {
+    const Coefficients k = at(payload);
+    const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
+    const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+    const double c12 = c1 * c2 - s1 * s2;
+    const double h = -k.l1_a * s2;
+    const double m11 = k.m11 + 2.0 * k.l1_a * c2;
+    const double m12 = k.m22 + k.l1_a * c2;
+    tau[0] = m11 * qdd[0] + m12 * qdd[1] + h * qd[1] * qd[0] + h * (qd[0] + qd[1]) * qd[1] +
+             (k.g_link1 * c1 + k.g_a * c12) + friction_[0] * qd[0];
+    tau[1] = m12 * qdd[0] + k.m22 * qdd[1] + c21_sign_ * h * qd[0] * qd[0] + k.g_a * c12 + friction_[1] * qd[1];
   }
 
  private:
-  void cache();
+  /// M11 = m11 + 2 l1 a cos θ2, M12 = m22 + l1 a cos θ2, M22 = m22, with
+  /// a = m2 r2 + m_p l2; G1 = g_link1 cos θ1 + g_a cos(θ1+θ2), G2 = g_a cos(θ1+θ2).
+  struct Coefficients {
+    double m11, m22, l1_a, g_link1, g_a;
+  };
+  /// The coefficients at payload m_p: unloaded + m_p · per_kg.
+  Coefficients at(double payload) const {
+    return {unloaded_.m11 + payload * per_kg_.m11, unloaded_.m22 + payload * per_kg_.m22,
+            unloaded_.l1_a + payload * per_kg_.l1_a, unloaded_.g_link1 + payload * per_kg_.g_link1,
+            unloaded_.g_a + payload * per_kg_.g_a};
+  }
 
   TwoLinkParameters p_;
-  double payload_ = 0.0;
-  // Derived: M11 = m11_const_ + 2 l1 a cos θ2, M12 = m22_ + l1 a cos θ2, M22 = m22_,
-  // with a = m2 r2 + m_p l2; G1 = g_link1_ cos θ1 + g_a_ cos(θ1+θ2), G2 = g_a_ cos(θ1+θ2).
-  double m11_const_ = 0.0, m22_ = 0.0, l1_a_ = 0.0, g_link1_ = 0.0, g_a_ = 0.0;
+  Coefficients unloaded_{}, per_kg_{};
+  std::array<double, 2> friction_{};
   double c21_sign_ = -1.0;  // consistent C21 = −h θ̇1; the printed one is +h θ̇1
 };
+
+/// The registry entry "two_link" (keys: variant, mass, length, com, radius,
+/// gravity, viscous_friction).
+PlantType two_link_arm_type();
 
 }  // namespace elbench::model

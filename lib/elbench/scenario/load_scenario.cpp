@@ -1,14 +1,18 @@
 #include "elbench/scenario/load_scenario.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
-#include "elbench/control/factory.hpp"
+#include "elbench/base/units.hpp"
+#include "elbench/control/controller_types.hpp"
+#include "elbench/sim/scheme.hpp"
 #include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_tree.hpp"
@@ -16,12 +20,6 @@
 
 namespace elbench::scenario {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
-using V2 = Vec<2>;
-
-V2 vec2(const std::vector<double>& v, double scale = 1.0) { return V2(v[0], v[1]) * scale; }
-std::array<double, 2> arr2(const std::vector<double>& v) { return {v[0], v[1]}; }
 
 double positive(const YamlNode& n) {
   const double v = n.number();
@@ -41,71 +39,113 @@ void optional(const YamlNode& map, const char* key, Read&& read) {
   if (auto n = map.find(key)) read(*n);
 }
 
-/// ParameterErrors from the model or a controller name a key relative to
-/// the node that was being built: report them at that key's mark.
+/// ParameterErrors from a plant or a controller name a key relative to the
+/// node that was being built: report them at that key's mark.
 template <class Build>
 auto with_marks(const YamlNode& base, Build&& build) {
   try {
     return build();
+  } catch (const UnknownKeyError& e) {
+    base.locate_key(e.key()).renamed(base.path() + "." + e.key()).fail(e.what());
   } catch (const ParameterError& e) {
     const std::string path = base.path() + "." + e.key();
     base.locate(e.key()).renamed(path).fail(e.what());
   }
 }
 
+/// A list of n numbers (one number broadcast when `broadcast`), each
+/// checked by `rule` and scaled: per-joint keys of the scenario.
+Vector per_joint(const YamlNode& v, int n, double scale, double (*rule)(const YamlNode&) = nullptr,
+                 bool broadcast = false) {
+  Vector out(n);
+  if (broadcast && !v.is_sequence()) {
+    out.setConstant(rule ? rule(v) : v.number());
+  } else {
+    v.numbers(static_cast<std::size_t>(n));
+    const auto e = v.elements();
+    for (int i = 0; i < n; ++i) out[i] = rule ? rule(e[static_cast<std::size_t>(i)]) : e[static_cast<std::size_t>(i)].number();
+  }
+  return out * scale;
+}
+
+/// Every key of a mapping as a parameter, nested mappings flattened to
+/// dotted keys ("disturbance.amplitude"); `skip` keys are the caller's.
+void collect(const YamlNode& map, const std::string& prefix, const std::vector<std::string>& skip,
+             ParameterValues& out) {
+  for (const std::string& key : map.keys()) {
+    if (std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
+    const YamlNode v = map.get(key);
+    if (v.is_null()) continue;
+    if (v.is_map()) {
+      collect(v, prefix + key + ".", {}, out);
+      continue;
+    }
+    ParameterValue p;
+    if (v.is_sequence()) {
+      p.numbers = v.numbers();
+    } else if (const auto x = v.finite_number()) {
+      p.numbers = {*x};
+      p.text = v.text();
+    } else {
+      p.text = v.text();
+      p.is_text = true;
+    }
+    out[prefix + key] = std::move(p);
+  }
+}
+
+const model::PlantType& plant_type(const YamlNode& plant) {
+  const std::string name = plant.find("model") ? plant.get("model").text() : "two_link";
+  const model::PlantType* t = model::plant_types().find(name);
+  if (!t) plant.get("model").fail("unknown model '" + name + "'; valid models: " + model::plant_types().names());
+  return *t;
+}
+
+/// Builds the plant a `plant:` section describes (the simulated one, or a
+/// model-based controller's own copy).
+std::shared_ptr<const model::Plant> build_plant(const YamlNode& n) {
+  const model::PlantType& type = plant_type(n);
+  ParameterValues values;
+  collect(n, "", {"model", "torque_limit"}, values);
+  return with_marks(n, [&] {
+    ParameterReader reader(values);
+    auto plant = type.make(reader);
+    reader.has("model");  // the scenario's own keys, listed with the plant's
+    reader.has("torque_limit");
+    reader.reject_unused();
+    return plant;
+  });
+}
+
 void read_plant(const YamlNode& n, Scenario& s) {
-  n.expect_keys({"model", "variant", "mass", "length", "com", "radius", "gravity", "viscous_friction", "disturbance",
-                 "torque_limit"});
-  model::TwoLinkParameters& p = s.plant;
-  optional(n, "model", [](const YamlNode& m) {
-    if (m.text() != "two_link") m.fail("unknown model '" + m.text() + "'; valid models: two_link");
-  });
-  optional(n, "variant", [&](const YamlNode& v) {
-    const std::string t = v.text();
-    if (t == "consistent") p.variant = model::Variant::consistent;
-    else if (t == "as_printed") p.variant = model::Variant::as_printed;
-    else v.fail("unknown variant '" + t + "'; valid variants: consistent, as_printed");
-  });
-  optional(n, "mass", [&](const YamlNode& v) { p.mass = arr2(v.numbers(2)); });
-  optional(n, "length", [&](const YamlNode& v) { p.length = arr2(v.numbers(2)); });
-  optional(n, "com", [&](const YamlNode& v) { p.com = arr2(v.numbers(2)); });
-  optional(n, "radius", [&](const YamlNode& v) { p.radius = v.number(); });
-  optional(n, "gravity", [&](const YamlNode& v) { p.gravity = v.number(); });
-  optional(n, "viscous_friction", [&](const YamlNode& v) { p.viscous_friction = arr2(v.numbers(2)); });
-  optional(n, "disturbance", [&](const YamlNode& d) {
-    d.expect_keys({"amplitude", "angular_frequency"});
-    optional(d, "amplitude", [&](const YamlNode& v) { p.disturbance_amplitude = arr2(v.numbers(2)); });
-    optional(d, "angular_frequency", [&](const YamlNode& v) { p.disturbance_frequency = v.number(); });
-  });
+  s.plant = build_plant(n);
+  s.plant_label = s.plant->type();
+  if (const auto v = n.find("variant")) s.plant_label += ", variant " + v->text();
   optional(n, "torque_limit", [&](const YamlNode& v) {
-    if (v.is_null()) return;
-    const std::vector<double> lim = v.numbers(2);
-    for (const auto& e : v.elements()) positive(e);
-    s.problem.torque_limit = vec2(lim);
+    if (!v.is_null()) s.problem.torque_limit = per_joint(v, s.dofs(), 1.0, positive);
   });
-  with_marks(n, [&] { model::validate(p); return 0; });
 }
 
 void read_initial(const YamlNode& n, Scenario& s) {
   n.expect_keys({"q_deg", "qd_deg_s"});
-  optional(n, "q_deg", [&](const YamlNode& v) { s.problem.initial.q = vec2(v.numbers(2), kDeg); });
-  optional(n, "qd_deg_s", [&](const YamlNode& v) { s.problem.initial.qd = vec2(v.numbers(2), kDeg); });
+  optional(n, "q_deg", [&](const YamlNode& v) { s.problem.initial.q = per_joint(v, s.dofs(), 1 / kDegPerRad); });
+  optional(n, "qd_deg_s", [&](const YamlNode& v) { s.problem.initial.qd = per_joint(v, s.dofs(), 1 / kDegPerRad); });
 }
 
 void read_reference(const YamlNode& n, Scenario& s) {
   n.expect_keys({"start_deg", "moves"});
-  V2 start = V2::Zero();
-  optional(n, "start_deg", [&](const YamlNode& v) { start = vec2(v.numbers(2), kDeg); });
-  std::vector<sim::Move<2>> moves;
+  Vector start = Vector::Zero(s.dofs());
+  optional(n, "start_deg", [&](const YamlNode& v) { start = per_joint(v, s.dofs(), 1 / kDegPerRad); });
+  std::vector<sim::Move> moves;
   optional(n, "moves", [&](const YamlNode& list) {
     if (list.is_null()) return;
     double previous_end = -INFINITY;
     for (const auto& m : list.elements()) {
       m.expect_keys({"at", "duration", "to_deg"});
-      sim::Move<2> move;
+      sim::Move move;
       move.at = nonnegative(m.get("at"));
       move.duration = positive(m.get("duration"));
-      move.to = vec2(m.get("to_deg").numbers(2), kDeg);
+      move.to = per_joint(m.get("to_deg"), s.dofs(), 1 / kDegPerRad);
       if (move.at < previous_end) {
         m.get("at").fail("overlaps the previous move, which ends at " + describe(previous_end) +
                          " s (moves are listed in time order and must not overlap)");
@@ -114,14 +154,14 @@ void read_reference(const YamlNode& n, Scenario& s) {
       moves.push_back(move);
     }
   });
-  s.problem.reference = sim::ReferenceTrajectory<2>(start, std::move(moves));
+  s.problem.reference = sim::ReferenceTrajectory(start, std::move(moves));
 }
 
 void read_payloads(const YamlNode& n, Scenario& s) {
   if (n.is_null()) return;
   for (const auto& p : n.elements()) {
     p.expect_keys({"attach", "detach", "mass"});
-    sim::PayloadEvent e;
+    model::PayloadEvent e;
     e.attach = nonnegative(p.get("attach"));
     e.detach = p.get("detach").number();
     if (e.detach <= e.attach) {
@@ -132,48 +172,71 @@ void read_payloads(const YamlNode& n, Scenario& s) {
   }
 }
 
+/// d_i = A_i sin(w t + φ_i); φ defaults to the paper's pattern, sin on odd
+/// joints and cos on even ones (0°, 90°, 0°, …); no section: d = 0.
+void read_disturbance(const YamlNode& n, Scenario& s) {
+  n.expect_keys({"amplitude", "angular_frequency", "phase_deg"});
+  const int dofs = s.dofs();
+  Vector amplitude = Vector::Zero(dofs), phase(dofs);
+  for (int i = 0; i < dofs; ++i) phase[i] = (i % 2) * M_PI / 2;
+  double w = 0.0;
+  optional(n, "amplitude", [&](const YamlNode& v) { amplitude = per_joint(v, dofs, 1.0); });
+  optional(n, "angular_frequency", [&](const YamlNode& v) { w = nonnegative(v); });
+  optional(n, "phase_deg", [&](const YamlNode& v) { phase = per_joint(v, dofs, 1 / kDegPerRad); });
+  s.problem.disturbance = sim::Disturbance(amplitude, w, phase);
+}
+
+/// Bounds: one number for every joint, or one per joint.
 void read_bounds(const YamlNode& n, Scenario& s) {
   n.expect_keys({"rho0_deg", "rho_ss_deg", "omega"});
-  control::ErrorBound<2>& b = s.problem.bound;
-  b.rho0 = V2(120, 185) * kDeg;
-  b.rho_ss = V2(3, 3) * kDeg;
-  b.omega = V2(0.1, 0.1);
-  const auto per_joint = [&](const char* key, V2& out, double scale, double (*rule)(const YamlNode&)) {
-    optional(n, key, [&](const YamlNode& v) {
-      v.numbers(2);
-      const auto e = v.elements();
-      out = V2(rule(e[0]), rule(e[1])) * scale;
-    });
-  };
-  per_joint("rho0_deg", b.rho0, kDeg, positive);
-  per_joint("rho_ss_deg", b.rho_ss, kDeg, positive);
-  per_joint("omega", b.omega, 1.0, nonnegative);
-  const V2 e0 = s.problem.initial.q - s.problem.reference.at(0.0).q;
-  for (int i = 0; i < 2; ++i) {
+  const int dofs = s.dofs();
+  control::ErrorBound& b = s.problem.bound;
+  b.rho0 = Vector::Constant(dofs, 120.0 / kDegPerRad);
+  b.rho_ss = Vector::Constant(dofs, 3.0 / kDegPerRad);
+  b.omega = Vector::Constant(dofs, 0.1);
+  optional(n, "rho0_deg", [&](const YamlNode& v) { b.rho0 = per_joint(v, dofs, 1 / kDegPerRad, positive, true); });
+  optional(n, "rho_ss_deg", [&](const YamlNode& v) { b.rho_ss = per_joint(v, dofs, 1 / kDegPerRad, positive, true); });
+  optional(n, "omega", [&](const YamlNode& v) { b.omega = per_joint(v, dofs, 1.0, nonnegative, true); });
+  Vector q_ref(dofs), qd_ref(dofs), qdd_ref(dofs);
+  s.problem.reference.at(0.0, q_ref, qd_ref, qdd_ref);
+  const Vector e0 = s.problem.initial.q - q_ref;
+  for (int i = 0; i < dofs; ++i) {
     const std::string idx = std::to_string(i);
     if (b.rho_ss[i] > b.rho0[i]) {
-      n.locate("rho_ss_deg." + idx).fail("must be <= rho0_deg." + idx + " (" + describe(b.rho0[i] / kDeg) +
-                                         "), got " + describe(b.rho_ss[i] / kDeg));
+      n.locate("rho_ss_deg." + idx).fail("must be <= rho0_deg." + idx + " (" + describe(b.rho0[i] * kDegPerRad) +
+                                         "), got " + describe(b.rho_ss[i] * kDegPerRad));
     }
     if (std::abs(e0[i]) >= b.rho0[i]) {
       const YamlNode at = n.find("rho0_deg") ? n.locate("rho0_deg." + idx) : n;
       at.renamed(n.path() + ".rho0_deg." + idx)
-          .fail("must exceed the initial error |e" + idx + "(0)| = |q0 - q_d(0)| = " + describe(std::abs(e0[i]) / kDeg) +
-                " deg, got " + describe(b.rho0[i] / kDeg));
+          .fail("must exceed the initial error |e" + idx + "(0)| = |q0 - q_d(0)| = " +
+                describe(std::abs(e0[i]) * kDegPerRad) + " deg, got " + describe(b.rho0[i] * kDegPerRad));
     }
   }
 }
 
 void read_simulation(const YamlNode& n, Scenario& s) {
-  n.expect_keys({"duration", "integrator", "rtol", "atol", "max_step", "first_step", "dt", "control_rate", "log_rate"});
+  n.expect_keys({"duration", "integrator", "control", "rtol", "atol", "max_step", "first_step", "dt", "control_rate",
+                 "log_rate"});
   sim::SimulationOptions& o = s.simulation;
   optional(n, "duration", [&](const YamlNode& v) { o.duration = positive(v); });
   optional(n, "integrator", [&](const YamlNode& v) {
+    o.integrator = v.text();
+    if (o.integrator == "sampled") {
+      v.fail("'sampled' is a control mode now: write control: sampled (the plant by integrator: rk4, as before)");
+    }
+    if (!sim::scheme_types().find(o.integrator)) {
+      v.fail("unknown integrator '" + o.integrator + "'; valid integrators: " + sim::scheme_types().names());
+    }
+  });
+  optional(n, "control", [&](const YamlNode& v) {
     const std::string t = v.text();
-    if (t == "dopri5") o.integrator = sim::Integrator::dopri5;
-    else if (t == "rk4") o.integrator = sim::Integrator::rk4;
-    else if (t == "sampled") o.integrator = sim::Integrator::sampled;
-    else v.fail("unknown integrator '" + t + "'; valid integrators: dopri5, rk4, sampled");
+    std::string valid;
+    for (int m = 0; m < static_cast<int>(std::size(sim::kControlModeNames)); ++m) {
+      if (t == sim::kControlModeNames[m]) return void(o.control = static_cast<sim::ControlMode>(m));
+      valid += (valid.empty() ? "" : ", ") + std::string(sim::kControlModeNames[m]);
+    }
+    v.fail("unknown control mode '" + t + "'; valid modes: " + valid);
   });
   optional(n, "rtol", [&](const YamlNode& v) { o.rtol = positive(v); });
   optional(n, "atol", [&](const YamlNode& v) { o.atol = positive(v); });
@@ -194,7 +257,7 @@ void read_simulation(const YamlNode& n, Scenario& s) {
 void read_metrics(const YamlNode& n, Scenario& s) {
   n.expect_keys({"window"});
   optional(n, "window", [&](const YamlNode& w) {
-    const auto v = w.numbers(2);
+    const auto v = w.numbers(2);  // [t0, t1]
     if (!(v[0] >= 0 && v[0] < v[1] && v[1] <= s.simulation.duration)) {
       w.fail("must be [t0, t1] with 0 <= t0 < t1 <= simulation.duration (" + describe(s.simulation.duration) +
              " s), got [" + describe(v[0]) + ", " + describe(v[1]) + "]");
@@ -209,11 +272,28 @@ void read_metrics(const YamlNode& n, Scenario& s) {
   }
 }
 
-void read_controllers(const YamlNode& n, Scenario& s) {
+/// What a model-based controller's model knows of the payload:
+/// `model_payload: none | true | KG` (its type's default when absent).
+control::PayloadKnowledge payload_knowledge(const YamlNode& entry, const control::ControllerType& type,
+                                            const Scenario& s, std::string& label) {
+  const auto v = entry.find("model_payload");
+  if (v && !type.uses_model) {
+    v->fail("only model-based controllers have a model to tell (" + type.name + " is model-free)");
+  }
+  label = v ? v->text() : type.default_payload;
+  if (label == "none") return control::PayloadKnowledge::none();
+  if (label == "true") return control::PayloadKnowledge::exact(s.problem.payloads);
+  if (v && v->finite_number()) {
+    label = "nominal";
+    return control::PayloadKnowledge::nominal(nonnegative(*v));
+  }
+  (v ? *v : entry).fail("must be none, true or a mass in kg, got '" + label + "'");
+}
+
+void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s) {
   const auto entries = n.elements();
   if (entries.empty()) n.fail("must list at least one controller");
   std::set<std::string> names;
-  const model::TwoLinkArm plant(s.plant);
   for (const auto& raw : entries) {
     if (!raw.is_map()) raw.fail("must be a mapping with a 'type'");
     ControllerSpec c;
@@ -223,28 +303,36 @@ void read_controllers(const YamlNode& n, Scenario& s) {
     if (!names.insert(c.name).second) {
       entry.fail("duplicate controller name '" + c.name + "'; give one of them a 'name:'");
     }
-    for (const std::string& key : entry.keys()) {
-      if (key == "type" || key == "name") continue;
-      c.gains[key] = entry.get(key).number_or_list();
+    const control::ControllerType* type = control::controller_types().find(c.type);
+    if (!type) {
+      entry.get("type").fail("unknown controller type '" + c.type + "'; valid types: " + control::controller_types().names());
     }
-    with_marks(entry, [&] { return control::make_controller(c.type, c.gains, plant); });
+    control::ControllerContext ctx;
+    ctx.dofs = s.dofs();
+    ctx.payload = payload_knowledge(entry, *type, s, c.model_payload);
+    if (type->uses_model) ctx.model = build_plant(plant);  // its own model object
+    else c.model_payload.clear();
+    ParameterValues gains;
+    collect(entry, "", {"type", "name", "model_payload"}, gains);
+    c.law = with_marks(entry, [&] { return control::make_controller(c.type, gains, ctx); });
     s.controllers.push_back(std::move(c));
   }
 }
 
 void read_published(const YamlNode& n, Scenario& s) {
   n.expect_keys({"source", "note", "controllers", "improvement_pct"});
+  const auto dofs = static_cast<std::size_t>(s.dofs());
   Published p;
   optional(n, "source", [&](const YamlNode& v) { p.source = v.text(); });
   optional(n, "note", [&](const YamlNode& v) { p.note = v.text(); });
-  optional(n, "improvement_pct", [&](const YamlNode& v) { p.improvement_pct = v.numbers(4); });
+  optional(n, "improvement_pct", [&](const YamlNode& v) { p.improvement_pct = v.numbers(2 * dofs); });
   const YamlNode rows = n.get("controllers");
   for (const std::string& name : rows.keys()) {
     const YamlNode row = rows.get(name);
     row.expect_keys({"rms_e_deg", "rms_ed_deg", "peak_e_deg", "peak_ed_deg"});
     PublishedRow r;
     r.controller = name;
-    for (const std::string& key : row.keys()) r.metrics[key] = row.get(key).numbers(2);
+    for (const std::string& key : row.keys()) r.metrics[key] = row.get(key).numbers(dofs);
     p.rows.push_back(std::move(r));
   }
   s.published = std::move(p);
@@ -278,18 +366,27 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
 
 Scenario build_scenario(const YAML::Node& root, const Source& source) {
   const YamlNode top(root, "", source, root.Mark());
-  top.expect_keys({"name", "plant", "initial", "reference", "payloads", "bounds", "simulation", "metrics",
-                   "controllers", "published", "sweep"});
+  top.expect_keys({"name", "plant", "initial", "reference", "payloads", "disturbance", "bounds", "simulation",
+                   "metrics", "controllers", "published", "sweep"});
+  const auto section = [&](const char* key) {
+    return top.find(key).value_or(YamlNode(YAML::Node(YAML::NodeType::Map), key, source, root.Mark()));
+  };
   Scenario s;
   s.name = top.find("name") ? top.get("name").text() : default_name(source.file);
-  optional(top, "plant", [&](const YamlNode& n) { read_plant(n, s); });
+  const YamlNode plant = section("plant");
+  read_plant(plant, s);
+  // Per-joint defaults: at rest at zero, no disturbance.
+  s.problem.initial = {Vector::Zero(s.dofs()), Vector::Zero(s.dofs())};
+  s.problem.reference = sim::ReferenceTrajectory(Vector::Zero(s.dofs()), {});
+  s.problem.disturbance = sim::Disturbance(Vector::Zero(s.dofs()), 0.0, Vector::Zero(s.dofs()));
   optional(top, "initial", [&](const YamlNode& n) { read_initial(n, s); });
   optional(top, "reference", [&](const YamlNode& n) { read_reference(n, s); });
   optional(top, "payloads", [&](const YamlNode& n) { read_payloads(n, s); });
-  read_bounds(top.find("bounds").value_or(YamlNode(YAML::Node(YAML::NodeType::Map), "bounds", source, root.Mark())), s);
+  optional(top, "disturbance", [&](const YamlNode& n) { read_disturbance(n, s); });
+  read_bounds(section("bounds"), s);
   optional(top, "simulation", [&](const YamlNode& n) { read_simulation(n, s); });
-  read_metrics(top.find("metrics").value_or(YamlNode(YAML::Node(YAML::NodeType::Map), "metrics", source, root.Mark())), s);
-  read_controllers(top.get("controllers"), s);
+  read_metrics(section("metrics"), s);
+  read_controllers(top.get("controllers"), plant, s);
   optional(top, "published", [&](const YamlNode& n) { read_published(n, s); });
   return s;
 }

@@ -1,23 +1,27 @@
-// A scenario as plain, validated structs in SI units (radians inside).
+// A scenario as plain, validated structs in SI units (radians inside), its
+// plant and controllers built once.
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "elbench/control/gains.hpp"
-#include "elbench/model/two_link_arm.hpp"
-#include "elbench/sim/closed_loop.hpp"
+#include "elbench/control/controller.hpp"
+#include "elbench/model/plant.hpp"
+#include "elbench/sim/problem.hpp"
 #include "elbench/sim/simulation_options.hpp"
 
 namespace elbench::scenario {
 
-/// One controller entry: unique name, factory type and its gains.
+/// One controller entry: unique name, registry type, and the law built
+/// from its validated gains (shared by every run: evaluation is pure).
 struct ControllerSpec {
   std::string name;
   std::string type;
-  control::GainValues gains;
+  std::shared_ptr<const control::Controller> law;
+  std::string model_payload;  ///< what its model knows: "none", "true", "nominal" ("" model-free)
 };
 
 /// A paper's own figures for one controller, keyed like the JSON metrics
@@ -37,13 +41,17 @@ struct Published {
 
 struct Scenario {
   std::string name;
-  model::TwoLinkParameters plant;
-  sim::Problem<2> problem;  ///< initial state, reference, bound, payloads, torque limit
+  std::shared_ptr<const model::Plant> plant;  ///< the simulated plant
+  std::string plant_label;                    ///< e.g. "two_link, variant consistent", for reports
+  sim::Problem problem;  ///< initial state, reference, bound, payloads, disturbance, torque limit
   sim::SimulationOptions simulation;
   double window_start = 20.0;  ///< metrics window [start, end] (s)
   double window_end = 150.0;
   std::vector<ControllerSpec> controllers;  ///< run in this order
   std::optional<Published> published;
+
+  /// Joint count n of the plant (every per-joint vector has it).
+  int dofs() const { return plant->dofs(); }
 };
 
 }  // namespace elbench::scenario

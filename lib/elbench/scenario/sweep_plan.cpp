@@ -94,6 +94,7 @@ SweepPlan SweepPlan::parse(const std::string& text, const std::string& file, con
   apply_overrides(plan.tree_->root, overrides, plan.tree_->source);
   const Scenario base = build_scenario(plan.tree_->root, plan.tree_->source);  // the base must be valid
   plan.name_ = base.name;
+  plan.dofs_ = base.dofs();
   for (const auto& c : base.controllers) plan.controllers_.push_back(c.name);
 
   const YamlNode top(plan.tree_->root, "", plan.tree_->source, plan.tree_->root.Mark());

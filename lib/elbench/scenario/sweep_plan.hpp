@@ -40,6 +40,8 @@ class SweepPlan {
   SweepPlan(SweepPlan&&) noexcept;
 
   const std::string& name() const { return name_; }
+  /// Joint count of the base scenario's plant (a sweep cannot change it).
+  int dofs() const { return dofs_; }
   long runs() const { return runs_; }
   std::uint64_t seed() const { return seed_; }
   const std::vector<Draw>& draws() const { return draws_; }
@@ -62,6 +64,7 @@ class SweepPlan {
   struct Tree;
   std::unique_ptr<Tree> tree_;
   std::string name_;
+  int dofs_ = 0;
   long runs_ = 1;
   std::uint64_t seed_ = 0;
   std::vector<Draw> draws_;

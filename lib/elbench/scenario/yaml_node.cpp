@@ -78,6 +78,13 @@ std::vector<YamlNode> YamlNode::elements() const {
   return out;
 }
 
+std::optional<double> YamlNode::finite_number() const {
+  if (!node_.IsScalar()) return std::nullopt;
+  double v = 0.0;
+  if (!YAML::convert<double>::decode(node_, v) || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
 double YamlNode::number() const {
   if (!node_.IsScalar()) fail("must be a number, got " + kind(node_));
   double v = 0.0;
@@ -124,6 +131,18 @@ YamlNode YamlNode::locate(const std::string& relative) const {
     return child(node_[std::stoul(part)], part).locate(rest);
   }
   return *this;
+}
+
+YamlNode YamlNode::locate_key(const std::string& relative) const {
+  const auto dot = relative.rfind('.');
+  const YamlNode parent = dot == std::string::npos ? *this : locate(relative.substr(0, dot));
+  const std::string key = dot == std::string::npos ? relative : relative.substr(dot + 1);
+  if (parent.is_map()) {
+    for (const auto& kv : parent.node_) {
+      if (kv.first.as<std::string>() == key) return YamlNode(kv.first, join(parent.path_, key), *source_, fallback_);
+    }
+  }
+  return locate(relative);
 }
 
 }  // namespace elbench::scenario

@@ -52,6 +52,8 @@ class YamlNode {
 
   /// A finite number.
   double number() const;
+  /// The scalar as a finite number, or nullopt (text, a list, a mapping).
+  std::optional<double> finite_number() const;
   /// A list of exactly n finite numbers (n = 0: any length ≥ 1).
   std::vector<double> numbers(std::size_t n = 0) const;
   /// A number or a list of numbers, as written.
@@ -62,6 +64,10 @@ class YamlNode {
   /// The node at a dotted path relative to this one ("mass.1"), for errors
   /// found after parsing; falls back to the deepest node that exists.
   YamlNode locate(const std::string& relative) const;
+
+  /// The key (not the value) at a dotted path relative to this node, for
+  /// errors about the key itself; falls back like locate().
+  YamlNode locate_key(const std::string& relative) const;
 
   /// Renames this node in key paths (controllers are addressed by name).
   YamlNode renamed(const std::string& path) const { return YamlNode(node_, path, *source_, fallback_); }

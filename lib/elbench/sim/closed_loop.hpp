@@ -1,121 +1,128 @@
-// The closed loop as one ODE: plant state and the controller's adaptive state.
+// The closed loop as one ODE: plant state, the controller's adaptive state,
+// and the run's inputs (reference, bound, payload, disturbance, saturation).
 #pragma once
 
-#include <array>
-#include <cmath>
-#include <optional>
-#include <vector>
+#include <Eigen/Core>
 
 #include "elbench/control/controller.hpp"
-#include "elbench/sim/payload_schedule.hpp"
-#include "elbench/sim/reference_trajectory.hpp"
+#include "elbench/model/plant.hpp"
+#include "elbench/sim/ode_system.hpp"
+#include "elbench/sim/problem.hpp"
+#include "elbench/sim/sample.hpp"
 
 namespace elbench::sim {
 
-/// What a run simulates, besides the plant and the controller.
+/// x = [q (n), q̇ (n), z (dim z)]. N fixes n at compile time for the joint
+/// counts the simulator unrolls (Eigen::Dynamic: any n); every buffer is
+/// sized at construction, so evaluation does not allocate.
 template <int N>
-struct Problem {
-  JointState<N> initial;
-  ReferenceTrajectory<N> reference;
-  control::ErrorBound<N> bound;
-  std::vector<PayloadEvent> payloads;
-  std::optional<Vec<N>> torque_limit;  ///< |τ_i| ≤ limit_i (N·m), actuator saturation
-};
-
-/// The integrated state x = [q (N), q̇ (N), z (adaptive, up to the maximum)].
-/// A fixed-size array so steppers never allocate; unused tail entries stay 0.
-template <int N>
-using LoopState = std::array<double, 2 * N + control::kMaxAdaptiveStates>;
-
-/// Why a closed-loop evaluation failed.
-enum class StageFailure { none, outside_domain, non_finite };
-
-/// Evaluates the closed loop at (t, x): the torque the controller applies
-/// (after saturation) and the state derivative. Failures are recorded, not
-/// thrown, so a stepper can finish its stages and the caller reject the step.
-template <class Plant>
-class ClosedLoop {
+class ClosedLoop final : public OdeSystem {
  public:
-  static constexpr int N = Plant::dofs;
-  using State = LoopState<N>;
+  ClosedLoop(const model::Plant& plant, const control::Controller& controller, const Problem& problem)
+      : plant_(plant), controller_(controller), problem_(problem), n_(plant.dofs()), nz_(controller.adaptive_size()),
+        q_(n_), qd_(n_), q_ref_(n_), qd_ref_(n_), qdd_ref_(n_), b_(n_), bd_(n_), tau_(n_), applied_(n_), d_(n_),
+        qdd_(n_), z_rate_(nz_), held_z_rate_(Vector::Zero(nz_)) {}
 
-  ClosedLoop(const Plant& plant, const control::Controller<N>& controller, const Problem<N>& problem)
-      : plant_(plant), controller_(controller), problem_(problem), nz_(controller.adaptive_size()) {}
+  int dimension() const override { return 2 * n_ + nz_; }
 
-  /// Number of meaningful state entries, 2N + dim z.
-  int dimension() const { return 2 * N + nz_; }
+  /// The tip payload (kg) the plant carries from now on (the run's schedule).
+  void set_payload(double kg) { payload_ = kg; }
 
-  /// The controller's input at (t, x): what it sees.
-  control::ControlInput<N> input(const State& x, double t) const {
-    control::ControlInput<N> in;
-    in.t = t;
-    in.x.q = Eigen::Map<const Vec<N>>(x.data());
-    in.x.qd = Eigen::Map<const Vec<N>>(x.data() + N);
-    in.ref = problem_.reference.at(t);
-    in.bound = problem_.bound.at(t);
-    return in;
-  }
-
-  /// Adaptive state z stored in x.
-  control::AdaptiveState adaptive(const State& x) const {
-    return Eigen::Map<const control::AdaptiveState>(x.data() + 2 * N, nz_);
-  }
-
-  /// Torque applied at (t, x) by the controller, saturated; sets `failure`.
-  StageFailure torque(const control::ControlInput<N>& in, const control::AdaptiveState& z,
-                      control::ControlOutput<N>& out) const {
-    if (controller_.evaluate(in, z, out) != control::ControlStatus::ok) return StageFailure::outside_domain;
-    if (problem_.torque_limit) out.tau = out.tau.cwiseMax(-*problem_.torque_limit).cwiseMin(*problem_.torque_limit);
-    if (!out.tau.allFinite() || !out.z_rate.allFinite()) return StageFailure::non_finite;
-    return StageFailure::none;
-  }
-
-  /// dx/dt at (t, x), the signature Boost.Odeint steppers call. On failure
-  /// the derivative is zero and failure() remembers the first cause.
-  void operator()(const State& x, State& dxdt, double t) {
+  void derivative(const State& x, State& dxdt, double t) override {
     ++evaluations_;
-    dxdt.fill(0.0);
-    const control::ControlInput<N> in = input(x, t);
-    control::ControlOutput<N> out;
-    const StageFailure f = torque(in, adaptive(x), out);
-    if (f != StageFailure::none) {
-      if (failure_ == StageFailure::none) failure_ = f;
-      return;
+    load_state(x);
+    if (!held_) {
+      const StageFailure f = control(x, t);
+      if (f != StageFailure::none) {
+        std::fill(dxdt.begin(), dxdt.end(), 0.0);
+        record(f);
+        return;
+      }
     }
-    const Vec<N> qdd = plant_.forward_dynamics(t, in.x.q, in.x.qd, out.tau);
-    for (int i = 0; i < N; ++i) {
-      dxdt[i] = x[N + i];
-      dxdt[N + i] = qdd[i];
+    problem_.disturbance.at(t, d_);
+    applied_ = tau_ - d_;  // the plant feels control minus disturbance
+    plant_.forward_dynamics(q_, qd_, applied_, payload_, qdd_);
+    for (int i = 0; i < n_; ++i) {
+      dxdt[i] = x[n_ + i];
+      dxdt[n_ + i] = qdd_[i];
     }
-    for (int j = 0; j < nz_; ++j) dxdt[2 * N + j] = out.z_rate[j];
+    for (int j = 0; j < nz_; ++j) dxdt[2 * n_ + j] = held_ ? 0.0 : z_rate_[j];
   }
 
-  StageFailure failure() const { return failure_; }
-  void clear_failure() { failure_ = StageFailure::none; }
-  long evaluations() const { return evaluations_; }
+  /// Sampled control: evaluates the law at (t, x) and holds τ (and ż, for
+  /// the Euler step of z at the period's end) until the next hold.
+  StageFailure hold(const State& x, double t) {
+    load_state(x);
+    const StageFailure f = control(x, t);
+    held_ = true;
+    held_z_rate_ = z_rate_;
+    return f;
+  }
+
+  /// Explicit Euler on z over a held period of `dt` seconds.
+  void advance_adaptive(State& x, double dt) const {
+    for (int j = 0; j < nz_; ++j) x[2 * n_ + j] += held_z_rate_[j] * dt;
+  }
+
+  /// The log sample at (t, x). Continuous control re-evaluates the torque
+  /// there; a dense-output point can, rarely, fall just outside a barrier
+  /// law's domain while both step ends are inside: it then keeps the last
+  /// applied torque. Sampled control logs the held torque.
+  void sample(const State& x, double t, Sample& s) {
+    load_state(x);
+    if (held_) load_reference(t);
+    if (held_ || control(x, t) == StageFailure::none) s.tau = tau_;
+    s.t = t;
+    s.q = q_;
+    s.qd = qd_;
+    s.q_ref = q_ref_;
+    s.qd_ref = qd_ref_;
+    s.b = b_;
+    s.z = Eigen::Map<const Vector>(x.data() + 2 * n_, nz_);
+  }
 
   /// Initial loop state: the problem's q, q̇ and the controller's z0.
   State initial_state() const {
-    State x{};
-    for (int i = 0; i < N; ++i) {
+    State x(static_cast<std::size_t>(dimension()));
+    const Vector z0 = controller_.z0();
+    for (int i = 0; i < n_; ++i) {
       x[i] = problem_.initial.q[i];
-      x[N + i] = problem_.initial.qd[i];
+      x[n_ + i] = problem_.initial.qd[i];
     }
-    const control::AdaptiveState z0 = controller_.z0();
-    for (int j = 0; j < nz_; ++j) x[2 * N + j] = z0[j];
+    for (int j = 0; j < nz_; ++j) x[2 * n_ + j] = z0[j];
     return x;
   }
 
-  const Problem<N>& problem() const { return problem_; }
-  const control::Controller<N>& controller() const { return controller_; }
-
  private:
-  const Plant& plant_;
-  const control::Controller<N>& controller_;
-  const Problem<N>& problem_;
-  int nz_;
-  StageFailure failure_ = StageFailure::none;
-  long evaluations_ = 0;
+  void load_state(const State& x) {
+    q_ = Eigen::Map<const Vec<N>>(x.data(), n_);
+    qd_ = Eigen::Map<const Vec<N>>(x.data() + n_, n_);
+  }
+
+  void load_reference(double t) {
+    problem_.reference.at(t, q_ref_, qd_ref_, qdd_ref_);
+    problem_.bound.at(t, b_, bd_);
+  }
+
+  /// τ = κ(t, x) saturated, and ż, into tau_ and z_rate_ (state loaded).
+  StageFailure control(const State& x, double t) {
+    load_reference(t);
+    const control::ControlInput in{t, q_, qd_, q_ref_, qd_ref_, qdd_ref_, b_, bd_};
+    const Eigen::Map<const Vector> z(x.data() + 2 * n_, nz_);
+    if (controller_.evaluate(in, z, tau_, z_rate_) != control::ControlStatus::ok) return StageFailure::outside_domain;
+    if (const auto& limit = problem_.torque_limit) tau_ = tau_.cwiseMax(-*limit).cwiseMin(*limit);
+    if (!tau_.allFinite() || !z_rate_.allFinite()) return StageFailure::non_finite;
+    return StageFailure::none;
+  }
+
+  const model::Plant& plant_;
+  const control::Controller& controller_;
+  const Problem& problem_;
+  int n_, nz_;
+  double payload_ = 0.0;
+  bool held_ = false;
+  Vec<N> q_, qd_, q_ref_, qd_ref_, qdd_ref_, b_, bd_, tau_, applied_, d_, qdd_;
+  Vector z_rate_, held_z_rate_;
 };
 
 }  // namespace elbench::sim

@@ -1,8 +1,9 @@
-// Fixed-step helpers shared by rk4 and sampled mode.
+// Fixed-step helpers of the rk4 scheme.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace elbench::sim {
 
@@ -22,14 +23,13 @@ struct EqualSteps {
   double h_;
 };
 
-/// The state at tl between steps (t, a) and (t_new, b), linearly (the spec
-/// allows it for log samples: < 0.2% from dense output).
-template <class State>
-State interpolate(const State& a, double t, const State& b, double t_new, double tl) {
+/// Writes into `out` the state at tl between steps (t, a) and (t_new, b),
+/// linearly (the spec allows it for log samples: < 0.2% from dense output).
+inline void interpolate(const std::vector<double>& a, double t, const std::vector<double>& b, double t_new, double tl,
+                        std::vector<double>& out) {
   const double w = std::clamp((tl - t) / (t_new - t), 0.0, 1.0);
-  State out;
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = (1.0 - w) * a[i] + w * b[i];
-  return out;
+  out.resize(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = (1.0 - w) * a[i] + w * b[i];
 }
 
 }  // namespace elbench::sim

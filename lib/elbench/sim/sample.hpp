@@ -1,28 +1,27 @@
 // One point of the log grid, and who receives it.
 #pragma once
 
-#include "elbench/control/controller.hpp"
+#include "elbench/model/joint_types.hpp"
 
 namespace elbench::sim {
 
-/// The closed loop at a log time t = k / log_rate.
-template <int N>
+/// The closed loop at a log time t = k / log_rate; vectors of dim n (z: its own).
 struct Sample {
-  double t = 0.0;                     ///< s
-  JointState<N> x;                    ///< measured state (rad, rad/s)
-  control::ReferencePoint<N> ref;     ///< desired trajectory
-  control::BoundPoint<N> bound;       ///< b(t), ḃ(t)
-  Vec<N> tau = Vec<N>::Zero();        ///< torque actually applied (N·m)
-  control::AdaptiveState z;           ///< adaptive estimates
+  Sample(int n, int nz) : q(n), qd(n), q_ref(n), qd_ref(n), b(n), tau(Vector::Zero(n)), z(nz) {}
+  double t = 0.0;      ///< s
+  Vector q, qd;        ///< measured state (rad, rad/s)
+  Vector q_ref, qd_ref;  ///< desired trajectory (rad, rad/s)
+  Vector b;            ///< error bound b(t) (rad)
+  Vector tau;          ///< torque actually applied (N·m)
+  Vector z;            ///< adaptive estimates
 };
 
 /// Receives every log sample in time order (metrics, traces). Implementations
 /// keep what they need; the simulator keeps nothing.
-template <int N>
 class SampleObserver {
  public:
   virtual ~SampleObserver() = default;
-  virtual void on_sample(const Sample<N>& s) = 0;
+  virtual void on_sample(const Sample& s) = 0;
 };
 
 }  // namespace elbench::sim

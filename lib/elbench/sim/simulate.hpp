@@ -1,23 +1,23 @@
 // One closed-loop run: a plant, a controller, a problem and the options.
 #pragma once
 
-#include "elbench/sim/run_continuous.hpp"
-#include "elbench/sim/run_sampled.hpp"
+#include "elbench/control/controller.hpp"
+#include "elbench/model/plant.hpp"
+#include "elbench/sim/problem.hpp"
+#include "elbench/sim/run_result.hpp"
+#include "elbench/sim/sample.hpp"
+#include "elbench/sim/simulation_options.hpp"
 
 namespace elbench::sim {
 
-/// Simulates `c` on `plant` (whose payload the run sets at each event) and
-/// sends every log sample to `observer`. Never throws for numerical trouble:
-/// that is the result's outcome and failure time.
-template <class Plant>
-RunResult simulate(Plant& plant, const Problem<Plant::dofs>& problem, const control::Controller<Plant::dofs>& c,
-                   const SimulationOptions& opt, SampleObserver<Plant::dofs>& observer) {
-  switch (opt.integrator) {
-    case Integrator::dopri5: return run_dopri5(plant, problem, c, opt, observer);
-    case Integrator::rk4: return run_rk4(plant, problem, c, opt, observer);
-    case Integrator::sampled: return run_sampled(plant, problem, c, opt, observer);
-  }
-  return {};
-}
+/// Simulates `controller` on `plant` under `problem` and sends every log
+/// sample to `observer`. Events cut the run into segments that the scheme
+/// `options.integrator` integrates: payload attach/detach (the plant's
+/// payload changes there) and, for sampled control, every control period
+/// (the law is sampled there and its torque held). Never throws for
+/// numerical trouble: that is the result's outcome and failure time. Throws
+/// std::invalid_argument when sizes disagree or the scheme is unknown.
+RunResult simulate(const model::Plant& plant, const control::Controller& controller, const Problem& problem,
+                   const SimulationOptions& options, SampleObserver& observer);
 
 }  // namespace elbench::sim

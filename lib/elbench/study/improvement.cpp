@@ -1,7 +1,8 @@
 #include "elbench/study/improvement.hpp"
 
 #include <algorithm>
-#include <cmath>
+
+#include "elbench/base/units.hpp"
 
 namespace elbench::study {
 namespace {
@@ -17,14 +18,16 @@ const ControllerRun* first_ok(const std::vector<ControllerRun>& runs, const char
 
 }  // namespace
 
-std::array<double, 4> rms_columns_deg(const ControllerRun& run) {
-  constexpr double kDeg = 180.0 / M_PI;
-  const auto& m = run.metrics;
-  return {m.rms_e[0] * kDeg, m.rms_e[1] * kDeg, m.rms_ed[0] * kDeg, m.rms_ed[1] * kDeg};
+std::vector<double> rms_columns_deg(const ControllerRun& run) {
+  std::vector<double> out;
+  for (const auto metric : {metrics::rms_e, metrics::rms_ed}) {
+    for (const double v : run.metrics[metric]) out.push_back(v * kDegPerRad);
+  }
+  return out;
 }
 
-std::array<std::optional<double>, 4> improvement_pct(const std::vector<ControllerRun>& runs) {
-  std::array<std::optional<double>, 4> out{};
+std::vector<std::optional<double>> improvement_pct(const std::vector<ControllerRun>& runs, int dofs) {
+  std::vector<std::optional<double>> out(static_cast<std::size_t>(2 * dofs));
   const ControllerRun* proposed = first_ok(runs, "proposed");
   if (!proposed) return out;
   const auto ours = rms_columns_deg(*proposed);
@@ -32,7 +35,7 @@ std::array<std::optional<double>, 4> improvement_pct(const std::vector<Controlle
     const ControllerRun* other = first_ok(runs, other_type);
     if (!other) continue;
     const auto theirs = rms_columns_deg(*other);
-    for (int c = 0; c < 4; ++c) {
+    for (std::size_t c = 0; c < out.size(); ++c) {
       if (theirs[c] <= 0.0) continue;
       const double pct = 100.0 * (1.0 - ours[c] / theirs[c]);
       // The smaller RMS of the two gives the smaller improvement.

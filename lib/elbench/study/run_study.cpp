@@ -4,26 +4,25 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "elbench/control/factory.hpp"
-#include "elbench/io/csv_trace.hpp"
+#include "elbench/base/parallel_for.hpp"
+#include "elbench/metrics/csv_trace.hpp"
 #include "elbench/sim/simulate.hpp"
-#include "elbench/study/parallel_for.hpp"
 
 namespace elbench::study {
 namespace {
 
 /// Sends each sample to the metrics and, when tracing, to the CSV file.
-class FanOut final : public sim::SampleObserver<2> {
+class FanOut final : public sim::SampleObserver {
  public:
-  FanOut(sim::SampleObserver<2>& a, sim::SampleObserver<2>* b) : a_(a), b_(b) {}
-  void on_sample(const sim::Sample<2>& s) override {
+  FanOut(sim::SampleObserver& a, sim::SampleObserver* b) : a_(a), b_(b) {}
+  void on_sample(const sim::Sample& s) override {
     a_.on_sample(s);
     if (b_) b_->on_sample(s);
   }
 
  private:
-  sim::SampleObserver<2>& a_;
-  sim::SampleObserver<2>* b_;
+  sim::SampleObserver& a_;
+  sim::SampleObserver* b_;
 };
 
 }  // namespace
@@ -48,16 +47,16 @@ std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenari
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
                              const std::string& csv_dir) {
   const auto start = std::chrono::steady_clock::now();
-  model::TwoLinkArm plant(s.plant);  // this run's own plant: its payload changes
-  const auto controller = control::make_controller(spec.type, spec.gains, plant);
-  metrics::MetricsAccumulator<2> metrics(s.window_start, s.window_end);
-  std::unique_ptr<io::CsvTrace> trace;
-  if (!csv_dir.empty()) trace = std::make_unique<io::CsvTrace>(csv_dir + "/" + spec.name + ".csv", controller->adaptive_size());
+  metrics::MetricsAccumulator metrics(s.dofs(), s.window_start, s.window_end);
+  std::unique_ptr<metrics::CsvTrace> trace;
+  if (!csv_dir.empty()) {
+    trace = std::make_unique<metrics::CsvTrace>(csv_dir + "/" + spec.name + ".csv", s.dofs(), spec.law->adaptive_size());
+  }
   FanOut observer(metrics, trace.get());
   ControllerRun run;
   run.name = spec.name;
   run.type = spec.type;
-  run.result = sim::simulate(plant, s.problem, *controller, s.simulation, observer);
+  run.result = sim::simulate(*s.plant, *spec.law, s.problem, s.simulation, observer);
   if (trace) trace->close();
   run.metrics = metrics.result();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,5 +1,5 @@
-// Runs every controller of a scenario on its own copy of the plant, in
-// parallel, and collects outcomes and metrics.
+// Runs every controller of a scenario, in parallel, and collects outcomes
+// and metrics.
 #pragma once
 
 #include <string>
@@ -15,7 +15,7 @@ struct ControllerRun {
   std::string name;
   std::string type;
   sim::RunResult result;
-  metrics::TrackingMetrics<2> metrics;
+  metrics::TrackingMetrics metrics;
   double wall_s = 0.0;  ///< this controller's simulation, wall clock (s)
 };
 

@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "elbench/scenario/scenario_error.hpp"
-#include "elbench/study/parallel_for.hpp"
+#include "elbench/base/parallel_for.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/version.hpp"
 
@@ -22,7 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-constexpr double kDeg = 180.0 / M_PI;
 
 void write_atomically(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".tmp";
@@ -43,22 +42,22 @@ std::string read_all(const fs::path& path) {
   return s.str();
 }
 
-std::array<double, kMetricColumns.size()> metric_values(const study::ControllerRun& run) {
-  const auto& m = run.metrics;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const bool win = m.window_samples > 0, all = m.run_samples > 0;
-  const auto w = [&](double v, double scale) { return win ? v * scale : nan; };
-  const auto a = [&](double v) { return all ? v : nan; };
-  return {w(m.rms_e[0], kDeg),  w(m.rms_e[1], kDeg),  w(m.rms_ed[0], kDeg), w(m.rms_ed[1], kDeg),
-          w(m.peak_e[0], kDeg), w(m.peak_e[1], kDeg), w(m.peak_ed[0], kDeg), w(m.peak_ed[1], kDeg),
-          a(m.max_bound_ratio[0]), a(m.max_bound_ratio[1]), a(m.outside_share[0]), a(m.outside_share[1]),
-          w(m.rms_tau[0], 1),   w(m.rms_tau[1], 1),   w(m.peak_tau[0], 1), w(m.peak_tau[1], 1),
-          w(m.tv_tau[0], 1),    w(m.tv_tau[1], 1)};
+/// A run's metrics in runs.csv order and file units, NaN where unavailable.
+std::vector<double> metric_values(const study::ControllerRun& run, int dofs) {
+  std::vector<double> out(static_cast<std::size_t>(metrics::kMetricCount * dofs));
+  for (int id = 0; id < metrics::kMetricCount; ++id) {
+    const auto m = static_cast<metrics::Metric>(id);
+    const double scale = metrics::file_scale(metrics::kMetrics[id].unit);
+    for (int j = 0; j < dofs; ++j) {
+      out[metric_column(id, j, dofs)] = run.metrics.available(m) ? run.metrics[m][j] * scale : NAN;
+    }
+  }
+  return out;
 }
 
 /// Every controller of one (run, grid point), or one `invalid` row each.
 std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vector<std::string>& controllers, long run,
-                               long grid) {
+                               long grid, int dofs) {
   SweepRow base;
   base.run = run;
   base.grid = grid;
@@ -67,21 +66,25 @@ std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vecto
   std::vector<SweepRow> rows;
   try {
     const scenario::Scenario s = plan.scenario(run, static_cast<std::size_t>(grid));
+    if (s.dofs() != dofs) {
+      throw scenario::ScenarioError(s.name, "plant", "a sweep must keep the joint count (" + std::to_string(dofs) +
+                                                         "), this draw has " + std::to_string(s.dofs()));
+    }
     for (const auto& spec : study::select_controllers(s, controllers)) {
       const study::ControllerRun r = study::run_controller(s, spec);
       SweepRow row = base;
       row.controller = spec.name;
       row.outcome = sim::to_string(r.result.outcome);
       row.t_fail = r.result.t_fail;
-      row.metrics = metric_values(r);
+      row.metrics = metric_values(r, dofs);
       rows.push_back(std::move(row));
     }
   } catch (const scenario::ScenarioError& e) {
     for (const auto& name : controllers) {
       SweepRow row = base;
       row.controller = name;
-      row.outcome = "invalid";
-      row.metrics.fill(std::numeric_limits<double>::quiet_NaN());
+      row.outcome = kInvalid;
+      row.metrics.assign(static_cast<std::size_t>(metrics::kMetricCount * dofs), NAN);
       row.message = e.what();
       rows.push_back(std::move(row));
     }
@@ -90,13 +93,14 @@ std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vecto
 }
 
 Json info_json(const SweepInfo& i) {
-  return {{"scenario", i.scenario}, {"runs", i.runs}, {"seed", i.seed}, {"grid_points", i.grid_points},
+  return {{"scenario", i.scenario}, {"dofs", i.dofs}, {"runs", i.runs}, {"seed", i.seed}, {"grid_points", i.grid_points},
           {"grid_paths", i.grid_paths}, {"draw_paths", i.draw_paths}, {"controllers", i.controllers}};
 }
 
 SweepInfo info_from(const Json& j) {
   SweepInfo i;
   i.scenario = j.at("scenario");
+  i.dofs = j.at("dofs");
   i.runs = j.at("runs");
   i.seed = j.at("seed");
   i.grid_points = j.at("grid_points");
@@ -107,7 +111,7 @@ SweepInfo info_from(const Json& j) {
 }
 
 std::string rows_csv(const SweepInfo& info, const std::vector<SweepRow>& rows) {
-  std::string text = csv_header(info.grid_paths, info.draw_paths);
+  std::string text = csv_header(info.grid_paths, info.draw_paths, info.dofs);
   for (const auto& r : rows) text += csv_line(r);
   return text;
 }
@@ -132,6 +136,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   SweepInfo& info = result.info;
   info.scenario = plan.name();
   info.runs = plan.runs();
+  info.dofs = plan.dofs();
   info.seed = plan.seed();
   info.grid_points = static_cast<long>(plan.grid_points());
   for (const auto& a : plan.grid()) info.grid_paths.push_back(a.path);
@@ -164,9 +169,9 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
     std::fprintf(stderr, "\r%zu/%zu runs, %.2f runs/s, ETA %.0f s   ", done.load(), units.size(), rate,
                  rate > 0 ? static_cast<double>(units.size() - done) / rate : 0.0);
   };
-  const std::size_t n_threads = study::thread_count(o.threads, units.size());
-  study::parallel_for(units.size(), n_threads, [&](std::size_t u) {
-    out[u] = run_unit(plan, info.controllers, units[u].first, units[u].second);
+  const std::size_t n_threads = thread_count(o.threads, units.size());
+  parallel_for(units.size(), n_threads, [&](std::size_t u) {
+    out[u] = run_unit(plan, info.controllers, units[u].first, units[u].second, info.dofs);
     ++done;
     if (o.progress) {
       std::lock_guard<std::mutex> lock(progress_lock);
@@ -227,7 +232,8 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
     }
   }
   for (const auto& [k, csv] : shards) {
-    auto rows = parse_rows(read_all(csv), csv.string(), result.info.grid_paths.size(), result.info.draw_paths.size());
+    auto rows = parse_rows(read_all(csv), csv.string(), result.info.grid_paths.size(), result.info.draw_paths.size(),
+                           result.info.dofs);
     for (auto& r : rows) result.rows.push_back(std::move(r));
   }
   // The order an unsharded run writes: run, grid point, then controller order

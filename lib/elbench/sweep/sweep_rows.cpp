@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "elbench/metrics/metric_schema.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 
 namespace elbench::sweep {
@@ -49,12 +50,15 @@ double parse_number(const std::string& s) {
 
 }  // namespace
 
-std::string csv_header(const std::vector<std::string>& grid_paths, const std::vector<std::string>& draw_paths) {
+std::string csv_header(const std::vector<std::string>& grid_paths, const std::vector<std::string>& draw_paths,
+                       int dofs) {
   std::string h = "run,grid";
   for (const auto& p : grid_paths) h += "," + quoted(p);
   for (const auto& p : draw_paths) h += "," + quoted(p);
   h += ",controller,outcome,t_fail";
-  for (const char* m : kMetricColumns) h += std::string(",") + m;
+  for (const auto& m : metrics::kMetrics) {
+    for (int j = 0; j < dofs; ++j) h += "," + metrics::column_name(m, j);
+  }
   return h + ",message\n";
 }
 
@@ -68,12 +72,13 @@ std::string csv_line(const SweepRow& r) {
 }
 
 std::vector<SweepRow> parse_rows(const std::string& text, const std::string& file, std::size_t grid_axes,
-                                 std::size_t draws) {
+                                 std::size_t draws, int dofs) {
   std::vector<SweepRow> rows;
   std::istringstream in(text);
   std::string line;
   std::getline(in, line);  // header
-  const std::size_t width = 2 + grid_axes + draws + 3 + kMetricColumns.size() + 1;
+  const std::size_t n_metrics = static_cast<std::size_t>(metrics::kMetricCount * dofs);
+  const std::size_t width = 2 + grid_axes + draws + 3 + n_metrics + 1;
   for (long n = 2; std::getline(in, line); ++n) {
     const auto f = split_csv(line);
     try {
@@ -87,6 +92,7 @@ std::vector<SweepRow> parse_rows(const std::string& text, const std::string& fil
       r.controller = f[k++];
       r.outcome = f[k++];
       r.t_fail = parse_number(f[k++]);
+      r.metrics.resize(n_metrics);
       for (double& m : r.metrics) m = parse_number(f[k++]);
       r.message = f[k++];
       rows.push_back(std::move(r));

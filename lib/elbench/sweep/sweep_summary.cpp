@@ -5,13 +5,14 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "elbench/metrics/metric_schema.hpp"
+#include "elbench/sim/run_result.hpp"
+
 namespace elbench::sweep {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-// Columns of SweepRow::metrics used here (see kMetricColumns).
-constexpr int kRmsE = 0, kPeakE = 4, kBound = 8, kPeakTau = 14;
 
 double quantile(const std::vector<double>& sorted, double q) {
   const double pos = q * static_cast<double>(sorted.size() - 1);
@@ -29,34 +30,37 @@ Json json_of(const Distribution& d) {
 struct GroupStats {
   long runs = 0, invalid = 0, ok = 0, violated = 0, diverged = 0, kept = 0;
   std::vector<double> t_fail;
-  Distribution rms[2], peak[2], peak_tau[2];
+  std::vector<Distribution> rms, peak, peak_tau;  ///< per joint
   double t_fail_median = NAN;
 };
 
-GroupStats stats_of(const std::vector<const SweepRow*>& rows) {
+GroupStats stats_of(const std::vector<const SweepRow*>& rows, int n) {
   GroupStats g;
-  std::vector<double> rms[2], peak[2], tau[2];
+  const auto at = [n](const SweepRow* r, int metric, int j) { return r->metrics[metric_column(metric, j, n)]; };
+  std::vector<std::vector<double>> rms(n), peak(n), tau(n);
   for (const SweepRow* r : rows) {
     ++g.runs;
-    if (r->outcome == "invalid") { ++g.invalid; continue; }
-    if (r->outcome == "violated") ++g.violated;
-    if (r->outcome == "diverged") ++g.diverged;
-    if (r->outcome != "ok") {
+    if (r->outcome == kInvalid) { ++g.invalid; continue; }
+    if (r->outcome == sim::to_string(sim::Outcome::violated)) ++g.violated;
+    if (r->outcome == sim::to_string(sim::Outcome::diverged)) ++g.diverged;
+    if (r->outcome != sim::to_string(sim::Outcome::ok)) {
       g.t_fail.push_back(r->t_fail);
       continue;
     }
     ++g.ok;
-    if (r->metrics[kBound] < 1.0 && r->metrics[kBound + 1] < 1.0) ++g.kept;
-    for (int j = 0; j < 2; ++j) {
-      rms[j].push_back(r->metrics[kRmsE + j]);
-      peak[j].push_back(r->metrics[kPeakE + j]);
-      tau[j].push_back(r->metrics[kPeakTau + j]);
+    bool kept = true;
+    for (int j = 0; j < n; ++j) {
+      kept = kept && at(r, metrics::max_bound_ratio, j) < 1.0;
+      rms[j].push_back(at(r, metrics::rms_e, j));
+      peak[j].push_back(at(r, metrics::peak_e, j));
+      tau[j].push_back(at(r, metrics::peak_tau, j));
     }
+    g.kept += kept;
   }
-  for (int j = 0; j < 2; ++j) {
-    g.rms[j] = distribution_of(rms[j]);
-    g.peak[j] = distribution_of(peak[j]);
-    g.peak_tau[j] = distribution_of(tau[j]);
+  for (int j = 0; j < n; ++j) {
+    g.rms.push_back(distribution_of(rms[j]));
+    g.peak.push_back(distribution_of(peak[j]));
+    g.peak_tau.push_back(distribution_of(tau[j]));
   }
   if (!g.t_fail.empty()) g.t_fail_median = distribution_of(g.t_fail).median;
   return g;
@@ -104,8 +108,14 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
   Json groups = Json::array();
   for (const auto& c : info.controllers) {
     for (long g = 0; g < info.grid_points; ++g) {
-      const GroupStats s = stats_of(select(rows, c, g));
+      const GroupStats s = stats_of(select(rows, c, g), info.dofs);
       const long valid = s.runs - s.invalid;
+      Json rms = Json::array(), peak = Json::array(), peak_tau = Json::array();
+      for (int j = 0; j < info.dofs; ++j) {
+        rms.push_back(json_of(s.rms[j]));
+        peak.push_back(json_of(s.peak[j]));
+        peak_tau.push_back(s.peak_tau[j].n ? Json(s.peak_tau[j].median) : Json(nullptr));
+      }
       groups.push_back({
           {"controller", c},
           {"grid_point", g},
@@ -118,10 +128,9 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
           {"kept_bound_share", maybe(share(s.kept, valid))},
           {"diverged_share", maybe(share(s.diverged, valid))},
           {"t_fail_median_s", maybe(s.t_fail_median)},
-          {"rms_e_deg", {json_of(s.rms[0]), json_of(s.rms[1])}},
-          {"peak_e_deg", {json_of(s.peak[0]), json_of(s.peak[1])}},
-          {"peak_tau_median", {s.peak_tau[0].n ? Json(s.peak_tau[0].median) : Json(nullptr),
-                               s.peak_tau[1].n ? Json(s.peak_tau[1].median) : Json(nullptr)}},
+          {"rms_e_deg", rms},
+          {"peak_e_deg", peak},
+          {"peak_tau_median", peak_tau},
       });
     }
   }
@@ -153,23 +162,28 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
       for (std::size_t a = 0; a < values.size(); ++a) out << " " << info.grid_paths[a] << "=" << values[a];
       out << "\n";
     }
-    out << "                  ok/     kept  diverged   t_fail  ---------- RMS e1 (deg) ----------  -- RMS e2 (deg) --  - peak e1 (deg) -  peak τ1\n"
-        << "controller        runs   bound       (%)  med (s)   median     p95   worst  CVaR90   median     p95   median     p95   median\n";
+    // Joint 1 in full, the others by median and p95: one line per controller.
+    out << "                  ok/     kept  diverged   t_fail  ---------- RMS e1 (deg) ----------";
+    for (int j = 2; j <= info.dofs; ++j) out << "  -- RMS e" << j << " (deg) --";
+    out << "  - peak e1 (deg) -  peak τ1\n"
+        << "controller        runs   bound       (%)  med (s)   median     p95   worst  CVaR90";
+    for (int j = 2; j <= info.dofs; ++j) out << "   median     p95";
+    out << "   median     p95   median\n";
     for (const auto& c : info.controllers) {
-      const GroupStats s = stats_of(select(rows, c, g));
+      const GroupStats s = stats_of(select(rows, c, g), info.dofs);
       const long valid = s.runs - s.invalid;
       std::snprintf(buf, sizeof buf, "%-16s %3ld/%-3ld", c.c_str(), s.ok, valid);
       out << buf << num(100 * share(s.kept, valid), 7, 1) << "%" << num(100 * share(s.diverged, valid), 9, 1)
           << num(s.t_fail_median, 9, 2) << " " << dist(s.rms[0], s.rms[0].median) << " " << dist(s.rms[0], s.rms[0].p95)
-          << " " << dist(s.rms[0], s.rms[0].worst) << " " << dist(s.rms[0], s.rms[0].cvar90) << "  "
-          << dist(s.rms[1], s.rms[1].median) << " " << dist(s.rms[1], s.rms[1].p95) << "  "
-          << dist(s.peak[0], s.peak[0].median) << " " << dist(s.peak[0], s.peak[0].p95) << "  "
+          << " " << dist(s.rms[0], s.rms[0].worst) << " " << dist(s.rms[0], s.rms[0].cvar90);
+      for (int j = 1; j < info.dofs; ++j) out << "  " << dist(s.rms[j], s.rms[j].median) << " " << dist(s.rms[j], s.rms[j].p95);
+      out << "  " << dist(s.peak[0], s.peak[0].median) << " " << dist(s.peak[0], s.peak[0].p95) << "  "
           << num(s.peak_tau[0].n ? s.peak_tau[0].median : NAN, 7, 1) << "\n";
     }
     out << "\n";
   }
   long invalid = 0;
-  for (const auto& r : rows) invalid += r.outcome == "invalid";
+  for (const auto& r : rows) invalid += r.outcome == kInvalid;
   if (invalid) out << invalid << " row(s) invalid: the drawn scenario failed validation (see runs.csv, column message)\n";
 }
 

@@ -14,6 +14,7 @@ namespace elbench::sweep {
 /// What a sweep is, independent of how it was run (threads, shards).
 struct SweepInfo {
   std::string scenario;
+  int dofs = 0;  ///< joint count n: runs.csv has each metric for n joints
   long runs = 0;
   std::uint64_t seed = 0;
   long grid_points = 1;

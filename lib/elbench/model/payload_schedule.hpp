@@ -1,10 +1,10 @@
-// Tip payloads attached and detached at given times.
+// Tip payloads attached and detached at given times: an input of a run.
 #pragma once
 
 #include <algorithm>
 #include <vector>
 
-namespace elbench::sim {
+namespace elbench::model {
 
 /// A point mass (kg) at the tip, present on [attach, detach) (s).
 struct PayloadEvent {
@@ -36,4 +36,4 @@ inline std::vector<double> event_times(const std::vector<PayloadEvent>& events, 
   return times;
 }
 
-}  // namespace elbench::sim
+}  // namespace elbench::model

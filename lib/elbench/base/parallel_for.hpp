@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-namespace elbench::study {
+namespace elbench {
 
 /// Threads to use for `items` work items: `requested` (0: one per core),
 /// at least 1 and at most one per item.
@@ -44,4 +44,4 @@ void parallel_for(std::size_t n, std::size_t threads, Work&& work) {
   }
 }
 
-}  // namespace elbench::study
+}  // namespace elbench

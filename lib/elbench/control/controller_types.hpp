@@ -1,0 +1,59 @@
+// The registry of controllers: a type name, what the law may know, and how
+// to build it from its gains.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "elbench/base/registry.hpp"
+#include "elbench/control/controller.hpp"
+#include "elbench/control/payload_knowledge.hpp"
+#include "elbench/model/parameters.hpp"
+#include "elbench/model/plant.hpp"
+
+namespace elbench::control {
+
+/// What a controller is given when it is built.
+struct ControllerContext {
+  int dofs = 0;                               ///< joint count n
+  std::shared_ptr<const model::Plant> model;  ///< its own model; null for model-free types
+  PayloadKnowledge payload = PayloadKnowledge::none();  ///< what that model assumes
+};
+
+/// A registered kind of controller: `controllers: [{type: NAME, ...}]`.
+struct ControllerType {
+  std::string name;
+  std::string summary;  ///< one line for --help, with the paper or equation it follows
+  /// Model-based laws get a model and a `model_payload` key; model-free
+  /// laws never see the plant.
+  bool uses_model = false;
+  /// Their knowledge when a scenario does not say (`model_payload`).
+  std::string default_payload = "none";
+  /// Reads and validates the gains (throws ParameterError naming the key)
+  /// and builds the law for ctx.dofs joints.
+  std::function<std::unique_ptr<const Controller>(ParameterReader& gains, const ControllerContext& ctx)> make;
+};
+
+/// Every known controller, in the order the paper's study runs them, then
+/// whatever code outside the library adds.
+Registry<ControllerType>& controller_types();
+
+/// Builds controller `type` from `gains` (defaults fill the rest). Throws
+/// ParameterError: key "type" for an unknown type (listing the valid ones),
+/// the gain's key for a bad or unknown gain.
+std::shared_ptr<const Controller> make_controller(const std::string& type, const ParameterValues& gains,
+                                                  const ControllerContext& ctx);
+
+/// Law<N> with N fixed for the joint counts elbench unrolls (2 and 3),
+/// Law<Eigen::Dynamic> for any other: the fast path stays inside the law.
+template <template <int> class Law, class Gains>
+std::unique_ptr<const Controller> make_sized(const Gains& gains, const ControllerContext& ctx) {
+  switch (ctx.dofs) {
+    case 2: return std::make_unique<Law<2>>(gains, ctx);
+    case 3: return std::make_unique<Law<3>>(gains, ctx);
+    default: return std::make_unique<Law<Eigen::Dynamic>>(gains, ctx);
+  }
+}
+
+}  // namespace elbench::control

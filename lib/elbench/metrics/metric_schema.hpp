@@ -1,0 +1,53 @@
+// The metrics of a run, named and sized once: every writer (table, JSON,
+// CSV, sweep rows, plots) loops over this list.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace elbench::metrics {
+
+/// What a metric measures, which fixes how it is shown.
+enum class Unit {
+  angle,   ///< rad inside, deg shown
+  rate,    ///< rad/s inside, deg/s shown
+  torque,  ///< N·m
+  ratio,   ///< dimensionless
+  share,   ///< fraction of samples; the table shows percent
+};
+
+/// One per-joint metric of a run.
+struct MetricInfo {
+  const char* key;       ///< base name, e.g. "rms_e"
+  const char* json_key;  ///< key in the JSON summary, e.g. "rms_e_deg"
+  Unit unit;
+  bool window;           ///< over the metrics window (else over the whole run)
+  int table;             ///< which terminal table shows it: 1 (the paper's), 2
+  int decimals;          ///< digits the table prints
+  const char* title;     ///< column group title in the table
+};
+
+/// Metric ids, in schema order.
+enum Metric { rms_e, rms_ed, peak_e, peak_ed, max_bound_ratio, outside_share, rms_tau, peak_tau, tv_tau, kMetricCount };
+
+inline constexpr std::array<MetricInfo, kMetricCount> kMetrics = {{
+    {"rms_e", "rms_e_deg", Unit::angle, true, 1, 3, "RMS error (deg)"},
+    {"rms_ed", "rms_ed_deg", Unit::rate, true, 1, 3, "RMS vel. err (deg/s)"},
+    {"peak_e", "peak_e_deg", Unit::angle, true, 1, 3, "Peak error (deg)"},
+    {"peak_ed", "peak_ed_deg", Unit::rate, true, 1, 3, "Peak vel. err (deg/s)"},
+    {"max_bound_ratio", "max_bound_ratio", Unit::ratio, false, 2, 3, "max |e|/b (t ≥ 0)"},
+    {"outside_share", "outside_share", Unit::share, false, 2, 2, "time |e| ≥ b (%)"},
+    {"rms_tau", "rms_tau", Unit::torque, true, 2, 2, "τ RMS (N·m)"},
+    {"peak_tau", "peak_tau", Unit::torque, true, 2, 2, "τ peak (N·m)"},
+    {"tv_tau", "tv_tau", Unit::torque, true, 2, 1, "τ tot. var. (N·m)"},
+}};
+
+/// Factor from SI to the unit files show (deg for angles and rates; shares
+/// and ratios plain).
+double file_scale(Unit u);
+
+/// The runs.csv column of a metric at joint j (0-based): "rms_e1_deg",
+/// "rms_ed2_deg_s", "max_bound_ratio1", "rms_tau3".
+std::string column_name(const MetricInfo& m, int joint);
+
+}  // namespace elbench::metrics

@@ -1,0 +1,55 @@
+#include "elbench/metrics/tracking_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace elbench::metrics {
+namespace {
+constexpr double kSlack = 1e-9;  // s: log times carry round-off
+}
+
+MetricsAccumulator::MetricsAccumulator(int n, double t0, double t1)
+    : t0_(t0), t1_(t1), sum_e2_(Vector::Zero(n)), sum_ed2_(Vector::Zero(n)),
+      sum_tau2_(Vector::Zero(n)), outside_(Vector::Zero(n)), last_tau_(Vector::Zero(n)) {
+  for (auto& v : m_.values) v = Vector::Zero(n);
+}
+
+void MetricsAccumulator::on_sample(const sim::Sample& s) {
+  // One scalar pass over the joints: called for every log sample, where n is
+  // small and Eigen's run-time-sized kernels cost more than the arithmetic.
+  auto& v = m_.values;
+  const Eigen::Index n = s.q.size();
+  ++m_.run_samples;
+  const bool in_window = s.t >= t0_ - kSlack && s.t <= t1_ + kSlack;
+  const bool first = m_.window_samples == 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double e = s.q[i] - s.q_ref[i], ed = s.qd[i] - s.qd_ref[i], tau = s.tau[i];
+    const double ratio = std::abs(e) / s.b[i];
+    v[max_bound_ratio][i] = std::max(v[max_bound_ratio][i], ratio);
+    outside_[i] += ratio >= 1.0 ? 1.0 : 0.0;
+    if (!in_window) continue;
+    if (!first) v[tv_tau][i] += std::abs(tau - last_tau_[i]);
+    last_tau_[i] = tau;
+    sum_e2_[i] += e * e;
+    sum_ed2_[i] += ed * ed;
+    sum_tau2_[i] += tau * tau;
+    v[peak_e][i] = std::max(v[peak_e][i], std::abs(e));
+    v[peak_ed][i] = std::max(v[peak_ed][i], std::abs(ed));
+    v[peak_tau][i] = std::max(v[peak_tau][i], std::abs(tau));
+  }
+  if (in_window) ++m_.window_samples;
+}
+
+TrackingMetrics MetricsAccumulator::result() const {
+  TrackingMetrics m = m_;
+  if (m.window_samples > 0) {
+    const double n = static_cast<double>(m.window_samples);
+    m.values[rms_e] = (sum_e2_ / n).cwiseSqrt();
+    m.values[rms_ed] = (sum_ed2_ / n).cwiseSqrt();
+    m.values[rms_tau] = (sum_tau2_ / n).cwiseSqrt();
+  }
+  if (m.run_samples > 0) m.values[outside_share] = outside_ / static_cast<double>(m.run_samples);
+  return m;
+}
+
+}  // namespace elbench::metrics

@@ -1,0 +1,98 @@
+#include "elbench/model/parameters.hpp"
+
+#include <cmath>
+
+namespace elbench {
+namespace {
+
+void check(const std::string& key, double v, Rule rule) {
+  switch (rule) {
+    case Rule::positive:
+      if (!(v > 0)) throw ParameterError(key, "must be > 0, got " + describe(v));
+      return;
+    case Rule::nonnegative:
+      if (!(v >= 0)) throw ParameterError(key, "must be >= 0, got " + describe(v));
+      return;
+    case Rule::finite: return;  // every number read is finite already
+  }
+}
+
+}  // namespace
+
+const ParameterValue* ParameterReader::numeric(const std::string& key) {
+  known_.insert(key);
+  const auto it = values_.find(key);
+  if (it == values_.end()) return nullptr;
+  if (it->second.is_text) throw ParameterError(key, "must be a finite number, got '" + it->second.text + "'");
+  return &it->second;
+}
+
+double ParameterReader::scalar(const std::string& key, double fallback, Rule rule) {
+  const ParameterValue* v = numeric(key);
+  if (!v) return fallback;
+  if (v->numbers.size() != 1) {
+    throw ParameterError(key, "must be one number, got a list of " + std::to_string(v->numbers.size()));
+  }
+  check(key, v->numbers[0], rule);
+  return v->numbers[0];
+}
+
+std::vector<double> ParameterReader::scalar_or_list(const std::string& key, int size, double fallback, Rule rule) {
+  const ParameterValue* v = numeric(key);
+  if (!v) return std::vector<double>(static_cast<std::size_t>(size), fallback);
+  if (v->numbers.size() == 1) {
+    check(key, v->numbers[0], rule);
+    return std::vector<double>(static_cast<std::size_t>(size), v->numbers[0]);
+  }
+  if (static_cast<int>(v->numbers.size()) != size) {
+    throw ParameterError(key, "must be a list of " + std::to_string(size) + " numbers or one number, got " +
+                                  std::to_string(v->numbers.size()));
+  }
+  for (int i = 0; i < size; ++i) check(key + "." + std::to_string(i), v->numbers[static_cast<std::size_t>(i)], rule);
+  return v->numbers;
+}
+
+std::vector<double> ParameterReader::list(const std::string& key, const std::vector<double>& fallback, Rule rule) {
+  const ParameterValue* v = numeric(key);
+  if (!v) return fallback;
+  if (v->numbers.size() != fallback.size()) {
+    throw ParameterError(key, "must be a list of " + std::to_string(fallback.size()) + " numbers, got " +
+                                  std::to_string(v->numbers.size()));
+  }
+  for (std::size_t i = 0; i < v->numbers.size(); ++i) check(key + "." + std::to_string(i), v->numbers[i], rule);
+  return v->numbers;
+}
+
+Vector ParameterReader::per_joint(const std::string& key, int size, double fallback, Rule rule) {
+  const std::vector<double> v = list(key, std::vector<double>(static_cast<std::size_t>(size), fallback), rule);
+  return Eigen::Map<const Vector>(v.data(), size);
+}
+
+std::string ParameterReader::choice(const std::string& key, const std::string& fallback,
+                                    const std::vector<std::string>& allowed, const std::string& what) {
+  known_.insert(key);
+  const auto it = values_.find(key);
+  if (it == values_.end()) return fallback;
+  for (const auto& a : allowed) {
+    if (it->second.text == a) return a;
+  }
+  std::string valid;
+  for (const auto& a : allowed) valid += (valid.empty() ? "" : ", ") + a;
+  throw ParameterError(key, "unknown " + what + " '" + it->second.text + "'; valid " + what + "s: " + valid);
+}
+
+bool ParameterReader::has(const std::string& key) {
+  known_.insert(key);
+  return values_.count(key) > 0;
+}
+
+void ParameterReader::reject_unused() const {
+  for (const auto& [key, value] : values_) {
+    if (known_.count(key)) continue;
+    std::string valid;
+    for (const auto& k : known_) valid += (valid.empty() ? "" : ", ") + k;
+    throw UnknownKeyError(key, "unknown key; valid keys: " + valid);
+  }
+}
+
+}  // namespace elbench

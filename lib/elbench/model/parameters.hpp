@@ -1,0 +1,60 @@
+// Named parameters of a plant or a controller, read once with defaults and
+// rules; unknown names rejected. The scenario layer fills them from YAML.
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "elbench/model/joint_types.hpp"
+#include "elbench/model/parameter_error.hpp"
+
+namespace elbench {
+
+/// One value as the user wrote it: numbers (one or a list), or text.
+struct ParameterValue {
+  std::vector<double> numbers;  ///< finite numbers; empty for text
+  std::string text;             ///< the scalar as written (also set for one number)
+  bool is_text = false;         ///< not a finite number: a name such as "consistent"
+};
+
+/// Key (dotted for nested mappings, e.g. "disturbance.amplitude") → value.
+using ParameterValues = std::map<std::string, ParameterValue>;
+
+/// The rule a number must satisfy.
+enum class Rule { positive, nonnegative, finite };
+
+/// Reads each parameter once with its default and rule; a plant's or a
+/// controller's reader asks for exactly the keys it knows, so whatever is
+/// left is a misspelt or foreign key (reject_unused). Errors are
+/// ParameterError with the key ("eta", "eta.3"), never a silent default.
+class ParameterReader {
+ public:
+  explicit ParameterReader(ParameterValues values = {}) : values_(std::move(values)) {}
+
+  /// One number.
+  double scalar(const std::string& key, double fallback, Rule rule);
+  /// A list of `size` numbers, or one number broadcast to all (e.g. η).
+  std::vector<double> scalar_or_list(const std::string& key, int size, double fallback, Rule rule);
+  /// A list of exactly `size` numbers (`fallback` when absent).
+  std::vector<double> list(const std::string& key, const std::vector<double>& fallback, Rule rule);
+  /// A vector of `size` numbers, one per joint (`fallback` fills each).
+  Vector per_joint(const std::string& key, int size, double fallback, Rule rule);
+  /// One of `allowed` names; `what` names the kind in the message ("variant").
+  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed,
+                     const std::string& what);
+  /// Whether the user gave `key` (it then counts as known).
+  bool has(const std::string& key);
+
+  /// Throws ParameterError for the first key no read asked for.
+  void reject_unused() const;
+
+ private:
+  const ParameterValue* numeric(const std::string& key);
+
+  ParameterValues values_;
+  std::set<std::string> known_;
+};
+
+}  // namespace elbench

@@ -1,0 +1,70 @@
+// The one interface every plant implements: an Euler–Lagrange system
+// M(q) q̈ + C(q, q̇) q̇ + G(q) + F(q̇) = τ with n joints known at run time.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "elbench/base/registry.hpp"
+#include "elbench/model/joint_types.hpp"
+#include "elbench/model/parameters.hpp"
+
+namespace elbench::model {
+
+/// A constant model: validated parameters, joint names, and pure, thread-
+/// safe dynamics. What changes during a run is an explicit argument: the tip
+/// payload m_p (kg), which the simulator takes from the run's schedule; the
+/// external disturbance is part of τ. Every output is written into a view
+/// of the right size, so the step loop does not allocate.
+class Plant {
+ public:
+  explicit Plant(std::vector<std::string> joint_names) : joint_names_(std::move(joint_names)) {}
+  virtual ~Plant() = default;
+
+  /// Registry type name, e.g. "two_link".
+  virtual std::string type() const = 0;
+  /// Number of joints n.
+  int dofs() const { return static_cast<int>(joint_names_.size()); }
+  /// Joint names, n of them, e.g. "shoulder".
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+
+  /// M(q), n×n (kg·m²).
+  virtual void mass_matrix(ConstVecRef q, double payload, MatRef m) const = 0;
+  /// C(q, q̇), n×n, a Christoffel factorisation (Ṁ − 2C skew) (N·m·s/rad).
+  virtual void coriolis_matrix(ConstVecRef q, ConstVecRef qd, double payload, MatRef c) const = 0;
+  /// G(q), dim n (N·m).
+  virtual void gravity(ConstVecRef q, double payload, VecRef g) const = 0;
+  /// F(q̇), dim n (N·m).
+  virtual void friction(ConstVecRef qd, VecRef f) const = 0;
+  /// V(q) (J); G = ∂V/∂q for a Lagrangian-consistent plant.
+  virtual double potential_energy(ConstVecRef q, double payload) const = 0;
+
+  /// q̈ = M⁻¹ (τ − C q̇ − G − F) (rad/s²), τ the total joint torque. The
+  /// default solves with M's Cholesky factor and allocates; closed forms
+  /// override it with their own solve.
+  virtual void forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, VecRef qdd) const;
+  /// τ = M q̈ + C q̇ + G + F (N·m). The default allocates; closed forms override.
+  virtual void inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd, double payload, VecRef tau) const;
+
+  /// T = ½ q̇ᵀ M q̇ (J). Allocates: for tests and reports, not the step loop.
+  double kinetic_energy(ConstVecRef q, ConstVecRef qd, double payload) const;
+
+ private:
+  std::vector<std::string> joint_names_;
+};
+
+/// A registered kind of plant: `plant: {model: NAME, ...}` in a scenario.
+struct PlantType {
+  std::string name;
+  std::string summary;  ///< one line for --help
+  /// Builds the plant from its scenario keys (all of `plant:` but `model`
+  /// and `torque_limit`); throws ParameterError naming a bad key.
+  std::function<std::shared_ptr<const Plant>(ParameterReader&)> make;
+};
+
+/// Every known plant: the library's own, then whatever code outside it adds.
+Registry<PlantType>& plant_types();
+
+}  // namespace elbench::model

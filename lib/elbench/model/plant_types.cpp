@@ -1,0 +1,18 @@
+// The library's own plants. Adding one: its file in model/, one line here.
+#include "elbench/model/plant.hpp"
+#include "elbench/model/three_link_arm.hpp"
+#include "elbench/model/two_link_arm.hpp"
+
+namespace elbench::model {
+
+Registry<PlantType>& plant_types() {
+  static Registry<PlantType> types = [] {
+    Registry<PlantType> r;
+    r.add(two_link_arm_type());
+    r.add(three_link_arm_type());
+    return r;
+  }();
+  return types;
+}
+
+}  // namespace elbench::model

@@ -1,0 +1,96 @@
+// Dormand–Prince 5(4) with the spec's step control. Boost.Odeint supplies
+// the stepper (its stages, error estimate and dense output); the step
+// controller is written here because Odeint's controlled_runge_kutta uses a
+// max-norm and its own step law, and cannot reject a step whose stages left
+// a controller's domain: the spec asks for an RMS norm over all components,
+// the factor 0.9 err^(−1/5) clamped to [0.2, 5], and a quarter step on a
+// domain rejection.
+#include "elbench/sim/dopri5.hpp"
+
+#include <algorithm>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+#include <cmath>
+#include <functional>
+
+namespace elbench::sim {
+namespace {
+
+class Dopri5 final : public Scheme {
+ public:
+  explicit Dopri5(const SimulationOptions& o) : opt_(o), h_(o.first_step) {}
+
+  std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
+                              const LogEmit& emit, RunResult& counters) override {
+    const int dim = sys.dimension();
+    if (x_new_.size() != x.size()) {
+      for (auto* v : {&dxdt_, &x_new_, &dxdt_new_, &x_err_, &x_log_}) v->resize(x.size());
+    }
+    if (!fresh_) {
+      sys.clear_failure();
+      sys(x, dxdt_, t);
+      if (sys.failure() != StageFailure::none) return Stop{outcome_of(sys.failure()), t};
+      fresh_ = true;
+    }
+    while (t < t_end) {
+      // Land exactly on the segment end; a sliver below min_step joins this step.
+      double h_try = std::min({h_, opt_.max_step, t_end - t});
+      if (t_end - (t + h_try) < opt_.min_step) h_try = t_end - t;
+      sys.clear_failure();
+      stepper_.do_step(std::ref(sys), x, dxdt_, t, x_new_, dxdt_new_, h_try, x_err_);
+      StageFailure failure = sys.failure();
+      if (failure == StageFailure::none && !sane(x_new_)) failure = StageFailure::non_finite;
+      if (failure != StageFailure::none) {
+        ++counters.rejected_steps;
+        if (h_try < opt_.min_step) return Stop{outcome_of(failure), t};
+        h_ = h_try / 4.0;
+        continue;
+      }
+      double sum = 0.0;
+      for (int i = 0; i < dim; ++i) {
+        const double scale = opt_.atol + opt_.rtol * std::max(std::abs(x[i]), std::abs(x_new_[i]));
+        const double r = x_err_[i] / scale;
+        sum += r * r;
+      }
+      const double err = std::sqrt(sum / dim);
+      const double factor = err > 0.0 ? std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0) : 5.0;
+      if (err > 1.0) {
+        ++counters.rejected_steps;
+        if (h_try < opt_.min_step) return Stop{Outcome::diverged, t};
+        h_ = h_try * factor;
+        continue;
+      }
+      ++counters.accepted_steps;
+      const double t_new = t + h_try;
+      grid.emit_until(t_new, [&](double tl) {
+        stepper_.calc_state(tl, x_log_, x, dxdt_, t, x_new_, dxdt_new_, t_new);
+        emit(tl, x_log_);
+        return true;
+      });
+      t = t_new;
+      x.swap(x_new_);
+      dxdt_.swap(dxdt_new_);
+      // A step cut short by the segment end does not shrink the next one.
+      if (h_try == h_ || factor < 1.0) h_ = h_try * factor;
+    }
+    t = t_end;
+    return std::nullopt;
+  }
+
+  void restart() override { fresh_ = false; }
+
+ private:
+  SimulationOptions opt_;
+  boost::numeric::odeint::runge_kutta_dopri5<OdeSystem::State> stepper_;
+  OdeSystem::State dxdt_, x_new_, dxdt_new_, x_err_, x_log_;
+  double h_;
+  bool fresh_ = false;  // dxdt_ is f(t, x) of the current system
+};
+
+}  // namespace
+
+SchemeType dopri5_type() {
+  return {"dopri5", "Dormand-Prince 5(4), RMS error control, dense output (rtol, atol, max_step, first_step)",
+          [](const SimulationOptions& o) -> std::unique_ptr<Scheme> { return std::make_unique<Dopri5>(o); }};
+}
+
+}  // namespace elbench::sim

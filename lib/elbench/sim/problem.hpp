@@ -1,0 +1,25 @@
+// What a run simulates, besides the plant and the controller: its inputs.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "elbench/control/error_bound.hpp"
+#include "elbench/model/payload_schedule.hpp"
+#include "elbench/sim/disturbance.hpp"
+#include "elbench/sim/reference_trajectory.hpp"
+
+namespace elbench::sim {
+
+/// Initial state, reference, bound and the schedules the simulator applies
+/// (payloads, disturbance, actuator saturation); every vector of dim n.
+struct Problem {
+  JointState initial;
+  ReferenceTrajectory reference;
+  control::ErrorBound bound;
+  std::vector<model::PayloadEvent> payloads;
+  Disturbance disturbance;
+  std::optional<Vector> torque_limit;  ///< |τ_i| ≤ limit_i (N·m), actuator saturation
+};
+
+}  // namespace elbench::sim

@@ -1,0 +1,120 @@
+#include "elbench/sim/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "elbench/sim/closed_loop.hpp"
+#include "elbench/sim/scheme.hpp"
+
+namespace elbench::sim {
+namespace {
+
+/// The run's event times in order: payload attach/detach inside the run,
+/// every control period when sampled, and the end.
+class EventClock {
+ public:
+  EventClock(const std::vector<model::PayloadEvent>& payloads, const SimulationOptions& o)
+      : payload_times_(model::event_times(payloads, o.duration)), duration_(o.duration),
+        rate_(o.control == ControlMode::sampled ? o.control_rate : 0.0) {}
+
+  /// The first event time after t (at most the end).
+  double next(double t) {
+    double next = duration_;
+    while (p_ < payload_times_.size() && payload_times_[p_] <= t) ++p_;
+    if (p_ < payload_times_.size()) next = std::min(next, payload_times_[p_]);
+    if (rate_ > 0) {
+      while (tick_time(tick_) <= t) ++tick_;
+      next = std::min(next, tick_time(tick_));
+    }
+    return next;
+  }
+
+  /// Whether t is a control period's start (sampled control only).
+  bool is_tick(double t) const { return rate_ > 0 && t == tick_time(tick_); }
+
+ private:
+  double tick_time(long k) const { return static_cast<double>(k) / rate_; }
+
+  std::vector<double> payload_times_;
+  std::size_t p_ = 0;
+  double duration_, rate_;
+  long tick_ = 0;
+};
+
+template <int N>
+RunResult run(const model::Plant& plant, const control::Controller& controller, const Problem& problem,
+              const SimulationOptions& opt, SampleObserver& observer, const SchemeType& scheme_type) {
+  ClosedLoop<N> loop(plant, controller, problem);
+  const std::unique_ptr<Scheme> scheme = scheme_type.make(opt);
+  const bool sampled = opt.control == ControlMode::sampled;
+  RunResult result;
+  LogGrid grid(opt.log_rate, opt.duration);
+  Sample sample(plant.dofs(), controller.adaptive_size());
+  const LogEmit emit = [&](double tl, const OdeSystem::State& xl) {
+    loop.sample(xl, tl, sample);
+    observer.on_sample(sample);
+  };
+  const auto stop = [&](Stop s) {
+    result.outcome = s.outcome;
+    result.t_fail = s.t;
+    result.rhs_evaluations = loop.evaluations();
+    return result;
+  };
+
+  double t = 0.0, last_tick = 0.0;
+  OdeSystem::State x = loop.initial_state();
+  double payload = model::payload_at(problem.payloads, t);
+  loop.set_payload(payload);
+  if (sampled) {
+    if (const StageFailure f = loop.hold(x, t); f != StageFailure::none) return stop({outcome_of(f), t});
+  }
+  grid.emit_until(t, [&](double tl) { emit(tl, x); return true; });
+
+  EventClock events(problem.payloads, opt);
+  while (t < opt.duration) {
+    const double t_end = events.next(t);
+    if (const auto s = scheme->advance(loop, t, x, t_end, grid, emit, result)) return stop(*s);
+    bool changed = false;
+    if (const double now = model::payload_at(problem.payloads, t); now != payload) {
+      payload = now;
+      loop.set_payload(payload);
+      changed = true;
+    }
+    if (events.is_tick(t)) {
+      loop.advance_adaptive(x, t - last_tick);
+      last_tick = t;
+      if (t < opt.duration) {
+        if (const StageFailure f = loop.hold(x, t); f != StageFailure::none) return stop({outcome_of(f), t});
+      }
+      changed = true;
+    }
+    if (changed) scheme->restart();
+  }
+  result.rhs_evaluations = loop.evaluations();
+  return result;
+}
+
+}  // namespace
+
+RunResult simulate(const model::Plant& plant, const control::Controller& controller, const Problem& problem,
+                   const SimulationOptions& options, SampleObserver& observer) {
+  const int n = plant.dofs();
+  if (controller.dofs() != n || problem.initial.q.size() != n || problem.bound.rho0.size() != n) {
+    throw std::invalid_argument("simulate: plant has " + std::to_string(n) + " joints, controller " +
+                                std::to_string(controller.dofs()) + ", problem " +
+                                std::to_string(problem.initial.q.size()));
+  }
+  const SchemeType* scheme = scheme_types().find(options.integrator);
+  if (!scheme) {
+    throw std::invalid_argument("unknown integrator '" + options.integrator + "'; valid: " + scheme_types().names());
+  }
+  // The joint counts unrolled at compile time; any other runs sized at run time.
+  switch (n) {
+    case 2: return run<2>(plant, controller, problem, options, observer, *scheme);
+    case 3: return run<3>(plant, controller, problem, options, observer, *scheme);
+    default: return run<Eigen::Dynamic>(plant, controller, problem, options, observer, *scheme);
+  }
+}
+
+}  // namespace elbench::sim
