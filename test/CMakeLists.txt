@@ -68,7 +68,7 @@ expect_exit(bad.unwritable_json 1 "cannot write /nonexistent-dir/x.json"
 add_executable(golden_compare golden_compare.cpp)
 target_link_libraries(golden_compare PRIVATE nlohmann_json::nlohmann_json elbench_warnings)
 target_compile_features(golden_compare PRIVATE cxx_std_17)
-foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz)
+foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz three_link_pick_place)
   add_test(NAME golden.${scenario}
            COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/${scenario}.yaml

@@ -72,8 +72,9 @@ class TwoLinkArm final : public Plant {
     f[1] = friction_[1] * qd[1];
   }
 
-  /// Zero with both links horizontal. Its gradient is G for `consistent`;
-  /// for `as_printed` the printed G1 has no potential.
+  /// Zero with both links horizontal. Its gradient is G for both variants
+  /// (the printed G1's link-1 term m1 g cos θ1 is a gradient too); what
+  /// as_printed breaks is the skew symmetry of Ṁ − 2C.
   double potential_energy(ConstVecRef q, double payload) const override {
     const Coefficients k = at(payload);
     return k.g_link1 * std::sin(q[0]) + k.g_a * std::sin(q[0] + q[1]);
