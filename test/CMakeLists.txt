@@ -11,6 +11,7 @@ add_executable(elbench_tests
   sim_test.cpp
   scenario_test.cpp
   sweep_test.cpp
+  registry_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
 target_compile_definitions(elbench_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
