@@ -33,4 +33,9 @@ inline std::string describe(double v) {
   return os.str();
 }
 
+/// Throws ParameterError(key, "must be RULE, got VALUE") unless `ok`.
+inline void require(bool ok, const std::string& key, const std::string& rule, double value) {
+  if (!ok) throw ParameterError(key, "must be " + rule + ", got " + describe(value));
+}
+
 }  // namespace elbench

@@ -3,14 +3,10 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 
-#include "elbench/model/parameter_error.hpp"
+#include "elbench/model/cylinder_links.hpp"
 
 namespace elbench::model {
 namespace {
-
-void require(bool ok, const std::string& key, const std::string& rule, double value) {
-  if (!ok) throw ParameterError(key, "must be " + rule + ", got " + describe(value));
-}
 
 std::array<double, 3> triple(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 std::vector<double> as_list(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
@@ -18,17 +14,7 @@ std::vector<double> as_list(const std::array<double, 3>& a) { return {a[0], a[1]
 }  // namespace
 
 void validate(const ThreeLinkParameters& p) {
-  for (int i = 0; i < 3; ++i) {
-    const std::string idx = "." + std::to_string(i);
-    require(std::isfinite(p.mass[i]) && p.mass[i] > 0, "mass" + idx, "> 0", p.mass[i]);
-    require(std::isfinite(p.length[i]) && p.length[i] > 0, "length" + idx, "> 0", p.length[i]);
-    require(std::isfinite(p.com[i]) && p.com[i] >= 0 && p.com[i] <= p.length[i], "com" + idx,
-            "within the link [0, " + describe(p.length[i]) + "] m", p.com[i]);
-    require(std::isfinite(p.viscous_friction[i]) && p.viscous_friction[i] >= 0, "viscous_friction" + idx, ">= 0",
-            p.viscous_friction[i]);
-  }
-  require(std::isfinite(p.radius) && p.radius >= 0, "radius", ">= 0", p.radius);
-  require(std::isfinite(p.gravity) && p.gravity >= 0, "gravity", ">= 0", p.gravity);
+  validate_cylinder_links(p.mass, p.length, p.com, p.viscous_friction, p.radius, p.gravity);
 }
 
 /// Three sincos calls; the sums of angles by the addition theorems.
