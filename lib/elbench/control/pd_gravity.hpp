@@ -26,9 +26,10 @@ class PdGravity final : public Controller {
   Vector z0() const override { return Vector(0); }
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
+    const Vec<N> pd = (kp_.array() * (sized<N>(in.q) - sized<N>(in.q_ref)).array() +
+                       kd_.array() * (sized<N>(in.qd) - sized<N>(in.qd_ref)).array()).matrix();
     model_->gravity(in.q, payload_.at(in.t), tau);
-    sized<N>(tau) -= (kp_.array() * (sized<N>(in.q) - sized<N>(in.q_ref)).array() +
-            kd_.array() * (sized<N>(in.qd) - sized<N>(in.qd_ref)).array()).matrix();
+    sized<N>(tau) -= pd;
     return ControlStatus::ok;
   }
 

@@ -25,8 +25,31 @@ class ConstVecRef : public Eigen::Map<const Eigen::VectorXd> {
     static_assert(Derived::IsVectorAtCompileTime, "ConstVecRef views vectors only");
   }
 };
-/// A writable view of a joint-space vector of the right size.
-using VecRef = Eigen::Ref<Eigen::VectorXd>;
+/// A writable view of a contiguous joint-space vector of the right size:
+/// a pointer and a size, like ConstVecRef (Eigen::Ref's binding checks
+/// cost more than a small law's arithmetic when built at every call).
+class VecRef : public Eigen::Map<Eigen::VectorXd> {
+ public:
+  template <class Derived>
+  VecRef(Eigen::DenseBase<Derived>& v)  // NOLINT: implicit, like Eigen::Ref
+      : Eigen::Map<Eigen::VectorXd>(v.derived().data(), v.size()) {
+    static_assert(Derived::InnerStrideAtCompileTime == 1, "VecRef views contiguous vectors only");
+    static_assert(Derived::IsVectorAtCompileTime, "VecRef views vectors only");
+  }
+  /// A segment of a vector (`v.head(n)`), itself a view.
+  template <class Xpr, int Rows, bool InnerPanel>
+  VecRef(Eigen::Block<Xpr, Rows, 1, InnerPanel>&& segment)  // NOLINT: implicit
+      : Eigen::Map<Eigen::VectorXd>(segment.data(), segment.size()) {
+    static_assert(Eigen::Block<Xpr, Rows, 1, InnerPanel>::InnerStrideAtCompileTime == 1,
+                  "VecRef views contiguous vectors only");
+  }
+  VecRef(const VecRef&) = default;
+  using Eigen::Map<Eigen::VectorXd>::operator=;
+  VecRef& operator=(const VecRef& other) {  // copies values, as Eigen::Ref does
+    Eigen::Map<Eigen::VectorXd>::operator=(other);
+    return *this;
+  }
+};
 /// A writable view of a joint-space matrix of the right size.
 using MatRef = Eigen::Ref<Eigen::MatrixXd>;
 
