@@ -100,10 +100,16 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
 RunResult simulate(const model::Plant& plant, const control::Controller& controller, const Problem& problem,
                    const SimulationOptions& options, SampleObserver& observer) {
   const int n = plant.dofs();
-  if (controller.dofs() != n || problem.initial.q.size() != n || problem.bound.rho0.size() != n) {
-    throw std::invalid_argument("simulate: plant has " + std::to_string(n) + " joints, controller " +
-                                std::to_string(controller.dofs()) + ", problem " +
-                                std::to_string(problem.initial.q.size()));
+  const auto sized = [n](Eigen::Index size) { return size == n; };
+  const bool fits = controller.dofs() == n && sized(problem.initial.q.size()) && sized(problem.initial.qd.size()) &&
+                    sized(problem.reference.start().size()) && sized(problem.bound.rho0.size()) &&
+                    sized(problem.bound.rho_ss.size()) && sized(problem.bound.omega.size()) &&
+                    (problem.disturbance.dofs() == 0 || sized(problem.disturbance.dofs())) &&
+                    (!problem.torque_limit || sized(problem.torque_limit->size()));
+  if (!fits) {
+    throw std::invalid_argument("simulate: the plant has " + std::to_string(n) + " joints; the controller (" +
+                                std::to_string(controller.dofs()) +
+                                ") and every vector of the problem must have as many");
   }
   const SchemeType* scheme = scheme_types().find(options.integrator);
   if (!scheme) {

@@ -56,6 +56,7 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   ControllerRun run;
   run.name = spec.name;
   run.type = spec.type;
+  run.model_payload = spec.model_payload;
   run.result = sim::simulate(*s.plant, *spec.law, s.problem, s.simulation, observer);
   if (trace) trace->close();
   run.metrics = metrics.result();

@@ -14,6 +14,7 @@ namespace elbench::study {
 struct ControllerRun {
   std::string name;
   std::string type;
+  std::string model_payload;  ///< what a model-based law's model knew of the payload ("" model-free)
   sim::RunResult result;
   metrics::TrackingMetrics metrics;
   double wall_s = 0.0;  ///< this controller's simulation, wall clock (s)
