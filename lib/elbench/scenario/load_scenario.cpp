@@ -105,6 +105,10 @@ const model::PlantType& plant_type(const YamlNode& plant) {
 /// model-based controller's own copy).
 std::shared_ptr<const model::Plant> build_plant(const YamlNode& n) {
   const model::PlantType& type = plant_type(n);
+  if (const auto d = n.find("disturbance")) {
+    d->fail("the disturbance is an input of the run now, not of the plant: move it to a top-level "
+            "'disturbance:' section (phase_deg: [0, 90] is the paper's sin/cos pair)");
+  }
   ParameterValues values;
   collect(n, "", {"model", "torque_limit"}, values);
   return with_marks(n, [&] {
