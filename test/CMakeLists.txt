@@ -17,8 +17,9 @@ target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 elbench
 target_compile_definitions(elbench_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(elbench_tests)
 
-# Its own binary: it replaces the global operator new to count allocations.
+# Its own binary: it replaces the global operator new and wraps malloc to count allocations.
 add_executable(elbench_allocation_tests test_main.cpp allocation_test.cpp)
+target_link_options(elbench_allocation_tests PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 target_link_libraries(elbench_allocation_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
 target_compile_definitions(elbench_allocation_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(elbench_allocation_tests)

@@ -1,12 +1,13 @@
-// The two-joint step loop does not allocate: a run's heap allocations are
-// the same for a 2 s and a 20 s run (set-up only), counted by replacing the
-// global operator new for this test binary.
+// The step loop does not allocate: a run's heap allocations are the same
+// for a shorter and a longer run (set-up only).
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <new>
 
+#include "elbench/control/controller.hpp"
 #include "elbench/metrics/tracking_metrics.hpp"
+#include "elbench/model/plant.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/sim/simulate.hpp"
 
@@ -14,13 +15,33 @@ namespace {
 std::atomic<long> allocations{0};
 }  // namespace
 
-// Every replaceable form that can pair with another, all on malloc/free, so
-// that memory from one form freed by another stays consistent (AddressSanitizer
-// checks the pairing).
+// Every heap allocation is counted: operator new (every replaceable form
+// that can pair with another, so that memory from one form freed by another
+// stays consistent, which AddressSanitizer checks), and malloc, calloc and
+// realloc called from this binary and the static elbench library (Eigen
+// allocates with malloc), wrapped at link time (-Wl,--wrap=malloc, …).
+extern "C" {
+void* __real_malloc(std::size_t size);
+void* __real_calloc(std::size_t count, std::size_t size);
+void* __real_realloc(void* p, std::size_t size);
+void* __wrap_malloc(std::size_t size) {
+  ++allocations;
+  return __real_malloc(size);
+}
+void* __wrap_calloc(std::size_t count, std::size_t size) {
+  ++allocations;
+  return __real_calloc(count, size);
+}
+void* __wrap_realloc(void* p, std::size_t size) {
+  ++allocations;
+  return __real_realloc(p, size);
+}
+}
+
 namespace {
 void* counted(std::size_t size) noexcept {
   ++allocations;
-  return std::malloc(size ? size : 1);
+  return __real_malloc(size ? size : 1);
 }
 }  // namespace
 
@@ -63,7 +84,65 @@ long allocations_of_run(const std::string& controller, double duration, const st
   return used;
 }
 
+/// Four decoupled mass–spring–dampers: allocation-free M, C, G, F, and the
+/// Plant defaults for forward and inverse dynamics (per-thread scratch).
+class SpringChain final : public model::Plant {
+ public:
+  SpringChain() : Plant({"a", "b", "c", "d"}) {}
+  std::string type() const override { return "spring_chain"; }
+  void mass_matrix(ConstVecRef, double payload, MatRef m) const override {
+    m.setZero();
+    m.diagonal().setConstant(1.0 + payload);
+  }
+  void coriolis_matrix(ConstVecRef, ConstVecRef, double, MatRef c) const override { c.setZero(); }
+  void gravity(ConstVecRef q, double, VecRef g) const override { g = 4.0 * q; }  // springs, k = 4 N·m/rad
+  void friction(ConstVecRef qd, VecRef f) const override { f = 0.1 * qd; }
+  double potential_energy(ConstVecRef q, double) const override { return 2.0 * q.squaredNorm(); }
+};
+
+/// A law for any n that pushes joint 1 with a constant torque.
+class Push final : public control::Controller {
+ public:
+  explicit Push(int n) : n_(n) {}
+  std::string type() const override { return "push"; }
+  int dofs() const override { return n_; }
+  int adaptive_size() const override { return 0; }
+  Vector z0() const override { return Vector(0); }
+  control::ControlStatus evaluate(const control::ControlInput&, ConstVecRef, VecRef tau, VecRef) const override {
+    tau.setZero();
+    tau[0] = 1.0;
+    return control::ControlStatus::ok;
+  }
+
+ private:
+  int n_;
+};
+
+long allocations_of_chain_run(double duration) {
+  const SpringChain plant;
+  const Push law(4);
+  sim::Problem p;
+  p.initial = {Vector::Constant(4, 0.1), Vector::Zero(4)};
+  p.reference = sim::ReferenceTrajectory(Vector::Zero(4), {});
+  p.bound = {Vector::Constant(4, 10), Vector::Constant(4, 10), Vector::Zero(4)};
+  sim::SimulationOptions opt;
+  opt.duration = duration;
+  metrics::MetricsAccumulator metrics(4, 0.0, duration);
+  const long before = allocations;
+  const auto r = sim::simulate(plant, law, p, opt, metrics);
+  const long used = allocations - before;
+  REQUIRE(r.outcome == sim::Outcome::ok);
+  return used;
+}
+
 }  // namespace
+
+TEST_CASE("the run-time-sized step loop and the default dynamics allocate nothing", "[sim][allocation]") {
+  // 4 joints: the simulator's Eigen::Dynamic path, and a plant that relies
+  // on Plant's default forward dynamics (Cholesky in per-thread scratch).
+  allocations_of_chain_run(0.1);  // sizes this thread's scratch
+  CHECK(allocations_of_chain_run(6.0) == allocations_of_chain_run(2.0));
+}
 
 TEST_CASE("the two-joint step loop allocates nothing", "[sim][allocation]") {
   // 31 s against 50 s: both hold exactly one payload event (the attach at
