@@ -87,6 +87,11 @@ add_test(NAME cli.run_prints_table COMMAND elbench run ${configs}/pick_place.yam
                                            --set simulation.duration=25 --set metrics.window=[20,25])
 set_tests_properties(cli.run_prints_table PROPERTIES PASS_REGULAR_EXPRESSION
   "RMS error \\(deg\\).*pd_gravity +ok .*computed_torque +ok .*% improvement")
+add_test(NAME cli.run_prints_three_joint_table COMMAND elbench run ${configs}/three_link_pick_place.yaml
+                                                        --controllers pd_gravity,computed_torque
+                                                        --set simulation.duration=22 --set metrics.window=[20,22])
+set_tests_properties(cli.run_prints_three_joint_table PROPERTIES PASS_REGULAR_EXPRESSION
+  "three_link.*RMS error \\(deg\\).*θ1 +θ2 +θ3 +θ̇1 +θ̇2 +θ̇3 .*pd_gravity +ok +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*% improvement.*τ1 +τ2 +τ3")
 add_test(NAME cli.run_help COMMAND elbench run --help)
 set_tests_properties(cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controllers.*controller types: proposed, ablf, asmc")
 
