@@ -55,9 +55,8 @@ const std::vector<elbench::model::PayloadEvent> kSchedule{{10.0, 60.0, 1.0}};
 
 /// What a scenario gives a type that says nothing: its default knowledge.
 PayloadKnowledge default_knowledge(const ControllerType& type) {
-  if (type.default_payload == "none") return PayloadKnowledge::none();
-  if (type.default_payload == "true") return PayloadKnowledge::exact(kSchedule);
-  return PayloadKnowledge::nominal(std::stod(type.default_payload));
+  return type.default_payload == PayloadKnowledge::Kind::exact ? PayloadKnowledge::exact(kSchedule)
+                                                                : PayloadKnowledge::none();
 }
 
 /// The context a scenario builds: a model only for model-based types.

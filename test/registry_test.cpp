@@ -77,7 +77,7 @@ class EulerTest final : public sim::Scheme {
 void register_test_parts() {
   static const bool once = [] {
     model::plant_types().add(planar_chain_type());
-    control::controller_types().add({"pd_test", "test: PD for any n", false, "none",
+    control::controller_types().add({"pd_test", "test: PD for any n", false, control::PayloadKnowledge::Kind::none,
                                      [](ParameterReader& g, const control::ControllerContext& ctx) {
                                        const double kp = g.scalar("Kp", 50, Rule::positive);
                                        return std::make_unique<PdTest>(ctx.dofs, kp, g.scalar("Kd", 10, Rule::positive));

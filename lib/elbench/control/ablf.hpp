@@ -60,7 +60,7 @@ inline AblfGains::AblfGains(ParameterReader& g, int n)
 
 /// The registry entry "ablf".
 inline ControllerType ablf_type() {
-  return {"ablf", "adaptive time-varying BLF, ABLF-type after Liu et al. 2020", false, "none",
+  return {"ablf", "adaptive time-varying BLF, ABLF-type after Liu et al. 2020", false, PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Ablf>(AblfGains(g, ctx.dofs), ctx); }};
 }
 

@@ -50,7 +50,7 @@ inline AsmcGains::AsmcGains(ParameterReader& g, int n)
 
 /// The registry entry "asmc".
 inline ControllerType asmc_type() {
-  return {"asmc", "adaptive sliding mode, ASMC-type after Shao et al. 2021", false, "none",
+  return {"asmc", "adaptive sliding mode, ASMC-type after Shao et al. 2021", false, PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Asmc>(AsmcGains(g, ctx.dofs), ctx); }};
 }
 

@@ -35,7 +35,7 @@ class ComputedTorque final : public Controller {
 
 /// The registry entry "computed_torque" (by default told the true payload).
 inline ControllerType computed_torque_type() {
-  return {"computed_torque", "reference: computed torque by its model's inverse dynamics", true, "true",
+  return {"computed_torque", "reference: computed torque by its model's inverse dynamics", true, PayloadKnowledge::Kind::exact,
           [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<ComputedTorque>(PdGains(g, ctx.dofs), ctx);
           }};

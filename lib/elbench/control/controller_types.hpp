@@ -28,8 +28,9 @@ struct ControllerType {
   /// Model-based laws get a model and a `model_payload` key; model-free
   /// laws never see the plant.
   bool uses_model = false;
-  /// Their knowledge when a scenario does not say (`model_payload`).
-  std::string default_payload = "none";
+  /// Their knowledge when a scenario does not say (`model_payload`): none
+  /// or exact (a nominal mass is the scenario's to give).
+  PayloadKnowledge::Kind default_payload = PayloadKnowledge::Kind::none;
   /// Reads and validates the gains (throws ParameterError naming the key)
   /// and builds the law for ctx.dofs joints.
   std::function<std::unique_ptr<const Controller>(ParameterReader& gains, const ControllerContext& ctx)> make;

@@ -13,6 +13,8 @@ namespace elbench::control {
 class PayloadKnowledge {
  public:
   enum class Kind { none, nominal, exact };
+  /// A kind's name in scenarios and the JSON summary: "none", "nominal", "true".
+  static const char* name(Kind k) { return k == Kind::none ? "none" : k == Kind::nominal ? "nominal" : "true"; }
 
   /// Knows nothing: its model carries no payload.
   static PayloadKnowledge none() { return PayloadKnowledge(Kind::none, {}, 0.0); }

@@ -44,7 +44,7 @@ inline PdGains::PdGains(ParameterReader& g, int n)
 
 /// The registry entry "pd_gravity" (by default its model knows no payload).
 inline ControllerType pd_gravity_type() {
-  return {"pd_gravity", "reference: PD plus its model's gravity", true, "none",
+  return {"pd_gravity", "reference: PD plus its model's gravity", true, PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<PdGravity>(PdGains(g, ctx.dofs), ctx); }};
 }
 

@@ -73,7 +73,7 @@ inline ProposedGains::ProposedGains(ParameterReader& g, int n)
 
 /// The registry entry "proposed".
 inline ControllerType proposed_type() {
-  return {"proposed", "the seed paper's adaptive BLF law, eqs. (3)-(12)", false, "none",
+  return {"proposed", "the seed paper's adaptive BLF law, eqs. (3)-(12)", false, PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<Proposed>(ProposedGains(g, ctx.dofs), ctx);
           }};

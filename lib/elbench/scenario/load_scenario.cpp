@@ -279,19 +279,17 @@ void read_metrics(const YamlNode& n, Scenario& s) {
 /// What a model-based controller's model knows of the payload:
 /// `model_payload: none | true | KG` (its type's default when absent).
 control::PayloadKnowledge payload_knowledge(const YamlNode& entry, const control::ControllerType& type,
-                                            const Scenario& s, std::string& label) {
+                                            const Scenario& s) {
+  using Knowledge = control::PayloadKnowledge;
   const auto v = entry.find("model_payload");
   if (v && !type.uses_model) {
     v->fail("only model-based controllers have a model to tell (" + type.name + " is model-free)");
   }
-  label = v ? v->text() : type.default_payload;
-  if (label == "none") return control::PayloadKnowledge::none();
-  if (label == "true") return control::PayloadKnowledge::exact(s.problem.payloads);
-  if (v && v->finite_number()) {
-    label = "nominal";
-    return control::PayloadKnowledge::nominal(nonnegative(*v));
-  }
-  (v ? *v : entry).fail("must be none, true or a mass in kg, got '" + label + "'");
+  const std::string text = v ? v->text() : Knowledge::name(type.default_payload);
+  if (text == Knowledge::name(Knowledge::Kind::none)) return Knowledge::none();
+  if (text == Knowledge::name(Knowledge::Kind::exact)) return Knowledge::exact(s.problem.payloads);
+  if (v && v->finite_number()) return Knowledge::nominal(nonnegative(*v));
+  (v ? *v : entry).fail("must be none, true or a mass in kg, got '" + text + "'");
 }
 
 void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s) {
@@ -313,9 +311,11 @@ void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s) {
     }
     control::ControllerContext ctx;
     ctx.dofs = s.dofs();
-    ctx.payload = payload_knowledge(entry, *type, s, c.model_payload);
-    if (type->uses_model) ctx.model = build_plant(plant);  // its own model object
-    else c.model_payload.clear();
+    ctx.payload = payload_knowledge(entry, *type, s);
+    if (type->uses_model) {
+      ctx.model = build_plant(plant);  // its own model object
+      c.model_payload = control::PayloadKnowledge::name(ctx.payload.kind());
+    }
     ParameterValues gains;
     collect(entry, "", {"type", "name", "model_payload"}, gains);
     c.law = with_marks(entry, [&] { return control::make_controller(c.type, gains, ctx); });

@@ -66,8 +66,8 @@ class ClosedLoop final : public OdeSystem {
 
   /// The log sample at (t, x). Continuous control re-evaluates the torque
   /// there; a dense-output point can, rarely, fall just outside a barrier
-  /// law's domain while both step ends are inside: it then keeps the last
-  /// applied torque. Sampled control logs the held torque.
+  /// law's domain while both step ends are inside: the sample then keeps
+  /// the previous sample's torque. Sampled control logs the held torque.
   void sample(const State& x, double t, Sample& s) {
     load_state(x);
     if (held_) load_reference(t);
