@@ -16,6 +16,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
+# CVODE for the stiff integrator cvode_bdf (Debian libsundials-dev).
+find_package(SUNDIALS 6.4 REQUIRED)
 
 # Warnings live in one INTERFACE target that every target links.
 add_library(elbench_warnings INTERFACE)

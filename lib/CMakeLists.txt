@@ -22,6 +22,7 @@ add_library(elbench_core
   elbench/model/two_link_arm.cpp
   elbench/model/three_link_arm.cpp
   elbench/control/controller_types.cpp
+  elbench/sim/cvode_bdf.cpp
   elbench/sim/dopri5.cpp
   elbench/sim/rk4.cpp
   elbench/sim/scheme_types.cpp
@@ -48,4 +49,6 @@ target_include_directories(elbench_core PUBLIC
 target_compile_features(elbench_core PUBLIC cxx_std_17)
 target_link_libraries(elbench_core
   PUBLIC Eigen3::Eigen Boost::headers Threads::Threads
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto elbench_warnings)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto elbench_warnings
+          SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+          SUNDIALS::sunlinsoldense_shared)

@@ -9,6 +9,7 @@ add_executable(elbench_tests
   controller_test.cpp
   controller_contract_test.cpp
   sim_test.cpp
+  scheme_test.cpp
   scenario_test.cpp
   sweep_test.cpp
   registry_test.cpp
@@ -78,6 +79,13 @@ foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz three_
                    -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/${scenario}.fresh.json
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
+# The stiff solver gives the paper's table to the same tolerances as dopri5.
+add_test(NAME golden.pick_place_cvode_bdf
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml "-DEXTRA=--set;simulation.integrator=cvode_bdf"
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place.json
+                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/pick_place_cvode_bdf.fresh.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 
 # The CLI's outputs as a user reads them.
 add_test(NAME cli.csv_traces

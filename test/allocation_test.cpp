@@ -151,7 +151,7 @@ TEST_CASE("the two-joint step loop allocates nothing", "[sim][allocation]") {
   // ~19 k more control periods. Any allocation per step, per log sample or
   // per period would make it allocate more.
   for (const auto& [integrator, control] : std::vector<std::pair<std::string, std::string>>{
-           {"dopri5", "continuous"}, {"rk4", "continuous"}, {"rk4", "sampled"}}) {
+           {"dopri5", "continuous"}, {"cvode_bdf", "continuous"}, {"rk4", "continuous"}, {"rk4", "sampled"}}) {
     for (const char* controller : {"ablf", "asmc", "pd_gravity", "computed_torque"}) {
       DYNAMIC_SECTION(controller << " " << integrator << " " << control) {
         const long short_run = allocations_of_run(controller, 31.0, integrator, control);
@@ -161,8 +161,11 @@ TEST_CASE("the two-joint step loop allocates nothing", "[sim][allocation]") {
       }
     }
   }
-  SECTION("proposed dopri5 continuous") {  // the stiff headline run (sampled, it leaves its domain at once)
-    CHECK(allocations_of_run("proposed", 50.0, "dopri5", "continuous") ==
-          allocations_of_run("proposed", 31.0, "dopri5", "continuous"));
+  for (const char* integrator : {"dopri5", "cvode_bdf"}) {
+    // The stiff headline run (sampled, it leaves its domain at once).
+    DYNAMIC_SECTION("proposed " << integrator << " continuous") {
+      CHECK(allocations_of_run("proposed", 50.0, integrator, "continuous") ==
+            allocations_of_run("proposed", 31.0, integrator, "continuous"));
+    }
   }
 }

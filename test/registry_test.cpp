@@ -84,7 +84,7 @@ void register_test_parts() {
                                      }});
     sim::scheme_types().add({"euler_test", "test: explicit Euler", [](const sim::SimulationOptions& o) {
                                return std::unique_ptr<sim::Scheme>(std::make_unique<EulerTest>(o.dt));
-                             }});
+                             }, nullptr});
     return true;
   }();
   (void)once;

@@ -66,6 +66,7 @@ std::string scenario_path(const std::string& name) { return std::string(ELBENCH_
 std::vector<std::pair<std::string, sim::ControlMode>> modes() {
   return {{"dopri5", sim::ControlMode::continuous},
           {"rk4", sim::ControlMode::continuous},
+          {"cvode_bdf", sim::ControlMode::continuous},
           {"rk4", sim::ControlMode::sampled},
           {"dopri5", sim::ControlMode::sampled}};
 }

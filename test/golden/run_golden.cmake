@@ -1,5 +1,6 @@
-# Reruns a shipped scenario and compares its JSON summary with the golden one.
-execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --json ${FRESH} --quiet RESULT_VARIABLE rc)
+# Reruns a shipped scenario (with the options in EXTRA, if any) and compares
+# its JSON summary with the golden one.
+execute_process(COMMAND ${ELBENCH} run ${SCENARIO} ${EXTRA} --json ${FRESH} --quiet RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "elbench run ${SCENARIO} exited ${rc}")
 endif()

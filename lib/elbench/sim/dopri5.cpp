@@ -90,7 +90,8 @@ class Dopri5 final : public Scheme {
 
 SchemeType dopri5_type() {
   return {"dopri5", "Dormand-Prince 5(4), RMS error control, dense output (rtol, atol, max_step, first_step)",
-          [](const SimulationOptions& o) -> std::unique_ptr<Scheme> { return std::make_unique<Dopri5>(o); }};
+          [](const SimulationOptions& o) -> std::unique_ptr<Scheme> { return std::make_unique<Dopri5>(o); },
+          adaptive_settings};
 }
 
 }  // namespace elbench::sim

@@ -5,7 +5,9 @@
 #include "elbench/sim/rk4.hpp"
 
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <cstdio>
 #include <functional>
+#include <string>
 
 #include "elbench/sim/equal_steps.hpp"
 
@@ -50,7 +52,12 @@ class Rk4 final : public Scheme {
 
 SchemeType rk4_type() {
   return {"rk4", "classical Runge-Kutta 4, fixed step (dt)",
-          [](const SimulationOptions& o) -> std::unique_ptr<Scheme> { return std::make_unique<Rk4>(o); }};
+          [](const SimulationOptions& o) -> std::unique_ptr<Scheme> { return std::make_unique<Rk4>(o); },
+          [](const SimulationOptions& o) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "dt %g s", o.dt);
+            return std::string(buf);
+          }};
 }
 
 }  // namespace elbench::sim

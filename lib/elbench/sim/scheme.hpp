@@ -44,7 +44,15 @@ struct SchemeType {
   std::string name;
   std::string summary;  ///< one line for --help
   std::function<std::unique_ptr<Scheme>(const SimulationOptions&)> make;
+  /// The options it uses, for reports: "rtol 1e-07, atol 1e-09, max step 0.01 s".
+  std::function<std::string(const SimulationOptions&)> settings;
 };
+
+/// "NAME (its settings)", e.g. "rk4 (dt 0.0001 s)", for reports.
+std::string describe_scheme(const std::string& name, const SimulationOptions& options);
+
+/// The settings an adaptive scheme reads: tolerances and the largest step.
+std::string adaptive_settings(const SimulationOptions& options);
 
 /// Every known scheme: the library's own, then whatever code outside it adds.
 Registry<SchemeType>& scheme_types();

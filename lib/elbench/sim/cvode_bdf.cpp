@@ -1,0 +1,202 @@
+// CVODE's variable-order BDF (SUNDIALS 6.4): serial vectors, a dense Newton
+// solve, the Jacobian by CVODE's own finite differences. The barrier laws'
+// closed loops are stiff near the bound, where dopri5 crawls at its
+// stability limit; BDF takes steps sized by accuracy there.
+//
+// Mapping onto the scheme contract:
+// - a stage outside a law's domain (or non-finite) is CVODE's recoverable
+//   right-hand-side error: CVODE retries with a smaller step, and reports a
+//   failure only after repeated ones; the run then stops `violated` (or
+//   `diverged`) at the last accepted time, as with dopri5;
+// - CVODE's error test uses the weighted RMS norm of rtol, atol as dopri5;
+// - log samples come from CVODE's own interpolating polynomial (CVodeGetDky);
+// - an event (restart()) re-initialises CVODE at the current state: order 1,
+//   history forgotten, as the system changed there.
+#include "elbench/sim/cvode_bdf.hpp"
+#include "elbench/sim/dopri5.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace elbench::sim {
+namespace {
+
+/// SUNDIALS' handles, freed in reverse order of creation.
+struct CvodeHandles {
+  SUNContext context = nullptr;
+  N_Vector y = nullptr, y_log = nullptr;
+  SUNMatrix jacobian = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* mem = nullptr;
+
+  CvodeHandles() = default;
+  CvodeHandles(const CvodeHandles&) = delete;
+  CvodeHandles& operator=(const CvodeHandles&) = delete;
+  ~CvodeHandles() {
+    if (mem) CVodeFree(&mem);
+    if (solver) SUNLinSolFree(solver);
+    if (jacobian) SUNMatDestroy(jacobian);
+    if (y_log) N_VDestroy(y_log);
+    if (y) N_VDestroy(y);
+    if (context) SUNContext_Free(&context);
+  }
+};
+
+/// A SUNDIALS set-up call that fails is a bug or an exhausted machine, not an outcome.
+void check(int flag, const char* call) {
+  if (flag < 0) throw std::runtime_error(std::string("cvode_bdf: ") + call + " failed (flag " + std::to_string(flag) + ")");
+}
+template <class T>
+T* check(T* p, const char* call) {
+  if (!p) throw std::runtime_error(std::string("cvode_bdf: ") + call + " failed");
+  return p;
+}
+
+/// CVODE prints its failures to stderr by default; here they are outcomes.
+void silent(int, const char*, const char*, char*, void*) {}
+
+class CvodeBdf final : public Scheme {
+ public:
+  static constexpr int kMaxFailures = 30;
+
+  explicit CvodeBdf(const SimulationOptions& o) : opt_(o) {}
+
+  std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
+                              const LogEmit& emit, RunResult& counters) override {
+    sys_ = &sys;
+    if (!h_.mem) create(sys.dimension(), t, x);
+    if (!fresh_) {
+      std::copy(x.begin(), x.end(), N_VGetArrayPointer(h_.y));
+      check(CVodeReInit(h_.mem, t, h_.y), "CVodeReInit");
+      counted_rejections_ = 0;  // CVodeReInit zeroes CVODE's counters
+      fresh_ = true;
+    }
+    check(CVodeSetStopTime(h_.mem, t_end), "CVodeSetStopTime");
+    double* y = N_VGetArrayPointer(h_.y);
+    while (t < t_end) {
+      last_failure_ = StageFailure::none;
+      double t_new = t;
+      const int flag = CVode(h_.mem, t_end, h_.y, &t_new, CV_ONE_STEP);
+      if (flag < 0) {
+        count_rejections(counters);
+        // Repeated recoverable right-hand-side failures: the law's domain
+        // (or a non-finite stage) stopped it, as a dopri5 stage would.
+        const bool stage_failed = flag == CV_REPTD_RHSFUNC_ERR || flag == CV_FIRST_RHSFUNC_ERR;
+        if (stage_failed && last_failure_ != StageFailure::none) return Stop{outcome_of(last_failure_), t};
+        // Any other breakdown (error test or Newton failing at the minimum
+        // step): the state is at a singularity, typically a barrier law's
+        // boundary, whose stages still evaluate. dopri5 takes over the rest
+        // of the segment from the last accepted state, so the outcome
+        // follows the same rules as a dopri5 run.
+        if (auto stop = fall_back(sys, t, x, t_end, grid, emit, counters)) return stop;
+        continue;
+      }
+      x.assign(y, y + x.size());
+      if (!sane(x)) {
+        count_rejections(counters);
+        return Stop{Outcome::diverged, t};
+      }
+      ++counters.accepted_steps;
+      double* y_log = N_VGetArrayPointer(h_.y_log);
+      grid.emit_until(t_new, [&](double tl) {
+        // The log grid's slack may put tl a hair past the step's end.
+        check(CVodeGetDky(h_.mem, std::min(tl, t_new), 0, h_.y_log), "CVodeGetDky");
+        x_log_.assign(y_log, y_log + x.size());
+        emit(tl, x_log_);
+        return true;
+      });
+      t = t_new;
+    }
+    count_rejections(counters);
+    t = t_end;
+    return std::nullopt;
+  }
+
+  void restart() override { fresh_ = false; }
+
+ private:
+  std::optional<Stop> fall_back(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
+                                const LogEmit& emit, RunResult& counters) {
+    if (!fallback_) fallback_ = dopri5_type().make(opt_);
+    fallback_->restart();
+    auto stop = fallback_->advance(sys, t, x, t_end, grid, emit, counters);
+    fresh_ = false;  // CVODE resumes from dopri5's state at the next segment
+    return stop;
+  }
+
+  void create(int dim, double t, const OdeSystem::State& x) {
+    check(SUNContext_Create(nullptr, &h_.context), "SUNContext_Create");
+    h_.y = check(N_VNew_Serial(dim, h_.context), "N_VNew_Serial");
+    h_.y_log = check(N_VNew_Serial(dim, h_.context), "N_VNew_Serial");
+    std::copy(x.begin(), x.end(), N_VGetArrayPointer(h_.y));
+    h_.mem = check(CVodeCreate(CV_BDF, h_.context), "CVodeCreate");
+    check(CVodeSetErrHandlerFn(h_.mem, silent, nullptr), "CVodeSetErrHandlerFn");
+    check(CVodeInit(h_.mem, rhs, t, h_.y), "CVodeInit");
+    check(CVodeSStolerances(h_.mem, opt_.rtol, opt_.atol), "CVodeSStolerances");
+    check(CVodeSetUserData(h_.mem, this), "CVodeSetUserData");
+    check(CVodeSetMaxStep(h_.mem, opt_.max_step), "CVodeSetMaxStep");
+    check(CVodeSetInitStep(h_.mem, opt_.first_step), "CVodeSetInitStep");
+    check(CVodeSetMinStep(h_.mem, opt_.min_step), "CVodeSetMinStep");
+    check(CVodeSetMaxErrTestFails(h_.mem, kMaxFailures), "CVodeSetMaxErrTestFails");
+    check(CVodeSetMaxConvFails(h_.mem, kMaxFailures), "CVodeSetMaxConvFails");
+    h_.jacobian = check(SUNDenseMatrix(dim, dim, h_.context), "SUNDenseMatrix");
+    h_.solver = check(SUNLinSol_Dense(h_.y, h_.jacobian, h_.context), "SUNLinSol_Dense");
+    check(CVodeSetLinearSolver(h_.mem, h_.solver, h_.jacobian), "CVodeSetLinearSolver");
+    x_.resize(x.size());
+    dxdt_.resize(x.size());
+    fresh_ = true;
+  }
+
+  /// f(t, y) for CVODE: 0 on success, 1 (recoverable: retry smaller) on a failed stage.
+  static int rhs(double t, N_Vector y, N_Vector ydot, void* self_ptr) {
+    auto& self = *static_cast<CvodeBdf*>(self_ptr);
+    const double* in = N_VGetArrayPointer(y);
+    self.x_.assign(in, in + self.x_.size());
+    self.sys_->clear_failure();
+    self.sys_->derivative(self.x_, self.dxdt_, t);
+    StageFailure failure = self.sys_->failure();
+    const bool finite = std::all_of(self.dxdt_.begin(), self.dxdt_.end(), [](double v) { return std::isfinite(v); });
+    if (failure == StageFailure::none && !finite) failure = StageFailure::non_finite;
+    if (failure != StageFailure::none) {
+      self.last_failure_ = failure;
+      return 1;
+    }
+    std::copy(self.dxdt_.begin(), self.dxdt_.end(), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+
+  /// Adds CVODE's error-test and Newton failures since the last count.
+  void count_rejections(RunResult& counters) {
+    long error_tests = 0, newton = 0;
+    CVodeGetNumErrTestFails(h_.mem, &error_tests);
+    CVodeGetNumNonlinSolvConvFails(h_.mem, &newton);
+    counters.rejected_steps += error_tests + newton - counted_rejections_;
+    counted_rejections_ = error_tests + newton;
+  }
+
+  SimulationOptions opt_;
+  CvodeHandles h_;
+  std::unique_ptr<Scheme> fallback_;  // dopri5, made on CVODE's first breakdown
+  OdeSystem* sys_ = nullptr;
+  OdeSystem::State x_, dxdt_, x_log_;
+  StageFailure last_failure_ = StageFailure::none;
+  long counted_rejections_ = 0;
+  bool fresh_ = false;  // CVODE's state is the caller's (t, x)
+};
+
+}  // namespace
+
+SchemeType cvode_bdf_type() {
+  return {"cvode_bdf", "SUNDIALS CVODE, variable-order BDF, dense Newton, stiff (rtol, atol, max_step, first_step)",
+          [](const SimulationOptions& o) -> std::unique_ptr<Scheme> { return std::make_unique<CvodeBdf>(o); },
+          adaptive_settings};
+}
+
+}  // namespace elbench::sim

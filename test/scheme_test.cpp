@@ -1,0 +1,162 @@
+// The integration schemes on ODEs with known solutions, through the Scheme
+// interface alone: a stiff linear problem against its exact solution, and a
+// domain boundary the solution runs into.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "elbench/sim/scheme.hpp"
+
+using namespace elbench;
+using sim::OdeSystem;
+using sim::StageFailure;
+
+namespace {
+
+/// Prothero–Robinson, y1' = −λ(y1 − cos t) − sin t, with y1 = cos t for any
+/// λ, beside y2' = −y2, y2 = e^(−t). λ = 1e5 makes it stiff: an explicit
+/// scheme's steps stay below ~3/λ wherever the solution is smooth.
+class StiffLinear final : public OdeSystem {
+ public:
+  static constexpr double kLambda = 1e5;
+  int dimension() const override { return 2; }
+  void derivative(const State& x, State& dxdt, double t) override {
+    ++evaluations_;
+    dxdt[0] = -kLambda * (x[0] - std::cos(t)) - std::sin(t);
+    dxdt[1] = -x[1];
+  }
+  static State exact(double t) { return {std::cos(t), std::exp(-t)}; }
+};
+
+/// x' = 1 from 0, with a law whose domain is x < 1: the run must stop there.
+class RunsIntoBoundary final : public OdeSystem {
+ public:
+  explicit RunsIntoBoundary(sim::StageFailure kind) : kind_(kind) {}
+  int dimension() const override { return 1; }
+  void derivative(const State& x, State& dxdt, double) override {
+    ++evaluations_;
+    dxdt[0] = 1.0;
+    if (x[0] >= 1.0) {
+      dxdt[0] = 0.0;
+      record(kind_);
+    }
+  }
+
+ private:
+  sim::StageFailure kind_;
+};
+
+/// x' = 1/(1 − x) from 0: x = 1 − √(1 − 2t) reaches the domain's edge x = 1
+/// at t = 0.5 with an unbounded rate, as a barrier law's loop does; every
+/// stage inside the domain still evaluates.
+class BarrierApproach final : public OdeSystem {
+ public:
+  int dimension() const override { return 1; }
+  void derivative(const State& x, State& dxdt, double) override {
+    ++evaluations_;
+    dxdt[0] = x[0] < 1.0 ? 1.0 / (1.0 - x[0]) : 0.0;
+    if (x[0] >= 1.0) record(StageFailure::outside_domain);
+  }
+};
+
+struct Trace {
+  std::vector<double> t;
+  std::vector<OdeSystem::State> x;
+};
+
+/// Integrates `sys` from (0, x0) to t_end in segments of `segment` s (as the
+/// simulator's events would split it), logging at 100 Hz.
+std::optional<sim::Stop> integrate(const std::string& scheme, OdeSystem& sys, OdeSystem::State x, double t_end,
+                                   double segment, Trace& trace, sim::RunResult& counters) {
+  sim::SimulationOptions o;
+  o.duration = t_end;
+  const auto stepper = sim::scheme_types().find(scheme)->make(o);
+  sim::LogGrid grid(100.0, t_end);
+  const sim::LogEmit emit = [&](double t, const OdeSystem::State& xl) {
+    trace.t.push_back(t);
+    trace.x.push_back(xl);
+  };
+  double t = 0.0;
+  while (t < t_end) {
+    if (auto stop = stepper->advance(sys, t, x, std::min(t + segment, t_end), grid, emit, counters)) return stop;
+    stepper->restart();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+TEST_CASE("cvode_bdf solves a stiff linear problem to its tolerance in few steps", "[sim][scheme]") {
+  StiffLinear sys;
+  Trace trace;
+  sim::RunResult bdf;
+  REQUIRE_FALSE(integrate("cvode_bdf", sys, StiffLinear::exact(0.0), 10.0, 2.5, trace, bdf));
+  REQUIRE(trace.t.size() == 1001);  // [0, 10] at 100 Hz
+  // rtol 1e-7 and atol 1e-9 bound each step's local error; the problem
+  // contracts, so the global error stays a small multiple of that (seen:
+  // 3.9e-7, dense output included). 20 × rtol flags a scheme that ignores
+  // its tolerance or interpolates at the wrong time, not BDF's own error.
+  double worst = 0.0;
+  for (std::size_t k = 0; k < trace.t.size(); ++k) {
+    const auto exact = StiffLinear::exact(trace.t[k]);
+    for (int i = 0; i < 2; ++i) worst = std::max(worst, std::abs(trace.x[k][i] - exact[i]));
+  }
+  CHECK(worst < 2e-6);
+  CHECK(trace.t.back() == Approx(10.0));
+
+  // What makes it the stiff solver: dopri5 is held to |h| ≲ 3.3/λ by
+  // stability alone (seen: 302 k steps over 10 s); BDF steps by accuracy
+  // (seen: 1 040 steps, 1 107 evaluations).
+  StiffLinear again;
+  Trace dopri_trace;
+  sim::RunResult dopri;
+  REQUIRE_FALSE(integrate("dopri5", again, StiffLinear::exact(0.0), 10.0, 2.5, dopri_trace, dopri));
+  CHECK(bdf.accepted_steps < 5000);
+  CHECK(dopri.accepted_steps > 100000);
+  CHECK(sys.evaluations() * 20 < again.evaluations());
+}
+
+TEST_CASE("every scheme stops where the law's domain ends", "[sim][scheme]") {
+  for (const std::string scheme : {"dopri5", "rk4", "cvode_bdf"}) {
+    for (const auto failure : {sim::StageFailure::outside_domain, sim::StageFailure::non_finite}) {
+      INFO(scheme << (failure == sim::StageFailure::outside_domain ? ", outside the domain" : ", non-finite"));
+      RunsIntoBoundary sys(failure);
+      Trace trace;
+      sim::RunResult counters;
+      const auto stop = integrate(scheme, sys, {0.0}, 3.0, 3.0, trace, counters);
+      REQUIRE(stop);
+      CHECK(stop->outcome == sim::outcome_of(failure));
+      // rk4 stops at the start of the 1e-4 s step that crosses; the
+      // adaptive schemes close in on the boundary by shrinking the step.
+      CHECK(stop->t <= 1.0);
+      CHECK(stop->t > 1.0 - 2e-4);
+      CHECK(trace.t.back() <= stop->t + 1e-9);
+    }
+  }
+}
+
+TEST_CASE("every scheme calls a loop that runs into a barrier 'violated'", "[sim][scheme]") {
+  for (const std::string scheme : {"dopri5", "rk4", "cvode_bdf"}) {
+    INFO(scheme);
+    BarrierApproach sys;
+    Trace trace;
+    sim::RunResult counters;
+    const auto stop = integrate(scheme, sys, {0.0}, 1.0, 1.0, trace, counters);
+    REQUIRE(stop);
+    CHECK(stop->outcome == sim::Outcome::violated);
+    // Near t = 0.5 the rate is 1/√(1 − 2t): no scheme resolves the last
+    // ~1e-3 s with finite steps, and the numerical x may lag the exact one.
+    CHECK(stop->t == Approx(0.5).margin(1e-3));
+  }
+}
+
+TEST_CASE("cvode_bdf stops at once when the initial state is outside the domain", "[sim][scheme]") {
+  RunsIntoBoundary sys(sim::StageFailure::outside_domain);
+  Trace trace;
+  sim::RunResult counters;
+  const auto stop = integrate("cvode_bdf", sys, {2.0}, 1.0, 1.0, trace, counters);
+  REQUIRE(stop);
+  CHECK(stop->outcome == sim::Outcome::violated);
+  CHECK(stop->t == 0.0);
+  CHECK(trace.t.empty());
+}
