@@ -6,6 +6,7 @@
 #include "elbench/base/units.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_error.hpp"
+#include "elbench/study/run_study.hpp"
 
 using namespace elbench;
 using namespace elbench::scenario;
@@ -80,6 +81,22 @@ TEST_CASE("named controllers: one type twice with other gains", "[scenario]") {
   // On the reference with ė = 1 and K̂ = 0: s = ė, τ = −Λ s.
   CHECK(respond(*s.controllers[1].law, Vector::Ones(2), Vector::Zero(5)).first == Vector{{-8.0, -8.0}});
   CHECK(respond(*s.controllers[0].law, Vector::Ones(2), Vector::Zero(5)).first == Vector{{-4.0, -4.0}});
+}
+
+TEST_CASE("a controller may name its own integrator", "[scenario]") {
+  const Scenario s = load_scenario(path("pick_place.yaml"), {"simulation.duration=1", "metrics.window=[0,1]",
+                                                             "simulation.integrator=dopri5",
+                                                             "controllers.ablf.integrator=rk4"});
+  const auto pick = [&](const std::string& name) { return study::select_controllers(s, {name}).front(); };
+  CHECK(pick("ablf").integrator == "rk4");
+  CHECK(pick("asmc").integrator.empty());  // the scenario's
+  const auto own = study::run_controller(s, pick("ablf"));
+  const auto shared = study::run_controller(s, pick("asmc"));
+  CHECK(own.integrator == "rk4");
+  CHECK(own.result.accepted_steps == 10000);  // 1 s in rk4 steps of dt = 1e-4 s
+  CHECK(own.result.rejected_steps == 0);
+  CHECK(shared.integrator == "dopri5");
+  CHECK(shared.result.accepted_steps < 1000);  // adaptive: at most max_step = 0.01 s only where smooth
 }
 
 TEST_CASE("the three-link scenario: every per-joint key has three entries", "[scenario]") {

@@ -48,6 +48,7 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
         {"name", r.name},
         {"type", r.type},
         {"model_payload", r.model_payload.empty() ? Json(nullptr) : Json(r.model_payload)},
+        {"integrator", r.integrator},
         {"status", sim::to_string(r.result.outcome)},
         {"t_fail", r.result.outcome == sim::Outcome::ok ? Json(nullptr) : Json(r.result.t_fail)},
         {"metrics", metrics},

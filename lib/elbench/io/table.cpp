@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <string>
 
+#include "elbench/sim/scheme.hpp"
 #include "elbench/study/improvement.hpp"
 
 namespace elbench::io {
@@ -119,18 +121,22 @@ void metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& r
 
 std::string describe_setup(const scenario::Scenario& s) {
   const auto& o = s.simulation;
-  char buf[256];
-  if (o.integrator == "rk4") std::snprintf(buf, sizeof buf, "rk4 (dt %g s)", o.dt);
-  else std::snprintf(buf, sizeof buf, "%s (rtol %g, atol %g, max step %g s)", o.integrator.c_str(), o.rtol, o.atol, o.max_step);
+  // The scenario's scheme, then each other scheme with the controllers that name it.
+  std::string integrator = sim::describe_scheme(o.integrator, o);
+  std::map<std::string, std::string> own;  // scheme -> "name, name"
+  for (const auto& c : s.controllers) {
+    if (!c.integrator.empty() && c.integrator != o.integrator) own[c.integrator] += (own[c.integrator].empty() ? "" : ", ") + c.name;
+  }
+  for (const auto& [scheme, names] : own) integrator += ", " + names + " by " + sim::describe_scheme(scheme, o);
   std::string control = "continuous control";
   if (o.control == sim::ControlMode::sampled) {
     char c[128];
     std::snprintf(c, sizeof c, "sampled at %g Hz, zero-order hold", o.control_rate);
     control = c;
   }
-  char head[768];
+  char head[1024];
   std::snprintf(head, sizeof head, "%s — %s; %s, plant by %s, %g s; metrics over [%g, %g] s", s.name.c_str(),
-                s.plant_label.c_str(), control.c_str(), buf, o.duration, s.window_start, s.window_end);
+                s.plant_label.c_str(), control.c_str(), integrator.c_str(), o.duration, s.window_start, s.window_end);
   return head;
 }
 
@@ -161,10 +167,10 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
 
   out << '\n';
   metrics_table(out, runs, 2, n, nullptr);
-  out << '\n' << pad("controller", kName, false) << pad("steps accepted", 16) << pad("rejected", 12)
-      << pad("rhs evals", 12) << pad("wall (s)", 10) << '\n';
+  out << '\n' << pad("controller", kName, false) << pad("integrator", 12, false) << pad("steps accepted", 16)
+      << pad("rejected", 12) << pad("rhs evals", 12) << pad("wall (s)", 10) << '\n';
   for (const auto& r : runs) {
-    out << pad(r.name, kName, false) << pad(std::to_string(r.result.accepted_steps), 16)
+    out << pad(r.name, kName, false) << pad(r.integrator, 12, false) << pad(std::to_string(r.result.accepted_steps), 16)
         << pad(std::to_string(r.result.rejected_steps), 12) << pad(std::to_string(r.result.rhs_evaluations), 12)
         << pad(fixed(r.wall_s, 3), 10) << '\n';
   }

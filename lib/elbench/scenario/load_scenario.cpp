@@ -219,20 +219,24 @@ void read_bounds(const YamlNode& n, Scenario& s) {
   }
 }
 
+/// A registered integration scheme's name.
+std::string integrator_name(const YamlNode& v) {
+  const std::string name = v.text();
+  if (name == "sampled") {
+    v.fail("'sampled' is a control mode now: write control: sampled (the plant by integrator: rk4, as before)");
+  }
+  if (!sim::scheme_types().find(name)) {
+    v.fail("unknown integrator '" + name + "'; valid integrators: " + sim::scheme_types().names());
+  }
+  return name;
+}
+
 void read_simulation(const YamlNode& n, Scenario& s) {
   n.expect_keys({"duration", "integrator", "control", "rtol", "atol", "max_step", "first_step", "dt", "control_rate",
                  "log_rate"});
   sim::SimulationOptions& o = s.simulation;
   optional(n, "duration", [&](const YamlNode& v) { o.duration = positive(v); });
-  optional(n, "integrator", [&](const YamlNode& v) {
-    o.integrator = v.text();
-    if (o.integrator == "sampled") {
-      v.fail("'sampled' is a control mode now: write control: sampled (the plant by integrator: rk4, as before)");
-    }
-    if (!sim::scheme_types().find(o.integrator)) {
-      v.fail("unknown integrator '" + o.integrator + "'; valid integrators: " + sim::scheme_types().names());
-    }
-  });
+  optional(n, "integrator", [&](const YamlNode& v) { o.integrator = integrator_name(v); });
   optional(n, "control", [&](const YamlNode& v) {
     const std::string t = v.text();
     std::string valid;
@@ -316,8 +320,9 @@ void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s) {
       ctx.model = build_plant(plant);  // its own model object
       c.model_payload = control::PayloadKnowledge::name(ctx.payload.kind());
     }
+    if (const auto v = entry.find("integrator")) c.integrator = integrator_name(*v);
     ParameterValues gains;
-    collect(entry, "", {"type", "name", "model_payload"}, gains);
+    collect(entry, "", {"type", "name", "model_payload", "integrator"}, gains);
     c.law = with_marks(entry, [&] { return control::make_controller(c.type, gains, ctx); });
     s.controllers.push_back(std::move(c));
   }

@@ -22,6 +22,7 @@ struct ControllerSpec {
   std::string type;
   std::shared_ptr<const control::Controller> law;
   std::string model_payload;  ///< what its model knows: "none", "true", "nominal" ("" model-free)
+  std::string integrator;     ///< its own integration scheme; "": the scenario's simulation.integrator
 };
 
 /// A paper's own figures for one controller, keyed like the JSON metrics

@@ -57,7 +57,10 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   run.name = spec.name;
   run.type = spec.type;
   run.model_payload = spec.model_payload;
-  run.result = sim::simulate(*s.plant, *spec.law, s.problem, s.simulation, observer);
+  sim::SimulationOptions options = s.simulation;
+  if (!spec.integrator.empty()) options.integrator = spec.integrator;
+  run.integrator = options.integrator;
+  run.result = sim::simulate(*s.plant, *spec.law, s.problem, options, observer);
   if (trace) trace->close();
   run.metrics = metrics.result();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -15,6 +15,7 @@ struct ControllerRun {
   std::string name;
   std::string type;
   std::string model_payload;  ///< what a model-based law's model knew of the payload ("" model-free)
+  std::string integrator;     ///< the scheme that integrated this run
   sim::RunResult result;
   metrics::TrackingMetrics metrics;
   double wall_s = 0.0;  ///< this controller's simulation, wall clock (s)
