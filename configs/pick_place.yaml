@@ -41,7 +41,8 @@ simulation: {duration: 150, integrator: dopri5, rtol: 1.0e-7, atol: 1.0e-9,
              max_step: 0.01, dt: 1.0e-4, control_rate: 1000, log_rate: 1000}
 metrics: {window: [20, 150]}   # the paper's "after t = 20 s", for every controller
 controllers:                   # run in this order
-  - {type: proposed, Phi: [1.2, 1.2], Lambda: [4, 4], K0: 0.1, eta: 0.1, boundary_layer: 0.05}
+  - {type: proposed, Phi: [1.2, 1.2], Lambda: [4, 4], K0: 0.1, eta: 0.1, boundary_layer: 0.05,
+     integrator: cvode_bdf}   # stiff near the bound: 5x faster than dopri5 (bench/README.md)
   - {type: ablf, k1: [1.2, 1.2], k2: [4, 4], beta: 1.0e-3, gamma: 5, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
   - {type: asmc, lambda: [1.2, 1.2], K: [4, 4], gamma: 5, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
   - {type: pd_gravity, Kp: [100, 100], Kd: [20, 20]}

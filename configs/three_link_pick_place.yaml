@@ -29,11 +29,11 @@ payloads:                          # tip point masses, present on [attach, detac
   - {attach: 66, detach: 78, mass: 1.5}
 disturbance: {amplitude: [2.0, 2.0, 0.2], angular_frequency: 0.1}   # d = [A1 sin, A2 cos, A3 sin](w t); the wrist is light
 bounds: {rho0_deg: [90, 120, 60], rho_ss_deg: [3, 3, 3], omega: [0.1, 0.1, 0.1]}
-simulation: {duration: 90, integrator: dopri5, rtol: 1.0e-7, atol: 1.0e-9, max_step: 0.01, log_rate: 1000}
+simulation: {duration: 90, integrator: cvode_bdf, rtol: 1.0e-7, atol: 1.0e-9, max_step: 0.01, log_rate: 1000}
 metrics: {window: [20, 90]}
-controllers:
+controllers:   # cvode_bdf: 1.6-16x faster than dopri5 here, except the smooth computed_torque (bench/README.md)
   - {type: proposed, Phi: [1.2, 1.2, 1.2], Lambda: [4, 4, 4], K0: 0.1, eta: 0.1, boundary_layer: 0.05}
   - {type: ablf, k1: [1.2, 1.2, 1.2], k2: [4, 4, 4], beta: 1.0e-3, gamma: 5, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
   - {type: asmc, lambda: [1.2, 1.2, 1.2], K: [4, 4, 4], gamma: 5, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
   - {type: pd_gravity, Kp: [100, 100, 100], Kd: [20, 20, 20]}
-  - {type: computed_torque, Kp: [100, 100, 100], Kd: [20, 20, 20]}
+  - {type: computed_torque, Kp: [100, 100, 100], Kd: [20, 20, 20], integrator: dopri5}

@@ -79,13 +79,17 @@ foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz three_
                    -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/${scenario}.fresh.json
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
-# The stiff solver gives the paper's table to the same tolerances as dopri5.
-add_test(NAME golden.pick_place_cvode_bdf
-         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
-                 -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml "-DEXTRA=--set;simulation.integrator=cvode_bdf"
-                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place.json
-                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/pick_place_cvode_bdf.fresh.json
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+# The table does not hang on the integrator: every controller by cvode_bdf,
+# and every one by dopri5, against the golden of the shipped choice.
+foreach(integrator cvode_bdf dopri5)
+  add_test(NAME golden.pick_place_all_${integrator}
+           COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml
+                   "-DEXTRA=--set;simulation.integrator=${integrator};--set;controllers.proposed.integrator=${integrator}"
+                   -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place.json
+                   -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/pick_place_all_${integrator}.fresh.json
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+endforeach()
 
 # The CLI's outputs as a user reads them.
 add_test(NAME cli.csv_traces
