@@ -36,6 +36,7 @@ add_library(elbench_core
   elbench/scenario/sweep_plan.cpp
   elbench/study/run_study.cpp
   elbench/study/improvement.cpp
+  elbench/study/cross_check.cpp
   elbench/sweep/run_sweep.cpp
   elbench/sweep/sweep_rows.cpp
   elbench/sweep/sweep_summary.cpp

@@ -10,6 +10,7 @@ add_executable(elbench_tests
   controller_contract_test.cpp
   sim_test.cpp
   scheme_test.cpp
+  cross_check_test.cpp
   scenario_test.cpp
   sweep_test.cpp
   registry_test.cpp
@@ -99,6 +100,12 @@ add_test(NAME cli.run_prints_table COMMAND elbench run ${configs}/pick_place.yam
                                            --set simulation.duration=25 --set metrics.window=[20,25])
 set_tests_properties(cli.run_prints_table PROPERTIES PASS_REGULAR_EXPRESSION
   "RMS error \\(deg\\).*pd_gravity +ok .*computed_torque +ok .*% improvement")
+add_test(NAME cli.cross_check COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque
+                                          --set simulation.duration=25 --set metrics.window=[20,25] --cross-check)
+set_tests_properties(cli.cross_check PROPERTIES PASS_REGULAR_EXPRESSION
+  "cross-check: .*pd_gravity +dopri5 → cvode_bdf +ok → ok .*no figure depends on the solver")
+expect_exit(bad.cross_check_unknown_integrator 2 "--cross-check: unknown integrator 'euler'; valid: dopri5, rk4, cvode_bdf"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --cross-check=euler)
 add_test(NAME cli.run_prints_three_joint_table COMMAND elbench run ${configs}/three_link_pick_place.yaml
                                                         --controllers pd_gravity,computed_torque
                                                         --set simulation.duration=22 --set metrics.window=[20,22])

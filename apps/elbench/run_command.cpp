@@ -20,6 +20,9 @@ po::options_description run_options() {
       "controllers by name), repeatable")("json", po::value<std::string>(), "write the JSON summary to FILE")(
       "csv", po::value<std::string>(), "write DIR/NAME.csv traces at the log rate")(
       "threads", po::value<unsigned>()->default_value(0), "worker threads (0: one per core)")(
+      "cross-check", po::value<std::string>()->implicit_value(""),
+      "rerun every controller by a second integrator (--cross-check=NAME; default dopri5 <-> cvode_bdf, "
+      "otherwise the same scheme finer) and name the figures that move by more than 1 %")(
       "quiet,q", "print no table")("help,h", "print this help");
   return o;
 }
@@ -34,6 +37,13 @@ int run_command(const std::vector<std::string>& args) {
               << "\nplant models: " << model::plant_types().names()
               << "\nintegrators: " << sim::scheme_types().names() << "\n";
     return 0;
+  }
+  // --cross-check takes the next word as its integrator: a scenario file there is a slip.
+  const bool checking = vm.count("cross-check") > 0;
+  const std::string check_integrator = checking ? vm["cross-check"].as<std::string>() : "";
+  if (!check_integrator.empty() && !sim::scheme_types().find(check_integrator)) {
+    throw UsageError("--cross-check: unknown integrator '" + check_integrator + "'; valid: " +
+                     sim::scheme_types().names() + " (alone, put it after the scenario or write --cross-check=)");
   }
   if (!vm.count("scenario")) throw UsageError("run needs a SCENARIO.yaml");
   const std::string file = vm["scenario"].as<std::string>();
@@ -57,7 +67,12 @@ int run_command(const std::vector<std::string>& args) {
   }
   const auto runs = study::run_study(s, options);
   if (!vm.count("quiet")) io::print_table(std::cout, s, runs);
-  const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets});
+  std::vector<study::CrossCheck> checks;
+  if (checking) {
+    checks = study::cross_check(s, runs, check_integrator, options.threads);
+    if (!vm.count("quiet")) io::print_cross_check(std::cout, runs, checks);
+  }
+  const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets}, checking ? &checks : nullptr);
   if (vm.count("json")) write_file(vm["json"].as<std::string>(), summary);
   // Beside the traces, so scripts/plot knows outcomes, payloads and the window.
   if (!options.csv_dir.empty()) write_file(options.csv_dir + "/summary.json", summary);

@@ -21,6 +21,39 @@ Json joints(const metrics::TrackingMetrics& m, metrics::Metric id) {
   return out;
 }
 
+Json steps(const sim::RunResult& r) {
+  return {{"accepted", r.accepted_steps}, {"rejected", r.rejected_steps}, {"rhs_evaluations", r.rhs_evaluations}};
+}
+
+Json t_fail(const sim::RunResult& r) { return r.outcome == sim::Outcome::ok ? Json(nullptr) : Json(r.t_fail); }
+
+Json cross_check_json(const std::vector<study::ControllerRun>& runs, const std::vector<study::CrossCheck>& checks) {
+  Json rows = Json::array();
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    const study::CrossCheck& c = checks[i];
+    Json change = Json::object();
+    for (int id = 0; id < metrics::kMetricCount; ++id) {
+      const auto& v = c.change[static_cast<std::size_t>(id)];
+      change[metrics::kMetrics[id].json_key] = v ? Json(*v) : Json(nullptr);
+    }
+    Json dependent = Json::array();
+    if (c.outcome_differs) dependent.push_back("outcome");
+    for (const auto m : c.dependent) dependent.push_back(metrics::kMetrics[m].json_key);
+    rows.push_back({{"name", runs[i].name},
+                    {"integrator", runs[i].integrator},
+                    {"check_integrator", c.check.integrator},
+                    {"check_finer", c.finer},
+                    {"status", sim::to_string(runs[i].result.outcome)},
+                    {"check_status", sim::to_string(c.check.result.outcome)},
+                    {"check_t_fail", t_fail(c.check.result)},
+                    {"max_relative_change", change},
+                    {"solver_dependent", dependent},
+                    {"check_steps", steps(c.check.result)},
+                    {"check_wall_s", c.check.wall_s}});
+  }
+  return {{"tolerance", study::kCrossCheckTolerance}, {"controllers", rows}};
+}
+
 }  // namespace
 
 std::string sha256_hex(const std::string& bytes) {
@@ -37,7 +70,7 @@ std::string sha256_hex(const std::string& bytes) {
 }
 
 std::string json_summary(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,
-                         const Provenance& provenance) {
+                         const Provenance& provenance, const std::vector<study::CrossCheck>* checks) {
   Json controllers = Json::array();
   for (const auto& r : runs) {
     Json metrics = Json::object();
@@ -50,12 +83,9 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
         {"model_payload", r.model_payload.empty() ? Json(nullptr) : Json(r.model_payload)},
         {"integrator", r.integrator},
         {"status", sim::to_string(r.result.outcome)},
-        {"t_fail", r.result.outcome == sim::Outcome::ok ? Json(nullptr) : Json(r.result.t_fail)},
+        {"t_fail", t_fail(r.result)},
         {"metrics", metrics},
-        {"steps",
-         {{"accepted", r.result.accepted_steps},
-          {"rejected", r.result.rejected_steps},
-          {"rhs_evaluations", r.result.rhs_evaluations}}},
+        {"steps", steps(r.result)},
         {"wall_s", r.wall_s},
     });
   }
@@ -63,7 +93,7 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
   for (const auto& v : study::improvement_pct(runs, s.dofs())) improvement.push_back(v ? Json(*v) : Json(nullptr));
   Json payloads = Json::array();
   for (const auto& p : s.problem.payloads) payloads.push_back({{"attach", p.attach}, {"detach", p.detach}, {"mass", p.mass}});
-  const Json doc = {
+  Json doc = {
       {"scenario", s.name},
       {"plant", s.plant_label},
       {"joints", s.plant->joint_names()},
@@ -80,6 +110,7 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
         {"scenario_sha256", provenance.scenario_sha256},
         {"overrides", provenance.overrides}}},
   };
+  if (checks) doc["cross_check"] = cross_check_json(runs, *checks);
   return doc.dump(2) + "\n";
 }
 

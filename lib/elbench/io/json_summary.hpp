@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "elbench/scenario/scenario.hpp"
+#include "elbench/study/cross_check.hpp"
 #include "elbench/study/run_study.hpp"
 
 namespace elbench::io {
@@ -18,8 +19,9 @@ struct Provenance {
 /// The summary as JSON text: scenario, window, duration, payloads, controllers (name, type, status,
 /// t_fail, metrics in deg / deg/s / N·m, steps, wall_s), improvement_pct,
 /// provenance. Window metrics are null when the run failed before the window.
+/// With `checks` (--cross-check), a "cross_check" section too.
 std::string json_summary(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,
-                         const Provenance& provenance);
+                         const Provenance& provenance, const std::vector<study::CrossCheck>* checks = nullptr);
 
 /// SHA-256 of `bytes`, lower-case hex (OpenSSL).
 std::string sha256_hex(const std::string& bytes);

@@ -176,4 +176,41 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
   }
 }
 
+void print_cross_check(std::ostream& out, const std::vector<study::ControllerRun>& runs,
+                       const std::vector<study::CrossCheck>& checks) {
+  char head[160];
+  std::snprintf(head, sizeof head,
+                "cross-check: each controller rerun by a second integrator; largest change over the joints (%%), "
+                "* above %g %%\n",
+                100 * study::kCrossCheckTolerance);
+  out << '\n' << head;
+  constexpr int kSchemes = 28;
+  const auto cell_width = [](const metrics::MetricInfo& m) { return std::max(kNum, width(m.key) + 2); };
+  out << pad("controller", kName, false) << pad("integrators", kSchemes, false) << pad("outcomes", kOutcome, false);
+  for (const auto& m : metrics::kMetrics) out << pad(m.key, cell_width(m) - 1) << ' ';
+  out << '\n';
+  std::string dependent;
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    const study::CrossCheck& c = checks[i];
+    const std::string outcomes = sim::to_string(runs[i].result.outcome) + std::string(" → ") +
+                                 sim::to_string(c.check.result.outcome) + (c.outcome_differs ? " *" : "");
+    const std::string schemes = runs[i].integrator + " → " + c.check.integrator + (c.finer ? " finer" : "");
+    out << pad(runs[i].name, kName, false) << pad(schemes, kSchemes, false)
+        << pad(outcomes, kOutcome, false);
+    for (int id = 0; id < metrics::kMetricCount; ++id) {
+      const auto& v = c.change[static_cast<std::size_t>(id)];
+      const bool flagged = v && *v > study::kCrossCheckTolerance;
+      out << pad(v ? fixed(100 * *v, 2) + (flagged ? "*" : " ") : std::string(kMissing) + " ",
+                 cell_width(metrics::kMetrics[static_cast<std::size_t>(id)]));
+    }
+    out << '\n';
+    if (!c.solver_dependent()) continue;
+    std::string what = c.outcome_differs ? "outcome" : "";
+    for (const auto m : c.dependent) what += (what.empty() ? "" : ", ") + std::string(metrics::kMetrics[m].key);
+    dependent += (dependent.empty() ? "" : "; ") + runs[i].name + " (" + what + ")";
+  }
+  out << (dependent.empty() ? "no figure depends on the solver beyond the tolerance\n"
+                            : "solver-dependent: " + dependent + "\n");
+}
+
 }  // namespace elbench::io

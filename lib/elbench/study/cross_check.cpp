@@ -1,0 +1,67 @@
+#include "elbench/study/cross_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "elbench/base/parallel_for.hpp"
+
+namespace elbench::study {
+namespace {
+
+/// The largest relative change of one metric over the joints.
+std::optional<double> change_of(const ControllerRun& a, const ControllerRun& b, metrics::Metric id) {
+  if (!a.metrics.available(id) || !b.metrics.available(id)) return std::nullopt;
+  const double scale = metrics::file_scale(metrics::kMetrics[id].unit);
+  // Below a thousandth of the unit shown (deg, deg/s, N·m, ratio, share) a
+  // figure is zero for the table: no relative change is read into it.
+  constexpr double kFloor = 1e-3;
+  double worst = 0.0;
+  for (Eigen::Index j = 0; j < a.metrics[id].size(); ++j) {
+    const double x = a.metrics[id][j] * scale, y = b.metrics[id][j] * scale;
+    worst = std::max(worst, std::abs(y - x) / std::max(std::abs(x), kFloor));
+  }
+  return worst;
+}
+
+bool outcomes_differ(const sim::RunResult& a, const sim::RunResult& b) {
+  if (a.outcome != b.outcome) return true;
+  if (a.outcome == sim::Outcome::ok) return false;
+  return std::abs(a.t_fail - b.t_fail) > kCrossCheckTolerance * std::max(std::abs(a.t_fail), 1e-3);
+}
+
+}  // namespace
+
+std::string default_check_integrator(const std::string& first) {
+  if (first == "dopri5") return "cvode_bdf";
+  if (first == "cvode_bdf") return "dopri5";
+  return first;
+}
+
+std::vector<CrossCheck> cross_check(const scenario::Scenario& s, const std::vector<ControllerRun>& runs,
+                                    const std::string& integrator, unsigned threads) {
+  std::vector<CrossCheck> out(runs.size());
+  parallel_for(runs.size(), thread_count(threads, runs.size()), [&](std::size_t i) {
+    const ControllerRun& first = runs[i];
+    const auto spec = select_controllers(s, {first.name}).front();
+    scenario::Scenario again = s;
+    scenario::ControllerSpec check_spec = spec;
+    check_spec.integrator = integrator.empty() ? default_check_integrator(first.integrator) : integrator;
+    CrossCheck& c = out[i];
+    c.finer = check_spec.integrator == first.integrator;
+    if (c.finer) {
+      again.simulation.dt /= 10;
+      again.simulation.rtol /= 100;
+      again.simulation.atol /= 100;
+    }
+    c.check = run_controller(again, check_spec);
+    c.outcome_differs = outcomes_differ(first.result, c.check.result);
+    for (int id = 0; id < metrics::kMetricCount; ++id) {
+      const auto m = static_cast<metrics::Metric>(id);
+      c.change.push_back(change_of(first, c.check, m));
+      if (c.change.back() && *c.change.back() > kCrossCheckTolerance) c.dependent.push_back(m);
+    }
+  });
+  return out;
+}
+
+}  // namespace elbench::study
