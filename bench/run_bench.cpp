@@ -1,4 +1,5 @@
-// Whole runs: configs/pick_place.yaml per controller, and the whole
+// Whole runs: configs/pick_place.yaml per controller (proposed by both of
+// its candidate schemes), and the whole
 // `elbench run configs/pick_place.yaml --quiet` path (parse, all five
 // controllers in parallel, table). Medians over repetitions.
 #include <benchmark/benchmark.h>
@@ -15,9 +16,11 @@ namespace {
 
 const std::string kScenario = std::string(ELBENCH_SOURCE_DIR) + "/configs/pick_place.yaml";
 
-void pick_place_run(benchmark::State& state, const char* name) {
+/// One controller's whole run, by the scheme the scenario gives it or by `integrator`.
+void pick_place_run(benchmark::State& state, const char* name, const char* integrator = "") {
   const scenario::Scenario s = scenario::load_scenario(kScenario);
-  const auto spec = study::select_controllers(s, {name}).front();
+  auto spec = study::select_controllers(s, {name}).front();
+  if (*integrator) spec.integrator = integrator;
   study::ControllerRun run;
   for (auto _ : state) {
     run = study::run_controller(s, spec);
@@ -48,7 +51,13 @@ void elbench_run_pick_place(benchmark::State& state) {
       ->Repetitions(5)                                               \
       ->ReportAggregatesOnly(true)                                   \
       ->UseRealTime()
-WHOLE_RUN(proposed);
+WHOLE_RUN(proposed);  // by cvode_bdf, as the scenario says
+BENCHMARK_CAPTURE(pick_place_run, proposed_by_dopri5, "proposed", "dopri5")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->UseRealTime();
 WHOLE_RUN(ablf);
 WHOLE_RUN(asmc);
 WHOLE_RUN(pd_gravity);

@@ -64,8 +64,6 @@ void silent(int, const char*, const char*, char*, void*) {}
 
 class CvodeBdf final : public Scheme {
  public:
-  static constexpr int kMaxFailures = 30;
-
   explicit CvodeBdf(const SimulationOptions& o) : opt_(o) {}
 
   std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
@@ -122,6 +120,11 @@ class CvodeBdf final : public Scheme {
   void restart() override { fresh_ = false; }
 
  private:
+  // Failed error tests or Newton iterations allowed within one step before
+  // CVODE gives up: its defaults (7, 10) stop while the step is still ~1e-6
+  // of its size; 30 lets it shrink to min_step, as dopri5's quartering does.
+  static constexpr int kMaxFailures = 30;
+
   std::optional<Stop> fall_back(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
                                 const LogEmit& emit, RunResult& counters) {
     if (!fallback_) fallback_ = dopri5_type().make(opt_);
