@@ -18,6 +18,9 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 # CVODE for the stiff integrator cvode_bdf (Debian libsundials-dev).
 find_package(SUNDIALS 6.4 REQUIRED)
+# SLEEF's vectorised sincos for the two-link arm (Debian libsleef-dev; no CMake package).
+find_path(SLEEF_INCLUDE_DIR sleef.h PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE} REQUIRED)
+find_library(SLEEF_LIBRARY sleef REQUIRED)
 
 # Warnings live in one INTERFACE target that every target links.
 add_library(elbench_warnings INTERFACE)

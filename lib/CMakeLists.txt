@@ -16,6 +16,7 @@ endif()
 configure_file(elbench/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/elbench/version.hpp @ONLY)
 
 add_library(elbench_core
+  elbench/base/sincos_pair.cpp
   elbench/model/parameters.cpp
   elbench/model/plant.cpp
   elbench/model/plant_types.cpp
@@ -52,4 +53,5 @@ target_link_libraries(elbench_core
   PUBLIC Eigen3::Eigen Boost::headers Threads::Threads
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto elbench_warnings
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunlinsoldense_shared)
+          SUNDIALS::sunlinsoldense_shared ${SLEEF_LIBRARY})
+target_include_directories(elbench_core PRIVATE ${SLEEF_INCLUDE_DIR})

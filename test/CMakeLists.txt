@@ -10,6 +10,7 @@ add_executable(elbench_tests
   controller_contract_test.cpp
   sim_test.cpp
   scheme_test.cpp
+  math_test.cpp
   cross_check_test.cpp
   scenario_test.cpp
   sweep_test.cpp

@@ -31,14 +31,20 @@ struct Tolerance {
 // the same settings, so only round-off differs between builds and CPUs; the
 // bars sit above each figure's own sensitivity so they flag changes of the
 // model, the laws or the integrator, not of the compiler or libm.
+// The bursts reach its velocity errors too: a change of the last bits of
+// sin and cos (SLEEF's instead of libm's) moved rms_ed by up to 0.74 %
+// (three-link joint 3) and 0.6 % (pick_place), most of the 1 % bar, so its
+// rms_ed and peak_ed get 3 %. (Between integrators they move more: peak_ed
+// by up to 9.5 % over the 200 draws of sweep_payload; --cross-check says so.)
 const char* const kBurstingTorque[] = {"proposed"};
 
 Tolerance tolerance_for(const std::string& type, const std::string& metric) {
   if (metric == "outside_share") return {0.0, 0.005};  // half a percentage point of samples
   const bool torque = metric == "rms_tau" || metric == "peak_tau" || metric == "tv_tau";
-  if (!torque) return {0.01, 1e-6};  // error metrics and bound use: the 1%
   bool bursting = false;
   for (const char* t : kBurstingTorque) bursting = bursting || type == t;
+  if (bursting && (metric == "rms_ed_deg" || metric == "peak_ed_deg")) return {0.03, 1e-6};
+  if (!torque) return {0.01, 1e-6};  // error metrics and bound use: the 1%
   if (!bursting) return {0.02, 1e-6};
   if (metric == "rms_tau") return {0.25, 1e-6};
   return {1.0, 1e-6};  // peak and total variation: within a factor of two

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "elbench/base/anchored_sincos.hpp"
 #include "elbench/metrics/tracking_metrics.hpp"
 #include "elbench/model/three_link_arm.hpp"
 #include "elbench/model/two_link_arm.hpp"
@@ -103,8 +104,12 @@ TEST_CASE("the disturbance: the paper's sin/cos pair exactly, any phase", "[sim]
   Vector d(2);
   for (double t : {0.0, 1.7, 42.0, 149.9}) {
     paper.at(t, d);
-    CHECK(d[0] == 2.0 * std::sin(0.1 * t));  // quarter-turn phases are exact: bit for bit
-    CHECK(d[1] == 3.0 * std::cos(0.1 * t));
+    double s, c;
+    AnchoredSinCos().at(0.1 * t, s, c);
+    CHECK(d[0] == 2.0 * s);  // quarter-turn phases are exact: no cos 90° ≈ 6e-17 term, bit for bit
+    CHECK(d[1] == 3.0 * c);
+    CHECK(d[0] == Approx(2.0 * std::sin(0.1 * t)).margin(2e-15));  // a few ulp from libm (test/math_test.cpp)
+    CHECK(d[1] == Approx(3.0 * std::cos(0.1 * t)).margin(2e-15));
   }
   const sim::Disturbance shifted(V2(1.5, 0.5), 2.0, V2(0.3, -2.0));
   shifted.at(0.8, d);

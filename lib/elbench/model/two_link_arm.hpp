@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "elbench/base/sincos_pair.hpp"
 #include "elbench/model/plant.hpp"
 
 namespace elbench::model {
@@ -82,11 +83,10 @@ class TwoLinkArm final : public Plant {
 
   /// Closed-form 2×2 solve: this is the simulator's innermost function.
   void forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, VecRef qdd) const override {
-    // Two sincos calls instead of four trigonometric ones; cos(θ1+θ2) by
-    // the addition theorem.
+    // Both angles' sin and cos in one vectorised call; cos(θ1+θ2) by the
+    // addition theorem.
     const Coefficients k = at(payload);
-    const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
-    const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+    const auto [s1, c1, s2, c2] = sincos_pair(q[0], q[1]);
     const double c12 = c1 * c2 - s1 * s2;
     const double h = -k.l1_a * s2;
     const double rhs0 = tau[0] - h * qd[1] * qd[0] - h * (qd[0] + qd[1]) * qd[1] - (k.g_link1 * c1 + k.g_a * c12) -

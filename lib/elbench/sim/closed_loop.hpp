@@ -39,7 +39,7 @@ class ClosedLoop final : public OdeSystem {
         return;
       }
     }
-    problem_.disturbance.at(t, d_);
+    problem_.disturbance.at(t, d_, phase_);
     applied_ = tau_ - d_;  // the plant feels control minus disturbance
     plant_.forward_dynamics(q_, qd_, applied_, payload_, qdd_);
     for (int i = 0; i < n_; ++i) {
@@ -121,6 +121,7 @@ class ClosedLoop final : public OdeSystem {
   int n_, nz_;
   double payload_ = 0.0;
   bool held_ = false;
+  AnchoredSinCos phase_;  // the disturbance's w t, per run
   Vec<N> q_, qd_, q_ref_, qd_ref_, qdd_ref_, b_, bd_, tau_, applied_, d_, qdd_;
   Vector z_rate_, held_z_rate_;
 };

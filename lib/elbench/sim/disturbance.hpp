@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "elbench/base/anchored_sincos.hpp"
 #include "elbench/model/joint_types.hpp"
 
 namespace elbench::sim {
@@ -30,12 +31,19 @@ class Disturbance {
 
   /// Writes d(t) (N·m); zero when built without amplitudes.
   void at(double t, VecRef d) const {
+    AnchoredSinCos phase;
+    at(t, d, phase);
+  }
+
+  /// The same through a run's own phase evaluator: called at every stage,
+  /// where libm's sincos would be an eighth of the right-hand side.
+  void at(double t, VecRef d, AnchoredSinCos& phase) const {
     if (a_sin_.size() == 0) {
       d.setZero();
       return;
     }
-    const double wt = w_ * t;
-    const double s = std::sin(wt), c = std::cos(wt);
+    double s, c;
+    phase.at(w_ * t, s, c);
     for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = a_sin_[i] * s + a_cos_[i] * c;
   }
 
