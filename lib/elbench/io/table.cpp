@@ -39,7 +39,7 @@ std::string fixed(double v, int decimals = 3) {
 
 std::string cell(std::optional<double> v, int decimals = 3) { return v ? fixed(*v, decimals) : kMissing; }
 
-constexpr int kName = 17, kOutcome = 22, kNum = 9, kGap = 3;
+constexpr int kName = 17, kOutcome = 28, kNum = 9, kGap = 3;  // "budget_exhausted at 149.9 s" fits
 
 const scenario::PublishedRow* published_row(const scenario::Scenario& s, const std::string& name) {
   if (!s.published) return nullptr;
@@ -119,13 +119,13 @@ void metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& r
   }
 }
 
-std::string describe_setup(const scenario::Scenario& s) {
+std::string describe_setup(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs) {
   const auto& o = s.simulation;
-  // The scenario's scheme, then each other scheme with the controllers that name it.
+  // The scenario's scheme, then each other scheme with the runs it integrated.
   std::string integrator = sim::describe_scheme(o.integrator, o);
   std::map<std::string, std::string> own;  // scheme -> "name, name"
-  for (const auto& c : s.controllers) {
-    if (!c.integrator.empty() && c.integrator != o.integrator) own[c.integrator] += (own[c.integrator].empty() ? "" : ", ") + c.name;
+  for (const auto& r : runs) {
+    if (r.integrator != o.integrator) own[r.integrator] += (own[r.integrator].empty() ? "" : ", ") + r.name;
   }
   for (const auto& [scheme, names] : own) integrator += ", " + names + " by " + sim::describe_scheme(scheme, o);
   std::string control = "continuous control";
@@ -151,7 +151,7 @@ std::string outcome_text(const sim::RunResult& r) {
 
 void print_table(std::ostream& out, const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs) {
   const int n = s.dofs();
-  out << describe_setup(s) << "\n\n";
+  out << describe_setup(s, runs) << "\n\n";
   metrics_table(out, runs, 1, n, &s);
   // The paper's row: RMS columns only, against the better of ablf and asmc.
   std::vector<std::string> imp;
