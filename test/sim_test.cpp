@@ -232,6 +232,34 @@ TEST_CASE("non-finite torque is 'diverged', never a crash", "[sim]") {
   }
 }
 
+TEST_CASE("a run past its work budget ends 'budget_exhausted', in every scheme", "[sim]") {
+  // 100 evaluations per simulated second over 1 s: a few steps, then the end.
+  for (const auto& [integrator, control] : modes()) {
+    INFO(integrator << (control == sim::ControlMode::sampled ? " sampled" : " continuous"));
+    auto s = scenario::load_scenario(scenario_path("pick_place.yaml"),
+                                     {"simulation.duration=1", "metrics.window=[0,1]", "simulation.work_budget=100"});
+    s.simulation.integrator = integrator;
+    s.simulation.control = control;
+    auto spec = study::select_controllers(s, {"pd_gravity"}).front();
+    const auto run = study::run_controller(s, spec);
+    CHECK(run.result.outcome == sim::Outcome::budget_exhausted);
+    CHECK(run.result.t_fail < 1.0);
+    // The budget bounds the work: the last failing stages are all that is
+    // spent past it (dopri5 quarters its step down to 1e-12 s, CVODE retries).
+    CHECK(run.result.rhs_evaluations < 100 + 400);
+  }
+}
+
+TEST_CASE("a loop too stiff for its scheme ends within its budget, not in minutes", "[sim]") {
+  // The case: ASMC with lambda = 1e7 took minutes for 0.5 s by dopri5.
+  const auto s = scenario::load_scenario(scenario_path("pick_place.yaml"),
+                                         {"simulation.duration=0.5", "metrics.window=[0,0.5]",
+                                          "controllers.asmc.lambda=[1e7,1e7]"});
+  const auto run = study::run_controller(s, study::select_controllers(s, {"asmc"}).front());
+  CHECK(run.result.outcome != sim::Outcome::ok);
+  CHECK(run.result.rhs_evaluations <= 500000 + 400);  // 1e6 per simulated second
+}
+
 TEST_CASE("every controller keeps its adaptive state bounded on the nominal plant", "[sim][contract]") {
   auto s = scenario::load_scenario(scenario_path("pick_place.yaml"), {"simulation.duration=35", "metrics.window=[20,35]"});
   for (const auto& spec : s.controllers) {

@@ -233,7 +233,7 @@ std::string integrator_name(const YamlNode& v) {
 
 void read_simulation(const YamlNode& n, Scenario& s) {
   n.expect_keys({"duration", "integrator", "control", "rtol", "atol", "max_step", "first_step", "dt", "control_rate",
-                 "log_rate"});
+                 "log_rate", "work_budget"});
   sim::SimulationOptions& o = s.simulation;
   optional(n, "duration", [&](const YamlNode& v) { o.duration = positive(v); });
   optional(n, "integrator", [&](const YamlNode& v) { o.integrator = integrator_name(v); });
@@ -253,6 +253,15 @@ void read_simulation(const YamlNode& n, Scenario& s) {
   optional(n, "dt", [&](const YamlNode& v) { o.dt = positive(v); });
   optional(n, "control_rate", [&](const YamlNode& v) { o.control_rate = positive(v); });
   optional(n, "log_rate", [&](const YamlNode& v) { o.log_rate = positive(v); });
+  optional(n, "work_budget", [&](const YamlNode& v) { o.work_budget = positive(v); });
+  // A step below the smallest one a scheme takes never advances the clock.
+  const std::pair<const char*, double> steps[] = {{"max_step", o.max_step}, {"first_step", o.first_step}, {"dt", o.dt}};
+  for (const auto& [key, value] : steps) {
+    if (value < o.min_step) {
+      n.locate(key).fail("must be >= " + describe(o.min_step) + " s (the smallest step a scheme takes), got " +
+                         describe(value));
+    }
+  }
   // A run of more than ~1e9 steps or samples is a typo, not a study.
   const auto cap = [&](const char* key, double count) {
     if (count > 1e9) n.locate(key).fail("gives " + describe(count) + " steps or samples over the run; at most 1e9");

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <limits>
 
 #include "elbench/control/controller.hpp"
 #include "elbench/model/plant.hpp"
@@ -28,8 +30,15 @@ class ClosedLoop final : public OdeSystem {
   /// The tip payload (kg) the plant carries from now on (the run's schedule).
   void set_payload(double kg) { payload_ = kg; }
 
+  /// At most this many evaluations; later ones fail with over_budget.
+  void set_budget(double evaluations) { budget_ = evaluations; }
+
   void derivative(const State& x, State& dxdt, double t) override {
-    ++evaluations_;
+    if (static_cast<double>(++evaluations_) > budget_) {
+      std::fill(dxdt.begin(), dxdt.end(), 0.0);
+      record(StageFailure::over_budget);
+      return;
+    }
     load_state(x);
     if (!held_) {
       const StageFailure f = control(x, t);
@@ -120,6 +129,7 @@ class ClosedLoop final : public OdeSystem {
   const Problem& problem_;
   int n_, nz_;
   double payload_ = 0.0;
+  double budget_ = std::numeric_limits<double>::infinity();
   bool held_ = false;
   AnchoredSinCos phase_;  // the disturbance's w t, per run
   Vec<N> q_, qd_, q_ref_, qd_ref_, qdd_ref_, b_, bd_, tau_, applied_, d_, qdd_;

@@ -5,8 +5,9 @@
 
 namespace elbench::sim {
 
-/// Why a closed-loop evaluation failed.
-enum class StageFailure { none, outside_domain, non_finite };
+/// Why a closed-loop evaluation failed. over_budget: the run's work budget
+/// is spent; every later evaluation fails too, so any scheme stops.
+enum class StageFailure { none, outside_domain, non_finite, over_budget };
 
 /// dx/dt = f(t, x) of dimension() entries. Failures are recorded, not
 /// thrown, so a scheme can finish its stages and then reject the step.

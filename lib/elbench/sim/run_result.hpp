@@ -10,6 +10,7 @@ enum class Outcome {
   ok,        ///< ran to the end
   violated,  ///< a barrier law could not be evaluated: |e_i| reached b_i
   diverged,  ///< a non-finite (or runaway) state or torque
+  budget_exhausted,  ///< the run used its work budget (simulation.work_budget) before its end
 };
 
 inline const char* to_string(Outcome o) {
@@ -17,6 +18,7 @@ inline const char* to_string(Outcome o) {
     case Outcome::ok: return "ok";
     case Outcome::violated: return "violated";
     case Outcome::diverged: return "diverged";
+    case Outcome::budget_exhausted: return "budget_exhausted";
   }
   return "?";
 }

@@ -63,9 +63,12 @@ inline constexpr double kRunaway = 1e10;
 /// Whether every entry is finite and below kRunaway.
 bool sane(const OdeSystem::State& x);
 
-/// The outcome a stage failure means: violated (outside a law's domain) or diverged.
+/// The outcome a stage failure means: violated (outside a law's domain),
+/// budget_exhausted, or diverged.
 inline Outcome outcome_of(StageFailure f) {
-  return f == StageFailure::outside_domain ? Outcome::violated : Outcome::diverged;
+  if (f == StageFailure::outside_domain) return Outcome::violated;
+  if (f == StageFailure::over_budget) return Outcome::budget_exhausted;
+  return Outcome::diverged;
 }
 
 }  // namespace elbench::sim

@@ -46,6 +46,7 @@ template <int N>
 RunResult run(const model::Plant& plant, const control::Controller& controller, const Problem& problem,
               const SimulationOptions& opt, SampleObserver& observer, const SchemeType& scheme_type) {
   ClosedLoop<N> loop(plant, controller, problem);
+  loop.set_budget(opt.work_budget * opt.duration);
   const std::unique_ptr<Scheme> scheme = scheme_type.make(opt);
   const bool sampled = opt.control == ControlMode::sampled;
   RunResult result;

@@ -24,6 +24,10 @@ struct SimulationOptions {
   double dt = 1e-4;          ///< fixed-step schemes' step (s)
   double control_rate = 1000.0;  ///< sampled: controller rate (Hz)
   double log_rate = 1000.0;      ///< metrics and trace sampling rate (Hz)
+  /// Right-hand-side evaluations a run may use per simulated second: a
+  /// stiff or runaway loop ends `budget_exhausted` instead of running for
+  /// minutes. The shipped scenarios use at most 1.3e5 per second.
+  double work_budget = 1e6;
 };
 
 }  // namespace elbench::sim

@@ -28,7 +28,7 @@ Json json_of(const Distribution& d) {
 
 /// Everything summary.json and the table say about one group of rows.
 struct GroupStats {
-  long runs = 0, invalid = 0, ok = 0, violated = 0, diverged = 0, kept = 0;
+  long runs = 0, invalid = 0, ok = 0, violated = 0, diverged = 0, budget_exhausted = 0, kept = 0;
   std::vector<double> t_fail;
   std::vector<Distribution> rms, peak, peak_tau;  ///< per joint
   double t_fail_median = NAN;
@@ -43,6 +43,7 @@ GroupStats stats_of(const std::vector<const SweepRow*>& rows, int n) {
     if (r->outcome == kInvalid) { ++g.invalid; continue; }
     if (r->outcome == sim::to_string(sim::Outcome::violated)) ++g.violated;
     if (r->outcome == sim::to_string(sim::Outcome::diverged)) ++g.diverged;
+    if (r->outcome == sim::to_string(sim::Outcome::budget_exhausted)) ++g.budget_exhausted;
     if (r->outcome != sim::to_string(sim::Outcome::ok)) {
       g.t_fail.push_back(r->t_fail);
       continue;
@@ -125,6 +126,7 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
           {"ok", s.ok},
           {"violated", s.violated},
           {"diverged", s.diverged},
+          {"budget_exhausted", s.budget_exhausted},
           {"kept_bound_share", maybe(share(s.kept, valid))},
           {"diverged_share", maybe(share(s.diverged, valid))},
           {"t_fail_median_s", maybe(s.t_fail_median)},
