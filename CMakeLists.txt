@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)  # find_library(... REQUIRED)
 project(elbench VERSION 0.1.0 LANGUAGES CXX)
 
 # Release by default: elbench exists to run many studies fast.

@@ -106,7 +106,9 @@ TEST_CASE("the disturbance: the paper's sin/cos pair exactly, any phase", "[sim]
     paper.at(t, d);
     double s, c;
     AnchoredSinCos().at(0.1 * t, s, c);
-    CHECK(d[0] == 2.0 * s);  // quarter-turn phases are exact: no cos 90° ≈ 6e-17 term, bit for bit
+    // Quarter-turn phases are exact: d2 = 3 cos(w t) carries no cos 90° ≈
+    // 6e-17 share of sin(w t), bit for bit.
+    CHECK(d[0] == 2.0 * s);
     CHECK(d[1] == 3.0 * c);
     CHECK(d[0] == Approx(2.0 * std::sin(0.1 * t)).margin(2e-15));  // a few ulp from libm (test/math_test.cpp)
     CHECK(d[1] == Approx(3.0 * std::cos(0.1 * t)).margin(2e-15));
@@ -194,6 +196,9 @@ TEST_CASE("dopri5 and rk4 agree on a smooth closed loop", "[sim]") {
 }
 
 TEST_CASE("a barrier law pushed out of its domain is 'violated' with partial metrics", "[sim]") {
+  // With cvode_bdf this is the dopri5 fallback's case: CVODE's error test
+  // fails down to the minimum step at the boundary (CV_ERR_FAILURE) with
+  // every stage inside the domain; before the fallback it read 'diverged'.
   for (const auto& [integrator, control] : modes()) {
     auto s = scenario::load_scenario(scenario_path("pick_place.yaml"),
                                      {"disturbance.amplitude=[400,400]", "simulation.duration=30", "metrics.window=[20,30]"});

@@ -10,7 +10,8 @@ namespace elbench {
 /// of the anchor k/16 by libm, cached (the anchor changes every 1/16 rad),
 /// then rotated by δ through Taylor series whose first omitted terms,
 /// δ⁹/9! and δ¹⁰/10!, are below 1e-19. The result depends on x alone, not
-/// on earlier calls, and lies within a few ulp of std::sin, std::cos. Not
+/// on earlier calls, and lies within about 2 ulp of 1 (absolute: ~4e-16) of
+/// std::sin, std::cos: the disturbance's amplitude times that. Not
 /// thread-safe: one per run.
 class AnchoredSinCos {
  public:
@@ -21,7 +22,7 @@ class AnchoredSinCos {
       s_k_ = std::sin(k / 16.0);
       c_k_ = std::cos(k / 16.0);
     }
-    const double d = x - k / 16.0;  // exact: x and k/16 are within 1/32
+    const double d = x - k / 16.0;  // exact (Sterbenz): for k ≠ 0, x and k/16 are within a factor 1.5
     const double d2 = d * d;
     // Horner forms of d − d³/3! + d⁵/5! − d⁷/7! and 1 − d²/2! + … + d⁸/8!.
     constexpr double i6 = 1.0 / 6, i20 = 1.0 / 20, i42 = 1.0 / 42;

@@ -9,7 +9,8 @@ struct SinCosPair {
 };
 
 /// SLEEF's two-lane SSE2 sincos (max error 1 ulp): one call for both
-/// angles, 9 ns against 23 ns for two glibc sincos calls here.
+/// angles, 9 ns against 23 ns for two glibc sincos calls here (libm's on a
+/// machine without SSE2).
 SinCosPair sincos_pair(double a, double b);
 
 }  // namespace elbench

@@ -22,8 +22,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace elbench::sim {
 namespace {
@@ -82,6 +84,7 @@ class CvodeBdf final : public Scheme {
       last_failure_ = StageFailure::none;
       double t_new = t;
       const int flag = CVode(h_.mem, t_end, h_.y, &t_new, CV_ONE_STEP);
+      if (thrown_) std::rethrow_exception(std::exchange(thrown_, nullptr));
       if (flag < 0) {
         count_rejections(counters);
         // Repeated recoverable right-hand-side failures: the law's domain
@@ -157,13 +160,20 @@ class CvodeBdf final : public Scheme {
     fresh_ = true;
   }
 
-  /// f(t, y) for CVODE: 0 on success, 1 (recoverable: retry smaller) on a failed stage.
+  /// f(t, y) for CVODE: 0 on success, 1 (recoverable: retry smaller) on a
+  /// failed stage, −1 when the system threw (rethrown once CVODE returns:
+  /// an exception must not unwind through CVODE's C frames).
   static int rhs(double t, N_Vector y, N_Vector ydot, void* self_ptr) {
     auto& self = *static_cast<CvodeBdf*>(self_ptr);
     const double* in = N_VGetArrayPointer(y);
     self.x_.assign(in, in + self.x_.size());
     self.sys_->clear_failure();
-    self.sys_->derivative(self.x_, self.dxdt_, t);
+    try {
+      self.sys_->derivative(self.x_, self.dxdt_, t);
+    } catch (...) {
+      self.thrown_ = std::current_exception();
+      return -1;
+    }
     StageFailure failure = self.sys_->failure();
     const bool finite = std::all_of(self.dxdt_.begin(), self.dxdt_.end(), [](double v) { return std::isfinite(v); });
     if (failure == StageFailure::none && !finite) failure = StageFailure::non_finite;
@@ -175,11 +185,13 @@ class CvodeBdf final : public Scheme {
     return 0;
   }
 
-  /// Adds CVODE's error-test and Newton failures since the last count.
+  /// Adds CVODE's rejected step attempts since the last count: failed error
+  /// tests and failed Newton solves (not the Newton failures CVODE recovers
+  /// from by refreshing its Jacobian within the same attempt).
   void count_rejections(RunResult& counters) {
     long error_tests = 0, newton = 0;
     CVodeGetNumErrTestFails(h_.mem, &error_tests);
-    CVodeGetNumNonlinSolvConvFails(h_.mem, &newton);
+    CVodeGetNumStepSolveFails(h_.mem, &newton);
     counters.rejected_steps += error_tests + newton - counted_rejections_;
     counted_rejections_ = error_tests + newton;
   }
@@ -190,6 +202,7 @@ class CvodeBdf final : public Scheme {
   OdeSystem* sys_ = nullptr;
   OdeSystem::State x_, dxdt_, x_log_;
   StageFailure last_failure_ = StageFailure::none;
+  std::exception_ptr thrown_;  // from the system, inside CVODE's call
   long counted_rejections_ = 0;
   bool fresh_ = false;  // CVODE's state is the caller's (t, x)
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "elbench/base/parallel_for.hpp"
 
@@ -18,6 +19,11 @@ std::optional<double> change_of(const ControllerRun& a, const ControllerRun& b, 
   double worst = 0.0;
   for (Eigen::Index j = 0; j < a.metrics[id].size(); ++j) {
     const double x = a.metrics[id][j] * scale, y = b.metrics[id][j] * scale;
+    // A non-finite figure in one run only is the largest change there is.
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      if (!(std::isnan(x) && std::isnan(y)) && x != y) worst = std::numeric_limits<double>::infinity();
+      continue;
+    }
     worst = std::max(worst, std::abs(y - x) / std::max(std::abs(x), kFloor));
   }
   return worst;

@@ -12,8 +12,8 @@
 namespace elbench::study {
 
 /// A figure that moved more than this (relative) depends on the solver: 1 %,
-/// the golden tolerance of the error metrics, i.e. about one unit in the
-/// last digit the table prints for figures near 1.
+/// the golden tolerance of the error metrics (a change a reader of the
+/// table's three significant digits would see).
 inline constexpr double kCrossCheckTolerance = 0.01;
 
 /// One controller's two runs compared.
