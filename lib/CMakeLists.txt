@@ -42,6 +42,7 @@ add_library(elbench_core
   elbench/sweep/sweep_rows.cpp
   elbench/sweep/sweep_summary.cpp
   elbench/io/table.cpp
+  elbench/io/atomic_output.cpp
   elbench/io/json_summary.cpp
 )
 add_library(elbench::core ALIAS elbench_core)

@@ -25,9 +25,6 @@ struct UsageError : std::runtime_error {
 /// "a,b,,c" → {a, b, c}.
 std::vector<std::string> split_commas(const std::string& list);
 
-/// Writes `text` to `path` (std::runtime_error when it cannot).
-void write_file(const std::string& path, const std::string& text);
-
 /// Parses a command's options; `positional` takes `count` values (−1: all
 /// the rest) and is declared in `hidden` so --help does not list it.
 po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& visible,

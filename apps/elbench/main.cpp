@@ -1,6 +1,7 @@
 // The elbench command line: wires arguments to the library, nothing more.
 // Exit codes: 0 every controller ran (whatever its outcome); 1 the run could
 // not start or its output could not be written; 2 bad command line or scenario.
+#include <csignal>
 #include <iostream>
 
 #include "cli_support.hpp"
@@ -11,6 +12,9 @@ using namespace elbench;
 using namespace elbench::cli;
 
 int main(int argc, char** argv) {
+  // Past a file-size limit, a write fails with EFBIG and the output code
+  // says so (and keeps the old file); the default action kills silently.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (!args.empty() && args[0] == "run") return run_command({args.begin() + 1, args.end()});

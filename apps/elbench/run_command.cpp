@@ -1,10 +1,12 @@
 // elbench run: one scenario, every controller, the table and its files.
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "cli_support.hpp"
 #include "elbench/control/controller_types.hpp"
 #include "elbench/sim/scheme.hpp"
+#include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/table.hpp"
 #include "elbench/scenario/load_scenario.hpp"
@@ -59,11 +61,19 @@ int run_command(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--controllers: ") + e.what());
   }
+  // Output places are checked before the work, not after it.
+  const std::string json_path = vm.count("json") ? vm["json"].as<std::string>() : "";
+  if (vm.count("json")) io::check_file_target(json_path);
+  std::unique_ptr<io::StagedFolder> traces;  // --csv DIR, swapped in whole when complete
   if (vm.count("csv")) {
-    options.csv_dir = vm["csv"].as<std::string>();
+    const std::filesystem::path dir = vm["csv"].as<std::string>();
     std::error_code ec;
-    std::filesystem::create_directories(options.csv_dir, ec);
-    if (ec) throw std::runtime_error("cannot create " + options.csv_dir + ": " + ec.message());
+    const std::filesystem::path parent = dir.lexically_normal().parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+    io::check_folder_target(dir);
+    traces = std::make_unique<io::StagedFolder>(dir);
+    options.csv_dir = traces->path().string();
   }
   const auto runs = study::run_study(s, options);
   if (!vm.count("quiet")) io::print_table(std::cout, s, runs);
@@ -73,9 +83,12 @@ int run_command(const std::vector<std::string>& args) {
     if (!vm.count("quiet")) io::print_cross_check(std::cout, runs, checks);
   }
   const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets}, checking ? &checks : nullptr);
-  if (vm.count("json")) write_file(vm["json"].as<std::string>(), summary);
-  // Beside the traces, so scripts/plot knows outcomes, payloads and the window.
-  if (!options.csv_dir.empty()) write_file(options.csv_dir + "/summary.json", summary);
+  if (traces) {
+    // Beside the traces, so scripts/plot knows outcomes, payloads and the window.
+    io::write_file_atomically(traces->path() / "summary.json", summary);
+    traces->commit();
+  }
+  if (!json_path.empty()) io::write_file_atomically(json_path, summary);
   return 0;
 }
 

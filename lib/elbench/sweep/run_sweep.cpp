@@ -14,6 +14,7 @@
 
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/base/parallel_for.hpp"
+#include "elbench/io/atomic_output.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/version.hpp"
 
@@ -22,17 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
 
 std::string read_all(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -123,9 +113,9 @@ Json provenance() {
 std::string shard_stem(long k, long n) { return "shard-" + std::to_string(k) + "-of-" + std::to_string(n); }
 
 void write_outputs(const fs::path& dir, const SweepResult& r, Json meta) {
-  write_atomically(dir / "runs.csv", rows_csv(r.info, r.rows));
-  write_atomically(dir / "summary.json", summary_json(r.info, r.rows));
-  write_atomically(dir / "meta.json", meta.dump(2) + "\n");
+  io::write_file_atomically(dir / "runs.csv", rows_csv(r.info, r.rows));
+  io::write_file_atomically(dir / "summary.json", summary_json(r.info, r.rows));
+  io::write_file_atomically(dir / "meta.json", meta.dump(2) + "\n");
 }
 
 }  // namespace
@@ -189,11 +179,11 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   if (!sharded) {
     write_outputs(dir, result, meta);
   } else {
-    write_atomically(dir / (shard_stem(o.shard, o.shards) + ".csv"), rows_csv(info, result.rows));
+    io::write_file_atomically(dir / (shard_stem(o.shard, o.shards) + ".csv"), rows_csv(info, result.rows));
     meta["shard"] = o.shard;
     meta["shards"] = o.shards;
     meta["info"] = info_json(info);
-    write_atomically(marker, meta.dump(2) + "\n");  // last: the shard is complete
+    io::write_file_atomically(marker, meta.dump(2) + "\n");  // last: the shard is complete
   }
   return result;
 }

@@ -1,0 +1,121 @@
+#include "elbench/io/atomic_output.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+namespace elbench::io {
+namespace fs = std::filesystem;
+namespace {
+
+[[noreturn]] void fail(const std::string& what, int error) {
+  throw std::runtime_error(what + ": " + std::strerror(error));
+}
+
+/// The folder a path lives in ("." for a bare file name).
+fs::path folder_of(const fs::path& path) {
+  const fs::path parent = path.parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+/// Flushes a file or folder to the disk (its data, or its entries).
+void sync(const fs::path& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0) fail("cannot open " + path.string(), errno);
+  const int rc = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (rc != 0) fail("cannot flush " + path.string(), error);
+}
+
+void check_folder_writable(const fs::path& folder, const fs::path& for_path) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw std::runtime_error("cannot write " + for_path.string() + ": no folder " + folder.string());
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) fail("cannot write " + for_path.string(), errno);
+}
+
+}  // namespace
+
+void write_file_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = folder_of(path) / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("cannot write " + path.string(), errno);
+  const auto give_up = [&](int error) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    fail("cannot write " + path.string(), error);
+  };
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) give_up(n < 0 ? errno : ENOSPC);
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) give_up(errno);
+  if (::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(tmp.c_str());
+    fail("cannot write " + path.string(), error);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(tmp.c_str());
+    fail("cannot write " + path.string(), error);
+  }
+  sync(folder_of(path), O_RDONLY | O_DIRECTORY);
+}
+
+void check_file_target(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw std::runtime_error("cannot write " + path.string() + ": it is a folder");
+  check_folder_writable(folder_of(path), path);
+}
+
+void check_folder_target(const fs::path& path) {
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec)) {
+    throw std::runtime_error("cannot write " + path.string() + ": it exists and is not a folder");
+  }
+  check_folder_writable(folder_of(path.lexically_normal()), path);
+}
+
+StagedFolder::StagedFolder(fs::path target) : target_(std::move(target)) {
+  if (target_.filename().empty()) target_ = target_.parent_path();  // "out/" names "out"
+  staging_ = target_.string() + ".staging-" + std::to_string(::getpid());
+  std::error_code ec;
+  fs::remove_all(staging_, ec);  // a leftover of a killed run with this pid
+  if (!fs::create_directory(staging_, ec)) fail("cannot create " + staging_.string(), ec.value());
+}
+
+StagedFolder::~StagedFolder() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void StagedFolder::commit() {
+  for (const auto& entry : fs::directory_iterator(staging_)) {
+    if (entry.is_regular_file()) sync(entry.path(), O_RDONLY);
+  }
+  sync(staging_, O_RDONLY | O_DIRECTORY);
+  std::error_code ec;
+  if (fs::exists(target_, ec)) {
+    // One rename that swaps the two folders: no moment without a result.
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+      fail("cannot replace " + target_.string(), errno);
+    }
+    committed_ = true;
+    fs::remove_all(staging_, ec);  // now the old folder
+  } else {
+    if (std::rename(staging_.c_str(), target_.c_str()) != 0) fail("cannot create " + target_.string(), errno);
+    committed_ = true;
+  }
+  sync(folder_of(target_), O_RDONLY | O_DIRECTORY);
+}
+
+}  // namespace elbench::io

@@ -1,0 +1,49 @@
+// Results on disk are the old ones or the new ones, never a mix: a file or a
+// folder is written beside its place under a temporary name, flushed to the
+// disk, and renamed over it in one step.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace elbench::io {
+
+/// Writes `text` to `path` through a temporary file in the same folder,
+/// fsync'ed, then renamed over `path`. On failure (a full disk, a file-size
+/// limit, no such folder) `path` is untouched, the temporary is removed and
+/// std::runtime_error says why.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+/// Throws std::runtime_error, before any work is done, when `path` could not
+/// be written: its folder is missing or not writable, or it is a folder.
+void check_file_target(const std::filesystem::path& path);
+
+/// Throws std::runtime_error, before any work is done, when a folder could
+/// not be put at `path`: its parent is missing or not writable, or `path` is
+/// something other than a folder.
+void check_folder_target(const std::filesystem::path& path);
+
+/// A folder built beside `target` and swapped in whole by commit(): until
+/// then a reader of `target` sees the old folder (or none), never a mix.
+/// A staged folder that is never committed is removed.
+class StagedFolder {
+ public:
+  /// Creates the staging folder `target.staging-PID` (the parent must exist).
+  explicit StagedFolder(std::filesystem::path target);
+  ~StagedFolder();
+  StagedFolder(const StagedFolder&) = delete;
+  StagedFolder& operator=(const StagedFolder&) = delete;
+
+  /// Where to write the folder's files.
+  const std::filesystem::path& path() const { return staging_; }
+
+  /// fsyncs every file, then exchanges the staging folder with `target` in
+  /// one rename (or renames it there when there is none) and removes the old.
+  void commit();
+
+ private:
+  std::filesystem::path target_, staging_;
+  bool committed_ = false;
+};
+
+}  // namespace elbench::io
