@@ -134,6 +134,13 @@ foreach(bad IN LISTS bad_sweeps)
 endforeach()
 expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N, got '3/3'"
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 3/3)
+add_test(NAME cli.outputs_kept_when_writing_fails
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/outputs_kept -P ${data}/check_outputs_kept.cmake)
+expect_exit(bad.csv_into_foreign_folder 1 "--csv .*: the folder exists and is not an elbench trace folder"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers pd_gravity --csv ${data}/bad)
+expect_exit(bad.json_into_missing_folder 1 "cannot write /nonexistent-dir/x.json: no folder /nonexistent-dir"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers pd_gravity --json /nonexistent-dir/x.json)
 add_test(NAME cli.json_summary_shape
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/shape.json -P ${data}/check_json.cmake)

@@ -72,6 +72,13 @@ int run_command(const std::vector<std::string>& args) {
     if (!parent.empty()) std::filesystem::create_directories(parent, ec);
     if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
     io::check_folder_target(dir);
+    // The folder is replaced whole: never one that holds anything but traces.
+    if (std::filesystem::exists(dir) && !std::filesystem::is_empty(dir) &&
+        !std::filesystem::exists(dir / "summary.json")) {
+      throw std::runtime_error("--csv " + dir.string() +
+                               ": the folder exists and is not an elbench trace folder (no summary.json); "
+                               "it would be replaced whole, so name a new or empty folder");
+    }
     traces = std::make_unique<io::StagedFolder>(dir);
     options.csv_dir = traces->path().string();
   }

@@ -1,0 +1,45 @@
+# A run whose outputs cannot be written (a file-size limit of 1 KiB, as a
+# full disk) exits 1 with a message and leaves the earlier --json file and
+# --csv folder exactly as they were, with no temporary files beside them.
+set(json ${WORK}/summary.json)
+set(traces ${WORK}/traces)
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${traces})
+file(WRITE ${json} "{\"earlier\": true}\n")
+file(WRITE ${traces}/summary.json "{\"earlier\": true}\n")
+file(WRITE ${traces}/pd_gravity.csv "t,q1\n0,0\n")
+execute_process(COMMAND bash -c "ulimit -f 1 && exec \"$0\" \"$@\"" ${ELBENCH} run ${SCENARIO} --controllers pd_gravity
+                        --set simulation.duration=2 --set metrics.window=[0,2] --quiet --json ${json} --csv ${traces}
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "cannot write|writing .* failed")
+  message(FATAL_ERROR "expected exit 1 and a write error, got ${rc}: ${err}")
+endif()
+file(READ ${json} kept)
+file(READ ${traces}/pd_gravity.csv kept_trace)
+if(NOT kept STREQUAL "{\"earlier\": true}\n" OR NOT kept_trace STREQUAL "t,q1\n0,0\n")
+  message(FATAL_ERROR "an earlier output changed: '${kept}' '${kept_trace}'")
+endif()
+file(GLOB left RELATIVE ${WORK} ${WORK}/.* ${WORK}/*)
+list(SORT left)
+if(NOT left STREQUAL "summary.json;traces")
+  message(FATAL_ERROR "left beside the outputs: ${left}")
+endif()
+file(GLOB in_traces RELATIVE ${traces} ${traces}/*)
+list(SORT in_traces)
+if(NOT in_traces STREQUAL "pd_gravity.csv;summary.json")
+  message(FATAL_ERROR "the earlier trace folder now holds: ${in_traces}")
+endif()
+
+# Written whole: a later run replaces the folder, so no stale trace stays.
+file(WRITE ${traces}/stale.csv "t\n")
+execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers asmc --set simulation.duration=2
+                        --set metrics.window=[0,2] --quiet --json ${json} --csv ${traces} RESULT_VARIABLE rc)
+file(GLOB in_traces RELATIVE ${traces} ${traces}/*)
+list(SORT in_traces)
+if(NOT rc EQUAL 0 OR NOT in_traces STREQUAL "asmc.csv;summary.json")
+  message(FATAL_ERROR "exit ${rc}; the new trace folder holds: ${in_traces}")
+endif()
+file(READ ${json} fresh)
+if(NOT fresh MATCHES "\"scenario\": \"pick_place\"")
+  message(FATAL_ERROR "the JSON was not replaced")
+endif()
