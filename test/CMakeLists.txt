@@ -134,6 +134,14 @@ foreach(bad IN LISTS bad_sweeps)
 endforeach()
 expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N, got '3/3'"
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 3/3)
+expect_exit(bad.negative_threads 2 "--threads: must be 0 \\(one per core\\) to 1024, got -1"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --threads -1)
+expect_exit(bad.sweep_negative_threads 2 "--threads: must be 0 \\(one per core\\) to 1024, got -1"
+            $<TARGET_FILE:elbench> sweep ${configs}/sweep_payload.yaml --threads -1)
+expect_exit(bad.empty_controller_option 2 "--controllers: name at least one controller"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers ,)
+expect_exit(bad.empty_json_path 2 "--json: needs a path, got an empty one"
+            bash -c "exec \"$0\" run \"$1\" --json ''" $<TARGET_FILE:elbench> ${configs}/pick_place.yaml)
 add_test(NAME cli.outputs_kept_when_writing_fails
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/outputs_kept -P ${data}/check_outputs_kept.cmake)

@@ -14,6 +14,24 @@ std::vector<std::string> split_commas(const std::string& list) {
   return out;
 }
 
+std::vector<std::string> controller_list(const po::variables_map& vm) {
+  const std::vector<std::string> names = split_commas(vm["controllers"].as<std::string>());
+  if (names.empty()) throw UsageError("--controllers: name at least one controller");
+  return names;
+}
+
+unsigned thread_option(const po::variables_map& vm) {
+  const long n = vm["threads"].as<long>();
+  if (n < 0 || n > 1024) throw UsageError("--threads: must be 0 (one per core) to 1024, got " + std::to_string(n));
+  return static_cast<unsigned>(n);
+}
+
+std::string path_option(const po::variables_map& vm, const char* name) {
+  const std::string path = vm[name].as<std::string>();
+  if (path.empty()) throw UsageError(std::string("--") + name + ": needs a path, got an empty one");
+  return path;
+}
+
 po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& visible,
                                 const po::options_description& hidden, const char* positional, int count) {
   po::options_description all;

@@ -25,6 +25,19 @@ struct UsageError : std::runtime_error {
 /// "a,b,,c" → {a, b, c}.
 std::vector<std::string> split_commas(const std::string& list);
 
+/// The names of --controllers; UsageError when it names none.
+std::vector<std::string> controller_list(const po::variables_map& vm);
+
+/// --threads N, 0 ≤ N ≤ 1024 (0: one per core); UsageError otherwise.
+unsigned thread_option(const po::variables_map& vm);
+
+/// The value of a path option (--json, --csv, --out); UsageError when empty.
+std::string path_option(const po::variables_map& vm, const char* name);
+
+/// The --threads option both commands take, as a signed number so that
+/// "-1" is refused by thread_option rather than wrapped.
+inline po::typed_value<long>* threads_value() { return po::value<long>()->default_value(0); }
+
 /// Parses a command's options; `positional` takes `count` values (−1: all
 /// the rest) and is declared in `hidden` so --help does not list it.
 po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& visible,

@@ -21,7 +21,7 @@ po::options_description run_options() {
       "override a scenario value: --set key.path=value (YAML flow syntax; list indices from 0; "
       "controllers by name), repeatable")("json", po::value<std::string>(), "write the JSON summary to FILE")(
       "csv", po::value<std::string>(), "write DIR/NAME.csv traces at the log rate")(
-      "threads", po::value<unsigned>()->default_value(0), "worker threads (0: one per core)")(
+      "threads", threads_value(), "worker threads (0: one per core)")(
       "cross-check", po::value<std::string>()->implicit_value(""),
       "rerun every controller by a second integrator (--cross-check=NAME; default dopri5 <-> cvode_bdf, "
       "otherwise the same scheme finer) and name the figures that move by more than 1 %")(
@@ -54,19 +54,19 @@ int run_command(const std::vector<std::string>& args) {
   const std::string text = scenario::read_scenario_file(file);
   const scenario::Scenario s = scenario::parse_scenario(text, file, sets);
   study::StudyOptions options;
-  if (vm.count("controllers")) options.only = split_commas(vm["controllers"].as<std::string>());
-  options.threads = vm["threads"].as<unsigned>();
+  if (vm.count("controllers")) options.only = controller_list(vm);
+  options.threads = thread_option(vm);
   try {
     study::select_controllers(s, options.only);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--controllers: ") + e.what());
   }
   // Output places are checked before the work, not after it.
-  const std::string json_path = vm.count("json") ? vm["json"].as<std::string>() : "";
+  const std::string json_path = vm.count("json") ? path_option(vm, "json") : "";
   if (vm.count("json")) io::check_file_target(json_path);
   std::unique_ptr<io::StagedFolder> traces;  // --csv DIR, swapped in whole when complete
   if (vm.count("csv")) {
-    const std::filesystem::path dir = vm["csv"].as<std::string>();
+    const std::filesystem::path dir = path_option(vm, "csv");
     std::error_code ec;
     const std::filesystem::path parent = dir.lexically_normal().parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent, ec);

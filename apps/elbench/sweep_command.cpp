@@ -32,7 +32,7 @@ std::pair<long, long> parse_shard(const std::string& text) {
 po::options_description sweep_options() {
   po::options_description o("sweep options");
   o.add_options()("out", po::value<std::string>(), "output directory (default: sweep-NAME)")(
-      "threads", po::value<unsigned>()->default_value(0), "worker threads (0: one per core)")(
+      "threads", threads_value(), "worker threads (0: one per core)")(
       "shard", po::value<std::string>(), "run only shard K of N (K from 0): --shard K/N")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a scenario or sweep value, repeatable")(
       "controllers", po::value<std::string>(), "comma-separated controller names")("quiet,q", "print no table")(
@@ -55,10 +55,10 @@ int sweep_command(const std::vector<std::string>& args) {
   const std::string text = scenario::read_scenario_file(file);
   const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, file, sets);
   sweep::SweepOptions o;
-  o.out_dir = vm.count("out") ? vm["out"].as<std::string>() : "sweep-" + plan.name();
-  o.threads = vm["threads"].as<unsigned>();
+  o.out_dir = vm.count("out") ? path_option(vm, "out") : "sweep-" + plan.name();
+  o.threads = thread_option(vm);
   if (vm.count("controllers")) {
-    o.only = split_commas(vm["controllers"].as<std::string>());
+    o.only = controller_list(vm);
     for (const auto& name : o.only) {
       const auto& known = plan.controller_names();
       if (std::find(known.begin(), known.end(), name) == known.end()) throw UsageError("--controllers: unknown controller '" + name + "'");
@@ -94,7 +94,7 @@ int merge_command(const std::vector<std::string>& args) {
   }
   if (!vm.count("dirs")) throw UsageError("merge needs at least one DIR of shards");
   const auto dirs = vm["dirs"].as<std::vector<std::string>>();
-  const std::string out = vm.count("out") ? vm["out"].as<std::string>() : dirs.front();
+  const std::string out = vm.count("out") ? path_option(vm, "out") : dirs.front();
   sweep::SweepResult r;
   try {
     r = sweep::merge_sweep(dirs, out);

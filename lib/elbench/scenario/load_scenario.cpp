@@ -1,6 +1,7 @@
 #include "elbench/scenario/load_scenario.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -314,6 +315,15 @@ void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s) {
     ControllerSpec c;
     c.type = raw.get("type").text();
     c.name = raw.find("name") ? raw.get("name").text() : c.type;
+    // A name is a file name too (--csv DIR/NAME.csv) and a key of --set paths.
+    const bool file_name = !c.name.empty() && c.name.size() <= 64 && c.name.front() != '.' &&
+                           std::all_of(c.name.begin(), c.name.end(), [](unsigned char ch) {
+                             return std::isalnum(ch) || ch == '_' || ch == '-' || ch == '.';
+                           });
+    if (!file_name) {
+      (raw.find("name") ? raw.get("name") : raw.get("type"))
+          .fail("a controller name is a file name: 1 to 64 letters, digits, '_', '-' or '.', not starting with '.'");
+    }
     const YamlNode entry = raw.renamed(n.path() + "." + c.name);
     if (!names.insert(c.name).second) {
       entry.fail("duplicate controller name '" + c.name + "'; give one of them a 'name:'");
