@@ -82,10 +82,12 @@ foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz three_
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
 # The table does not hang on the integrator: every controller by cvode_bdf,
-# and every one by dopri5, against the golden of the shipped choice.
+# and every one by dopri5, against the golden of the shipped choice (all but
+# the figures that do depend on it, see golden_compare.cpp).
 foreach(integrator cvode_bdf dopri5)
   add_test(NAME golden.pick_place_all_${integrator}
            COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
+                   -DCOMPARE_FLAGS=--across-solvers
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml
                    "-DEXTRA=--set;simulation.integrator=${integrator};--set;controllers.proposed.integrator=${integrator}"
                    -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place.json

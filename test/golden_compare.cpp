@@ -12,10 +12,13 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-/// Relative tolerance per metric, with an absolute floor for values near 0.
+/// Relative tolerance per metric, with an absolute floor for values near 0;
+/// or, where ratio > 1, the band [golden / ratio, golden × ratio] (which,
+/// unlike a relative tolerance of 1, does not accept zero).
 struct Tolerance {
   double rel;
   double abs;
+  double ratio = 0.0;
 };
 
 // Where the numbers come from. Rerunning configs/pick_place.yaml with
@@ -47,7 +50,7 @@ Tolerance tolerance_for(const std::string& type, const std::string& metric) {
   if (!torque) return {0.01, 1e-6};  // error metrics and bound use: the 1%
   if (!bursting) return {0.02, 1e-6};
   if (metric == "rms_tau") return {0.25, 1e-6};
-  return {1.0, 1e-6};  // peak and total variation: within a factor of two
+  return {0.0, 0.0, 2.0};  // peak and total variation: within a factor of two
 }
 
 Json read(const std::string& path) {
@@ -63,7 +66,17 @@ Json normalised(Json j) {
   return j;
 }
 
-int compare(const Json& golden, const Json& fresh) {
+/// Across solvers (a golden of one integrator, a run by another) the
+/// bursting law's torque peak and total variation are not compared: they
+/// are the solver-dependent figures --cross-check names (measured: proposed's
+/// peak τ1 784.9 N·m by dopri5 against 2602 by cvode_bdf on pick_place).
+bool solver_dependent(const std::string& type, const std::string& metric) {
+  bool bursting = false;
+  for (const char* t : kBurstingTorque) bursting = bursting || type == t;
+  return bursting && (metric == "peak_tau" || metric == "tv_tau");
+}
+
+int compare(const Json& golden, const Json& fresh, bool across_solvers) {
   int failures = 0;
   const auto fail = [&](const std::string& what) {
     std::cout << "MISMATCH " << what << "\n";
@@ -74,6 +87,11 @@ int compare(const Json& golden, const Json& fresh) {
     const Json& g = golden["controllers"][i];
     const Json& f = fresh["controllers"][i];
     const std::string name = g["name"];
+    bool complete = true;
+    for (const char* key : {"name", "status", "t_fail", "metrics"}) {
+      if (!f.contains(key)) fail(name + ": no '" + key + "' in the fresh summary"), complete = false;
+    }
+    if (!complete) continue;
     if (f["name"] != g["name"]) fail(name + ": name " + f["name"].dump());
     if (f["status"] != g["status"]) fail(name + ": status " + f["status"].dump() + " vs golden " + g["status"].dump());
     if (!g["t_fail"].is_null() && (f["t_fail"].is_null() ||
@@ -81,18 +99,38 @@ int compare(const Json& golden, const Json& fresh) {
       fail(name + ": t_fail " + f["t_fail"].dump() + " vs golden " + g["t_fail"].dump());
     }
     for (const auto& [metric, gv] : g["metrics"].items()) {
+      if (!f["metrics"].contains(metric)) {
+        fail(name + "." + metric + ": missing in the fresh summary");
+        continue;
+      }
       const Json& fv = f["metrics"][metric];
       if (gv.is_null() || fv.is_null()) {
         if (gv.is_null() != fv.is_null()) fail(name + "." + metric + ": null in one summary only");
         continue;
       }
+      if (gv.size() != fv.size()) {
+        fail(name + "." + metric + ": " + std::to_string(fv.size()) + " joints, golden " + std::to_string(gv.size()));
+        continue;
+      }
+      if (across_solvers && solver_dependent(g["type"], metric)) {
+        std::cout << "skipped  " << name << "." << metric << " (solver-dependent)\n";
+        continue;
+      }
       const Tolerance tol = tolerance_for(g["type"], metric);
       for (std::size_t j = 0; j < gv.size(); ++j) {
         const double a = gv[j], b = fv[j];
-        const double allowed = std::max(tol.abs, tol.rel * std::abs(a));
-        const bool ok = std::abs(a - b) <= allowed;
+        bool ok;
+        std::string allowed;
+        if (tol.ratio > 1.0) {
+          ok = b >= a / tol.ratio && b <= a * tol.ratio;
+          allowed = "within [" + std::to_string(a / tol.ratio) + ", " + std::to_string(a * tol.ratio) + "]";
+        } else {
+          const double margin = std::max(tol.abs, tol.rel * std::abs(a));
+          ok = std::abs(a - b) <= margin;
+          allowed = "allowed ±" + std::to_string(margin);
+        }
         std::cout << (ok ? "ok       " : "") << name << "." << metric << "[" << j << "] = " << b << " (golden " << a
-                  << ", allowed ±" << allowed << ")\n";
+                  << ", " << allowed << ")\n";
         if (!ok) fail(name + "." + metric + "[" + std::to_string(j) + "]");
       }
     }
@@ -111,11 +149,12 @@ int main(int argc, char** argv) {
       out << normalised(read(argv[3])).dump(2) << "\n";
       return out ? 0 : 1;
     }
-    if (argc != 3) {
-      std::cerr << "usage: golden_compare [--write] GOLDEN.json FRESH.json\n";
+    const bool across_solvers = argc == 4 && std::string(argv[1]) == "--across-solvers";
+    if (argc != 3 && !across_solvers) {
+      std::cerr << "usage: golden_compare [--write | --across-solvers] GOLDEN.json FRESH.json\n";
       return 2;
     }
-    return compare(read(argv[1]), read(argv[2]));
+    return compare(read(argv[argc - 2]), read(argv[argc - 1]), across_solvers);
   } catch (const std::exception& e) {
     std::cerr << "golden_compare: " << e.what() << "\n";
     return 2;

@@ -4,7 +4,7 @@ execute_process(COMMAND ${ELBENCH} run ${SCENARIO} ${EXTRA} --json ${FRESH} --qu
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "elbench run ${SCENARIO} exited ${rc}")
 endif()
-execute_process(COMMAND ${COMPARE} ${GOLDEN} ${FRESH} RESULT_VARIABLE rc)
+execute_process(COMMAND ${COMPARE} ${COMPARE_FLAGS} ${GOLDEN} ${FRESH} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "golden comparison failed (regenerate on purpose with scripts/update-golden)")
 endif()
