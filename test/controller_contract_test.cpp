@@ -105,8 +105,8 @@ TEST_CASE("every controller: finite, deterministic, sized, on every joint count"
         REQUIRE(c->adaptive_size() >= 0);
         const Vector z = c->z0();
         CHECK(z.size() == c->adaptive_size());
-        CHECK(c->z0() == z);  // a fresh start is the same start, bit for bit
         std::mt19937 rng{42};
+        ControlData previous = sample_input(rng, bound, n);
         for (int k = 0; k < 200; ++k) {
           const ControlData in = sample_input(rng, bound, n);
           // evaluate() sizes τ as dofs() and ż as adaptive_size(), starts
@@ -116,10 +116,15 @@ TEST_CASE("every controller: finite, deterministic, sized, on every joint count"
           CHECK_FALSE(a.wrote_past_end);
           CHECK(a.tau.allFinite());  // also: every entry was written
           CHECK(a.z_rate.allFinite());
+          // No state hidden between calls: another input in between, then
+          // the same input gives the same result, bit for bit.
+          (void)elbench::test::evaluate(*c, previous, z);
           const ControlResult b = elbench::test::evaluate(*c, in, z);
-          CHECK(a.tau == b.tau);  // deterministic: bit for bit
+          CHECK(a.tau == b.tau);
           CHECK(a.z_rate == b.z_rate);
+          previous = in;
         }
+        CHECK(c->z0() == z);  // evaluating did not move the law's start
       }
     }
   }

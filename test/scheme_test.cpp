@@ -59,6 +59,37 @@ class BarrierApproach final : public OdeSystem {
   }
 };
 
+/// y' = cos(t) y, y(0) = 1: y = exp(sin t), smooth and non-autonomous.
+class Growth final : public OdeSystem {
+ public:
+  int dimension() const override { return 1; }
+  void derivative(const State& x, State& dxdt, double t) override {
+    ++evaluations_;
+    dxdt[0] = std::cos(t) * x[0];
+  }
+};
+
+/// Constant state: dopri5's error estimate is exactly zero.
+class AtRest final : public OdeSystem {
+ public:
+  int dimension() const override { return 1; }
+  void derivative(const State&, State& dxdt, double) override {
+    ++evaluations_;
+    dxdt[0] = 0.0;
+  }
+};
+
+/// Fails at every stage after t = 0 (never at the start).
+class FailsAfterStart final : public OdeSystem {
+ public:
+  int dimension() const override { return 1; }
+  void derivative(const State&, State& dxdt, double t) override {
+    ++evaluations_;
+    dxdt[0] = 0.0;
+    if (t > 0.0) record(StageFailure::outside_domain);
+  }
+};
+
 struct Trace {
   std::vector<double> t;
   std::vector<OdeSystem::State> x;
@@ -159,4 +190,59 @@ TEST_CASE("cvode_bdf stops at once when the initial state is outside the domain"
   CHECK(stop->outcome == sim::Outcome::violated);
   CHECK(stop->t == 0.0);
   CHECK(trace.t.empty());
+}
+
+TEST_CASE("rk4 converges at order 4", "[sim][scheme]") {
+  // Halving dt divides the error at t = 1 by 2^4 (for dt small enough that
+  // the next term, O(dt^5), is negligible: seen ratios 16.09 and 16.06).
+  std::vector<double> errors;
+  for (const double dt : {0.1, 0.05, 0.025}) {
+    sim::SimulationOptions o;
+    o.duration = 1.0;
+    o.dt = dt;
+    const auto stepper = sim::scheme_types().find("rk4")->make(o);
+    Growth sys;
+    sim::LogGrid grid(1.0, 1.0);
+    OdeSystem::State x{1.0};
+    double t = 0.0;
+    sim::RunResult counters;
+    REQUIRE_FALSE(stepper->advance(sys, t, x, 1.0, grid, [](double, const OdeSystem::State&) {}, counters));
+    CHECK(counters.accepted_steps == std::lround(1.0 / dt));
+    errors.push_back(std::abs(x[0] - std::exp(std::sin(1.0))));
+  }
+  for (std::size_t k = 0; k + 1 < errors.size(); ++k) {
+    const double order = std::log2(errors[k] / errors[k + 1]);
+    CHECK(order > 3.9);
+    CHECK(order < 4.1);
+  }
+}
+
+TEST_CASE("dopri5's step law: ×5 growth where the error is zero, capped at max_step", "[sim][scheme]") {
+  // first_step 1e-4 s grows by the clamp's 5: 1e-4, 5e-4, 2.5e-3 (3.1e-3 s
+  // in all), then max_step 0.01 s: 99 full steps and the last 0.0069 s.
+  AtRest sys;
+  Trace trace;
+  sim::RunResult counters;
+  REQUIRE_FALSE(integrate("dopri5", sys, {0.0}, 1.0, 1.0, trace, counters));
+  CHECK(counters.accepted_steps == 3 + 100);
+  CHECK(counters.rejected_steps == 0);
+}
+
+TEST_CASE("dopri5 quarters a failing step down to the minimum step, then stops", "[sim][scheme]") {
+  // Every trial step fails: 1e-4, 2.5e-5, … is tried until the step is
+  // below min_step = 1e-12 s; each try is a rejection, the run stops at t = 0.
+  long tries = 0;
+  for (double h = 1e-4; ; h /= 4) {
+    ++tries;
+    if (h < 1e-12) break;
+  }
+  FailsAfterStart sys;
+  Trace trace;
+  sim::RunResult counters;
+  const auto stop = integrate("dopri5", sys, {0.0}, 1.0, 1.0, trace, counters);
+  REQUIRE(stop);
+  CHECK(stop->outcome == sim::Outcome::violated);
+  CHECK(stop->t == 0.0);
+  CHECK(counters.rejected_steps == tries);  // 15
+  CHECK(counters.accepted_steps == 0);
 }

@@ -23,7 +23,11 @@ TEST_CASE("a run's draws depend on (seed, run) only", "[sweep]") {
   REQUIRE(a.draws().size() == 4);  // payloads.0.mass, amplitude.0, amplitude.1, initial.q_deg.1
   CHECK(a.draws()[1].path == "disturbance.amplitude.0");
   for (long i : {0L, 1L, 6L, 1000000L}) CHECK(a.drawn_values(i) == b.drawn_values(i));  // separately parsed plans
-  CHECK(a.drawn_values(3) == a.drawn_values(3));  // no hidden generator state
+  // No hidden generator state: run 3's draw is the same after other runs'
+  // draws as from a plan that drew nothing before.
+  const auto run3 = small_plan().drawn_values(3);
+  (void)a.drawn_values(7);
+  CHECK(a.drawn_values(3) == run3);
   CHECK(a.drawn_values(0) != a.drawn_values(1));
   CHECK(small_plan({"sweep.seed=6"}).drawn_values(0) != a.drawn_values(0));
   CHECK(a.grid_points() == 2);
