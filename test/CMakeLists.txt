@@ -136,6 +136,14 @@ foreach(bad IN LISTS bad_sweeps)
 endforeach()
 expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N, got '3/3'"
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 3/3)
+expect_exit(bad.cr_line_ends 2 "cr_line_ends.yaml:1:8: a line ends in a lone CR"
+            $<TARGET_FILE:elbench> run ${data}/cr_line_ends.yaml)
+expect_exit(bad.set_trailing_text 2 "^--set plant.mass=\\[2,2\\] junk: plant.mass: text after the value: 'junk'"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml "--set=plant.mass=[2,2] junk")
+expect_exit(bad.set_second_equals 2 "plant.mass: text after the value: '=2'"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set plant.mass=[1,1]=2)
+expect_exit(bad.set_huge_index 2 "payloads.99999999999999999999.mass: no element '99999999999999999999'"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set payloads.99999999999999999999.mass=1)
 expect_exit(bad.negative_threads 2 "--threads: must be 0 \\(one per core\\) to 1024, got -1"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --threads -1)
 expect_exit(bad.sweep_negative_threads 2 "--threads: must be 0 \\(one per core\\) to 1024, got -1"

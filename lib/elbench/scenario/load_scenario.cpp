@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -373,14 +374,55 @@ std::string default_name(const std::string& file) {
   return dot == std::string::npos ? base : base.substr(0, dot);
 }
 
+/// "FILE:LINE:COL" of a YAML mark.
+std::string at_mark(const std::string& file, const YAML::Mark& m) {
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+/// yaml-cpp keeps the first of two equal keys and drops the second
+/// unvalidated (`radius: -1` after `radius: 0.05`): refuse it at the key.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path = "") {
+  const auto inside = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], file, inside(std::to_string(i)));
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& pair : node) {
+    const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "?";
+    if (pair.first.IsScalar()) {
+      const auto [first, fresh] = seen.emplace(key, pair.first.Mark());
+      if (!fresh) {
+        throw ScenarioError(at_mark(file, pair.first.Mark()), inside(key),
+                            "duplicate key (first at line " + std::to_string(first->second.line + 1) + ")");
+      }
+    }
+    refuse_duplicate_keys(pair.second, file, inside(key));
+  }
+}
+
 }  // namespace
 
 YAML::Node parse_yaml_document(const std::string& text, const std::string& file) {
   const std::string whole_file = file + ":1:1";
   if (text.find('\0') != std::string::npos) throw ScenarioError(whole_file, "", "not a text file (it contains NUL bytes)");
+  // A lone CR (old Mac line ends) is no line break to yaml-cpp: the file
+  // would read as one comment line, an "empty scenario".
+  for (std::size_t i = 0, line = 1, column = 1; i < text.size(); ++i, ++column) {
+    if (text[i] == '\n') line += 1, column = 0;
+    if (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) {
+      throw ScenarioError(file + ":" + std::to_string(line) + ":" + std::to_string(column), "",
+                          "a line ends in a lone CR (old Mac line ends): save the file with LF or CRLF line ends");
+    }
+  }
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw ScenarioError(at_mark(file, documents[1].Mark()), "",
+                          "a second YAML document ('---'): a scenario is one document");
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
                         "YAML syntax error: " + e.msg);
@@ -389,6 +431,7 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
   }
   if (!root || root.IsNull()) throw ScenarioError(whole_file, "", "empty scenario (expected a YAML mapping)");
   if (!root.IsMap()) throw ScenarioError(whole_file, "", "a scenario must be a YAML mapping of sections");
+  refuse_duplicate_keys(root, file);
   return root;
 }
 

@@ -9,6 +9,33 @@ namespace {
 
 bool is_index(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
 
+/// What follows a flow collection's closing bracket (`[2,2] junk` → "junk"),
+/// which yaml-cpp drops without a word; "" when nothing does, or the value is
+/// no flow collection (a plain scalar keeps its spaces: `a b` is one value).
+std::string trailing_text(const std::string& value) {
+  const auto start = value.find_first_not_of(" \t");
+  if (start == std::string::npos || (value[start] != '[' && value[start] != '{')) return "";
+  int depth = 0;
+  char quote = 0;
+  for (std::size_t i = start; i < value.size(); ++i) {
+    const char c = value[i];
+    if (quote) {
+      if (c == '\\' && quote == '"') ++i;  // an escaped character inside "…"
+      else if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') quote = c;
+    else if (c == '[' || c == '{') ++depth;
+    else if ((c == ']' || c == '}') && --depth == 0) {
+      const std::string rest = value.substr(i + 1);
+      const auto next = rest.find_first_not_of(" \t");
+      if (next == std::string::npos || rest[next] == '#') return "";
+      return rest.substr(next);
+    }
+  }
+  return "";  // unbalanced: yaml-cpp reports it
+}
+
 /// The name a controller entry answers to: its `name`, else its `type`.
 std::string entry_name(const YAML::Node& entry) {
   if (!entry.IsMap()) return "";
@@ -34,6 +61,9 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
     } catch (const YAML::Exception& e) {
       throw ScenarioError(where, path, "value is not valid YAML: " + e.msg);
     }
+    if (const std::string junk = trailing_text(text.substr(eq + 1)); !junk.empty()) {
+      throw ScenarioError(where, path, "text after the value: '" + junk + "'");
+    }
     std::vector<std::string> parts;
     std::istringstream is(path);
     for (std::string p; std::getline(is, p, '.');) parts.push_back(p);
@@ -49,7 +79,8 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
       if (cur.IsSequence()) {
         std::size_t index = cur.size();
         if (is_index(part)) {
-          index = std::stoul(part);
+          // Beyond 9 digits no list is that long: "no element" below, not stoul's overflow.
+          if (part.size() <= 9) index = std::stoul(part);
         } else {
           for (std::size_t k = 0; k < cur.size(); ++k) {
             if (entry_name(cur[k]) == part) index = k;

@@ -1,0 +1,5 @@
+# expect: second_document.yaml:5:1: a second YAML document
+name: t
+controllers: [{type: pd_gravity}]
+---
+name: u

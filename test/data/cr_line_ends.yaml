@@ -1,0 +1,1 @@
+name: tcontrollers: [{type: pd_gravity}]
