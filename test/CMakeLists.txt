@@ -152,6 +152,9 @@ expect_exit(bad.empty_controller_option 2 "--controllers: name at least one cont
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers ,)
 expect_exit(bad.empty_json_path 2 "--json: needs a path, got an empty one"
             bash -c "exec \"$0\" run \"$1\" --json ''" $<TARGET_FILE:elbench> ${configs}/pick_place.yaml)
+add_test(NAME cli.merge_refuses_damaged_shards
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/sweep_small.yaml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${data}/check_merge_corruptions.cmake)
 add_test(NAME cli.outputs_kept_when_writing_fails
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/outputs_kept -P ${data}/check_outputs_kept.cmake)

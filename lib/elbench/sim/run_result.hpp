@@ -13,6 +13,9 @@ enum class Outcome {
   budget_exhausted,  ///< the run used its work budget (simulation.work_budget) before its end
 };
 
+/// Every outcome, in enum order.
+inline constexpr Outcome kOutcomes[] = {Outcome::ok, Outcome::violated, Outcome::diverged, Outcome::budget_exhausted};
+
 inline const char* to_string(Outcome o) {
   switch (o) {
     case Outcome::ok: return "ok";

@@ -9,12 +9,15 @@
 #include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <tuple>
 #include <sstream>
 #include <stdexcept>
 
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/base/parallel_for.hpp"
 #include "elbench/io/atomic_output.hpp"
+#include "elbench/io/json_summary.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/version.hpp"
 
@@ -106,6 +109,46 @@ std::string rows_csv(const SweepInfo& info, const std::vector<SweepRow>& rows) {
   return text;
 }
 
+/// A shard's rows are exactly the units it owns, once each, with known
+/// outcomes: a merge must not turn a damaged file into a valid-looking result.
+void check_shard_rows(const std::vector<SweepRow>& rows, const SweepInfo& info, long shard, long shards,
+                      const std::string& file) {
+  std::set<std::tuple<long, long, std::string>> seen;
+  const auto known = [](const std::string& outcome) {
+    if (outcome == kInvalid) return true;
+    for (const auto o : sim::kOutcomes) {
+      if (outcome == sim::to_string(o)) return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const SweepRow& r = rows[i];
+    const std::string at = file + ":" + std::to_string(i + 2) + ": ";
+    if (r.run < 0 || r.run >= info.runs || r.run % shards != shard) {
+      throw std::runtime_error(at + "run " + std::to_string(r.run) + " is not one of shard " + std::to_string(shard) +
+                               " of " + std::to_string(shards) + " (runs 0.." + std::to_string(info.runs - 1) + ")");
+    }
+    if (r.grid < 0 || r.grid >= info.grid_points) throw std::runtime_error(at + "grid point " + std::to_string(r.grid) + " out of range");
+    if (std::find(info.controllers.begin(), info.controllers.end(), r.controller) == info.controllers.end()) {
+      throw std::runtime_error(at + "controller '" + r.controller + "' is not one of this sweep's");
+    }
+    if (!known(r.outcome)) throw std::runtime_error(at + "unknown outcome '" + r.outcome + "'");
+    if (!seen.emplace(r.run, r.grid, r.controller).second) throw std::runtime_error(at + "a duplicate row");
+  }
+  const long owned = info.runs > shard ? (info.runs - 1 - shard) / shards + 1 : 0;
+  const long expected = owned * info.grid_points * static_cast<long>(info.controllers.size());
+  if (static_cast<long>(rows.size()) != expected) {
+    throw std::runtime_error(file + ": " + std::to_string(rows.size()) + " rows, the shard owns " + std::to_string(expected));
+  }
+}
+
+/// Whether a shard's CSV is the one its marker was written for.
+bool matches_marker(const fs::path& csv, const Json& marker) {
+  std::error_code ec;
+  if (!fs::is_regular_file(csv, ec)) return false;
+  return marker.contains("sha256") && marker["sha256"] == io::sha256_hex(read_all(csv));
+}
+
 Json provenance() {
   return {{"version", kVersion}, {"git", kGitCommit}, {"compiler", kCompiler}, {"build_type", kBuildType}};
 }
@@ -139,7 +182,9 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   const fs::path marker = dir / (shard_stem(o.shard, o.shards) + ".json");
   if (sharded && fs::exists(marker)) {
     const Json m = Json::parse(read_all(marker));
-    if (m.value("fingerprint", "") == o.fingerprint && info_from(m.at("info")).controllers == info.controllers) {
+    const fs::path csv = dir / (shard_stem(o.shard, o.shards) + ".csv");
+    if (m.value("fingerprint", "") == o.fingerprint && info_from(m.at("info")).controllers == info.controllers &&
+        matches_marker(csv, m)) {
       result.skipped = true;
       return result;
     }
@@ -179,7 +224,11 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   if (!sharded) {
     write_outputs(dir, result, meta);
   } else {
-    io::write_file_atomically(dir / (shard_stem(o.shard, o.shards) + ".csv"), rows_csv(info, result.rows));
+    const std::string csv = rows_csv(info, result.rows);
+    io::write_file_atomically(dir / (shard_stem(o.shard, o.shards) + ".csv"), csv);
+    // The marker binds the data: a changed, emptied or deleted CSV no longer matches.
+    meta["rows"] = result.rows.size();
+    meta["sha256"] = io::sha256_hex(csv);
     meta["shard"] = o.shard;
     meta["shards"] = o.shards;
     meta["info"] = info_json(info);
@@ -209,7 +258,11 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
         throw std::runtime_error(entry.path().string() + ": from another sweep (scenario, overrides or shard count differ)");
       }
       fs::path csv = entry.path();
-      shards.emplace_back(m.at("shard").get<long>(), csv.replace_extension(".csv"));
+      csv.replace_extension(".csv");
+      if (!matches_marker(csv, m)) {
+        throw std::runtime_error(csv.string() + ": missing, or changed since its shard marker was written");
+      }
+      shards.emplace_back(m.at("shard").get<long>(), csv);
     }
   }
   if (count < 0) throw std::runtime_error("no complete shard (shard-K-of-N.json) in the given directories");
@@ -224,6 +277,7 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
   for (const auto& [k, csv] : shards) {
     auto rows = parse_rows(read_all(csv), csv.string(), result.info.grid_paths.size(), result.info.draw_paths.size(),
                            result.info.dofs);
+    check_shard_rows(rows, result.info, k, count, csv.string());
     for (auto& r : rows) result.rows.push_back(std::move(r));
   }
   // The order an unsharded run writes: run, grid point, then controller order

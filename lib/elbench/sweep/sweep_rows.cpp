@@ -45,6 +45,9 @@ double parse_number(const std::string& s) {
   double v = 0;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   if (r.ec != std::errc() || r.ptr != s.data() + s.size()) throw std::invalid_argument("not a number: " + s);
+  // The writer leaves a missing figure empty: "nan" or "inf" in a file is
+  // a corruption, not a result.
+  if (!std::isfinite(v)) throw std::invalid_argument("not a finite number: " + s);
   return v;
 }
 
