@@ -87,6 +87,12 @@ with tempfile.TemporaryDirectory() as tmp:
         png = os.path.join(figs, name + ".png")
         check(os.path.exists(png) and png_size(png) == (1000, 650) and os.path.getsize(png) > 20000,
               f"{name}.png exists, 1000x650, > 20 kB")
+    # A sweep folder whose files were not all committed (runs.csv newer than meta.json) is refused.
+    with open(os.path.join(sweep, "runs.csv"), "a") as f:
+        f.write("\n")
+    r = subprocess.run([plot, "--sweep", sweep, os.path.join(tmp, "out3")], capture_output=True, text=True)
+    check(r.returncode == 2 and "does not match meta.json" in r.stderr,
+          f"--sweep on a half-written sweep: exit 2 ({r.stderr.strip()})")
     r = subprocess.run([plot, "--sweep", csv, os.path.join(tmp, "out2")], capture_output=True, text=True)
     check(r.returncode == 2 and "not an elbench sweep" in r.stderr, f"--sweep on a run's traces: exit 2 ({r.stderr.strip()})")
 

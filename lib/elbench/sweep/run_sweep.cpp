@@ -155,9 +155,14 @@ Json provenance() {
 
 std::string shard_stem(long k, long n) { return "shard-" + std::to_string(k) + "-of-" + std::to_string(n); }
 
+/// runs.csv and summary.json, then meta.json last with both files' SHA-256:
+/// the completion marker. A crash between the renames leaves a meta.json
+/// whose checksums do not match, which readers (scripts/plot) refuse.
 void write_outputs(const fs::path& dir, const SweepResult& r, Json meta) {
-  io::write_file_atomically(dir / "runs.csv", rows_csv(r.info, r.rows));
-  io::write_file_atomically(dir / "summary.json", summary_json(r.info, r.rows));
+  const std::string runs = rows_csv(r.info, r.rows), summary = summary_json(r.info, r.rows);
+  io::write_file_atomically(dir / "runs.csv", runs);
+  io::write_file_atomically(dir / "summary.json", summary);
+  meta["sha256"] = {{"runs.csv", io::sha256_hex(runs)}, {"summary.json", io::sha256_hex(summary)}};
   io::write_file_atomically(dir / "meta.json", meta.dump(2) + "\n");
 }
 
