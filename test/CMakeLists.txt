@@ -134,7 +134,9 @@ foreach(bad IN LISTS bad_sweeps)
   expect_exit(bad_sweep.${stem} 2 "^${regex}" $<TARGET_FILE:elbench> sweep ${bad} --out ${CMAKE_CURRENT_BINARY_DIR}/bad_sweep_out)
   set_tests_properties(bad_sweep.${stem} PROPERTIES WORKING_DIRECTORY ${data}/bad_sweep)
 endforeach()
-expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N, got '3/3'"
+expect_exit(bad_sweep.shard_count_overflow 2 "--shard: expected K/N with 0 <= K < N <= 1000000"
+            $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 5/9223372036854775807)
+expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N <= 1000000, got .3/3."
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 3/3)
 expect_exit(bad.cr_line_ends 2 "cr_line_ends.yaml:1:8: a line ends in a lone CR"
             $<TARGET_FILE:elbench> run ${data}/cr_line_ends.yaml)

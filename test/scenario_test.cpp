@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "elbench/base/units.hpp"
+#include "elbench/base/utf8.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/study/run_study.hpp"
@@ -118,4 +119,16 @@ TEST_CASE("what a model-based controller knows of the payload is said in the sce
   } catch (const ScenarioError& e) {
     CHECK_THAT(e.what(), Catch::Contains("asmc is model-free"));
   }
+}
+
+TEST_CASE("UTF-8 validation: the first byte that starts no well-formed sequence", "[scenario]") {
+  using elbench::first_invalid_utf8;
+  CHECK_FALSE(first_invalid_utf8("plain ASCII"));
+  CHECK_FALSE(first_invalid_utf8("caf\xC3\xA9 \xCE\xBB \xE2\x82\xAC \xF0\x9F\x98\x80"));  // é λ € 😀
+  CHECK(first_invalid_utf8("caf\xE9!") == 3u);          // Latin-1 é
+  CHECK(first_invalid_utf8("ab\xC0\xAF") == 2u);        // overlong '/'
+  CHECK(first_invalid_utf8("\xED\xA0\x80") == 0u);     // a UTF-16 surrogate
+  CHECK(first_invalid_utf8("x\xF4\x90\x80\x80") == 1u);  // past U+10FFFF
+  CHECK(first_invalid_utf8("\xE2\x82") == 0u);          // cut short
+  CHECK(first_invalid_utf8("\x80") == 0u);               // a lone continuation byte
 }

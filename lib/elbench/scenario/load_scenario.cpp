@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "elbench/base/units.hpp"
+#include "elbench/base/utf8.hpp"
 #include "elbench/control/controller_types.hpp"
 #include "elbench/sim/scheme.hpp"
 #include "elbench/scenario/overrides.hpp"
@@ -175,6 +176,13 @@ void read_payloads(const YamlNode& n, Scenario& s) {
     }
     e.mass = nonnegative(p.get("mass"));
     s.problem.payloads.push_back(e);
+    // Overlapping payloads add up: their sum at this one's attach time must
+    // be a number, or the run would fail mid-simulation (a sweep: every run).
+    double present = 0.0;
+    for (const auto& q : s.problem.payloads) present += q.attach <= e.attach && e.attach < q.detach ? q.mass : 0.0;
+    if (!std::isfinite(present)) {
+      p.get("mass").fail("the payloads present at " + describe(e.attach) + " s add up to more than a number can hold");
+    }
   }
 }
 
@@ -406,6 +414,16 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, cons
 YAML::Node parse_yaml_document(const std::string& text, const std::string& file) {
   const std::string whole_file = file + ":1:1";
   if (text.find('\0') != std::string::npos) throw ScenarioError(whole_file, "", "not a text file (it contains NUL bytes)");
+  // Names and labels reach the JSON summary, which must be UTF-8: a bad
+  // byte is refused here, at its place, not by the JSON writer after the run.
+  if (const auto bad = first_invalid_utf8(text)) {
+    const auto offset = static_cast<std::ptrdiff_t>(*bad);
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + offset, '\n'));
+    const std::size_t newline = *bad == 0 ? std::string::npos : text.rfind('\n', *bad - 1);
+    const std::size_t column = newline == std::string::npos ? *bad + 1 : *bad - newline;
+    throw ScenarioError(file + ":" + std::to_string(line) + ":" + std::to_string(column), "",
+                        "not valid UTF-8 text (save the file as UTF-8)");
+  }
   // A lone CR (old Mac line ends) is no line break to yaml-cpp: the file
   // would read as one comment line, an "empty scenario".
   for (std::size_t i = 0, line = 1, column = 1; i < text.size(); ++i, ++column) {

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "elbench/base/utf8.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 
 namespace elbench::scenario {
@@ -55,6 +56,7 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0) throw ScenarioError(where, "", "expected key.path=value");
     const std::string path = text.substr(0, eq);
+    if (first_invalid_utf8(text)) throw ScenarioError(where, "", "not valid UTF-8 text");
     YAML::Node value;
     try {
       value = YAML::Load(text.substr(eq + 1));

@@ -140,16 +140,27 @@ SweepPlan SweepPlan::parse(const std::string& text, const std::string& file, con
     }
   }
   if (auto grid = block->find("grid")) {
+    double points = 1.0;
     for (const std::string& pattern : grid->keys()) {
       const YamlNode values = grid->get(pattern);
       const auto texts = scalar_texts(values);
-      for (const std::string& path : resolve(values, pattern)) plan.grid_.push_back({path, texts});
+      for (const std::string& path : resolve(values, pattern)) {
+        plan.grid_.push_back({path, texts});
+        points *= static_cast<double>(texts.size());
+        // Checked as the grid grows, so the count never overflows.
+        if (points * static_cast<double>(plan.runs_) > kMaxUnits) {
+          values.fail("the sweep would be " + describe(static_cast<double>(plan.runs_)) + " runs × " +
+                      describe(points) + " grid points so far; at most " + describe(kMaxUnits) +
+                      " simulations per controller");
+        }
+      }
     }
   }
   return plan;
 }
 
 std::size_t SweepPlan::grid_points() const {
+  // Bounded when read (at most kMaxUnits): the product cannot overflow.
   std::size_t n = 1;
   for (const auto& axis : grid_) n *= axis.values.size();
   return n;

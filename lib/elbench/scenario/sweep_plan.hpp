@@ -29,6 +29,10 @@ struct GridAxis {
   std::vector<std::string> values;
 };
 
+/// At most this many simulations per controller (runs × grid points): 1e6
+/// five-controller runs take a day on two cores; more is a typo.
+inline constexpr double kMaxUnits = 1e6;
+
 /// The sweep block of a scenario, validated, with the base scenario tree.
 /// Thread-safe: scenario() works on a copy of the tree.
 class SweepPlan {
