@@ -146,6 +146,15 @@ expect_exit(bad.set_second_equals 2 "plant.mass: text after the value: '=2'"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set plant.mass=[1,1]=2)
 expect_exit(bad.set_huge_index 2 "payloads.99999999999999999999.mass: no element '99999999999999999999'"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set payloads.99999999999999999999.mass=1)
+expect_exit(bad.set_entry_located 2 "^--set controllers.proposed=\\{Phi: \\[1.2,1.2\\], type: nosuch\\}: controllers.nosuch.type: unknown controller type"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml "--set=controllers.proposed={Phi: [1.2,1.2], type: nosuch}")
+expect_exit(bad.set_type_located 2 "^--set controllers.proposed.type=nosuch: controllers.nosuch.type: unknown controller type"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set controllers.proposed.type=nosuch)
+expect_exit(bad.set_twice_blames_the_last 2 "^--set controllers.proposed.eta=-1: controllers.proposed.eta: must be > 0"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set controllers.proposed.eta=1
+            --set controllers.proposed.eta=-1)
+expect_exit(bad.set_newline_one_line 2 "^--set controllers.proposed.eta=-1\\\\n : controllers.proposed.eta: must be > 0, got -1\n$"
+            bash -c "exec \"$0\" run \"$1\" --set \"$(printf 'controllers.proposed.eta=-1\\n ')\"" $<TARGET_FILE:elbench> ${configs}/pick_place.yaml)
 expect_exit(bad.negative_threads 2 "--threads: must be 0 \\(one per core\\) to 1024, got -1"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --threads -1)
 expect_exit(bad.sweep_negative_threads 2 "--threads: must be 0 \\(one per core\\) to 1024, got -1"

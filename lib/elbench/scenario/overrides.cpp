@@ -47,12 +47,33 @@ std::string entry_name(const YAML::Node& entry) {
   return "";
 }
 
+/// The text as one line for messages: a line break would split the message.
+std::string one_line(std::string text) {
+  for (std::size_t i = 0; (i = text.find_first_of("\r\n", i)) != std::string::npos;) {
+    text.replace(i, 1, text[i] == '\n' ? "\\n" : "\\r");
+  }
+  return text;
+}
+
+/// `node` and every node inside it.
+void collect_nodes(const YAML::Node& node, std::vector<YAML::Node>& out) {
+  out.push_back(node);
+  if (node.IsSequence()) {
+    for (const auto& e : node) collect_nodes(e, out);
+  } else if (node.IsMap()) {
+    for (const auto& kv : node) {
+      collect_nodes(kv.first, out);
+      collect_nodes(kv.second, out);
+    }
+  }
+}
+
 }  // namespace
 
 void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Source& source,
                      const std::string& origin) {
   for (const std::string& text : sets) {
-    const std::string where = origin + " " + text;
+    const std::string where = origin + " " + one_line(text);
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0) throw ScenarioError(where, "", "expected key.path=value");
     const std::string path = text.substr(0, eq);
@@ -116,7 +137,9 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
         cur.reset(next);
       }
     }
-    source.overrides.push_back({canonical, text, origin});
+    Source::Override o{canonical, one_line(text), origin, {}};
+    collect_nodes(value, o.nodes);
+    source.overrides.push_back(std::move(o));
   }
 }
 

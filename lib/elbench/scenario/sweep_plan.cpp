@@ -66,7 +66,11 @@ Distribution distribution(const YamlNode& spec, std::string& name) {
 
 std::vector<std::string> scalar_texts(const YamlNode& list) {
   std::vector<std::string> out;
-  for (const auto& e : list.elements()) out.push_back(e.text());
+  for (const auto& e : list.elements()) {
+    out.push_back(e.text());
+    // Values are runs.csv fields, one row a line: a line break would split it.
+    if (out.back().find_first_of("\r\n") != std::string::npos) e.fail("a grid or choice value must be one line");
+  }
   if (out.empty()) list.fail("must list at least one value");
   return out;
 }

@@ -20,8 +20,16 @@ std::string kind(const YAML::Node& n) {
 }  // namespace
 
 std::string YamlNode::location() const {
-  for (const auto& o : source_->overrides) {
-    if (path_ == o.path || path_.rfind(o.path + ".", 0) == 0) return o.origin + " " + o.text;
+  // A node an override put in the tree is that override's, whatever path it
+  // has now (an entry renamed by its new type, say); the last one wins.
+  const auto& overrides = source_->overrides;
+  for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {
+    for (const auto& n : o->nodes) {
+      if (node_ && node_.is(n)) return o->origin + " " + o->text;
+    }
+  }
+  for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {
+    if (path_ == o->path || path_.rfind(o->path + ".", 0) == 0) return o->origin + " " + o->text;
   }
   YAML::Mark m = (node_ && !node_.Mark().is_null()) ? node_.Mark() : fallback_;
   if (m.is_null()) m = YAML::Mark();  // line 0, column 0

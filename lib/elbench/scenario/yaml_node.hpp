@@ -18,6 +18,7 @@ struct Source {
     std::string path;             ///< canonical key path it replaced
     std::string text;             ///< as typed, "path=value"
     std::string origin = "--set";  ///< who set it: "--set", "sweep draw", "sweep grid"
+    std::vector<YAML::Node> nodes;  ///< the value it put in the tree and every node inside it
   };
   std::vector<Override> overrides;
 };
