@@ -26,6 +26,10 @@ find_library(SLEEF_LIBRARY sleef REQUIRED)
 add_library(elbench_warnings INTERFACE)
 target_compile_options(elbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 
+if(ELBENCH_FUZZ)
+  # Coverage instrumentation for the library too, so libFuzzer sees its branches.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(ELBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -43,4 +47,10 @@ if(BUILD_TESTING)
 endif()
 if(ELBENCH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+# libFuzzer targets (clang only; scripts/fuzz configures build-fuzz/ with clang-14).
+option(ELBENCH_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(ELBENCH_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -138,6 +138,9 @@ expect_exit(bad_sweep.shard_count_overflow 2 "--shard: expected K/N with 0 <= K 
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 5/9223372036854775807)
 expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N <= 1000000, got .3/3."
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 3/3)
+# yaml-cpp 0.7's LoadAll loops forever on this (found by fuzz/scenario_fuzz).
+expect_exit(bad.comma_only 2 "comma_only.yaml:1:1: empty scenario" $<TARGET_FILE:elbench> run ${data}/comma_only.yaml)
+set_tests_properties(bad.comma_only PROPERTIES TIMEOUT 20)
 expect_exit(bad.cr_line_ends 2 "cr_line_ends.yaml:1:8: a line ends in a lone CR"
             $<TARGET_FILE:elbench> run ${data}/cr_line_ends.yaml)
 expect_exit(bad.set_trailing_text 2 "^--set plant.mass=\\[2,2\\] junk: plant.mass: text after the value: 'junk'"

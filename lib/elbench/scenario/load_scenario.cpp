@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -387,6 +388,36 @@ std::string at_mark(const std::string& file, const YAML::Mark& m) {
   return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
+/// The line (from 1) of a document marker that starts a second document, if
+/// any: '---' after content, or content after '...'. Textual, as YAML forbids
+/// markers at column 0 inside any content; YAML::LoadAll is not an option,
+/// it loops forever on some malformed input (yaml-cpp 0.7: "," alone,
+/// jbeder/yaml-cpp#1040, fixed upstream in #1319), found by fuzz/scenario_fuzz.
+std::optional<std::size_t> second_document_line(const std::string& text) {
+  bool content = false, ended = false;
+  std::size_t marker_line = 0, number = 0;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    const auto marker = [&](const char* m) {
+      return line.rfind(m, 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    };
+    if (marker("---")) {
+      if (content || ended) return number;
+      continue;
+    }
+    if (marker("...")) {
+      ended = content, marker_line = number;
+      continue;
+    }
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#' || (line[0] == '%' && !content)) continue;
+    if (ended) return marker_line;
+    content = true;
+  }
+  return std::nullopt;
+}
+
 /// yaml-cpp keeps the first of two equal keys and drops the second
 /// unvalidated (`radius: -1` after `radius: 0.05`): refuse it at the key.
 void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path = "") {
@@ -433,14 +464,13 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
                           "a line ends in a lone CR (old Mac line ends): save the file with LF or CRLF line ends");
     }
   }
+  if (const auto line = second_document_line(text)) {
+    throw ScenarioError(file + ":" + std::to_string(*line) + ":1", "",
+                        "a second YAML document ('---' or '...'): a scenario is one document");
+  }
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      throw ScenarioError(at_mark(file, documents[1].Mark()), "",
-                          "a second YAML document ('---'): a scenario is one document");
-    }
-    if (!documents.empty()) root = documents.front();
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1), "",
                         "YAML syntax error: " + e.msg);

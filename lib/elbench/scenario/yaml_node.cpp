@@ -45,17 +45,22 @@ YamlNode YamlNode::child(YAML::Node n, const std::string& key) const {
   return YamlNode(std::move(n), join(path_, key), *source_, here);
 }
 
+std::string YamlNode::key_text(const YAML::Node& key) const {
+  if (!key.IsScalar()) YamlNode(key, path_, *source_, fallback_).fail("a key must be a name, got a " + kind(key));
+  return key.Scalar();
+}
+
 std::vector<std::string> YamlNode::keys() const {
   if (!is_map()) fail("must be a mapping, got " + kind(node_));
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) out.push_back(key_text(kv.first));
   return out;
 }
 
 void YamlNode::expect_keys(std::initializer_list<const char*> allowed) const {
   if (!is_map()) fail("must be a mapping, got " + kind(node_));
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_text(kv.first);
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
     if (known) continue;
@@ -147,7 +152,7 @@ YamlNode YamlNode::locate_key(const std::string& relative) const {
   const std::string key = dot == std::string::npos ? relative : relative.substr(dot + 1);
   if (parent.is_map()) {
     for (const auto& kv : parent.node_) {
-      if (kv.first.as<std::string>() == key) return YamlNode(kv.first, join(parent.path_, key), *source_, fallback_);
+      if (kv.first.IsScalar() && kv.first.Scalar() == key) return YamlNode(kv.first, join(parent.path_, key), *source_, fallback_);
     }
   }
   return locate(relative);

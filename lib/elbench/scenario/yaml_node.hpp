@@ -74,6 +74,9 @@ class YamlNode {
   YamlNode renamed(const std::string& path) const { return YamlNode(node_, path, *source_, fallback_); }
 
  private:
+  /// A mapping key as text; fails (at the key) when it is a list or mapping.
+  std::string key_text(const YAML::Node& key) const;
+
   std::string location() const;
   YamlNode child(YAML::Node n, const std::string& key) const;
 

@@ -1,4 +1,4 @@
-# expect: second_document.yaml:5:1: a second YAML document
+# expect: second_document.yaml:4:1: a second YAML document
 name: t
 controllers: [{type: pd_gravity}]
 ---
