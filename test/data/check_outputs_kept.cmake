@@ -30,8 +30,11 @@ if(NOT in_traces STREQUAL "pd_gravity.csv;summary.json")
   message(FATAL_ERROR "the earlier trace folder now holds: ${in_traces}")
 endif()
 
-# Written whole: a later run replaces the folder, so no stale trace stays.
+# Written whole: a later run replaces the folder, so no stale trace stays;
+# the staging folder a killed run left (no such process) is removed, one of
+# a live process (pid 1) is not.
 file(WRITE ${traces}/stale.csv "t\n")
+file(MAKE_DIRECTORY ${WORK}/traces.staging-999999999 ${WORK}/traces.staging-1)
 execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers asmc --set simulation.duration=2
                         --set metrics.window=[0,2] --quiet --json ${json} --csv ${traces} RESULT_VARIABLE rc)
 file(GLOB in_traces RELATIVE ${traces} ${traces}/*)
@@ -39,6 +42,10 @@ list(SORT in_traces)
 if(NOT rc EQUAL 0 OR NOT in_traces STREQUAL "asmc.csv;summary.json")
   message(FATAL_ERROR "exit ${rc}; the new trace folder holds: ${in_traces}")
 endif()
+if(EXISTS ${WORK}/traces.staging-999999999 OR NOT EXISTS ${WORK}/traces.staging-1)
+  message(FATAL_ERROR "a dead run's staging folder should go, a live one's stay")
+endif()
+file(REMOVE_RECURSE ${WORK}/traces.staging-1)
 file(READ ${json} fresh)
 if(NOT fresh MATCHES "\"scenario\": \"pick_place\"")
   message(FATAL_ERROR "the JSON was not replaced")

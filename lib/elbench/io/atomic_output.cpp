@@ -1,6 +1,7 @@
 #include "elbench/io/atomic_output.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -86,8 +87,17 @@ void check_folder_target(const fs::path& path) {
 
 StagedFolder::StagedFolder(fs::path target) : target_(std::move(target)) {
   if (target_.filename().empty()) target_ = target_.parent_path();  // "out/" names "out"
+  const std::string prefix = target_.filename().string() + ".staging-";
   staging_ = target_.string() + ".staging-" + std::to_string(::getpid());
   std::error_code ec;
+  // Leftovers of killed runs: staging folders whose process is gone.
+  for (const auto& entry : fs::directory_iterator(folder_of(target_), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string pid = name.substr(prefix.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path(), ec);
+  }
   fs::remove_all(staging_, ec);  // a leftover of a killed run with this pid
   if (!fs::create_directory(staging_, ec)) fail("cannot create " + staging_.string(), ec.value());
 }
