@@ -18,6 +18,7 @@
 #include "elbench/base/parallel_for.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
+#include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/version.hpp"
 
@@ -100,6 +101,12 @@ SweepInfo info_from(const Json& j) {
   i.grid_paths = j.at("grid_paths").get<std::vector<std::string>>();
   i.draw_paths = j.at("draw_paths").get<std::vector<std::string>>();
   i.controllers = j.at("controllers").get<std::vector<std::string>>();
+  // A marker is data from disk: its sizes bound what is read and computed.
+  if (i.dofs < 1 || i.dofs > 64 || i.runs < 1 || i.runs > 1000000 || i.grid_points < 1 ||
+      static_cast<double>(i.grid_points) * static_cast<double>(i.runs) > scenario::kMaxUnits || i.controllers.empty() ||
+      i.controllers.size() > 1000) {
+    throw std::runtime_error("a shard marker with impossible sizes (joints, runs, grid points or controllers)");
+  }
   return i;
 }
 
@@ -254,8 +261,13 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
       if (name.rfind("shard-", 0) != 0 || entry.path().extension() != ".json") continue;
       const Json m = Json::parse(read_all(entry.path()));
       const SweepInfo info = info_from(m.at("info"));
+      const long of = m.at("shards"), index = m.at("shard");
+      if (of < 1 || of > 1000000 || index < 0 || index >= of) {
+        throw std::runtime_error(entry.path().string() + ": shard " + std::to_string(index) + " of " +
+                                 std::to_string(of) + " is impossible");
+      }
       if (count < 0) {
-        count = m.at("shards");
+        count = of;
         fingerprint = m.value("fingerprint", "");
         result.info = info;
       } else if (m.value("fingerprint", "") != fingerprint || m.at("shards") != count ||
