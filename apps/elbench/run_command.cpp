@@ -13,6 +13,31 @@
 #include "elbench/study/run_study.hpp"
 
 namespace elbench::cli {
+namespace {
+
+/// --csv DIR is replaced whole, so DIR may only be new, empty, or an earlier
+/// trace folder: files named *.csv and summary.json, nothing else. A
+/// folder with anything more (notes, plots) or a symbolic link is refused.
+void check_trace_folder(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path parent = dir.parent_path();
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+  if (fs::is_symlink(dir, ec)) throw std::runtime_error("--csv " + dir.string() + ": a symbolic link; name the folder itself");
+  io::check_folder_target(dir);
+  if (!fs::exists(dir, ec)) return;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const fs::path& p = entry.path();
+    const bool trace = entry.is_regular_file() && (p.extension() == ".csv" || p.filename() == "summary.json");
+    if (!trace) {
+      throw std::runtime_error("--csv " + dir.string() + ": the folder holds " + p.filename().string() +
+                               ", not only traces; it would be replaced whole, so name a new or empty folder");
+    }
+  }
+}
+
+}  // namespace
 
 po::options_description run_options() {
   po::options_description o("run options");
@@ -62,26 +87,20 @@ int run_command(const std::vector<std::string>& args) {
     throw UsageError(std::string("--controllers: ") + e.what());
   }
   // Output places are checked before the work, not after it.
-  const std::string json_path = vm.count("json") ? path_option(vm, "json") : "";
-  if (vm.count("json")) io::check_file_target(json_path);
   std::unique_ptr<io::StagedFolder> traces;  // --csv DIR, swapped in whole when complete
+  std::filesystem::path trace_dir;
   if (vm.count("csv")) {
-    const std::filesystem::path dir = path_option(vm, "csv");
-    std::error_code ec;
-    const std::filesystem::path parent = dir.lexically_normal().parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
-    io::check_folder_target(dir);
-    // The folder is replaced whole: never one that holds anything but traces.
-    if (std::filesystem::exists(dir) && !std::filesystem::is_empty(dir) &&
-        !std::filesystem::exists(dir / "summary.json")) {
-      throw std::runtime_error("--csv " + dir.string() +
-                               ": the folder exists and is not an elbench trace folder (no summary.json); "
-                               "it would be replaced whole, so name a new or empty folder");
-    }
-    traces = std::make_unique<io::StagedFolder>(dir);
+    trace_dir = std::filesystem::absolute(path_option(vm, "csv")).lexically_normal();
+    if (trace_dir.filename().empty()) trace_dir = trace_dir.parent_path();  // "out/" is "out"
+    check_trace_folder(trace_dir);
+    traces = std::make_unique<io::StagedFolder>(trace_dir);
     options.csv_dir = traces->path().string();
   }
+  const std::string json_path = vm.count("json") ? path_option(vm, "json") : "";
+  // A JSON file inside the trace folder is written once that folder is in place.
+  const bool json_in_traces = traces && !json_path.empty() &&
+                              std::filesystem::absolute(json_path).lexically_normal().parent_path() == trace_dir;
+  if (!json_path.empty() && !json_in_traces) io::check_file_target(json_path);
   const auto runs = study::run_study(s, options);
   if (!vm.count("quiet")) io::print_table(std::cout, s, runs);
   std::vector<study::CrossCheck> checks;

@@ -34,7 +34,8 @@ endif()
 # the staging folder a killed run left (no such process) is removed, one of
 # a live process (pid 1) is not.
 file(WRITE ${traces}/stale.csv "t\n")
-file(MAKE_DIRECTORY ${WORK}/traces.staging-999999999 ${WORK}/traces.staging-1)
+cmake_host_system_information(RESULT host QUERY HOSTNAME)
+file(MAKE_DIRECTORY ${WORK}/traces.staging-${host}-999999999 ${WORK}/traces.staging-${host}-1)
 execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers asmc --set simulation.duration=2
                         --set metrics.window=[0,2] --quiet --json ${json} --csv ${traces} RESULT_VARIABLE rc)
 file(GLOB in_traces RELATIVE ${traces} ${traces}/*)
@@ -42,11 +43,31 @@ list(SORT in_traces)
 if(NOT rc EQUAL 0 OR NOT in_traces STREQUAL "asmc.csv;summary.json")
   message(FATAL_ERROR "exit ${rc}; the new trace folder holds: ${in_traces}")
 endif()
-if(EXISTS ${WORK}/traces.staging-999999999 OR NOT EXISTS ${WORK}/traces.staging-1)
+if(EXISTS ${WORK}/traces.staging-${host}-999999999 OR NOT EXISTS ${WORK}/traces.staging-${host}-1)
   message(FATAL_ERROR "a dead run's staging folder should go, a live one's stay")
 endif()
-file(REMOVE_RECURSE ${WORK}/traces.staging-1)
+file(REMOVE_RECURSE ${WORK}/traces.staging-${host}-1)
 file(READ ${json} fresh)
 if(NOT fresh MATCHES "\"scenario\": \"pick_place\"")
   message(FATAL_ERROR "the JSON was not replaced")
+endif()
+
+# A folder with anything but traces in it (notes beside a summary.json) is
+# never replaced: exit 1 before the run, the folder as it was.
+file(MAKE_DIRECTORY ${WORK}/notes)
+file(WRITE ${WORK}/notes/notes.txt "mine\n")
+file(WRITE ${WORK}/notes/summary.json "{}\n")
+execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers pd_gravity --quiet --csv ${WORK}/notes
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "the folder holds notes.txt, not only traces" OR NOT EXISTS ${WORK}/notes/notes.txt)
+  message(FATAL_ERROR "a foreign folder as --csv: exit ${rc}, ${err}")
+endif()
+
+# The README's command: the JSON summary inside the trace folder it names.
+file(REMOVE_RECURSE ${WORK}/readme)
+execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers pd_gravity --set simulation.duration=1
+                        --set metrics.window=[0,1] --quiet --json ${WORK}/readme/out/summary.json --csv ${WORK}/readme/out/
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/readme/out/summary.json OR NOT EXISTS ${WORK}/readme/out/pd_gravity.csv)
+  message(FATAL_ERROR "--json out/summary.json --csv out/: exit ${rc}, ${err}")
 endif()

@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -24,28 +26,50 @@ fs::path folder_of(const fs::path& path) {
   return parent.empty() ? fs::path(".") : parent;
 }
 
-/// Flushes a file or folder to the disk (its data, or its entries).
+/// Flushes a file or folder to the disk (its data, or its entries). Some
+/// file systems cannot fsync a folder (EINVAL, ENOTSUP): nothing to do there.
 void sync(const fs::path& path, int flags) {
   const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
-  if (fd < 0) fail("cannot open " + path.string(), errno);
+  if (fd < 0) {
+    const int error = errno;
+    fail("cannot open " + path.string(), error);
+  }
   const int rc = ::fsync(fd);
   const int error = errno;
   ::close(fd);
-  if (rc != 0) fail("cannot flush " + path.string(), error);
+  const bool folder = (flags & O_DIRECTORY) != 0;
+  if (rc != 0 && !(folder && (error == EINVAL || error == ENOTSUP))) fail("cannot flush " + path.string(), error);
 }
 
 void check_folder_writable(const fs::path& folder, const fs::path& for_path) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) throw std::runtime_error("cannot write " + for_path.string() + ": no folder " + folder.string());
-  if (::access(folder.c_str(), W_OK | X_OK) != 0) fail("cannot write " + for_path.string(), errno);
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    const int error = errno;
+    fail("cannot write " + for_path.string(), error);
+  }
+}
+
+/// "HOST-PID": staging names that differ between runs on hosts sharing a disk.
+std::string run_tag() {
+  char host[256] = "host";
+  ::gethostname(host, sizeof host - 1);
+  host[sizeof host - 1] = '\0';
+  return std::string(host) + "-" + std::to_string(::getpid());
 }
 
 }  // namespace
 
 void write_file_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = folder_of(path) / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("cannot write " + path.string(), errno);
+  // mkstemp: a name no other writer (thread, process, host) has.
+  std::string name = (folder_of(path) / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) {
+    const int error = errno;
+    fail("cannot write " + path.string(), error);
+  }
+  const fs::path tmp = name;
+  ::fchmod(fd, 0644);  // mkstemp makes it 0600; results are for everyone who may read the folder
   const auto give_up = [&](int error) {
     ::close(fd);
     ::unlink(tmp.c_str());
@@ -54,10 +78,16 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
   for (std::size_t done = 0; done < text.size();) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) give_up(n < 0 ? errno : ENOSPC);
+    if (n <= 0) {
+      const int error = n < 0 ? errno : ENOSPC;
+      give_up(error);
+    }
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) give_up(errno);
+  if (::fsync(fd) != 0) {
+    const int error = errno;
+    give_up(error);
+  }
   if (::close(fd) != 0) {
     const int error = errno;
     ::unlink(tmp.c_str());
@@ -87,10 +117,13 @@ void check_folder_target(const fs::path& path) {
 
 StagedFolder::StagedFolder(fs::path target) : target_(std::move(target)) {
   if (target_.filename().empty()) target_ = target_.parent_path();  // "out/" names "out"
-  const std::string prefix = target_.filename().string() + ".staging-";
-  staging_ = target_.string() + ".staging-" + std::to_string(::getpid());
+  char host[256] = "host";
+  ::gethostname(host, sizeof host - 1);
+  host[sizeof host - 1] = '\0';
+  const std::string prefix = target_.filename().string() + ".staging-" + host + "-";
+  staging_ = target_.string() + ".staging-" + run_tag();
   std::error_code ec;
-  // Leftovers of killed runs: staging folders whose process is gone.
+  // Leftovers of killed runs on this host: staging folders whose process is gone.
   for (const auto& entry : fs::directory_iterator(folder_of(target_), ec)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
@@ -116,13 +149,33 @@ void StagedFolder::commit() {
   std::error_code ec;
   if (fs::exists(target_, ec)) {
     // One rename that swaps the two folders: no moment without a result.
-    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
-      fail("cannot replace " + target_.string(), errno);
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+      committed_ = true;
+      fs::remove_all(staging_, ec);  // now the old folder
+    } else if (errno == EINVAL || errno == ENOSYS) {
+      // A file system without the exchange (NFS, some FUSE): the old folder
+      // is renamed aside first, leaving a moment with no folder, never a mix.
+      const fs::path old = target_.string() + ".old-" + run_tag();
+      if (std::rename(target_.c_str(), old.c_str()) != 0) {
+        const int error = errno;
+        fail("cannot replace " + target_.string(), error);
+      }
+      if (std::rename(staging_.c_str(), target_.c_str()) != 0) {
+        const int error = errno;
+        std::rename(old.c_str(), target_.c_str());  // put the earlier result back
+        fail("cannot replace " + target_.string(), error);
+      }
+      committed_ = true;
+      fs::remove_all(old, ec);
+    } else {
+      const int error = errno;
+      fail("cannot replace " + target_.string(), error);
     }
-    committed_ = true;
-    fs::remove_all(staging_, ec);  // now the old folder
   } else {
-    if (std::rename(staging_.c_str(), target_.c_str()) != 0) fail("cannot create " + target_.string(), errno);
+    if (std::rename(staging_.c_str(), target_.c_str()) != 0) {
+      const int error = errno;
+      fail("cannot create " + target_.string(), error);
+    }
     committed_ = true;
   }
   sync(folder_of(target_), O_RDONLY | O_DIRECTORY);

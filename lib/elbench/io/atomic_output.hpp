@@ -28,8 +28,8 @@ void check_folder_target(const std::filesystem::path& path);
 /// A staged folder that is never committed is removed.
 class StagedFolder {
  public:
-  /// Creates the staging folder `target.staging-PID` (the parent must exist),
-  /// removing those of earlier runs that were killed (no such process).
+  /// Creates the staging folder `target.staging-HOST-PID` (the parent must exist),
+  /// removing those of earlier runs on this host that were killed (no such process).
   explicit StagedFolder(std::filesystem::path target);
   ~StagedFolder();
   StagedFolder(const StagedFolder&) = delete;
