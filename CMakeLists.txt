@@ -9,6 +9,8 @@ endif()
 option(BUILD_TESTING "Build the Catch2 test suite" ON)
 option(ELBENCH_BUILD_BENCHMARKS "Build the Google Benchmark timings in bench/" OFF)
 option(ELBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (clang only; scripts/fuzz configures build-fuzz/ with clang-14).
+option(ELBENCH_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
@@ -49,8 +51,6 @@ if(ELBENCH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# libFuzzer targets (clang only; scripts/fuzz configures build-fuzz/ with clang-14).
-option(ELBENCH_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 if(ELBENCH_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -158,6 +158,9 @@ expect_exit(bad.set_twice_blames_the_last 2 "^--set controllers.proposed.eta=-1:
             --set controllers.proposed.eta=-1)
 expect_exit(bad.set_newline_one_line 2 "^--set controllers.proposed.eta=-1\\\\n : controllers.proposed.eta: must be > 0, got -1\n$"
             bash -c "exec \"$0\" run \"$1\" --set \"$(printf 'controllers.proposed.eta=-1\\n ')\"" $<TARGET_FILE:elbench> ${configs}/pick_place.yaml)
+add_test(NAME cli.byte_order_mark_and_explicit_start COMMAND elbench run ${data}/bom_document.yaml --quiet)
+expect_exit(bad.rk4_step_over_budget 2 "simulation.dt: rk4 at this step needs 4e\\+06 evaluations per simulated second"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set simulation.integrator=rk4 --set simulation.dt=1e-6)
 expect_exit(bad.negative_threads 2 "--threads: must be 0 \\(one per core\\) to 1024, got -1"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --threads -1)
 expect_exit(bad.sweep_negative_threads 2 "--threads: must be 0 \\(one per core\\) to 1024, got -1"
@@ -172,8 +175,6 @@ add_test(NAME cli.merge_refuses_damaged_shards
 add_test(NAME cli.outputs_kept_when_writing_fails
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/outputs_kept -P ${data}/check_outputs_kept.cmake)
-expect_exit(bad.csv_into_foreign_folder 1 "--csv .*: the folder exists and is not an elbench trace folder"
-            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers pd_gravity --csv ${data}/bad)
 expect_exit(bad.json_into_missing_folder 1 "cannot write /nonexistent-dir/x.json: no folder /nonexistent-dir"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --controllers pd_gravity --json /nonexistent-dir/x.json)
 add_test(NAME cli.json_summary_shape

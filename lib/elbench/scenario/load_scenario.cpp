@@ -177,12 +177,16 @@ void read_payloads(const YamlNode& n, Scenario& s) {
     }
     e.mass = nonnegative(p.get("mass"));
     s.problem.payloads.push_back(e);
-    // Overlapping payloads add up: their sum at this one's attach time must
-    // be a number, or the run would fail mid-simulation (a sweep: every run).
+  }
+  // Overlapping payloads add up: their sum at every attach time must be a
+  // number, or the run would fail mid-simulation (a sweep: every run).
+  const auto elements = n.elements();
+  for (std::size_t i = 0; i < s.problem.payloads.size(); ++i) {
+    const double t = s.problem.payloads[i].attach;
     double present = 0.0;
-    for (const auto& q : s.problem.payloads) present += q.attach <= e.attach && e.attach < q.detach ? q.mass : 0.0;
+    for (const auto& q : s.problem.payloads) present += q.attach <= t && t < q.detach ? q.mass : 0.0;
     if (!std::isfinite(present)) {
-      p.get("mass").fail("the payloads present at " + describe(e.attach) + " s add up to more than a number can hold");
+      elements[i].get("mass").fail("the payloads present at " + describe(t) + " s add up to more than a number can hold");
     }
   }
 }
@@ -326,13 +330,16 @@ void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s) {
     c.type = raw.get("type").text();
     c.name = raw.find("name") ? raw.get("name").text() : c.type;
     // A name is a file name too (--csv DIR/NAME.csv) and a key of --set paths.
-    const bool file_name = !c.name.empty() && c.name.size() <= 64 && c.name.front() != '.' &&
+    // Not all digits: a --set path would read it as a list index.
+    const bool file_name = !c.name.empty() && c.name.size() <= 64 &&
                            std::all_of(c.name.begin(), c.name.end(), [](unsigned char ch) {
-                             return std::isalnum(ch) || ch == '_' || ch == '-' || ch == '.';
-                           });
+                             return std::isalnum(ch) || ch == '_' || ch == '-';
+                           }) &&
+                           c.name.find_first_not_of("0123456789") != std::string::npos;
     if (!file_name) {
       (raw.find("name") ? raw.get("name") : raw.get("type"))
-          .fail("a controller name is a file name: 1 to 64 letters, digits, '_', '-' or '.', not starting with '.'");
+          .fail("a controller name is a file name and a --set key: 1 to 64 letters, digits, '_' or '-', "
+                "not digits only");
     }
     const YamlNode entry = raw.renamed(n.path() + "." + c.name);
     if (!names.insert(c.name).second) {
@@ -399,11 +406,15 @@ std::optional<std::size_t> second_document_line(const std::string& text) {
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
     ++number;
+    if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a byte-order mark
     const auto marker = [&](const char* m) {
       return line.rfind(m, 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
     };
     if (marker("---")) {
       if (content || ended) return number;
+      // "--- {a: 1}": the document's content starts on the marker's line.
+      const auto rest = line.find_first_not_of(" \t\r", 3);
+      content = rest != std::string::npos && line[rest] != '#';
       continue;
     }
     if (marker("...")) {
@@ -420,10 +431,19 @@ std::optional<std::size_t> second_document_line(const std::string& text) {
 
 /// yaml-cpp keeps the first of two equal keys and drops the second
 /// unvalidated (`radius: -1` after `radius: 0.05`): refuse it at the key.
-void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path = "") {
+/// Also bounds the tree as the loader will walk it: aliases (*a) are the
+/// anchored node again, so nested ones multiply ("billion laughs"); more
+/// than kMaxNodes nodes, counted with their repeats, are refused.
+constexpr long kMaxNodes = 100000;
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, long& visited, const std::string& path = "") {
+  if (++visited > kMaxNodes) {
+    throw ScenarioError(at_mark(file, node.Mark()), path,
+                        "the scenario has more than " + std::to_string(kMaxNodes) +
+                            " values with its aliases expanded (nested '*' references?)");
+  }
   const auto inside = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
   if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], file, inside(std::to_string(i)));
+    for (std::size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], file, visited, inside(std::to_string(i)));
   }
   if (!node.IsMap()) return;
   std::map<std::string, YAML::Mark> seen;
@@ -436,7 +456,7 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, cons
                             "duplicate key (first at line " + std::to_string(first->second.line + 1) + ")");
       }
     }
-    refuse_duplicate_keys(pair.second, file, inside(key));
+    refuse_duplicate_keys(pair.second, file, visited, inside(key));
   }
 }
 
@@ -479,7 +499,8 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
   }
   if (!root || root.IsNull()) throw ScenarioError(whole_file, "", "empty scenario (expected a YAML mapping)");
   if (!root.IsMap()) throw ScenarioError(whole_file, "", "a scenario must be a YAML mapping of sections");
-  refuse_duplicate_keys(root, file);
+  long visited = 0;
+  refuse_duplicate_keys(root, file, visited);
   return root;
 }
 
@@ -506,6 +527,15 @@ Scenario build_scenario(const YAML::Node& root, const Source& source) {
   optional(top, "simulation", [&](const YamlNode& n) { read_simulation(n, s); });
   read_metrics(section("metrics"), s);
   read_controllers(top.get("controllers"), plant, s);
+  // rk4 spends 4/dt evaluations per simulated second whatever the loop does:
+  // past the budget every such run would end budget_exhausted.
+  const bool rk4 = s.simulation.integrator == "rk4" ||
+                   std::any_of(s.controllers.begin(), s.controllers.end(), [](const auto& c) { return c.integrator == "rk4"; });
+  if (rk4 && 4.0 / s.simulation.dt > s.simulation.work_budget) {
+    section("simulation").locate("dt").fail("rk4 at this step needs " + describe(4.0 / s.simulation.dt) +
+                                            " evaluations per simulated second, more than simulation.work_budget (" +
+                                            describe(s.simulation.work_budget) + ")");
+  }
   optional(top, "published", [&](const YamlNode& n) { read_published(n, s); });
   return s;
 }

@@ -17,7 +17,7 @@ std::string trailing_text(const std::string& value) {
   const auto start = value.find_first_not_of(" \t");
   if (start == std::string::npos || (value[start] != '[' && value[start] != '{')) return "";
   int depth = 0;
-  char quote = 0;
+  char quote = 0, previous = 0;  // previous: the last character outside quotes that is not a space
   for (std::size_t i = start; i < value.size(); ++i) {
     const char c = value[i];
     if (quote) {
@@ -25,7 +25,10 @@ std::string trailing_text(const std::string& value) {
       else if (c == quote) quote = 0;
       continue;
     }
-    if (c == '"' || c == '\'') quote = c;
+    // A quote opens a scalar only where one starts: [o'brien] is plain.
+    const bool scalar_start = previous == '[' || previous == '{' || previous == ',' || previous == ':';
+    if (c != ' ' && c != '\t') previous = c;
+    if ((c == '"' || c == '\'') && scalar_start) quote = c;
     else if (c == '[' || c == '{') ++depth;
     else if ((c == ']' || c == '}') && --depth == 0) {
       const std::string rest = value.substr(i + 1);

@@ -58,6 +58,7 @@ std::vector<CrossCheck> cross_check(const scenario::Scenario& s, const std::vect
       again.simulation.dt /= 10;
       again.simulation.rtol /= 100;
       again.simulation.atol /= 100;
+      again.simulation.work_budget *= 10;  // ten times the steps are the point, not a runaway
     }
     c.check = run_controller(again, check_spec);
     c.outcome_differs = outcomes_differ(first.result, c.check.result);
