@@ -434,16 +434,25 @@ std::optional<std::size_t> second_document_line(const std::string& text) {
 /// Also bounds the tree as the loader will walk it: aliases (*a) are the
 /// anchored node again, so nested ones multiply ("billion laughs"); more
 /// than kMaxNodes nodes, counted with their repeats, are refused.
+/// And its depth: every walk of it recurses, so nesting deeper than
+/// kMaxDepth is refused before one overflows the stack.
 constexpr long kMaxNodes = 100000;
-void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, long& visited, const std::string& path = "") {
+constexpr int kMaxDepth = 64;
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, long& visited, const std::string& path = "",
+                           int depth = 0) {
   if (++visited > kMaxNodes) {
     throw ScenarioError(at_mark(file, node.Mark()), path,
                         "the scenario has more than " + std::to_string(kMaxNodes) +
                             " values with its aliases expanded (nested '*' references?)");
   }
+  if (depth > kMaxDepth) {
+    throw ScenarioError(at_mark(file, node.Mark()), "", "nested more than " + std::to_string(kMaxDepth) + " levels deep");
+  }
   const auto inside = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
   if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], file, visited, inside(std::to_string(i)));
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      refuse_duplicate_keys(node[i], file, visited, inside(std::to_string(i)), depth + 1);
+    }
   }
   if (!node.IsMap()) return;
   std::map<std::string, YAML::Mark> seen;
@@ -456,7 +465,7 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, long
                             "duplicate key (first at line " + std::to_string(first->second.line + 1) + ")");
       }
     }
-    refuse_duplicate_keys(pair.second, file, visited, inside(key));
+    refuse_duplicate_keys(pair.second, file, visited, inside(key), depth + 1);
   }
 }
 
@@ -482,6 +491,17 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
     if (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) {
       throw ScenarioError(file + ":" + std::to_string(line) + ":" + std::to_string(column), "",
                           "a line ends in a lone CR (old Mac line ends): save the file with LF or CRLF line ends");
+    }
+  }
+  // yaml-cpp parses flow collections recursively too: bound their nesting
+  // before it does (a quoted bracket may count; 64 levels is no real file).
+  for (std::size_t i = 0, depth = 0, line = 1; i < text.size(); ++i) {
+    if (text[i] == '\n') ++line;
+    if (text[i] == '[' || text[i] == '{') ++depth;
+    if ((text[i] == ']' || text[i] == '}') && depth > 0) --depth;
+    if (depth > static_cast<std::size_t>(kMaxDepth)) {
+      throw ScenarioError(file + ":" + std::to_string(line) + ":1", "",
+                          "nested more than " + std::to_string(kMaxDepth) + " levels deep");
     }
   }
   if (const auto line = second_document_line(text)) {

@@ -91,13 +91,25 @@ Json info_json(const SweepInfo& i) {
           {"grid_paths", i.grid_paths}, {"draw_paths", i.draw_paths}, {"controllers", i.controllers}};
 }
 
+/// A whole number from a marker: converting a JSON float such as 1e300 to an
+/// integer type would be undefined behaviour, so anything else is refused.
+long whole(const Json& j, const char* key) {
+  const Json& v = j.at(key);
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > 1000000000000ULL) ||
+      (!v.is_number_unsigned() && std::abs(v.get<long long>()) > 1000000000000LL)) {
+    throw std::runtime_error(std::string("a shard marker's '") + key + "' is not a whole number of sensible size");
+  }
+  return static_cast<long>(v.get<long long>());
+}
+
 SweepInfo info_from(const Json& j) {
   SweepInfo i;
   i.scenario = j.at("scenario");
-  i.dofs = j.at("dofs");
-  i.runs = j.at("runs");
-  i.seed = j.at("seed");
-  i.grid_points = j.at("grid_points");
+  i.dofs = static_cast<int>(std::clamp(whole(j, "dofs"), -1L, 1000L));
+  i.runs = whole(j, "runs");
+  if (!j.at("seed").is_number_unsigned()) throw std::runtime_error("a shard marker's 'seed' is not a whole number >= 0");
+  i.seed = j.at("seed").get<std::uint64_t>();
+  i.grid_points = whole(j, "grid_points");
   i.grid_paths = j.at("grid_paths").get<std::vector<std::string>>();
   i.draw_paths = j.at("draw_paths").get<std::vector<std::string>>();
   i.controllers = j.at("controllers").get<std::vector<std::string>>();
@@ -261,7 +273,7 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
       if (name.rfind("shard-", 0) != 0 || entry.path().extension() != ".json") continue;
       const Json m = Json::parse(read_all(entry.path()));
       const SweepInfo info = info_from(m.at("info"));
-      const long of = m.at("shards"), index = m.at("shard");
+      const long of = whole(m, "shards"), index = whole(m, "shard");
       if (of < 1 || of > 1000000 || index < 0 || index >= of) {
         throw std::runtime_error(entry.path().string() + ": shard " + std::to_string(index) + " of " +
                                  std::to_string(of) + " is impossible");
@@ -279,7 +291,7 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
       if (!matches_marker(csv, m)) {
         throw std::runtime_error(csv.string() + ": missing, or changed since its shard marker was written");
       }
-      shards.emplace_back(m.at("shard").get<long>(), csv);
+      shards.emplace_back(index, csv);
     }
   }
   if (count < 0) throw std::runtime_error("no complete shard (shard-K-of-N.json) in the given directories");
