@@ -2,6 +2,7 @@
 // model-based law's payload knowledge makes it assume, and gain errors.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -133,6 +134,46 @@ TEST_CASE("computed_torque: its model with the payload it is told", "[control]")
     CHECK(out.tau[0] == Approx(-7.5775).epsilon(kRel));
     CHECK(out.tau[1] == Approx(-2.688125).epsilon(kRel));
   }
+}
+
+TEST_CASE("asmc inside its boundary layer: the robust term is linear in s", "[control]") {
+  // e = (0.01, −0.02), ė = (0.002, 0.01): s = ė + 1.2 e = (0.014, −0.014),
+  // ‖s‖ = 0.014·√2 = 0.019798990 < ϖ = 0.05, so s/max(‖s‖, ϖ) = s/0.05.
+  // τ = −4 s − 0.7 s/0.05 = −18 s = (−0.252, 0.252); K̂̇ = 5·0.019798990 − 0.07 = 0.028994949
+  ControlData in = hand_state();
+  in.q = V2(0.01, -0.02);
+  in.qd = V2(0.002, 0.01);
+  in.q_ref = V2(0.0, 0.0);
+  in.qd_ref = V2(0.0, 0.0);
+  const auto c = make_controller("asmc", {}, model_free());
+  const auto out = elbench::test::evaluate(*c, in, adaptive({0.7}));
+  REQUIRE(out.status == ControlStatus::ok);
+  CHECK(out.tau[0] == Approx(-0.252).epsilon(kRel));
+  CHECK(out.tau[1] == Approx(0.252).epsilon(kRel));
+  CHECK(out.z_rate[0] == Approx(5 * 0.014 * std::sqrt(2.0) - 0.07).epsilon(kRel));
+}
+
+TEST_CASE("computed_torque with q̇ ≠ 0: Coriolis and friction in its model", "[control]") {
+  // q = (0, π/2), q̇ = (1, 0.5), on the reference (e = ė = 0), q̈_d = (1, 0),
+  // told 0.5 kg. With the paper's arm (m = l = 1, r = 0.5, cylinder links of
+  // radius 0.05: I = (3·0.05² + 1)/12 = 0.083958333) and a = m2 r2 + m_p l2 = 1:
+  // M11 = 2 I + 2.5 + 2 l1 a cos q2 = 2.6679167, M21 = I + 0.75 + l1 a cos q2 = 0.83395833;
+  // h = −l1 a sin q2 = −1: C q̇ = (h q̇2 q̇1 + h (q̇1 + q̇2) q̇2, −h q̇1²) = (−1.25, 1);
+  // G = g ((m1 r1 + (m2 + m_p) l1) cos q1 + a cos(q1+q2), a cos(q1+q2)) = (19.62, 0);
+  // friction 0.1 q̇ = (0.1, 0.05). τ = M q̈_d + C q̇ + G + F = (21.137917, 1.8839583)
+  ControlData in = hand_state();
+  in.q = V2(0.0, M_PI / 2);
+  in.qd = V2(1.0, 0.5);
+  in.q_ref = in.q;
+  in.qd_ref = in.qd;
+  in.qdd_ref = V2(1.0, 0.0);
+  in.b = V2(0.5, 0.5);
+  const double inertia = (3 * 0.05 * 0.05 + 1.0) / 12;
+  const auto c = make_controller("computed_torque", {}, with_model(PayloadKnowledge::nominal(0.5)));
+  const auto out = elbench::test::evaluate(*c, in, Vector(0));
+  REQUIRE(out.status == ControlStatus::ok);
+  CHECK(out.tau[0] == Approx(2 * inertia + 2.5 - 1.25 + 19.62 + 0.1).epsilon(kRel));
+  CHECK(out.tau[1] == Approx(inertia + 0.75 + 1.0 + 0.05).epsilon(kRel));
 }
 
 TEST_CASE("model-based laws assume the payload their knowledge says", "[control]") {
