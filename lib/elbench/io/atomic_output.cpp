@@ -50,13 +50,15 @@ void check_folder_writable(const fs::path& folder, const fs::path& for_path) {
   }
 }
 
-/// "HOST-PID": staging names that differ between runs on hosts sharing a disk.
-std::string run_tag() {
+std::string host_name() {
   char host[256] = "host";
   ::gethostname(host, sizeof host - 1);
   host[sizeof host - 1] = '\0';
-  return std::string(host) + "-" + std::to_string(::getpid());
+  return host;
 }
+
+/// "HOST-PID": staging names that differ between runs on hosts sharing a disk.
+std::string run_tag() { return host_name() + "-" + std::to_string(::getpid()); }
 
 }  // namespace
 
@@ -117,10 +119,7 @@ void check_folder_target(const fs::path& path) {
 
 StagedFolder::StagedFolder(fs::path target) : target_(std::move(target)) {
   if (target_.filename().empty()) target_ = target_.parent_path();  // "out/" names "out"
-  char host[256] = "host";
-  ::gethostname(host, sizeof host - 1);
-  host[sizeof host - 1] = '\0';
-  const std::string prefix = target_.filename().string() + ".staging-" + host + "-";
+  const std::string prefix = target_.filename().string() + ".staging-" + host_name() + "-";
   staging_ = target_.string() + ".staging-" + run_tag();
   std::error_code ec;
   // Leftovers of killed runs on this host: staging folders whose process is gone.
