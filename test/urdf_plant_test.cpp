@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "elbench/base/units.hpp"
 #include "elbench/model/plant.hpp"
 #include "elbench/model/urdf_plant.hpp"
 #include "elbench/scenario/load_scenario.hpp"
@@ -113,6 +114,46 @@ TEST_CASE("a payload on an inner link at an offset is the same payload at the ti
   CHECK(at_tip->potential_energy(q, 1.5) == Approx(inner->potential_energy(q, 1.5)).margin(1e-12));
   // ... and it is not nothing: 1.5 kg moves G by ≳ 1 N·m.
   CHECK((test::gravity(*at_tip, q, 1.5) - test::gravity(*at_tip, q, 0.0)).cwiseAbs().maxCoeff() > 1.0);
+}
+
+TEST_CASE("a payload with radii of gyration adds its rotational inertia about the joints' axis", "[model][urdf]") {
+  // The paper's arm turns both joints about the base's y axis, which every
+  // link frame keeps: the payload's body turns with the last link about y
+  // only, so its rotational inertia adds m k_y² to every entry of M (each
+  // joint's rate is part of that rotation), and nothing to G or V.
+  const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/models/two_link.urdf";
+  const auto point = make({{"file", text(file)}, {"tip", text("tool")}});
+  const auto body = make({{"file", text(file)}, {"tip", text("tool")}, {"payload_gyration", test::numbers({0.04, 0.06, 0.05})}});
+  const double m = 1.5, ky = 0.06;
+  for (const Vector& q : {Vector{{0.3, -1.1}}, Vector{{-2.0, 0.4}}}) {
+    const Matrix extra = test::mass_matrix(*body, q, m) - test::mass_matrix(*point, q, m);
+    CHECK((extra - Matrix::Constant(2, 2, m * ky * ky)).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((test::gravity(*body, q, m) - test::gravity(*point, q, m)).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK(body->potential_energy(q, m) == Approx(point->potential_energy(q, m)).margin(1e-12));
+  }
+  // No body has k_z² above k_x² + k_y².
+  CHECK_THROWS_WITH(make({{"file", text(file)}, {"tip", text("tool")}, {"payload_gyration", test::numbers({0.01, 0.01, 0.1})}}),
+                    Catch::Matchers::Contains("no body has these radii"));
+}
+
+TEST_CASE("a URDF's position limits reach the scenario: its reference must stay inside them", "[scenario][urdf]") {
+  const std::string seven = std::string(ELBENCH_SOURCE_DIR) + "/test/data/synthetic_7dof.yaml";
+  const auto s = scenario::load_scenario(seven);
+  const auto limits = s.plant->position_limits();
+  REQUIRE(limits);
+  CHECK(limits->upper[1] == Approx(120.0 / kDegPerRad));
+  CHECK(limits->lower[6] == Approx(-175.0 / kDegPerRad));
+  // Exactly at the limit is inside; just past it, the key is named.
+  CHECK_NOTHROW(scenario::load_scenario(seven, {"reference.start_deg.1=120", "initial.q_deg.1=120"}));
+  try {
+    scenario::load_scenario(seven, {"initial.q_deg.1=120.001"});
+    FAIL("accepted an initial pose past joint 1's limit");
+  } catch (const scenario::ScenarioError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("initial.q_deg.1: 120.001 deg is outside the limits of joint 1"));
+  }
+  // The paper's arm has continuous joints: no limits, nothing to check.
+  const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/models/two_link.urdf";
+  CHECK_FALSE(make({{"file", text(file)}, {"tip", text("tool")}})->position_limits());
 }
 
 TEST_CASE("an inconsistent inertia is accepted only when the scenario says so", "[model][urdf]") {

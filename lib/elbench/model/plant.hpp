@@ -14,6 +14,11 @@
 
 namespace elbench::model {
 
+/// Each joint's position range (rad or m), −inf/+inf where it has none.
+struct JointRange {
+  Vector lower, upper;
+};
+
 /// A constant model: validated parameters, joint names, and pure, thread-
 /// safe dynamics (one plant serves every run of a study at once, so a plant
 /// that needs scratch memory keeps it per thread, as the defaults below do). What changes during a run is an explicit argument: the tip
@@ -54,6 +59,10 @@ class Plant {
   /// The actuators' effort limits (N·m or N) when the plant's description
   /// gives one for every joint (a URDF's <limit effort>); none otherwise.
   virtual std::optional<Vector> effort_limits() const { return std::nullopt; }
+  /// The joints' position limits when the plant's description gives any (a
+  /// URDF's <limit lower upper>); none otherwise. A scenario's reference
+  /// and initial pose are checked against them at load.
+  virtual std::optional<JointRange> position_limits() const { return std::nullopt; }
 
   /// T = ½ q̇ᵀ M q̇ (J). Allocates: for tests and reports, not the step loop.
   double kinetic_energy(ConstVecRef q, ConstVecRef qd, double payload) const;

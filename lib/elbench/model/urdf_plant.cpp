@@ -114,7 +114,10 @@ UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
     : Plant(chain.joint_names),
       chain_(std::move(chain)),
       payload_segment_(segment_of(chain_.chain, o.payload_link)),
-      unit_payload_(1.0, to_kdl(o.payload_offset)),
+      unit_payload_(1.0, to_kdl(o.payload_offset),
+                    KDL::RotationalInertia(o.payload_gyration.x() * o.payload_gyration.x(),
+                                           o.payload_gyration.y() * o.payload_gyration.y(),
+                                           o.payload_gyration.z() * o.payload_gyration.z())),
       gravity_(o.gravity),
       friction_(o.viscous_friction.size() ? o.viscous_friction : chain_.damping),
       armature_(o.armature.size() ? o.armature : Vector::Zero(dofs())) {
@@ -210,7 +213,7 @@ void UrdfPlant::inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd,
 }
 
 PlantType urdf_plant_type() {
-  return {"urdf", "a serial arm from a URDF file (Orocos KDL): file, base, tip, payload_link, gravity",
+  return {"urdf", "a serial arm from a URDF file (Orocos KDL): file, base, tip, payload_link, payload_offset, payload_gyration, gravity",
           [](ParameterReader& r) -> std::shared_ptr<const Plant> {
             UrdfChainRequest request;
             request.file = r.text("file", "");
@@ -226,6 +229,17 @@ PlantType urdf_plant_type() {
             o.payload_link = r.text("payload_link", request.tip);
             const auto offset = r.list("payload_offset", {0.0, 0.0, 0.0}, Rule::finite);
             o.payload_offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
+            const auto k = r.list("payload_gyration", {0.0, 0.0, 0.0}, Rule::nonnegative);
+            o.payload_gyration = Eigen::Vector3d(k[0], k[1], k[2]);
+            // Principal moments k_x², k_y², k_z² (per kg): a body has them
+            // only if each is at most the sum of the other two.
+            const Eigen::Vector3d moments = o.payload_gyration.cwiseProduct(o.payload_gyration);
+            if (2 * moments.maxCoeff() > moments.sum() * (1 + 1e-12)) {
+              throw ParameterError("payload_gyration",
+                                   "no body has these radii: the largest squared radius must be at most the sum of the "
+                                   "other two (the triangle inequality of its principal moments), got " +
+                                       describe(k[0]) + ", " + describe(k[1]) + ", " + describe(k[2]) + " m");
+            }
             const auto g = r.list("gravity", {0.0, 0.0, -9.81}, Rule::finite);
             o.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
             const int n = static_cast<int>(chain.joint_names.size());

@@ -17,13 +17,17 @@ namespace elbench::model {
 /// Where the payload sits and what pulls on the arm.
 struct UrdfPlantOptions {
   std::string payload_link;              ///< the link the payload rides on (the tip by default)
-  Eigen::Vector3d payload_offset{0, 0, 0};  ///< the point mass's position in that link's frame (m)
+  Eigen::Vector3d payload_offset{0, 0, 0};  ///< the payload's centre of mass in that link's frame (m)
+  /// The payload's radii of gyration (m) about its centre, along that link's
+  /// axes: its inertia is m_p diag(kx², ky², kz²). Zero: a point mass.
+  Eigen::Vector3d payload_gyration{0, 0, 0};
   Eigen::Vector3d gravity{0, 0, -9.81};  ///< gravity in the base frame (m/s²)
   Vector viscous_friction;               ///< per joint; empty: the URDF's damping
   Vector armature;                       ///< per joint, added to M's diagonal (kg·m²); empty: none
 };
 
-/// The payload, a point mass m_p on one link, is added to that link's
+/// The payload, a mass m_p (a point, or a body with radii of gyration) on one
+/// link, is added to that link's
 /// inertia (KDL's segment inertia) before an evaluation; M, C, G and V follow.
 /// C(q, v) is the Christoffel matrix, by polarization of the bias term
 /// h(x) = C(q, x) x (zero gravity, q̈ = 0): h is quadratic in x and the
@@ -53,6 +57,11 @@ class UrdfPlant final : public Plant {
   std::optional<Vector> effort_limits() const override {
     if (!chain_.effort.allFinite()) return std::nullopt;
     return chain_.effort;
+  }
+  /// The file's position limits, when it gives one for some joint.
+  std::optional<JointRange> position_limits() const override {
+    if (chain_.lower.array().isInf().all() && chain_.upper.array().isInf().all()) return std::nullopt;
+    return JointRange{chain_.lower, chain_.upper};
   }
 
   /// The file's limits, per joint: position (rad or m) and effort (N·m or N).

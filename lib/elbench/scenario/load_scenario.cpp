@@ -178,6 +178,31 @@ void read_reference(const YamlNode& n, Scenario& s) {
   s.problem.reference = sim::ReferenceTrajectory(start, std::move(moves));
 }
 
+/// The reference's poses and the initial pose must lie within the joint
+/// limits of the plant's description: a benchmark on an arm driven past its
+/// stops measures nothing a real arm can do. Each move is a rest-to-rest
+/// quintic, monotone between its ends, so checking the ends is exact.
+void check_position_limits(const YamlNode& top, const Scenario& s) {
+  const auto limits = s.plant->position_limits();
+  if (!limits) return;
+  const auto check = [&](const Vector& q, const std::string& path) {
+    for (int i = 0; i < s.dofs(); ++i) {
+      if (q[i] >= limits->lower[i] && q[i] <= limits->upper[i]) continue;
+      const std::string key = path + "." + std::to_string(i);
+      top.locate(key).renamed(key).fail(
+          describe(q[i] * kDegPerRad) + " deg is outside the limits of joint " + std::to_string(i) + " ('" +
+          s.plant->joint_names()[i] + "'), [" + describe(limits->lower[i] * kDegPerRad) + ", " +
+          describe(limits->upper[i] * kDegPerRad) + "] deg in the plant's description");
+    }
+  };
+  check(s.problem.initial.q, "initial.q_deg");
+  const auto& reference = s.problem.reference;
+  check(reference.start(), "reference.start_deg");
+  for (std::size_t k = 0; k < reference.moves().size(); ++k) {
+    check(reference.moves()[k].to, "reference.moves." + std::to_string(k) + ".to_deg");
+  }
+}
+
 void read_payloads(const YamlNode& n, Scenario& s) {
   if (n.is_null()) return;
   for (const auto& p : n.elements()) {
@@ -554,6 +579,7 @@ Scenario build_scenario(const YAML::Node& root, const Source& source) {
   s.problem.disturbance = sim::Disturbance(Vector::Zero(s.dofs()), 0.0, Vector::Zero(s.dofs()));
   optional(top, "initial", [&](const YamlNode& n) { read_initial(n, s); });
   optional(top, "reference", [&](const YamlNode& n) { read_reference(n, s); });
+  check_position_limits(top, s);
   optional(top, "payloads", [&](const YamlNode& n) { read_payloads(n, s); });
   optional(top, "disturbance", [&](const YamlNode& n) { read_disturbance(n, s); });
   read_bounds(section("bounds"), s);
