@@ -180,6 +180,12 @@ expect_exit(bad.cr_line_ends 2 "cr_line_ends.yaml:1:8: a line ends in a lone CR"
             $<TARGET_FILE:elbench> run ${data}/cr_line_ends.yaml)
 expect_exit(bad.set_trailing_text 2 "^--set plant.mass=\\[2,2\\] junk: plant.mass: text after the value: 'junk'"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml "--set=plant.mass=[2,2] junk")
+# A --set value's tree meets the file's rules: no key twice, bounded aliases and depth.
+expect_exit(bad.set_duplicate_key 2 "^--set plant={radius: 0.05, radius: -1}: plant.radius: duplicate key"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml "--set=plant={radius: 0.05, radius: -1}")
+expect_exit(bad.set_alias_bomb 2 "^--set plant.mass=.*: plant.mass.*more than 100000 values"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml
+            "--set=plant.mass=[&a [1,1,1,1,1,1,1,1,1,1], &b [*a,*a,*a,*a,*a,*a,*a,*a,*a,*a], &c [*b,*b,*b,*b,*b,*b,*b,*b,*b,*b], &d [*c,*c,*c,*c,*c,*c,*c,*c,*c,*c], &e [*d,*d,*d,*d,*d,*d,*d,*d,*d,*d], [*e,*e,*e,*e,*e,*e,*e,*e,*e,*e]]")
 expect_exit(bad.set_second_equals 2 "plant.mass: text after the value: '=2'"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set plant.mass=[1,1]=2)
 expect_exit(bad.set_huge_index 2 "payloads.99999999999999999999.mass: no element '99999999999999999999'"

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -21,6 +20,7 @@
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_tree.hpp"
 #include "elbench/scenario/yaml_node.hpp"
+#include "elbench/scenario/yaml_tree_check.hpp"
 
 namespace elbench::scenario {
 namespace {
@@ -467,46 +467,6 @@ std::optional<std::size_t> second_document_line(const std::string& text) {
   return std::nullopt;
 }
 
-/// yaml-cpp keeps the first of two equal keys and drops the second
-/// unvalidated (`radius: -1` after `radius: 0.05`): refuse it at the key.
-/// Also bounds the tree as the loader will walk it: aliases (*a) are the
-/// anchored node again, so nested ones multiply ("billion laughs"); more
-/// than kMaxNodes nodes, counted with their repeats, are refused.
-/// And its depth: every walk of it recurses, so nesting deeper than
-/// kMaxDepth is refused before one overflows the stack.
-constexpr long kMaxNodes = 100000;
-constexpr int kMaxDepth = 64;
-void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, long& visited, const std::string& path = "",
-                           int depth = 0) {
-  if (++visited > kMaxNodes) {
-    throw ScenarioError(at_mark(file, node.Mark()), path,
-                        "the scenario has more than " + std::to_string(kMaxNodes) +
-                            " values with its aliases expanded (nested '*' references?)");
-  }
-  if (depth > kMaxDepth) {
-    throw ScenarioError(at_mark(file, node.Mark()), "", "nested more than " + std::to_string(kMaxDepth) + " levels deep");
-  }
-  const auto inside = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
-  if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      refuse_duplicate_keys(node[i], file, visited, inside(std::to_string(i)), depth + 1);
-    }
-  }
-  if (!node.IsMap()) return;
-  std::map<std::string, YAML::Mark> seen;
-  for (const auto& pair : node) {
-    const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "?";
-    if (pair.first.IsScalar()) {
-      const auto [first, fresh] = seen.emplace(key, pair.first.Mark());
-      if (!fresh) {
-        throw ScenarioError(at_mark(file, pair.first.Mark()), inside(key),
-                            "duplicate key (first at line " + std::to_string(first->second.line + 1) + ")");
-      }
-    }
-    refuse_duplicate_keys(pair.second, file, visited, inside(key), depth + 1);
-  }
-}
-
 }  // namespace
 
 YAML::Node parse_yaml_document(const std::string& text, const std::string& file) {
@@ -531,16 +491,9 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
                           "a line ends in a lone CR (old Mac line ends): save the file with LF or CRLF line ends");
     }
   }
-  // yaml-cpp parses flow collections recursively too: bound their nesting
-  // before it does (a quoted bracket may count; 64 levels is no real file).
-  for (std::size_t i = 0, depth = 0, line = 1; i < text.size(); ++i) {
-    if (text[i] == '\n') ++line;
-    if (text[i] == '[' || text[i] == '{') ++depth;
-    if ((text[i] == ']' || text[i] == '}') && depth > 0) --depth;
-    if (depth > static_cast<std::size_t>(kMaxDepth)) {
-      throw ScenarioError(file + ":" + std::to_string(line) + ":1", "",
-                          "nested more than " + std::to_string(kMaxDepth) + " levels deep");
-    }
+  if (const auto line = too_deep_flow_line(text)) {
+    throw ScenarioError(file + ":" + std::to_string(*line) + ":1", "",
+                        "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep");
   }
   if (const auto line = second_document_line(text)) {
     throw ScenarioError(file + ":" + std::to_string(*line) + ":1", "",
@@ -557,8 +510,7 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
   }
   if (!root || root.IsNull()) throw ScenarioError(whole_file, "", "empty scenario (expected a YAML mapping)");
   if (!root.IsMap()) throw ScenarioError(whole_file, "", "a scenario must be a YAML mapping of sections");
-  long visited = 0;
-  refuse_duplicate_keys(root, file, visited);
+  check_yaml_tree(root, [&](const YAML::Mark& m) { return at_mark(file, m); });
   return root;
 }
 

@@ -4,6 +4,7 @@
 
 #include "elbench/base/utf8.hpp"
 #include "elbench/scenario/scenario_error.hpp"
+#include "elbench/scenario/yaml_tree_check.hpp"
 
 namespace elbench::scenario {
 namespace {
@@ -81,6 +82,9 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
     if (eq == std::string::npos || eq == 0) throw ScenarioError(where, "", "expected key.path=value");
     const std::string path = text.substr(0, eq);
     if (first_invalid_utf8(text)) throw ScenarioError(where, "", "not valid UTF-8 text");
+    if (too_deep_flow_line(text.substr(eq + 1))) {
+      throw ScenarioError(where, path, "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep");
+    }
     YAML::Node value;
     try {
       value = YAML::Load(text.substr(eq + 1));
@@ -90,6 +94,9 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
     if (const std::string junk = trailing_text(text.substr(eq + 1)); !junk.empty()) {
       throw ScenarioError(where, path, "text after the value: '" + junk + "'");
     }
+    // The same rules as the file's tree: a key twice in a flow map
+    // (`plant={radius: 0.05, radius: -1}`) would keep the first unchecked.
+    check_yaml_tree(value, [&](const YAML::Mark&) { return where; }, path);
     std::vector<std::string> parts;
     std::istringstream is(path);
     for (std::string p; std::getline(is, p, '.');) parts.push_back(p);
