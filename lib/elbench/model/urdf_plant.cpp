@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "elbench/model/parameter_error.hpp"
+#include "elbench/model/physical_range.hpp"
 
 namespace elbench::model {
 namespace {
@@ -242,10 +243,16 @@ PlantType urdf_plant_type() {
             }
             const auto g = r.list("gravity", {0.0, 0.0, -9.81}, Rule::finite);
             o.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
+            require_physical(o.gravity.norm(), "gravity", kGravity);
             const int n = static_cast<int>(chain.joint_names.size());
             o.viscous_friction = r.has("viscous_friction") ? r.per_joint("viscous_friction", n, 0.0, Rule::nonnegative)
                                                            : chain.damping;
             o.armature = r.per_joint("armature", n, 0.0, Rule::nonnegative);
+            for (int i = 0; i < n; ++i) {
+              const std::string idx = "." + std::to_string(i);
+              if (r.has("viscous_friction")) require_physical(o.viscous_friction[i], "viscous_friction" + idx, kViscousFriction);
+              require_physical(o.armature[i], "armature" + idx, kArmature);
+            }
             return std::make_shared<UrdfPlant>(std::move(chain), o);
           }};
 }

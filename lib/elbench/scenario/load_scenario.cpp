@@ -15,6 +15,7 @@
 #include "elbench/base/units.hpp"
 #include "elbench/base/utf8.hpp"
 #include "elbench/control/controller_types.hpp"
+#include "elbench/model/physical_range.hpp"
 #include "elbench/sim/scheme.hpp"
 #include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_error.hpp"
@@ -214,18 +215,8 @@ void read_payloads(const YamlNode& n, Scenario& s) {
       p.get("detach").fail("must be after attach (" + describe(e.attach) + " s), got " + describe(e.detach));
     }
     e.mass = nonnegative(p.get("mass"));
+    with_marks(p, [&] { model::require_physical(e.mass, "mass", model::kPayloadMass); });
     s.problem.payloads.push_back(e);
-  }
-  // Overlapping payloads add up: their sum at every attach time must be a
-  // number, or the run would fail mid-simulation (a sweep: every run).
-  const auto elements = n.elements();
-  for (std::size_t i = 0; i < s.problem.payloads.size(); ++i) {
-    const double t = s.problem.payloads[i].attach;
-    double present = 0.0;
-    for (const auto& q : s.problem.payloads) present += q.attach <= t && t < q.detach ? q.mass : 0.0;
-    if (!std::isfinite(present)) {
-      elements[i].get("mass").fail("the payloads present at " + describe(t) + " s add up to more than a number can hold");
-    }
   }
 }
 
