@@ -31,11 +31,13 @@ if(NOT in_traces STREQUAL "pd_gravity.csv;summary.json")
 endif()
 
 # Written whole: a later run replaces the folder, so no stale trace stays;
-# the staging folder a killed run left (no such process) is removed, one of
-# a live process (pid 1) is not.
+# the staging folder and the temporary JSON a killed run left (no such
+# process) are removed, those of a live process (pid 1) are not.
 file(WRITE ${traces}/stale.csv "t\n")
 cmake_host_system_information(RESULT host QUERY HOSTNAME)
 file(MAKE_DIRECTORY ${WORK}/traces.staging-${host}-999999999 ${WORK}/traces.staging-${host}-1)
+file(WRITE ${WORK}/.summary.json.tmp-${host}-999999999-aB3xYz "{\"half")
+file(WRITE ${WORK}/.summary.json.tmp-${host}-1-aB3xYz "{\"half")
 execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers asmc --set simulation.duration=2
                         --set metrics.window=[0,2] --quiet --json ${json} --csv ${traces} RESULT_VARIABLE rc)
 file(GLOB in_traces RELATIVE ${traces} ${traces}/*)
@@ -46,7 +48,10 @@ endif()
 if(EXISTS ${WORK}/traces.staging-${host}-999999999 OR NOT EXISTS ${WORK}/traces.staging-${host}-1)
   message(FATAL_ERROR "a dead run's staging folder should go, a live one's stay")
 endif()
-file(REMOVE_RECURSE ${WORK}/traces.staging-${host}-1)
+if(EXISTS ${WORK}/.summary.json.tmp-${host}-999999999-aB3xYz OR NOT EXISTS ${WORK}/.summary.json.tmp-${host}-1-aB3xYz)
+  message(FATAL_ERROR "a dead run's temporary JSON should go, a live one's stay")
+endif()
+file(REMOVE_RECURSE ${WORK}/traces.staging-${host}-1 ${WORK}/.summary.json.tmp-${host}-1-aB3xYz)
 file(READ ${json} fresh)
 if(NOT fresh MATCHES "\"scenario\": \"pick_place\"")
   message(FATAL_ERROR "the JSON was not replaced")

@@ -60,11 +60,29 @@ std::string host_name() {
 /// "HOST-PID": staging names that differ between runs on hosts sharing a disk.
 std::string run_tag() { return host_name() + "-" + std::to_string(::getpid()); }
 
+/// Removes what killed runs on this host left in `folder`: entries named
+/// PREFIX + PID (+ "-" + anything), PREFIX ending in "HOST-", whose process
+/// is gone. A live run's (or another host's) are left alone.
+void remove_dead_leftovers(const fs::path& folder, const std::string& prefix) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::string pid = rest.substr(0, rest.find('-'));
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path(), ec);
+  }
+}
+
 }  // namespace
 
 void write_file_atomically(const fs::path& path, const std::string& text) {
-  // mkstemp: a name no other writer (thread, process, host) has.
-  std::string name = (folder_of(path) / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
+  // mkstemp: a name no other writer (thread, process, host) has; the host
+  // and pid in it let a later run remove what a killed one left.
+  const std::string prefix = "." + path.filename().string() + ".tmp-" + host_name() + "-";
+  remove_dead_leftovers(folder_of(path), prefix);
+  std::string name = (folder_of(path) / (prefix + std::to_string(::getpid()) + "-XXXXXX")).string();
   const int fd = ::mkstemp(name.data());
   if (fd < 0) {
     const int error = errno;
@@ -121,15 +139,8 @@ StagedFolder::StagedFolder(fs::path target) : target_(std::move(target)) {
   if (target_.filename().empty()) target_ = target_.parent_path();  // "out/" names "out"
   const std::string prefix = target_.filename().string() + ".staging-" + host_name() + "-";
   staging_ = target_.string() + ".staging-" + run_tag();
+  remove_dead_leftovers(folder_of(target_), prefix);
   std::error_code ec;
-  // Leftovers of killed runs on this host: staging folders whose process is gone.
-  for (const auto& entry : fs::directory_iterator(folder_of(target_), ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const std::string pid = name.substr(prefix.size());
-    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
-    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path(), ec);
-  }
   fs::remove_all(staging_, ec);  // a leftover of a killed run with this pid
   if (!fs::create_directory(staging_, ec)) fail("cannot create " + staging_.string(), ec.value());
 }

@@ -11,7 +11,8 @@ namespace elbench::io {
 /// Writes `text` to `path` through a temporary file in the same folder,
 /// fsync'ed, then renamed over `path`. On failure (a full disk, a file-size
 /// limit, no such folder) `path` is untouched, the temporary is removed and
-/// std::runtime_error says why.
+/// std::runtime_error says why. The temporary (.NAME.tmp-HOST-PID-XXXXXX)
+/// of a run killed on this host is removed by the next write to `path`.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 /// Throws std::runtime_error, before any work is done, when `path` could not
