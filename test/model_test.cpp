@@ -146,6 +146,49 @@ TEST_CASE("a free swing conserves energy", "[model]") {
   CHECK(max_drift < 1e-9);
 }
 
+TEST_CASE("Coulomb friction is F_c tanh(q̇/w) and only dissipates: E + W stays E(0)", "[model][friction]") {
+  TwoLinkParameters p = elbench::test::conservative();
+  p.coulomb.level = {1.5, 0.8};  // N·m
+  p.coulomb.width = 0.05;        // rad/s
+  const TwoLinkArm a(p);
+  // The stated law, at a velocity inside the width and one far beyond it.
+  const V2 f = friction(a, V2(0.02, -3.0));
+  CHECK(f[0] == Approx(1.5 * std::tanh(0.02 / 0.05)).epsilon(1e-15));
+  CHECK(f[1] == Approx(-0.8 * std::tanh(60.0)).epsilon(1e-15));
+  // A free swing: the energy E falls by exactly the work W = ∫ q̇ᵀF dt the
+  // friction does (integrated with the state, RK4), and W never decreases.
+  constexpr double payload = 1.0, dt = 1e-4;
+  const V2 zero = V2::Zero();
+  V2 q(0.3, 1.0), qd(0.0, 0.0);
+  const auto energy = [&](const V2& qq, const V2& vv) { return a.kinetic_energy(qq, vv, payload) + a.potential_energy(qq, payload); };
+  const auto accel = [&](const V2& qq, const V2& vv) {
+    V2 qdd;
+    a.forward_dynamics(qq, vv, zero, payload, qdd);
+    return qdd;
+  };
+  const auto power = [&](const V2& vv) { return vv.dot(friction(a, vv)); };
+  const double e0 = energy(q, qd);
+  double work = 0.0, worst = 0.0, min_power = 0.0;
+  for (int k = 0; k < 50000; ++k) {  // 5 s
+    const V2 k1q = qd, k1v = accel(q, qd);
+    const V2 k2q = qd + 0.5 * dt * k1v, k2v = accel(q + 0.5 * dt * k1q, k2q);
+    const V2 k3q = qd + 0.5 * dt * k2v, k3v = accel(q + 0.5 * dt * k2q, k3q);
+    const V2 k4q = qd + dt * k3v, k4v = accel(q + dt * k3q, k4q);
+    const double p1 = power(k1q), p2 = power(k2q), p3 = power(k3q), p4 = power(k4q);
+    min_power = std::min({min_power, p1, p2, p3, p4});
+    work += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
+    q += dt / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+    qd += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    worst = std::max(worst, std::abs(energy(q, qd) + work - e0));
+  }
+  CHECK(min_power >= 0.0);  // q̇ F_c tanh(q̇/w) ≥ 0 at every stage
+  CHECK(work > 1.0);        // it did dissipate (J)
+  // RK4's error with the friction's curvature near q̇ = 0 (slope F_c/w =
+  // 30 N·m·s/rad): measured 4e-11 J over 5 s, with W = 28.6 J dissipated;
+  // 1e-7 J still catches a sign error or a missing term (order 1 J).
+  CHECK(worst < 1e-7);
+}
+
 TEST_CASE("as_printed uses the printed inertia and gravity terms", "[model]") {
   TwoLinkParameters p;
   p.variant = Variant::as_printed;

@@ -75,7 +75,7 @@ Matrix mass_rate(const Plant& p, const Vector& q, const Vector& qd, double mp) {
   return rate;
 }
 
-/// A plant of the suite; `frictionless` sets every γ_i to zero.
+/// A plant of the suite; `frictionless` sets every γ_i and Coulomb level to zero.
 struct PlantCase {
   std::string name;
   std::function<std::shared_ptr<const Plant>(bool frictionless)> make;
@@ -93,6 +93,9 @@ elbench::model::TwoLinkParameters asymmetric_two_link() {
   p.length = {1.1, 0.8};
   p.com = {0.45, 0.3};
   p.radius = 0.04;
+  // Coulomb friction whose width the samples' |q̇| ≤ 2 rad/s cross.
+  p.coulomb.level = {0.8, 0.5};
+  p.coulomb.width = 0.5;
   return p;
 }
 
@@ -108,12 +111,14 @@ elbench::model::ThreeLinkParameters asymmetric_three_link() {
 }
 
 /// A URDF plant from the repository (`models/` or `test/data/urdf/`).
-std::shared_ptr<const Plant> urdf(const std::string& file, const std::string& tip, bool frictionless) {
+std::shared_ptr<const Plant> urdf(const std::string& file, const std::string& tip, bool frictionless,
+                                  std::vector<double> coulomb = {}) {
   using elbench::model::UrdfPlant;
   elbench::model::UrdfChain chain = elbench::model::read_urdf_chain({std::string(ELBENCH_SOURCE_DIR) + "/" + file, "", tip});
   elbench::model::UrdfPlantOptions o;
   o.payload_link = tip;
   if (frictionless) o.viscous_friction = Vector::Zero(static_cast<Eigen::Index>(chain.joint_names.size()));
+  if (!frictionless) o.coulomb.level = std::move(coulomb);
   return std::make_shared<UrdfPlant>(std::move(chain), o);
 }
 
@@ -123,6 +128,7 @@ std::vector<PlantCase> plant_cases() {
   const auto two_link = [](elbench::model::TwoLinkParameters p) {
     return [p](bool frictionless) mutable -> std::shared_ptr<const Plant> {
       if (frictionless) p.viscous_friction = {0.0, 0.0};
+      if (frictionless) p.coulomb.level.clear();
       return std::make_shared<TwoLinkArm>(p);
     };
   };
@@ -132,7 +138,9 @@ std::vector<PlantCase> plant_cases() {
       {"three_link",
        [](bool frictionless) -> std::shared_ptr<const Plant> {
          elbench::model::ThreeLinkParameters p;
+         p.coulomb.level = {0.5, 0.3, 0.1};
          if (frictionless) p.viscous_friction = {0.0, 0.0, 0.0};
+         if (frictionless) p.coulomb.level.clear();
          return std::make_shared<ThreeLinkArm>(p);
        }},
       {"planar_chain n=4",
@@ -143,7 +151,7 @@ std::vector<PlantCase> plant_cases() {
       {"planar_chain n=1", [](bool frictionless) { return chain({0.8}, {0.6}, {0.25}, 0.03, {0.05}, frictionless); }},
       {"urdf two_link", [](bool frictionless) { return urdf("models/two_link.urdf", "tool", frictionless); }},
       {"urdf spatial_3dof (oblique axis, inertia products)",
-       [](bool frictionless) { return urdf("test/data/urdf/spatial_3dof.urdf", "tool", frictionless); }},
+       [](bool frictionless) { return urdf("test/data/urdf/spatial_3dof.urdf", "tool", frictionless, {0.6, 0.4, 0.2}); }},
       {"urdf spatial_prismatic (a sliding joint)",
        [](bool frictionless) { return urdf("test/data/urdf/spatial_prismatic.urdf", "tool", frictionless); }},
       {"urdf synthetic_7dof (seven joints)",
@@ -380,7 +388,8 @@ TEST_CASE("the URDF plant of models/two_link.urdf is the two-link closed form", 
 
 TEST_CASE("the two-link closed form agrees with the planar chain", "[model][second_formulation]") {
   using elbench::model::TwoLinkParameters;
-  const TwoLinkParameters p = GENERATE(TwoLinkParameters{}, asymmetric_two_link());
+  TwoLinkParameters p = GENERATE(TwoLinkParameters{}, asymmetric_two_link());
+  p.coulomb.level.clear();  // the planar chain has viscous friction only
   const double payload = GENERATE(0.0, 1.5);
   INFO("com " << p.com[0] << ", " << p.com[1] << "; payload " << payload << " kg");
   const elbench::model::TwoLinkArm arm(p);

@@ -122,7 +122,7 @@ void ThreeLinkArm::coriolis_matrix(ConstVecRef q, ConstVecRef qd, double payload
 void ThreeLinkArm::gravity(ConstVecRef q, double payload, VecRef g) const { g = gravity3(at(payload), Angles(q)); }
 
 void ThreeLinkArm::friction(ConstVecRef qd, VecRef f) const {
-  for (int i = 0; i < 3; ++i) f[i] = p_.viscous_friction[i] * qd[i];
+  for (int i = 0; i < 3; ++i) f[i] = p_.viscous_friction[i] * qd[i] + p_.coulomb.at(i, qd[i]);
 }
 
 double ThreeLinkArm::potential_energy(ConstVecRef q, double payload) const {
@@ -135,7 +135,7 @@ void ThreeLinkArm::forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef t
   const Coefficients k = at(payload);
   const Angles a(q);
   Vec<3> rhs = tau - coriolis3(k, a, qd) * qd - gravity3(k, a);
-  for (int i = 0; i < 3; ++i) rhs[i] -= p_.viscous_friction[i] * qd[i];
+  for (int i = 0; i < 3; ++i) rhs[i] -= p_.viscous_friction[i] * qd[i] + p_.coulomb.at(i, qd[i]);
   // M is SPD (a kinetic energy), so Cholesky needs no pivoting.
   qdd = Eigen::LLT<Mat<3>>(mass3(k, a)).solve(rhs);
 }
@@ -144,7 +144,7 @@ void ThreeLinkArm::inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef q
   const Coefficients k = at(payload);
   const Angles a(q);
   Vec<3> t = mass3(k, a) * qdd + coriolis3(k, a, qd) * qd + gravity3(k, a);
-  for (int i = 0; i < 3; ++i) t[i] += p_.viscous_friction[i] * qd[i];
+  for (int i = 0; i < 3; ++i) t[i] += p_.viscous_friction[i] * qd[i] + p_.coulomb.at(i, qd[i]);
   tau = t;
 }
 
@@ -159,6 +159,7 @@ PlantType three_link_arm_type() {
             p.radius = r.scalar("radius", p.radius, Rule::finite);
             p.gravity = r.scalar("gravity", p.gravity, Rule::finite);
             p.viscous_friction = triple(r.list("viscous_friction", as_list(p.viscous_friction), Rule::finite));
+            p.coulomb = read_coulomb_friction(r, 3);
             return std::make_shared<ThreeLinkArm>(p);
           }};
 }

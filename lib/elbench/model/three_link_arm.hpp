@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "elbench/model/coulomb_friction.hpp"
 #include "elbench/model/plant.hpp"
 
 namespace elbench::model {
@@ -16,6 +17,7 @@ struct ThreeLinkParameters {
   double radius = 0.05;                                   ///< r, link cylinder radius (m)
   double gravity = 9.81;                                  ///< g (m/s²), acting along −y
   std::array<double, 3> viscous_friction{0.1, 0.1, 0.1};  ///< γ_i (N·m·s/rad)
+  CoulombFriction coulomb;                                ///< F_c,i tanh(θ̇_i / w), none by default
 };
 
 /// Throws ParameterError naming the first parameter that breaks its rule.
@@ -68,7 +70,7 @@ class ThreeLinkArm final : public Plant {
 };
 
 /// The registry entry "three_link" (keys: mass, length, com, radius,
-/// gravity, viscous_friction; lists of 3).
+/// gravity, viscous_friction, coulomb_friction, coulomb_width; lists of 3).
 PlantType three_link_arm_type();
 
 }  // namespace elbench::model

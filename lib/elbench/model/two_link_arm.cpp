@@ -54,6 +54,7 @@ PlantType two_link_arm_type() {
             p.radius = r.scalar("radius", p.radius, Rule::finite);
             p.gravity = r.scalar("gravity", p.gravity, Rule::finite);
             p.viscous_friction = pair(r.list("viscous_friction", {0.1, 0.1}, Rule::finite));
+            p.coulomb = read_coulomb_friction(r, 2);
             return std::make_shared<TwoLinkArm>(p);
           }};
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "elbench/base/sincos_pair.hpp"
+#include "elbench/model/coulomb_friction.hpp"
 #include "elbench/model/plant.hpp"
 
 namespace elbench::model {
@@ -25,6 +26,7 @@ struct TwoLinkParameters {
   double radius = 0.05;                              ///< r, link cylinder radius (m)
   double gravity = 9.81;                             ///< g (m/s²), acting along −y
   std::array<double, 2> viscous_friction{0.1, 0.1};  ///< γ_i (N·m·s/rad)
+  CoulombFriction coulomb;                           ///< F_c,i tanh(θ̇_i / w), none by default
 };
 
 /// Throws ParameterError naming the first parameter that breaks its rule.
@@ -69,8 +71,8 @@ class TwoLinkArm final : public Plant {
   }
 
   void friction(ConstVecRef qd, VecRef f) const override {
-    f[0] = friction_[0] * qd[0];
-    f[1] = friction_[1] * qd[1];
+    f[0] = friction_[0] * qd[0] + p_.coulomb.at(0, qd[0]);
+    f[1] = friction_[1] * qd[1] + p_.coulomb.at(1, qd[1]);
   }
 
   /// Zero with both links horizontal. Its gradient is G for both variants
@@ -90,8 +92,9 @@ class TwoLinkArm final : public Plant {
     const double c12 = c1 * c2 - s1 * s2;
     const double h = -k.l1_a * s2;
     const double rhs0 = tau[0] - h * qd[1] * qd[0] - h * (qd[0] + qd[1]) * qd[1] - (k.g_link1 * c1 + k.g_a * c12) -
-                        friction_[0] * qd[0];
-    const double rhs1 = tau[1] - c21_sign_ * h * qd[0] * qd[0] - k.g_a * c12 - friction_[1] * qd[1];
+                        friction_[0] * qd[0] - p_.coulomb.at(0, qd[0]);
+    const double rhs1 =
+        tau[1] - c21_sign_ * h * qd[0] * qd[0] - k.g_a * c12 - friction_[1] * qd[1] - p_.coulomb.at(1, qd[1]);
     const double m11 = k.m11 + 2.0 * k.l1_a * c2;
     const double m12 = k.m22 + k.l1_a * c2;
     const double inv_det = 1.0 / (m11 * k.m22 - m12 * m12);
@@ -108,8 +111,9 @@ class TwoLinkArm final : public Plant {
     const double m11 = k.m11 + 2.0 * k.l1_a * c2;
     const double m12 = k.m22 + k.l1_a * c2;
     tau[0] = m11 * qdd[0] + m12 * qdd[1] + h * qd[1] * qd[0] + h * (qd[0] + qd[1]) * qd[1] +
-             (k.g_link1 * c1 + k.g_a * c12) + friction_[0] * qd[0];
-    tau[1] = m12 * qdd[0] + k.m22 * qdd[1] + c21_sign_ * h * qd[0] * qd[0] + k.g_a * c12 + friction_[1] * qd[1];
+             (k.g_link1 * c1 + k.g_a * c12) + friction_[0] * qd[0] + p_.coulomb.at(0, qd[0]);
+    tau[1] = m12 * qdd[0] + k.m22 * qdd[1] + c21_sign_ * h * qd[0] * qd[0] + k.g_a * c12 + friction_[1] * qd[1] +
+             p_.coulomb.at(1, qd[1]);
   }
 
  private:
@@ -132,7 +136,7 @@ class TwoLinkArm final : public Plant {
 };
 
 /// The registry entry "two_link" (keys: variant, mass, length, com, radius,
-/// gravity, viscous_friction).
+/// gravity, viscous_friction, coulomb_friction, coulomb_width).
 PlantType two_link_arm_type();
 
 }  // namespace elbench::model

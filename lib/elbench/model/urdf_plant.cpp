@@ -49,7 +49,7 @@ struct UrdfPlant::Solvers {
         bias(chain, KDL::Vector::Zero()),
         position(chain),
         q(n), v(n), a(n), zero(n), out(n), h(n),
-        f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero()), m(n, n), rhs(n), hv(n), he(n), hve(n), llt(n) {
+        f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero()), m(n, n), rhs(n), hv(n), he(n), hve(n), f(n), llt(n) {
     SetToZero(zero);
   }
 
@@ -79,7 +79,7 @@ struct UrdfPlant::Solvers {
   KDL::JntSpaceInertiaMatrix h;
   KDL::Wrenches f_ext;
   Matrix m;
-  Vector rhs, hv, he, hve;
+  Vector rhs, hv, he, hve, f;
   Eigen::LLT<Matrix> llt;
 };
 
@@ -121,6 +121,7 @@ UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
                                            o.payload_gyration.z() * o.payload_gyration.z())),
       gravity_(o.gravity),
       friction_(o.viscous_friction.size() ? o.viscous_friction : chain_.damping),
+      coulomb_(o.coulomb),
       armature_(o.armature.size() ? o.armature : Vector::Zero(dofs())) {
   if (friction_.size() != dofs()) {
     throw ParameterError("viscous_friction", "needs " + std::to_string(dofs()) + " values, one per joint");
@@ -194,7 +195,8 @@ void UrdfPlant::forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau,
   s->rne(s->with_gravity, s->v, s->zero, s->hv);  // C q̇ + G
   check(s->mass.JntToMass(s->q, s->h), "mass matrix");
   s->h.data.diagonal() += armature_;
-  s->rhs = tau - s->hv - friction_.cwiseProduct(qd);
+  friction(qd, s->f);
+  s->rhs = tau - s->hv - s->f;
   s->llt.compute(s->h.data);
   if (s->llt.info() != Eigen::Success) {  // M singular here: the run diverges, not a wrong answer
     qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -210,7 +212,8 @@ void UrdfPlant::inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd,
   s->v.data = qd;
   s->a.data = qdd;
   s->rne(s->with_gravity, s->v, s->a, s->rhs);
-  tau = s->rhs + friction_.cwiseProduct(qd) + armature_.cwiseProduct(qdd);
+  friction(qd, s->f);
+  tau = s->rhs + s->f + armature_.cwiseProduct(qdd);
 }
 
 PlantType urdf_plant_type() {
@@ -248,6 +251,7 @@ PlantType urdf_plant_type() {
             o.viscous_friction = r.has("viscous_friction") ? r.per_joint("viscous_friction", n, 0.0, Rule::nonnegative)
                                                            : chain.damping;
             o.armature = r.per_joint("armature", n, 0.0, Rule::nonnegative);
+            o.coulomb = read_coulomb_friction(r, n);
             for (int i = 0; i < n; ++i) {
               const std::string idx = "." + std::to_string(i);
               if (r.has("viscous_friction")) require_physical(o.viscous_friction[i], "viscous_friction" + idx, kViscousFriction);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "elbench/model/coulomb_friction.hpp"
 #include "elbench/model/plant.hpp"
 #include "elbench/model/urdf_chain.hpp"
 
@@ -23,6 +24,7 @@ struct UrdfPlantOptions {
   Eigen::Vector3d payload_gyration{0, 0, 0};
   Eigen::Vector3d gravity{0, 0, -9.81};  ///< gravity in the base frame (m/s²)
   Vector viscous_friction;               ///< per joint; empty: the URDF's damping
+  CoulombFriction coulomb;               ///< F_c,i tanh(q̇_i / w), none by default
   Vector armature;                       ///< per joint, added to M's diagonal (kg·m²); empty: none
 };
 
@@ -48,7 +50,9 @@ class UrdfPlant final : public Plant {
   void mass_matrix(ConstVecRef q, double payload, MatRef m) const override;
   void coriolis_matrix(ConstVecRef q, ConstVecRef qd, double payload, MatRef c) const override;
   void gravity(ConstVecRef q, double payload, VecRef g) const override;
-  void friction(ConstVecRef qd, VecRef f) const override { f = friction_.cwiseProduct(qd); }
+  void friction(ConstVecRef qd, VecRef f) const override {
+    for (int i = 0; i < dofs(); ++i) f[i] = friction_[i] * qd[i] + coulomb_.at(static_cast<std::size_t>(i), qd[i]);
+  }
   double potential_energy(ConstVecRef q, double payload) const override;
   void forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, VecRef qdd) const override;
   void inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd, double payload, VecRef tau) const override;
@@ -78,6 +82,7 @@ class UrdfPlant final : public Plant {
   KDL::RigidBodyInertia unit_payload_;   ///< 1 kg at the payload point, in that segment's frame
   Eigen::Vector3d gravity_;
   Vector friction_;
+  CoulombFriction coulomb_;
   Vector armature_;  ///< motor inertia reflected through the gearbox, Jm G² (a URDF has no element for it)
   mutable std::mutex pool_mutex_;
   mutable std::vector<std::unique_ptr<Solvers>> pool_;
