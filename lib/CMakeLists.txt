@@ -35,6 +35,7 @@ add_library(elbench_core
   elbench/metrics/csv_trace.cpp
   elbench/scenario/yaml_node.cpp
   elbench/scenario/overrides.cpp
+  elbench/scenario/read_realism.cpp
   elbench/scenario/yaml_tree_check.cpp
   elbench/scenario/load_scenario.cpp
   elbench/scenario/sweep_plan.cpp

@@ -23,6 +23,7 @@ add_executable(elbench_tests
   scenario_test.cpp
   sweep_test.cpp
   registry_test.cpp
+  realism_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)
 target_include_directories(elbench_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
@@ -82,7 +83,8 @@ expect_exit(bad.unwritable_json 1 "cannot write /nonexistent-dir/x.json"
 add_executable(golden_compare golden_compare.cpp)
 target_link_libraries(golden_compare PRIVATE nlohmann_json::nlohmann_json elbench_warnings)
 target_compile_features(golden_compare PRIVATE cxx_std_17)
-foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz three_link_pick_place puma560_pick_place)
+foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz pick_place_realistic three_link_pick_place
+                 puma560_pick_place)
   add_test(NAME golden.${scenario}
            COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/${scenario}.yaml

@@ -141,7 +141,7 @@ TEST_CASE("dopri5 conserves a free swing's energy, exactly across a payload even
   const std::vector<std::pair<std::string, std::shared_ptr<const model::Plant>>> plants{
       {"two_link", std::make_shared<TwoLinkArm>(frictionless())},
       {"three_link", std::make_shared<model::ThreeLinkArm>(model::ThreeLinkParameters{
-                         {1.0, 1.0, 0.5}, {1.0, 0.8, 0.4}, {0.5, 0.4, 0.2}, 0.05, 9.81, {0.0, 0.0, 0.0}})},
+                         {1.0, 1.0, 0.5}, {1.0, 0.8, 0.4}, {0.5, 0.4, 0.2}, 0.05, 9.81, {0.0, 0.0, 0.0}, {}})},
       {"planar_chain n=4", std::make_shared<test::PlanarChain>(std::vector<double>{1.0, 0.8, 0.6, 0.4},
                                                                  std::vector<double>{0.6, 0.5, 0.4, 0.3},
                                                                  std::vector<double>{0.3, 0.25, 0.2, 0.15}, 0.03, 9.81,

@@ -17,7 +17,9 @@
 #include "elbench/control/controller_types.hpp"
 #include "elbench/model/physical_range.hpp"
 #include "elbench/sim/scheme.hpp"
+#include "elbench/scenario/node_rules.hpp"
 #include "elbench/scenario/overrides.hpp"
+#include "elbench/scenario/read_realism.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_tree.hpp"
 #include "elbench/scenario/yaml_node.hpp"
@@ -25,24 +27,6 @@
 
 namespace elbench::scenario {
 namespace {
-
-double positive(const YamlNode& n) {
-  const double v = n.number();
-  if (v <= 0) n.fail("must be > 0, got " + describe(v));
-  return v;
-}
-
-double nonnegative(const YamlNode& n) {
-  const double v = n.number();
-  if (v < 0) n.fail("must be >= 0, got " + describe(v));
-  return v;
-}
-
-/// Applies `read` to the child `key` when present.
-template <class Read>
-void optional(const YamlNode& map, const char* key, Read&& read) {
-  if (auto n = map.find(key)) read(*n);
-}
 
 /// ParameterErrors from a plant or a controller name a key relative to the
 /// node that was being built: report them at that key's mark.
@@ -56,21 +40,6 @@ auto with_marks(const YamlNode& base, Build&& build) {
     const std::string path = base.path() + "." + e.key();
     base.locate(e.key()).renamed(path).fail(e.what());
   }
-}
-
-/// A list of n numbers (one number broadcast when `broadcast`), each
-/// checked by `rule` and scaled: per-joint keys of the scenario.
-Vector per_joint(const YamlNode& v, int n, double scale, double (*rule)(const YamlNode&) = nullptr,
-                 bool broadcast = false) {
-  Vector out(n);
-  if (broadcast && !v.is_sequence()) {
-    out.setConstant(rule ? rule(v) : v.number());
-  } else {
-    v.numbers(static_cast<std::size_t>(n));
-    const auto e = v.elements();
-    for (int i = 0; i < n; ++i) out[i] = rule ? rule(e[static_cast<std::size_t>(i)]) : e[static_cast<std::size_t>(i)].number();
-  }
-  return out * scale;
 }
 
 /// Every key of a mapping as a parameter, nested mappings flattened to
@@ -508,7 +477,7 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
 Scenario build_scenario(const YAML::Node& root, const Source& source) {
   const YamlNode top(root, "", source, root.Mark());
   top.expect_keys({"name", "plant", "initial", "reference", "payloads", "disturbance", "bounds", "simulation",
-                   "metrics", "controllers", "published", "sweep"});
+                   "sensing", "actuation", "metrics", "controllers", "published", "sweep"});
   const auto section = [&](const char* key) {
     return top.find(key).value_or(YamlNode(YAML::Node(YAML::NodeType::Map), key, source, root.Mark()));
   };
@@ -527,6 +496,8 @@ Scenario build_scenario(const YAML::Node& root, const Source& source) {
   optional(top, "disturbance", [&](const YamlNode& n) { read_disturbance(n, s); });
   read_bounds(section("bounds"), s);
   optional(top, "simulation", [&](const YamlNode& n) { read_simulation(n, s); });
+  optional(top, "sensing", [&](const YamlNode& n) { read_sensing(n, s); });
+  optional(top, "actuation", [&](const YamlNode& n) { read_actuation(n, s); });
   read_metrics(section("metrics"), s);
   read_controllers(top.get("controllers"), plant, s);
   // rk4 spends 4/dt evaluations per simulated second whatever the loop does:

@@ -227,7 +227,11 @@ Scenario SweepPlan::scenario(long run, std::size_t g) const {
   for (std::size_t k = 0; k < draws_.size(); ++k) draw_sets.push_back(draws_[k].path + "=" + drawn[k]);
   apply_overrides(root, grid_sets, source, "sweep grid");
   apply_overrides(root, draw_sets, source, "sweep draw");
-  return build_scenario(root, source);
+  Scenario s = build_scenario(root, source);
+  // Run i's sensor noise is its own, the same at every grid point and for
+  // every controller: comparisons across σ or delay are paired.
+  s.problem.sensing.stream = static_cast<std::uint64_t>(run);
+  return s;
 }
 
 }  // namespace elbench::scenario

@@ -1,5 +1,6 @@
 // The closed loop as one ODE: plant state, the controller's adaptive state,
-// and the run's inputs (reference, bound, payload, disturbance, saturation).
+// the actuators' lagged torque, and the run's inputs (reference, bound,
+// payload, disturbance, saturation, sensing and actuation effects).
 #pragma once
 
 #include <Eigen/Core>
@@ -9,13 +10,18 @@
 
 #include "elbench/control/controller.hpp"
 #include "elbench/model/plant.hpp"
+#include "elbench/sim/actuation.hpp"
 #include "elbench/sim/ode_system.hpp"
 #include "elbench/sim/problem.hpp"
+#include "elbench/sim/sensing.hpp"
 #include "elbench/sim/sample.hpp"
 
 namespace elbench::sim {
 
-/// x = [q (n), q̇ (n), z (dim z)]. N fixes n at compile time for the joint
+/// x = [q (n), q̇ (n), z (dim z), τ_a (n, with an actuator lag only)]. The
+/// controller sees the true state in continuous control; sampled, it sees
+/// what the problem's sensors measure at each tick, and its commands pass
+/// the actuators' delay and rate limit. N fixes n at compile time for the joint
 /// counts the simulator unrolls (Eigen::Dynamic: any n); every buffer is
 /// sized at construction, so evaluation does not allocate.
 template <int N>
@@ -24,9 +30,16 @@ class ClosedLoop final : public OdeSystem {
   ClosedLoop(const model::Plant& plant, const control::Controller& controller, const Problem& problem)
       : plant_(plant), controller_(controller), problem_(problem), n_(plant.dofs()), nz_(controller.adaptive_size()),
         q_(n_), qd_(n_), q_ref_(n_), qd_ref_(n_), qdd_ref_(n_), b_(n_), bd_(n_), bdd_(n_), tau_(n_), applied_(n_), d_(n_),
-        qdd_(n_), z_rate_(nz_), held_z_rate_(Vector::Zero(nz_)) {}
+        qdd_(n_), z_rate_(nz_), held_z_rate_(Vector::Zero(nz_)), lag_(problem.actuation.time_constant) {}
 
-  int dimension() const override { return 2 * n_ + nz_; }
+  int dimension() const override { return 2 * n_ + nz_ + (lag_ > 0 ? n_ : 0); }
+
+  /// Sampled control at this period (s): the sensors and tick-side
+  /// actuators the problem asks for start here.
+  void use_control_period(double period) {
+    if (problem_.sensing.active()) sensors_.emplace(problem_.sensing, n_, period);
+    if (problem_.actuation.at_ticks()) actuators_.emplace(problem_.actuation, n_, period);
+  }
 
   /// The tip payload (kg) the plant carries from now on (the run's schedule).
   void set_payload(double kg) { payload_ = kg; }
@@ -53,7 +66,12 @@ class ClosedLoop final : public OdeSystem {
       }
     }
     problem_.disturbance.at(t, d_, phase_);
-    applied_ = tau_ - d_;  // the plant feels control minus disturbance
+    const int lagged = 2 * n_ + nz_;  // τ_a's offset in x
+    for (int i = 0; i < n_; ++i) {
+      // The plant feels the actuators' torque minus the disturbance.
+      applied_[i] = (lag_ > 0 ? x[lagged + i] : tau_[i]) - d_[i];
+      if (lag_ > 0) dxdt[lagged + i] = (tau_[i] - x[lagged + i]) / lag_;
+    }
     plant_.forward_dynamics(q_, qd_, applied_, payload_, qdd_);
     for (int i = 0; i < n_; ++i) {
       dxdt[i] = x[n_ + i];
@@ -62,11 +80,14 @@ class ClosedLoop final : public OdeSystem {
     for (int j = 0; j < nz_; ++j) dxdt[2 * n_ + j] = held_ ? 0.0 : z_rate_[j];
   }
 
-  /// Sampled control: evaluates the law at (t, x) and holds τ (and ż, for
+  /// Sampled control at tick k (t = k T): evaluates the law on what the
+  /// sensors measure and holds the command the actuators pass (and ż, for
   /// the Euler step of z at the period's end) until the next hold.
-  StageFailure hold(const State& x, double t) {
+  StageFailure hold(const State& x, double t, long tick) {
     load_state(x);
+    if (sensors_) sensors_->measure(tick, q_, qd_);
     const StageFailure f = control(x, t);
+    if (f == StageFailure::none && actuators_) actuators_->command(tick, tau_);
     if (f != StageFailure::none) left_ = status_;
     held_ = true;
     held_z_rate_ = z_rate_;
@@ -81,11 +102,13 @@ class ClosedLoop final : public OdeSystem {
   /// The log sample at (t, x). Continuous control re-evaluates the torque
   /// there; a dense-output point can, rarely, fall just outside a barrier
   /// law's domain while both step ends are inside: the sample then keeps
-  /// the previous sample's torque. Sampled control logs the held torque.
+  /// the previous sample's torque. Sampled control logs the held torque;
+  /// with an actuator lag, the lagged torque the joint gets is logged.
   void sample(const State& x, double t, Sample& s) {
     load_state(x);
     if (held_) load_reference(t);
     if (held_ || control(x, t) == StageFailure::none) s.tau = tau_;
+    if (lag_ > 0) s.tau = Eigen::Map<const Vector>(x.data() + 2 * n_ + nz_, n_);
     s.t = t;
     s.q = q_;
     s.qd = qd_;
@@ -115,6 +138,8 @@ class ClosedLoop final : public OdeSystem {
       x[n_ + i] = problem_.initial.qd[i];
     }
     for (int j = 0; j < nz_; ++j) x[2 * n_ + j] = z0[j];
+    // An actuator lag starts from rest (τ_a = 0): the dimension's tail.
+    std::fill(x.begin() + 2 * n_ + nz_, x.end(), 0.0);
     return x;
   }
 
@@ -153,6 +178,9 @@ class ClosedLoop final : public OdeSystem {
   AnchoredSinCos phase_;  // the disturbance's w t, per run
   Vec<N> q_, qd_, q_ref_, qd_ref_, qdd_ref_, b_, bd_, bdd_, tau_, applied_, d_, qdd_;
   Vector z_rate_, held_z_rate_;
+  double lag_;  // the actuators' time constant (s); 0: none
+  std::optional<Sensors> sensors_;
+  std::optional<Actuators> actuators_;
 };
 
 }  // namespace elbench::sim

@@ -6,13 +6,16 @@
 
 #include "elbench/control/error_bound.hpp"
 #include "elbench/model/payload_schedule.hpp"
+#include "elbench/sim/actuation.hpp"
 #include "elbench/sim/disturbance.hpp"
 #include "elbench/sim/reference_trajectory.hpp"
+#include "elbench/sim/sensing.hpp"
 
 namespace elbench::sim {
 
 /// Initial state, reference, bound and the schedules the simulator applies
-/// (payloads, disturbance, actuator saturation); every vector of dim n.
+/// (payloads, disturbance, actuator saturation) and the sensing and
+/// actuation effects between plant and controller; every vector of dim n.
 struct Problem {
   JointState initial;
   ReferenceTrajectory reference;
@@ -20,6 +23,8 @@ struct Problem {
   std::vector<model::PayloadEvent> payloads;
   Disturbance disturbance;
   std::optional<Vector> torque_limit;  ///< |τ_i| ≤ limit_i (N·m), actuator saturation
+  SensingOptions sensing;
+  ActuationOptions actuation;
 };
 
 }  // namespace elbench::sim

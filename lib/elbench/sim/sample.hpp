@@ -9,7 +9,7 @@ namespace elbench::sim {
 struct Sample {
   Sample(int n, int nz) : q(n), qd(n), q_ref(n), qd_ref(n), b(n), tau(Vector::Zero(n)), z(nz) {}
   double t = 0.0;      ///< s
-  Vector q, qd;        ///< measured state (rad, rad/s)
+  Vector q, qd;        ///< the arm's true state (rad, rad/s), not what its sensors report
   Vector q_ref, qd_ref;  ///< desired trajectory (rad, rad/s)
   Vector b;            ///< error bound b(t) (rad)
   Vector tau;          ///< torque actually applied (N·m)

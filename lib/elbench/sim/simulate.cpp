@@ -65,6 +65,8 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
   };
 
   double t = 0.0, last_tick = 0.0;
+  long tick = 0;  // control ticks held so far, from 0 at t = 0
+  if (sampled) loop.use_control_period(1.0 / opt.control_rate);
   OdeSystem::State x = loop.initial_state();
   if (const auto broken = loop.check_initial(x)) {
     result.reason = "joint " + std::to_string(broken->joint + 1) + ": " + broken->condition;
@@ -73,7 +75,7 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
   double payload = model::payload_at(problem.payloads, t);
   loop.set_payload(payload);
   if (sampled) {
-    if (const StageFailure f = loop.hold(x, t); f != StageFailure::none) return stop({outcome_of(f), t});
+    if (const StageFailure f = loop.hold(x, t, tick); f != StageFailure::none) return stop({outcome_of(f), t});
   }
   grid.emit_until(t, [&](double tl) { emit(tl, x); return true; });
 
@@ -91,7 +93,7 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
       loop.advance_adaptive(x, t - last_tick);
       last_tick = t;
       if (t < opt.duration) {
-        if (const StageFailure f = loop.hold(x, t); f != StageFailure::none) return stop({outcome_of(f), t});
+        if (const StageFailure f = loop.hold(x, t, ++tick); f != StageFailure::none) return stop({outcome_of(f), t});
       }
       changed = true;
     }
