@@ -68,10 +68,12 @@ namespace {
 
 /// Heap allocations made by simulating `controller` of pick_place for `duration` seconds.
 long allocations_of_run(const std::string& controller, double duration, const std::string& integrator,
-                        const std::string& control, const std::string& plant = "plant.model=two_link") {
-  const auto s = scenario::load_scenario(std::string(ELBENCH_SOURCE_DIR) + "/configs/pick_place.yaml",
-                                         {plant, "simulation.duration=" + std::to_string(duration), "metrics.window=[0,1]",
-                                          "simulation.integrator=" + integrator, "simulation.control=" + control});
+                        const std::string& control, const std::string& plant = "plant.model=two_link",
+                        const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> sets{plant, "simulation.duration=" + std::to_string(duration), "metrics.window=[0,1]",
+                                "simulation.integrator=" + integrator, "simulation.control=" + control};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  const auto s = scenario::load_scenario(std::string(ELBENCH_SOURCE_DIR) + "/configs/pick_place.yaml", sets);
   const scenario::ControllerSpec* spec = nullptr;
   for (const auto& c : s.controllers) {
     if (c.name == controller) spec = &c;
@@ -175,6 +177,18 @@ TEST_CASE("the two-joint step loop allocates nothing", "[sim][allocation]") {
       const std::string urdf = "plant={model: urdf, file: ../models/two_link.urdf, tip: tool}";
       CHECK(allocations_of_run(controller, 50.0, "dopri5", "continuous", urdf) ==
             allocations_of_run(controller, 31.0, "dopri5", "continuous", urdf));
+    }
+  }
+  // Every sensing and actuation effect at once, and Coulomb friction: the
+  // sensors' and actuators' rings are sized when the run starts.
+  const std::vector<std::string> realistic{
+      "plant.coulomb_friction=[0.5, 0.3]",
+      "sensing={noise_q_deg: 0.01, encoder_counts: 65536, velocity: difference, velocity_cutoff_hz: 100, delay: 0.002}",
+      "actuation={delay: 0.001, rate_limit: 5000, time_constant: 0.001}"};
+  for (const char* controller : {"ablf", "computed_torque"}) {
+    DYNAMIC_SECTION(controller << " sampled through sensors and actuators") {
+      CHECK(allocations_of_run(controller, 50.0, "rk4", "sampled", "plant.model=two_link", realistic) ==
+            allocations_of_run(controller, 31.0, "rk4", "sampled", "plant.model=two_link", realistic));
     }
   }
   for (const char* integrator : {"dopri5", "cvode_bdf"}) {
