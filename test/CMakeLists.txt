@@ -158,6 +158,12 @@ add_test(NAME golden.compare_refuses_what_it_guards
 add_test(NAME plot.figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py
                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
 
+# Every shipped sweep runs (shortened: 0.5 s, one run per grid point).
+foreach(sweep sweep_payload sweep_control_rate sweep_noise sweep_delay sweep_torque_limit)
+  add_test(NAME sweep.shipped_${sweep}
+           COMMAND $<TARGET_FILE:elbench> sweep ${configs}/${sweep}.yaml --set simulation.duration=0.5
+                   --set metrics.window=[0,0.5] --set sweep.runs=1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/shipped_${sweep})
+endforeach()
 # Sweeps: thread, shard and GNU-parallel independence; bad sweep blocks exit 2.
 add_test(NAME sweep.identical_across_threads_and_shards
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/sweep_small.yaml

@@ -108,12 +108,14 @@ void read_plant(const YamlNode& n, Scenario& s) {
   if (const auto v = n.find("file")) s.plant_label += " " + std::filesystem::path(v->text()).filename().string();
   optional(n, "torque_limit", [&](const YamlNode& v) {
     if (v.is_null()) return;
+    // "none" says null where YAML's null cannot go: a sweep's grid value.
+    if (!v.is_sequence() && !v.finite_number() && v.text() == "none") return;
     if (!v.is_sequence() && !v.finite_number() && v.text() == "effort") {
       s.problem.torque_limit = s.plant->effort_limits();
       if (!s.problem.torque_limit) v.fail("the plant's description gives no effort limit for every joint");
       return;
     }
-    s.problem.torque_limit = per_joint(v, s.dofs(), 1.0, positive);
+    s.problem.torque_limit = per_joint(v, s.dofs(), 1.0, positive, true);
   });
 }
 
