@@ -1,11 +1,14 @@
 #include "elbench/io/table.hpp"
 
+#include "elbench/base/units.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
 #include <string>
 
+#include "elbench/base/units.hpp"
 #include "elbench/sim/scheme.hpp"
 #include "elbench/study/improvement.hpp"
 
@@ -140,6 +143,44 @@ std::string describe_setup(const scenario::Scenario& s, const std::vector<study:
   return head;
 }
 
+/// "k periods" or "1 period".
+std::string periods(int k) { return std::to_string(k) + (k == 1 ? " period" : " periods"); }
+
+/// The list of numbers "40, 30", or one number when all are equal.
+std::string numbers(const Vector& v) {
+  std::string out;
+  const bool same = (v.array() == v[0]).all();
+  for (Eigen::Index i = 0; i < (same ? 1 : v.size()); ++i) {
+    char c[32];
+    std::snprintf(c, sizeof c, "%s%g", i ? ", " : "", v[i]);
+    out += c;
+  }
+  return out;
+}
+
+/// What stands between plant and controller, when anything does: one line
+/// under the set-up, so a table says under which conditions it was made.
+std::string describe_conditions(const sim::Problem& p) {
+  std::vector<std::string> parts;
+  const auto& se = p.sensing;
+  if (se.noise_q.size() > 0) parts.push_back("position noise σ " + numbers(se.noise_q * kDegPerRad) + " deg");
+  if (se.noise_qd.size() > 0) parts.push_back("velocity noise σ " + numbers(se.noise_qd * kDegPerRad) + " deg/s");
+  if (se.encoder_counts > 0) parts.push_back("encoders of " + numbers(Vector::Constant(1, se.encoder_counts)) + " counts");
+  if (se.velocity == sim::VelocitySource::difference) {
+    parts.push_back("velocity by difference" +
+                    (se.velocity_cutoff > 0 ? ", " + numbers(Vector::Constant(1, se.velocity_cutoff)) + " Hz low-pass" : ""));
+  }
+  if (se.delay_periods > 0) parts.push_back("measurement delay " + periods(se.delay_periods));
+  if (p.torque_limit) parts.push_back("torque limit " + numbers(*p.torque_limit) + " N·m");
+  const auto& a = p.actuation;
+  if (a.delay_periods > 0) parts.push_back("actuation delay " + periods(a.delay_periods));
+  if (a.rate_limit.size() > 0) parts.push_back("rate limit " + numbers(a.rate_limit) + " N·m/s");
+  if (a.time_constant > 0) parts.push_back("actuator lag " + numbers(Vector::Constant(1, a.time_constant)) + " s");
+  std::string out;
+  for (const auto& part : parts) out += (out.empty() ? "conditions: " : "; ") + part;
+  return out;
+}
+
 }  // namespace
 
 std::string outcome_text(const sim::RunResult& r) {
@@ -151,7 +192,9 @@ std::string outcome_text(const sim::RunResult& r) {
 
 void print_table(std::ostream& out, const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs) {
   const int n = s.dofs();
-  out << describe_setup(s, runs) << "\n\n";
+  out << describe_setup(s, runs) << "\n";
+  if (const std::string conditions = describe_conditions(s.problem); !conditions.empty()) out << conditions << "\n";
+  out << "\n";
   metrics_table(out, runs, 1, n, &s);
   // The paper's row: RMS columns only, against the better of ablf and asmc.
   std::vector<std::string> imp;

@@ -106,6 +106,7 @@ void read_plant(const YamlNode& n, Scenario& s) {
   s.plant_label = s.plant->type();
   if (const auto v = n.find("variant")) s.plant_label += ", variant " + v->text();
   if (const auto v = n.find("file")) s.plant_label += " " + std::filesystem::path(v->text()).filename().string();
+  if (n.find("coulomb_friction")) s.plant_label += ", Coulomb friction";
   optional(n, "torque_limit", [&](const YamlNode& v) {
     if (v.is_null()) return;
     // "none" says null where YAML's null cannot go: a sweep's grid value.
