@@ -1,7 +1,8 @@
 # The pick-and-place study with every controller as a 1 kHz digital controller
-# (zero-order hold). Expected: proposed leaves its domain within 5 ms (its
-# initial error is 180 deg against a 185 deg bound and its gains are enormous
-# there), so its row is "violated at 0.004 s" with no window metrics.
+# (zero-order hold). Expected: proposed leaves its domain within 5 ms (the
+# cubic term of its robust gain and the Euler update of K-hat feed each
+# other through the held torque: docs/reproduction.md), so its row is
+# "violated at 0.004 s" with no window metrics.
 name: pick_place_sampled_1khz
 plant:
   model: two_link

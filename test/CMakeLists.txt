@@ -155,6 +155,9 @@ add_test(NAME golden.compare_refuses_what_it_guards
                  ${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place.json)
 
 # scripts/plot on a short run: every figure, its size and pixels; bad CSVs exit 2.
+# scripts/count-bursts counts exactly the bursts of a synthetic trace (docs/reproduction.md).
+add_test(NAME count_bursts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/count_bursts_test.py
+                                   ${PROJECT_SOURCE_DIR}/scripts/count-bursts)
 add_test(NAME plot.figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py
                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
 

@@ -1,0 +1,45 @@
+#!/usr/bin/python3
+"""scripts/count-bursts on a synthetic trace whose bursts are known: a slow
+torque (moves, disturbance) with three 3-ms pulses that jump the velocity
+error, one pulse before the start time, one torque step at a payload change,
+and one shallow dip without a velocity jump. It must count exactly the
+three."""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+script = sys.argv[1]
+n, rate = 2, 1000.0
+pulses = [25.0, 31.5, 40.25]  # s: bursts after the start (20 s)
+early = 12.0                  # s: a pulse before the start, not counted
+dip = 35.0                    # s: a 10 N·m pulse with no velocity jump: a dip
+attach = 30.0                 # s: the torque steps by 8 N·m when a payload attaches
+
+with tempfile.TemporaryDirectory() as d:
+    header = ["t"] + [f"{g}{j}" for g in ["q", "q_ref", "e", "ed", "b", "tau"] for j in range(1, n + 1)]
+    rows = []
+    for k in range(int(45 * rate) + 1):
+        t = k / rate
+        tau = 10 * math.sin(0.1 * t) + (8.0 if t >= attach else 0.0)
+        ed = 0.01 * math.sin(0.5 * t)
+        for p in pulses + [early]:
+            if p <= t < p + 0.003:
+                tau += 300.0
+                ed += 1.5  # deg/s within a millisecond
+        if dip <= t < dip + 0.003:
+            tau += 10.0
+        rows.append([t] + [0.0] * 6 + [ed, ed] + [1.0, 1.0] + [tau, 0.5 * tau])
+    with open(os.path.join(d, "proposed.csv"), "w") as f:
+        f.write(",".join(header) + "\n")
+        for r in rows:
+            f.write(",".join(f"{v:.9g}" for v in r) + "\n")
+    with open(os.path.join(d, "summary.json"), "w") as f:
+        json.dump({"payloads": [{"attach": attach, "detach": 50.0, "mass": 1.0}]}, f)
+    out = subprocess.run([script, os.path.join(d, "proposed.csv")], capture_output=True, text=True, check=True).stdout
+print(out)
+first = out.splitlines()[0]
+if ": 3 bursts at t >= 20 s" not in first or "1 more groups" not in out:
+    sys.exit("expected exactly 3 bursts and 1 dip")
