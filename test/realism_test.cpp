@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "elbench/base/counter_noise.hpp"
+#include "elbench/base/units.hpp"
 #include "elbench/metrics/tracking_metrics.hpp"
 #include "elbench/model/two_link_arm.hpp"
 #include "elbench/scenario/load_scenario.hpp"
@@ -210,9 +211,9 @@ TEST_CASE("every controller of a run sees the same noise, whatever it does", "[r
   CHECK(noise[0][10].cwiseAbs().maxCoeff() > 1e-3);
 }
 
-TEST_CASE("the realistic scenario's results do not depend on the number of threads", "[realism][study]") {
+TEST_CASE("the realistic scenario's results, noise included, do not depend on the number of threads", "[realism][study]") {
   const auto s = scenario::load_scenario(config("pick_place_realistic.yaml"),
-                                         {"simulation.duration=25", "metrics.window=[20,25]"});
+                                         {"simulation.duration=25", "metrics.window=[20,25]", "sensing.noise_q_deg=0.01"});
   study::StudyOptions one, two;
   one.threads = 1;
   two.threads = 2;
@@ -245,4 +246,28 @@ TEST_CASE("bad sensing and actuation values are refused at their key", "[realism
   refused("actuation.rate_limit=0", "actuation.rate_limit: must be > 0");
   refused("sensing.velocity_cutoff_hz=600", "below the control rate's Nyquist frequency (500 Hz)");
   refused("simulation.control=continuous", "sensing.encoder_counts: acts at the control ticks");
+}
+
+TEST_CASE("every effect works for n joints: the 7-joint URDF arm through sensors and actuators", "[realism][urdf]") {
+  const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/test/data/synthetic_7dof.yaml";
+  const std::vector<std::string> digital{
+      "simulation={duration: 2, integrator: rk4, control: sampled, dt: 1.0e-4, control_rate: 1000}",
+      "metrics.window=[0,2]", "controllers=[{type: computed_torque}]"};
+  std::vector<std::string> real = digital;
+  real.insert(real.end(), {"plant.coulomb_friction=0.2", "plant.torque_limit=200",
+                           "sensing={noise_q_deg: 0.001, encoder_counts: 1048576, velocity: difference, "
+                           "velocity_cutoff_hz: 200, delay: 0.001}",
+                           "actuation={delay: 0.001, rate_limit: 20000, time_constant: 0.001}"});
+  const auto ideal = study::run_study(scenario::load_scenario(file, digital), {});
+  const auto through = study::run_study(scenario::load_scenario(file, real), {});
+  REQUIRE(through.size() == 1);
+  REQUIRE(through[0].result.outcome == sim::Outcome::ok);
+  const Vector a = ideal[0].metrics[metrics::peak_e], b = through[0].metrics[metrics::peak_e];
+  REQUIRE(b.size() == 7);
+  // A 20-bit encoder, 1 ms each way and a 1 ms lag are small next to the
+  // arm's own dynamics: every joint's peak error stays within 1.5x of the
+  // same digital law with ideal sensing (measured: 1.21x at most), and the
+  // effects do act (the errors are not the ideal ones).
+  CHECK((b.array() < 1.5 * a.array()).all());
+  CHECK((b - a).cwiseAbs().maxCoeff() > 1e-6);
 }

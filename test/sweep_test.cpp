@@ -37,6 +37,21 @@ TEST_CASE("a run's draws depend on (seed, run) only", "[sweep]") {
   for (std::size_t g = 0; g < 2; ++g) CHECK(scenario::exact_text(a.scenario(0, g).problem.payloads[0].mass) == mass);
 }
 
+TEST_CASE("run i of a sweep has its own sensor noise, the same at every grid point", "[sweep][realism]") {
+  const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/configs/sweep_noise.yaml";
+  const auto plan = scenario::SweepPlan::parse(scenario::read_scenario_file(file), file, {});
+  REQUIRE(plan.grid_points() == 5);
+  for (long run : {0L, 3L, 9L}) {
+    for (std::size_t g = 0; g < 5; ++g) {
+      const auto& sensing = plan.scenario(run, g).problem.sensing;
+      CHECK(sensing.stream == static_cast<std::uint64_t>(run));  // the noise's address: (seed, run, tick, joint)
+      CHECK(sensing.seed == 0);
+    }
+  }
+  // The grid sets sigma: point 3 is 0.03 deg on both joints.
+  CHECK(plan.scenario(0, 3).problem.sensing.noise_q[1] == Approx(0.03 * M_PI / 180));
+}
+
 TEST_CASE("draws follow their distributions", "[sweep]") {
   const auto plan = small_plan();
   constexpr int kRuns = 4000;

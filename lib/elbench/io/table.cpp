@@ -165,7 +165,9 @@ std::string describe_conditions(const sim::Problem& p) {
   const auto& se = p.sensing;
   if (se.noise_q.size() > 0) parts.push_back("position noise σ " + numbers(se.noise_q * kDegPerRad) + " deg");
   if (se.noise_qd.size() > 0) parts.push_back("velocity noise σ " + numbers(se.noise_qd * kDegPerRad) + " deg/s");
-  if (se.encoder_counts > 0) parts.push_back("encoders of " + numbers(Vector::Constant(1, se.encoder_counts)) + " counts");
+  if (se.encoder_counts > 0) {
+    parts.push_back("encoders of " + std::to_string(static_cast<long long>(se.encoder_counts)) + " counts");
+  }
   if (se.velocity == sim::VelocitySource::difference) {
     parts.push_back("velocity by difference" +
                     (se.velocity_cutoff > 0 ? ", " + numbers(Vector::Constant(1, se.velocity_cutoff)) + " Hz low-pass" : ""));
