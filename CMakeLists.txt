@@ -49,8 +49,28 @@ if(ELBENCH_SANITIZE)
   add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(lib)
 add_subdirectory(apps/elbench)
+
+# cmake --install build --prefix P: headers, elbench::core and elbench::cli,
+# the elbench executable and a CMake package, find_package(elbench CONFIG)
+# (docs/api.md says what of it is public).
+include(CMakePackageConfigHelpers)
+set(ELBENCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/elbench)
+install(TARGETS elbench_core elbench_cli EXPORT elbenchTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS elbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY lib/elbench apps/elbench/include/elbench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/lib/generated/elbench/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/elbench)
+install(EXPORT elbenchTargets NAMESPACE elbench:: DESTINATION ${ELBENCH_CMAKE_DIR})
+configure_package_config_file(cmake/elbenchConfig.cmake.in ${PROJECT_BINARY_DIR}/elbenchConfig.cmake
+                              INSTALL_DESTINATION ${ELBENCH_CMAKE_DIR})
+# 0.x: a minor version may change the API (docs/api.md), so only the same minor matches.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/elbenchConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/elbenchConfig.cmake ${PROJECT_BINARY_DIR}/elbenchConfigVersion.cmake
+        DESTINATION ${ELBENCH_CMAKE_DIR})
 
 include(CTest)
 if(BUILD_TESTING)

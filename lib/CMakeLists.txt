@@ -50,13 +50,15 @@ add_library(elbench_core
   elbench/io/json_summary.cpp
 )
 add_library(elbench::core ALIAS elbench_core)
+set_target_properties(elbench_core PROPERTIES EXPORT_NAME core)
 target_include_directories(elbench_core PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(elbench_core PUBLIC cxx_std_17)
 target_link_libraries(elbench_core
   PUBLIC Eigen3::Eigen Boost::headers Threads::Threads ${KDL_LIBRARY}
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto elbench_warnings
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto $<BUILD_INTERFACE:elbench_warnings>
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared ${SLEEF_LIBRARY} ${KDL_PARSER_LIBRARY} ${URDFDOM_MODEL_LIBRARY}
           ${CONSOLE_BRIDGE_LIBRARY})

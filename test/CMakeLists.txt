@@ -167,6 +167,14 @@ foreach(sweep sweep_payload sweep_control_rate sweep_noise sweep_delay sweep_tor
            COMMAND $<TARGET_FILE:elbench> sweep ${configs}/${sweep}.yaml --set simulation.duration=0.5
                    --set metrics.window=[0,0.5] --set sweep.runs=1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/shipped_${sweep})
 endforeach()
+# The library as others build on it: a clean install into a temporary prefix,
+# examples/custom_controller against it, its controller run (issue 14). Not
+# under the sanitizers: the example is built without them.
+if(NOT ELBENCH_SANITIZE)
+  add_test(NAME install.custom_controller_out_of_tree
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check -P ${data}/check_install.cmake)
+endif()
 # Sweeps: thread, shard and GNU-parallel independence; bad sweep blocks exit 2.
 add_test(NAME sweep.identical_across_threads_and_shards
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/sweep_small.yaml

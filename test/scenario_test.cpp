@@ -83,6 +83,29 @@ TEST_CASE("an error in an overridden value points at the --set", "[scenario]") {
   }
 }
 
+TEST_CASE("--set one past a list's end appends; further is refused", "[scenario]") {
+  const Scenario s = load_scenario(path("pick_place.yaml"), {"controllers.9={type: pd_gravity, name: pd_soft, Kp: [10, 10]}",
+                                                              "payloads.3={attach: 140, detach: 145, mass: 2}"});
+  REQUIRE(s.controllers.size() == 10);
+  CHECK(s.controllers[9].name == "pd_soft");
+  REQUIRE(s.problem.payloads.size() == 4);
+  CHECK(s.problem.payloads[3].mass == 2.0);
+  // An appended controller's bad gain is located at its --set, by its name.
+  try {
+    load_scenario(path("pick_place.yaml"), {"controllers.9={type: pd_gravity, name: pd_soft, Kp: [-1, 10]}"});
+    FAIL("accepted a negative gain");
+  } catch (const ScenarioError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::StartsWith("--set controllers.9={type: pd_gravity, name: pd_soft, Kp: [-1, 10]}: "
+                                                     "controllers.pd_soft.Kp.0: must be > 0"));
+  }
+  try {
+    load_scenario(path("pick_place.yaml"), {"controllers.10={type: pd_gravity}"});
+    FAIL("accepted a gap in the list");
+  } catch (const ScenarioError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("no element '10' in controllers (9 elements, indices from 0; index 9 appends)"));
+  }
+}
+
 TEST_CASE("named controllers: one type twice with other gains", "[scenario]") {
   const Scenario s = parse_scenario(
       "controllers:\n  - {type: proposed}\n  - {type: proposed, name: proposed_fast, eta: 0.5}\n", "two.yaml",
