@@ -229,10 +229,10 @@ TEST_CASE("the realistic scenario's results, noise included, do not depend on th
 
 TEST_CASE("bad sensing and actuation values are refused at their key", "[realism][scenario]") {
   const std::string file = config("pick_place_realistic.yaml");
-  const auto refused = [&](const std::string& set, const std::string& message) {
-    INFO(set);
+  const auto refused = [&](const std::string& set, const std::string& message, const std::string& also = "") {
+    INFO(set << " " << also);
     try {
-      scenario::load_scenario(file, {set});
+      scenario::load_scenario(file, also.empty() ? std::vector<std::string>{set} : std::vector<std::string>{set, also});
       FAIL("accepted");
     } catch (const scenario::ScenarioError& e) {
       CHECK_THAT(e.what(), Catch::Matchers::Contains(message));
@@ -246,6 +246,12 @@ TEST_CASE("bad sensing and actuation values are refused at their key", "[realism
   refused("actuation.rate_limit=0", "actuation.rate_limit: must be > 0");
   refused("sensing.velocity_cutoff_hz=600", "below the control rate's Nyquist frequency (500 Hz)");
   refused("simulation.control=continuous", "sensing.encoder_counts: acts at the control ticks");
+  refused("sensing.noise_qd_deg_s=0.1", "sensing.noise_qd_deg_s: applies to measured velocity only");
+  refused("sensing={velocity_cutoff_hz: 50}", "sensing.velocity_cutoff_hz: filters the difference estimate");
+  refused("actuation.time_constant=1e-6", "actuation.time_constant: must be 0 (no lag) or at least 1e-5 s");
+  refused("actuation.time_constant=5e-5", "is shorter than rk4's step simulation.dt = 0.0001 s");
+  refused("plant.coulomb_width=1e-4", "plant.coulomb_friction.0: with coulomb_width 0.0001 rad/s acts near rest as a viscous",
+          "plant.coulomb_friction=[5, 0.3]");
 }
 
 TEST_CASE("every effect works for n joints: the 7-joint URDF arm through sensors and actuators", "[realism][urdf]") {

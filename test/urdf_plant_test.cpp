@@ -122,8 +122,11 @@ TEST_CASE("a payload with radii of gyration adds its rotational inertia about th
   // only, so its rotational inertia adds m k_y² to every entry of M (each
   // joint's rate is part of that rotation), and nothing to G or V.
   const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/models/two_link.urdf";
-  const auto point = make({{"file", text(file)}, {"tip", text("tool")}});
-  const auto body = make({{"file", text(file)}, {"tip", text("tool")}, {"payload_gyration", test::numbers({0.04, 0.06, 0.05})}});
+  // At an offset along the link: the radii are about the payload's centre,
+  // so the offset adds the same point-mass terms to both.
+  const auto point = make({{"file", text(file)}, {"tip", text("tool")}, {"payload_offset", test::numbers({0.1, 0.0, 0.02})}});
+  const auto body = make({{"file", text(file)}, {"tip", text("tool")}, {"payload_offset", test::numbers({0.1, 0.0, 0.02})},
+                          {"payload_gyration", test::numbers({0.04, 0.06, 0.05})}});
   const double m = 1.5, ky = 0.06;
   for (const Vector& q : {Vector{{0.3, -1.1}}, Vector{{-2.0, 0.4}}}) {
     const Matrix extra = test::mass_matrix(*body, q, m) - test::mass_matrix(*point, q, m);
@@ -145,11 +148,14 @@ TEST_CASE("a URDF's position limits reach the scenario: its reference must stay 
   CHECK(limits->lower[6] == Approx(-175.0 / kDegPerRad));
   // Exactly at the limit is inside; just past it, the key is named.
   CHECK_NOTHROW(scenario::load_scenario(seven, {"reference.start_deg.1=120", "initial.q_deg.1=120"}));
+  // Joint 7's limit is written 3.0543261909900767 rad; 175 deg in radians is
+  // an ulp away from it, and is the limit.
+  CHECK_NOTHROW(scenario::load_scenario(seven, {"reference.moves.0.to_deg.6=175"}));
   try {
     scenario::load_scenario(seven, {"initial.q_deg.1=120.001"});
     FAIL("accepted an initial pose past joint 1's limit");
   } catch (const scenario::ScenarioError& e) {
-    CHECK_THAT(e.what(), Catch::Matchers::Contains("initial.q_deg.1: 120.001 deg is outside the limits of joint 1"));
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("initial.q_deg.1: 120.001 deg is outside the limits of joint 'joint2'"));
   }
   // The paper's arm has continuous joints: no limits, nothing to check.
   const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/models/two_link.urdf";

@@ -8,7 +8,6 @@
 #include <optional>
 #include <string>
 
-#include "elbench/base/units.hpp"
 #include "elbench/sim/scheme.hpp"
 #include "elbench/study/improvement.hpp"
 

@@ -23,6 +23,13 @@ struct CoulombFriction {
   double at(std::size_t i, double qd) const { return level.empty() ? 0.0 : level[i] * std::tanh(qd / width); }
 };
 
+/// Throws ParameterError unless `c` gives no level or one per joint.
+inline void check_joints(const CoulombFriction& c, int n) {
+  if (!c.level.empty() && c.level.size() != static_cast<std::size_t>(n)) {
+    throw ParameterError("coulomb_friction", "needs " + std::to_string(n) + " values, one per joint");
+  }
+}
+
 inline constexpr PhysicalRange kCoulombLevel{0, 1e4, "N·m", "a joint's dry friction"};
 inline constexpr PhysicalRange kCoulombWidth{1e-4, 10, "rad/s", "the smoothing width: narrower is stiffer"};
 
@@ -34,7 +41,16 @@ inline CoulombFriction read_coulomb_friction(ParameterReader& r, int n) {
   require_physical(c.width, "coulomb_width", kCoulombWidth);
   if (!r.has("coulomb_friction")) return c;
   c.level = r.scalar_or_list("coulomb_friction", n, 0.0, Rule::nonnegative);
-  for (int i = 0; i < n; ++i) require_physical(c.level[i], "coulomb_friction." + std::to_string(i), kCoulombLevel);
+  for (int i = 0; i < n; ++i) {
+    const std::string key = "coulomb_friction." + std::to_string(i);
+    require_physical(c.level[i], key, kCoulombLevel);
+    // Near rest it is a viscous term of slope F_c / w: bounded as one is.
+    if (c.level[i] / c.width > kViscousFriction.high) {
+      throw ParameterError(key, "with coulomb_width " + describe(c.width) + " rad/s acts near rest as a viscous friction of " +
+                                    describe(c.level[i] / c.width) + " N·m·s/rad, more than " +
+                                    describe(kViscousFriction.high) + ": widen coulomb_width");
+    }
+  }
   return c;
 }
 

@@ -25,6 +25,7 @@ inline constexpr PhysicalRange kGravity{0, 100, "m/s²", "gravity: none up to te
 inline constexpr PhysicalRange kViscousFriction{0, 1e4, "N·m·s/rad",
                                                 "viscous friction: a geared industrial joint has tens"};
 inline constexpr PhysicalRange kArmature{0, 1e4, "kg·m²", "a motor's inertia through its gearbox"};
+inline constexpr PhysicalRange kGyrationRadius{0, 100, "m", "a payload's radius of gyration"};
 inline constexpr PhysicalRange kPayloadMass{0, 1e4, "kg", "a payload: up to ten tonnes"};
 
 /// Throws ParameterError(key, "must be within [low, high] unit (why), got v").

@@ -15,6 +15,7 @@ std::vector<double> as_list(const std::array<double, 3>& a) { return {a[0], a[1]
 
 void validate(const ThreeLinkParameters& p) {
   validate_cylinder_links(p.mass, p.length, p.com, p.viscous_friction, p.radius, p.gravity);
+  check_joints(p.coulomb, 3);
 }
 
 /// Three sincos calls; the sums of angles by the addition theorems.

@@ -13,6 +13,7 @@ std::array<double, 2> pair(const std::vector<double>& v) { return {v[0], v[1]}; 
 
 void validate(const TwoLinkParameters& p) {
   validate_cylinder_links(p.mass, p.length, p.com, p.viscous_friction, p.radius, p.gravity);
+  check_joints(p.coulomb, 2);
 }
 
 TwoLinkArm::TwoLinkArm(const TwoLinkParameters& p) : Plant({"shoulder", "elbow"}), p_(p) {

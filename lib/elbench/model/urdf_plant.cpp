@@ -127,6 +127,7 @@ UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
     throw ParameterError("viscous_friction", "needs " + std::to_string(dofs()) + " values, one per joint");
   }
   if (armature_.size() != dofs()) throw ParameterError("armature", "needs " + std::to_string(dofs()) + " values, one per joint");
+  check_joints(coulomb_, dofs());
   // A joint that moves no mass (massless links beyond it, no armature)
   // makes M singular: refused here rather than solved into garbage.
   Matrix m(dofs(), dofs());
@@ -234,6 +235,7 @@ PlantType urdf_plant_type() {
             const auto offset = r.list("payload_offset", {0.0, 0.0, 0.0}, Rule::finite);
             o.payload_offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
             const auto k = r.list("payload_gyration", {0.0, 0.0, 0.0}, Rule::nonnegative);
+            for (int a = 0; a < 3; ++a) require_physical(k[a], "payload_gyration." + std::to_string(a), kGyrationRadius);
             o.payload_gyration = Eigen::Vector3d(k[0], k[1], k[2]);
             // Principal moments k_x², k_y², k_z² (per kg): a body has them
             // only if each is at most the sum of the other two.
@@ -254,7 +256,14 @@ PlantType urdf_plant_type() {
             o.coulomb = read_coulomb_friction(r, n);
             for (int i = 0; i < n; ++i) {
               const std::string idx = "." + std::to_string(i);
-              if (r.has("viscous_friction")) require_physical(o.viscous_friction[i], "viscous_friction" + idx, kViscousFriction);
+              if (r.has("viscous_friction")) {
+                require_physical(o.viscous_friction[i], "viscous_friction" + idx, kViscousFriction);
+              } else if (!(o.viscous_friction[i] <= kViscousFriction.high)) {  // the file's <dynamics damping>
+                throw ParameterError("file", "joint '" + chain.joint_names[static_cast<std::size_t>(i)] + "': damping " +
+                                                 describe(o.viscous_friction[i]) + " N·m·s/rad is more than " +
+                                                 describe(kViscousFriction.high) + " (" + kViscousFriction.why +
+                                                 "); plant.viscous_friction overrides it");
+              }
               require_physical(o.armature[i], "armature" + idx, kArmature);
             }
             return std::make_shared<UrdfPlant>(std::move(chain), o);

@@ -158,14 +158,18 @@ void read_reference(const YamlNode& n, Scenario& s) {
 void check_position_limits(const YamlNode& top, const Scenario& s) {
   const auto limits = s.plant->position_limits();
   if (!limits) return;
+  // A nanoradian of slack: 175 deg converted to radians may land one ulp
+  // past a file's 3.0543261909900763.
+  constexpr double slack = 1e-9;
   const auto check = [&](const Vector& q, const std::string& path) {
     for (int i = 0; i < s.dofs(); ++i) {
-      if (q[i] >= limits->lower[i] && q[i] <= limits->upper[i]) continue;
+      const double lower = limits->lower[i], upper = limits->upper[i];
+      // lower = upper: a <limit> that gives neither (urdfdom reads 0, 0), not a locked joint.
+      if (lower == upper || (q[i] >= lower - slack && q[i] <= upper + slack)) continue;
       const std::string key = path + "." + std::to_string(i);
-      top.locate(key).renamed(key).fail(
-          describe(q[i] * kDegPerRad) + " deg is outside the limits of joint " + std::to_string(i) + " ('" +
-          s.plant->joint_names()[i] + "'), [" + describe(limits->lower[i] * kDegPerRad) + ", " +
-          describe(limits->upper[i] * kDegPerRad) + "] deg in the plant's description");
+      top.locate(key).renamed(key).fail(describe(q[i] * kDegPerRad) + " deg is outside the limits of joint '" +
+                                        s.plant->joint_names()[i] + "', [" + describe(lower * kDegPerRad) + ", " +
+                                        describe(upper * kDegPerRad) + "] deg in the plant's description");
     }
   };
   check(s.problem.initial.q, "initial.q_deg");

@@ -100,6 +100,11 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
     std::vector<std::string> parts;
     std::istringstream is(path);
     for (std::string p; std::getline(is, p, '.');) parts.push_back(p);
+    // Each missing key of the path becomes a mapping: bound the path as the
+    // value is bounded, so the merged tree stays walkable.
+    if (parts.size() > static_cast<std::size_t>(kMaxYamlDepth)) {
+      throw ScenarioError(where, path, "a path of more than " + std::to_string(kMaxYamlDepth) + " keys");
+    }
 
     if (!root.IsMap()) throw ScenarioError(where, path, "the scenario is not a mapping");
     YAML::Node cur = root;

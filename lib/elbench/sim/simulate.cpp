@@ -113,11 +113,24 @@ RunResult simulate(const model::Plant& plant, const control::Controller& control
                     sized(problem.reference.start().size()) && sized(problem.bound.rho0.size()) &&
                     sized(problem.bound.rho_ss.size()) && sized(problem.bound.omega.size()) &&
                     (problem.disturbance.dofs() == 0 || sized(problem.disturbance.dofs())) &&
-                    (!problem.torque_limit || sized(problem.torque_limit->size()));
+                    (!problem.torque_limit || sized(problem.torque_limit->size())) &&
+                    (problem.sensing.noise_q.size() == 0 || sized(problem.sensing.noise_q.size())) &&
+                    (problem.sensing.noise_qd.size() == 0 || sized(problem.sensing.noise_qd.size())) &&
+                    (problem.actuation.rate_limit.size() == 0 || sized(problem.actuation.rate_limit.size()));
   if (!fits) {
     throw std::invalid_argument("simulate: the plant has " + std::to_string(n) + " joints; the controller (" +
                                 std::to_string(controller.dofs()) +
                                 ") and every vector of the problem must have as many");
+  }
+  // The scenario layer refuses these with their keys; a library caller gets
+  // the same rules here instead of an effect silently ignored.
+  if (problem.sensing.delay_periods < 0 || problem.actuation.delay_periods < 0 || problem.actuation.time_constant < 0 ||
+      problem.sensing.encoder_counts < 0 || problem.sensing.velocity_cutoff < 0) {
+    throw std::invalid_argument("simulate: a delay, time constant, encoder count or cut-off is negative");
+  }
+  if (options.control == ControlMode::continuous && (problem.sensing.active() || problem.actuation.at_ticks())) {
+    throw std::invalid_argument("simulate: sensing effects, actuation delays and rate limits act at control ticks: "
+                                "they need sampled control");
   }
   const SchemeType* scheme = scheme_types().find(options.integrator);
   if (!scheme) {
