@@ -17,8 +17,11 @@
 #include "elbench/sim/sensing.hpp"
 #include "elbench/sim/simulate.hpp"
 #include "elbench/study/run_study.hpp"
+#include "sim_support.hpp"
 
 using namespace elbench;
+using elbench::test::Recorder;
+using elbench::test::wide_problem;
 
 namespace {
 
@@ -45,24 +48,7 @@ class RecordingConstant final : public control::Controller {
   Vector tau_;
 };
 
-/// Keeps every sample (tests only: runs here are short).
-struct Recorder final : sim::SampleObserver {
-  std::vector<sim::Sample> samples;
-  void on_sample(const sim::Sample& s) override { samples.push_back(s); }
-};
-
-/// At rest at q0, tracking q0, a bound that never binds, sampled at 1 kHz
-/// and logged at the ticks.
-sim::Problem resting(const Vector& q0) {
-  const auto n = q0.size();
-  sim::Problem p;
-  p.initial = {q0, Vector::Zero(n)};
-  p.reference = sim::ReferenceTrajectory(q0, {});
-  p.bound = {Vector::Constant(n, 10), Vector::Constant(n, 10), Vector::Zero(n)};
-  p.disturbance = sim::Disturbance(Vector::Zero(n), 0.0, Vector::Zero(n));
-  return p;
-}
-
+/// Sampled at 1 kHz and logged at the ticks.
 sim::SimulationOptions sampled_1khz(double duration) {
   sim::SimulationOptions o;
   o.duration = duration;
@@ -164,7 +150,7 @@ TEST_CASE("actuation: a delay of k periods, and a rate limit's ramp to a step", 
 TEST_CASE("an actuator lag's response to a step is 1 - exp(-t / T_a)", "[realism]") {
   const model::TwoLinkArm arm{model::TwoLinkParameters{}};
   const Vector q0{{0.3, -0.4}}, step{{4.0, -2.0}};
-  sim::Problem p = resting(q0);
+  sim::Problem p = wide_problem(q0);
   p.actuation.time_constant = 0.02;  // s
   const RecordingConstant law(step);
   for (const auto mode : {sim::ControlMode::continuous, sim::ControlMode::sampled}) {
@@ -187,7 +173,7 @@ TEST_CASE("an actuator lag's response to a step is 1 - exp(-t / T_a)", "[realism
 
 TEST_CASE("every controller of a run sees the same noise, whatever it does", "[realism]") {
   const model::TwoLinkArm arm{model::TwoLinkParameters{}};
-  sim::Problem p = resting(Vector{{0.3, -0.4}});
+  sim::Problem p = wide_problem(Vector{{0.3, -0.4}});
   p.sensing.noise_q = Vector{{0.01, 0.02}};  // rad
   p.sensing.seed = 5;
   const sim::SimulationOptions o = sampled_1khz(0.05);

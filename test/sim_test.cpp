@@ -13,10 +13,13 @@
 #include "elbench/sim/simulate.hpp"
 #include "elbench/study/run_study.hpp"
 #include "planar_chain_plant.hpp"
+#include "sim_support.hpp"
 #include "test_support.hpp"
 
 using namespace elbench;
+using elbench::test::Recorder;
 using elbench::test::V2;
+using elbench::test::wide_problem;
 using model::TwoLinkArm;
 
 namespace {
@@ -40,22 +43,6 @@ class ConstantTorque final : public control::Controller {
  private:
   Vector tau_;
 };
-
-/// Keeps every sample (tests only: runs here are short).
-struct Recorder final : sim::SampleObserver {
-  std::vector<sim::Sample> samples;
-  void on_sample(const sim::Sample& s) override { samples.push_back(s); }
-};
-
-/// At rest at q0, tracking q0, with a bound that never binds.
-sim::Problem wide_problem(const Vector& q0) {
-  const auto n = q0.size();
-  sim::Problem p;
-  p.initial = {q0, Vector::Zero(n)};
-  p.reference = sim::ReferenceTrajectory(q0, {});
-  p.bound = {Vector::Constant(n, 10), Vector::Constant(n, 10), Vector::Zero(n)};
-  return p;
-}
 
 /// Friction off: a conservative plant.
 model::TwoLinkParameters frictionless() {
