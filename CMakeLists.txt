@@ -58,7 +58,7 @@ add_subdirectory(apps/elbench)
 # (docs/api.md says what of it is public).
 include(CMakePackageConfigHelpers)
 set(ELBENCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/elbench)
-install(TARGETS elbench_core elbench_cli EXPORT elbenchTargets
+install(TARGETS elbench_core elbench_cli elbench_plugin_api EXPORT elbenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS elbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY lib/elbench apps/elbench/include/elbench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}

@@ -64,3 +64,15 @@ target_link_libraries(elbench_core
           ${CONSOLE_BRIDGE_LIBRARY})
 target_include_directories(elbench_core PRIVATE ${SLEEF_INCLUDE_DIR} ${URDFDOM_INCLUDE_DIR})
 target_include_directories(elbench_core PUBLIC ${KDL_INCLUDE_DIR})  # urdf_plant.hpp names KDL::Chain
+
+# elbench::plugin_api — what a plugin compiles against: the headers and
+# Eigen, no library (its calls resolve to the elbench that loads it).
+add_library(elbench_plugin_api INTERFACE)
+add_library(elbench::plugin_api ALIAS elbench_plugin_api)
+set_target_properties(elbench_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+target_include_directories(elbench_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(elbench_plugin_api INTERFACE Eigen3::Eigen)
+target_compile_features(elbench_plugin_api INTERFACE cxx_std_17)

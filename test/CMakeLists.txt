@@ -175,6 +175,20 @@ if(NOT ELBENCH_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check -P ${data}/check_install.cmake)
 endif()
+# Plugins (issue 14): a PD law as a plugin, the same built for another
+# elbench version, and a shared library without the entry point.
+add_library(test_plugin MODULE plugin/pd_plugin.cpp)
+add_library(test_plugin_wrong_version MODULE plugin/pd_plugin.cpp)
+target_compile_definitions(test_plugin_wrong_version PRIVATE "ELBENCH_PLUGIN_BUILT_FOR=\"0.0.9\"")
+add_library(test_plugin_no_entry MODULE plugin/no_entry.cpp)
+foreach(plugin test_plugin test_plugin_wrong_version test_plugin_no_entry)
+  target_link_libraries(${plugin} PRIVATE elbench::plugin_api elbench_warnings)
+endforeach()
+add_test(NAME cli.plugins
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
+                 -DSWEEP=${data}/sweep_small.yaml -DGOOD=$<TARGET_FILE:test_plugin>
+                 -DWRONG=$<TARGET_FILE:test_plugin_wrong_version> -DNO_ENTRY=$<TARGET_FILE:test_plugin_no_entry>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plugin_check -P ${data}/check_plugin.cmake)
 # Sweeps: thread, shard and GNU-parallel independence; bad sweep blocks exit 2.
 add_test(NAME sweep.identical_across_threads_and_shards
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/sweep_small.yaml

@@ -1,12 +1,16 @@
 # elbench::cli — the command line as a library, so a program of your own can
 # register its controllers and run them through it (examples/custom_controller);
 # the elbench executable is that library and a one-line main.
-add_library(elbench_cli cli_main.cpp cli_support.cpp run_command.cpp sweep_command.cpp)
+add_library(elbench_cli cli_main.cpp cli_support.cpp plugins.cpp run_command.cpp sweep_command.cpp)
 add_library(elbench::cli ALIAS elbench_cli)
 set_target_properties(elbench_cli PROPERTIES EXPORT_NAME cli OUTPUT_NAME elbench_cli)
 target_include_directories(elbench_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(elbench_cli PUBLIC elbench::core PRIVATE Boost::program_options $<BUILD_INTERFACE:elbench_warnings>)
+target_link_libraries(elbench_cli PUBLIC elbench::core ${CMAKE_DL_LIBS}
+                                  PRIVATE Boost::program_options $<BUILD_INTERFACE:elbench_warnings>)
 
 add_executable(elbench main.cpp)
 target_link_libraries(elbench PRIVATE elbench::cli $<BUILD_INTERFACE:elbench_warnings>)
+# A plugin's registration and its parts call into the executable (the
+# registries, ParameterReader, the plants): export its symbols to them.
+set_target_properties(elbench PROPERTIES ENABLE_EXPORTS ON)

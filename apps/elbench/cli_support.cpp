@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "plugins.hpp"
+
 namespace elbench::cli {
 
 std::vector<std::string> split_commas(const std::string& list) {
@@ -42,6 +44,10 @@ po::variables_map parse_command(const std::vector<std::string>& args, const po::
   po::store(po::command_line_parser(args).options(all).positional(where).run(), vm);
   po::notify(vm);
   return vm;
+}
+
+void load_plugin_options(const po::variables_map& vm) {
+  if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
 }
 
 }  // namespace elbench::cli

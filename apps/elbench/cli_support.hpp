@@ -12,7 +12,7 @@ namespace po = boost::program_options;
 
 inline constexpr const char* kUsage =
     "usage: elbench run SCENARIO.yaml [--controllers a,b,...] [--set key.path=value ...]\n"
-    "                                 [--json FILE] [--csv DIR] [--quiet]\n"
+    "                                 [--json FILE] [--csv DIR] [--plugin LIB.so ...] [--quiet]\n"
     "       elbench sweep SCENARIO.yaml [--out DIR] [--threads N] [--shard K/N] [--set ...] [--controllers ...]\n"
     "       elbench merge DIR... [--out DIR]\n"
     "       elbench --help | --version\n";
@@ -37,6 +37,13 @@ std::string path_option(const po::variables_map& vm, const char* name);
 /// The --threads option both commands take, as a signed number so that
 /// "-1" is refused by thread_option rather than wrapped.
 inline po::typed_value<long>* threads_value() { return po::value<long>()->default_value(0); }
+
+/// --plugin FILE, repeatable: run and sweep take it.
+inline const char* const kPluginHelp =
+    "load a plugin (a shared library built with elbench/plugin.hpp) before reading the scenario; repeatable";
+
+/// Loads the --plugin files given (plugins.hpp); before any scenario is read.
+void load_plugin_options(const po::variables_map& vm);
 
 /// Parses a command's options; `positional` takes `count` values (−1: all
 /// the rest) and is declared in `hidden` so --help does not list it.

@@ -47,6 +47,7 @@ po::options_description run_options() {
       "controllers by name), repeatable")("json", po::value<std::string>(), "write the JSON summary to FILE")(
       "csv", po::value<std::string>(), "write DIR/NAME.csv traces at the log rate")(
       "threads", threads_value(), "worker threads (0: one per core)")(
+      "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)(
       "cross-check", po::value<std::string>()->implicit_value(""),
       "rerun every controller by a second integrator (--cross-check=NAME; default dopri5 <-> cvode_bdf, "
       "otherwise the same scheme finer) and name the figures that move by more than 1 %")(
@@ -59,6 +60,7 @@ int run_command(const std::vector<std::string>& args) {
   po::options_description hidden;
   hidden.add_options()("scenario", po::value<std::string>());
   const po::variables_map vm = parse_command(args, opts, hidden, "scenario", 1);
+  load_plugin_options(vm);  // before --help, so it lists the plugins' parts too
   if (vm.count("help")) {
     std::cout << kUsage << "\n" << opts << "\ncontroller types: " << control::controller_types().names()
               << "\nplant models: " << model::plant_types().names()

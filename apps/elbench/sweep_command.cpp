@@ -37,6 +37,7 @@ po::options_description sweep_options() {
   o.add_options()("out", po::value<std::string>(), "output directory (default: sweep-NAME)")(
       "threads", threads_value(), "worker threads (0: one per core)")(
       "shard", po::value<std::string>(), "run only shard K of N (K from 0): --shard K/N")(
+      "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)(
       "set", po::value<std::vector<std::string>>()->composing(), "override a scenario or sweep value, repeatable")(
       "controllers", po::value<std::string>(), "comma-separated controller names")("quiet,q", "print no table")(
       "help,h", "print this help");
@@ -52,6 +53,7 @@ int sweep_command(const std::vector<std::string>& args) {
     std::cout << kUsage << "\n" << opts;
     return 0;
   }
+  load_plugin_options(vm);
   if (!vm.count("scenario")) throw UsageError("sweep needs a SCENARIO.yaml");
   const std::string file = vm["scenario"].as<std::string>();
   const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};

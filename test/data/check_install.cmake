@@ -41,6 +41,17 @@ string(JSON e2 GET "${json}" controllers 1 metrics rms_e_deg 1)
 if(NOT name STREQUAL "pd_feedforward" OR e1 GREATER 1e-3 OR e2 GREATER 1e-3)
   message(FATAL_ERROR "pd_feedforward should track exactly here: ${name} RMS e = ${e1}, ${e2} deg")
 endif()
+# The same law as a plugin of the installed elbench: the same figures.
+run(${WORK}/prefix/bin/elbench run ${SOURCE}/configs/pick_place.yaml --plugin ${WORK}/example/libpd_feedforward_plugin.so
+    "--set=controllers.9={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20], model_payload: true}"
+    --set=controllers.computed_torque.model_payload=true --set=disturbance.amplitude=[0,0]
+    --set=initial.q_deg=[90,-180] --set=simulation.duration=40 --set=metrics.window=[0,40]
+    --controllers computed_torque,pd_feedforward --json ${WORK}/plugin_summary.json)
+file(READ ${WORK}/plugin_summary.json plugin_json)
+string(JSON plugin_e1 GET "${plugin_json}" controllers 1 metrics rms_e_deg 0)
+if(NOT plugin_e1 STREQUAL e1)
+  message(FATAL_ERROR "the plugin's RMS e1 ${plugin_e1} differs from the program's ${e1}")
+endif()
 # A bad gain of the outside law gets a built-in law's FILE:LINE:COL message and exit 2.
 execute_process(COMMAND ${WORK}/example/my-elbench run ${SOURCE}/configs/pick_place.yaml
                         "--set=controllers.9={type: pd_feedforward, Kp: [-1, 100]}" --controllers pd_feedforward

@@ -1,17 +1,18 @@
 // A controller of your own beside elbench's: PD on the tracking error plus
 // the torque the model says the reference needs (feed-forward), registered
-// under the type name "pd_feedforward"; then elbench's command line runs.
-// A scenario names it like any built-in law, with its gains validated and
-// located the same way:
-//   my-elbench run configs/pick_place.yaml \
-//       --set 'controllers.9={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20]}'
+// under the type name "pd_feedforward". The law is this one file; two tiny
+// entry points use it: my_elbench.cpp (a program: register, then elbench's
+// command line) and plugin.cpp (a plugin for `elbench run --plugin`). A
+// scenario names it like any built-in law, its gains validated and located
+// the same way.
+#pragma once
+
 #include <memory>
 #include <string>
 
-#include <elbench/cli.hpp>
 #include <elbench/control/controller_types.hpp>
 
-namespace {
+namespace pd_feedforward {
 
 using namespace elbench;
 
@@ -50,7 +51,7 @@ class PdFeedforward final : public control::Controller {
 /// The registry entry: a model-based law (it gets a model and the scenario's
 /// `model_payload` key; by default its model knows no payload) whose gains
 /// Kp, Kd are read and checked like a built-in law's.
-control::ControllerType pd_feedforward_type() {
+inline control::ControllerType type() {
   return {"pd_feedforward", "example: PD plus the model's feed-forward along the reference", true,
           control::PayloadKnowledge::Kind::none,
           [](ParameterReader& gains, const control::ControllerContext& ctx) -> std::unique_ptr<const control::Controller> {
@@ -59,9 +60,7 @@ control::ControllerType pd_feedforward_type() {
           }};
 }
 
-}  // namespace
+/// Adds the law to elbench's controllers.
+inline void register_law() { control::controller_types().add(type()); }
 
-int main(int argc, char** argv) {
-  control::controller_types().add(pd_feedforward_type());
-  return cli::main(argc, argv);
-}
+}  // namespace pd_feedforward

@@ -1,0 +1,2 @@
+// A shared library that is no elbench plugin: it lacks the entry point.
+extern "C" int not_an_elbench_plugin() { return 42; }
