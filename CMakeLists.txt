@@ -72,6 +72,22 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/elbenchConfigVersion.cmak
 install(FILES ${PROJECT_BINARY_DIR}/elbenchConfig.cmake ${PROJECT_BINARY_DIR}/elbenchConfigVersion.cmake
         DESTINATION ${ELBENCH_CMAKE_DIR})
 
+# The Python module (python/): the system python3, which has Debian's numpy.
+# Not in the sanitizer and fuzz builds: python3 itself is not instrumented,
+# and an instrumented module cannot be loaded into it.
+if(ELBENCH_SANITIZE OR ELBENCH_FUZZ)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(ELBENCH_BUILD_PYTHON "Build the Python module (pybind11)" ${python_default})
+if(ELBENCH_BUILD_PYTHON)
+  if(EXISTS /usr/bin/python3 AND NOT PYTHON_EXECUTABLE)
+    set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+  endif()
+  add_subdirectory(python)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(test)

@@ -50,7 +50,10 @@ add_library(elbench_core
   elbench/io/json_summary.cpp
 )
 add_library(elbench::core ALIAS elbench_core)
-set_target_properties(elbench_core PROPERTIES EXPORT_NAME core)
+# Position-independent, so the Python module (a shared object) can link it;
+# without semantic interposition, so that costs the executable nothing.
+set_target_properties(elbench_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+target_compile_options(elbench_core PRIVATE -fno-semantic-interposition)
 target_include_directories(elbench_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>

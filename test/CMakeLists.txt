@@ -175,6 +175,13 @@ if(NOT ELBENCH_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check -P ${data}/check_install.cmake)
 endif()
+# The Python module: scenarios from files and dicts, traces as numpy arrays,
+# a Python controller against the C++ law it equals, sweeps (issue 14).
+if(ELBENCH_BUILD_PYTHON)
+  add_test(NAME python.module
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH= ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_test.py
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
 # Plugins (issue 14): a PD law as a plugin, the same built for another
 # elbench version, and a shared library without the entry point.
 add_library(test_plugin MODULE plugin/pd_plugin.cpp)

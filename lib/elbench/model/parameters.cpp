@@ -94,6 +94,11 @@ bool ParameterReader::has(const std::string& key) {
   return values_.count(key) > 0;
 }
 
+const ParameterValues& ParameterReader::take_all() {
+  for (const auto& entry : values_) known_.insert(entry.first);
+  return values_;
+}
+
 void ParameterReader::reject_unused() const {
   for (const auto& [key, value] : values_) {
     if (known_.count(key)) continue;

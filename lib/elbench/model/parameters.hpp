@@ -48,6 +48,9 @@ class ParameterReader {
   std::string text(const std::string& key, const std::string& fallback);
   /// Whether the user gave `key` (it then counts as known).
   bool has(const std::string& key);
+  /// Every value given, each then counting as known: for a part that
+  /// checks its parameters itself (a controller written in Python).
+  const ParameterValues& take_all();
 
   /// Throws ParameterError for the first key no read asked for.
   void reject_unused() const;

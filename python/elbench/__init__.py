@@ -1,0 +1,101 @@
+"""elbench from Python: load a scenario (a file or a dict), override it, run
+it, get the summary as a dict and the traces as numpy arrays; run sweeps;
+and write a controller in Python that runs in the simulator beside the C++
+laws.
+
+    import elbench
+    s = elbench.load("configs/pick_place.yaml", {"simulation.duration": 30})
+    summary, traces = elbench.run(s, controllers=["proposed", "ablf"], traces=True)
+    print(summary["controllers"][0]["metrics"]["rms_e_deg"])
+    print(traces["proposed"]["e1"][:5])          # deg, at the log rate
+
+A bad scenario raises ValueError with elbench's FILE:LINE:COL message.
+"""
+import json
+import os
+import tempfile
+
+import numpy as np
+
+from . import _elbench
+
+__all__ = ["Scenario", "load", "run", "sweep", "register_controller", "version"]
+version = _elbench.version
+
+
+def _override_texts(overrides):
+    """{"path": value} or ["path=value"] as the --set texts (values in YAML flow / JSON)."""
+    if isinstance(overrides, dict):
+        return [f"{path}={value if isinstance(value, str) else json.dumps(value)}" for path, value in overrides.items()]
+    return list(overrides)
+
+
+class Scenario:
+    """A checked scenario: its text, where it came from, and its overrides."""
+
+    def __init__(self, text, file, overrides):
+        self.text, self.file, self.overrides = text, file, overrides
+        _elbench.check(text, file, overrides)
+
+    def with_overrides(self, overrides):
+        """The same scenario with more overrides (the later win)."""
+        return Scenario(self.text, self.file, self.overrides + _override_texts(overrides))
+
+
+def load(source, overrides=()):
+    """A scenario from a YAML file's path or from a dict (written as JSON, which
+    YAML reads; a dict's relative paths, such as a URDF file, are relative to
+    the working directory), with overrides as {"key.path": value} or
+    ["key.path=value"], the --set of the command line."""
+    if isinstance(source, dict):
+        return Scenario(json.dumps(source), "<dict>", _override_texts(overrides))
+    path = os.fspath(source)
+    return Scenario(_elbench.read_scenario_file(path), path, _override_texts(overrides))
+
+
+def _read_trace(path):
+    """A trace CSV as {column: numpy array}; empty arrays for a run that never started."""
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    if data.size == 0:
+        return {name: np.empty(0) for name in header}
+    return {name: data[:, k] for k, name in enumerate(header)}
+
+
+def run(scenario, controllers=(), traces=False, threads=0):
+    """Runs the scenario's controllers (all, or these names in this order).
+    Returns the JSON summary as a dict, or (summary, traces) with traces
+    {controller: {column: numpy array}} when traces=True (the columns of
+    `elbench run --csv`: t, q1.., q_ref1.., e1.., ed1.., b1.., tau1.., khat0..;
+    angles in deg)."""
+    if isinstance(scenario, (str, os.PathLike, dict)):
+        scenario = load(scenario)
+    if not traces:
+        return json.loads(_elbench.run(scenario.text, scenario.file, scenario.overrides, list(controllers), "", threads))
+    with tempfile.TemporaryDirectory() as folder:
+        summary = json.loads(
+            _elbench.run(scenario.text, scenario.file, scenario.overrides, list(controllers), folder, threads))
+        arrays = {c["name"]: _read_trace(os.path.join(folder, c["name"] + ".csv")) for c in summary["controllers"]}
+    return summary, arrays
+
+
+def sweep(scenario, out_dir, overrides=(), threads=0):
+    """Runs the scenario's `sweep:` block into out_dir, as `elbench sweep`
+    (runs.csv, summary.json, meta.json), and returns summary.json as a dict."""
+    if isinstance(scenario, (str, os.PathLike, dict)):
+        scenario = load(scenario, overrides)
+    elif overrides:
+        scenario = scenario.with_overrides(overrides)
+    return json.loads(_elbench.sweep(scenario.text, scenario.file, scenario.overrides, os.fspath(out_dir), threads))
+
+
+def register_controller(name, factory, summary="a controller written in Python"):
+    """Adds controller type `name`. A scenario entry {type: name, gains...}
+    calls factory(gains: dict, dofs: int) once per run (a class works:
+    its __init__ takes them); the object it returns must have
+    torque(t, q, qd, q_ref, qd_ref, qdd_ref, b) -> n torques (N·m), all
+    arrays of n in rad, rad/s, rad/s² and s. It is model-free and has no
+    adaptive state. It runs in the simulator like a C++ law, only slower
+    (docs/api.md gives the measured cost per right-hand-side call)."""
+    _elbench.register_controller(name, summary, factory)

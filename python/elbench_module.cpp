@@ -1,0 +1,73 @@
+// The C++ side of `import elbench` (python/elbench/__init__.py is the API):
+// scenarios checked, run and swept by the library, outputs as JSON text
+// and trace folders that the Python side turns into dicts and numpy arrays.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "elbench/io/json_summary.hpp"
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/scenario_error.hpp"
+#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/study/run_study.hpp"
+#include "elbench/sweep/run_sweep.hpp"
+#include "elbench/version.hpp"
+#include "python_controller.hpp"
+
+namespace py = pybind11;
+using namespace elbench;
+
+namespace {
+
+/// Validates a scenario (text as read from `file`, or a dict's JSON) with
+/// its overrides; raises ValueError with the FILE:LINE:COL message.
+void check(const std::string& text, const std::string& file, const std::vector<std::string>& sets) {
+  scenario::parse_scenario(text, file, sets);
+}
+
+/// Runs the chosen controllers and returns the JSON summary; traces go to
+/// csv_dir (an empty folder) when given.
+std::string run_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& sets,
+                const std::vector<std::string>& only, const std::string& csv_dir, unsigned threads) {
+  py::gil_scoped_release release;  // Python controllers take it back per call
+  const scenario::Scenario s = scenario::parse_scenario(text, file, sets);
+  study::StudyOptions options;
+  options.only = only;
+  options.csv_dir = csv_dir;
+  options.threads = threads;
+  const auto runs = study::run_study(s, options);
+  return io::json_summary(s, runs, {io::sha256_hex(text), sets});
+}
+
+/// Runs the sweep into out_dir (as `elbench sweep`) and returns its summary.json.
+std::string sweep_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& sets,
+                  const std::string& out_dir, unsigned threads) {
+  py::gil_scoped_release release;
+  const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, file, sets);
+  sweep::SweepOptions o;
+  o.out_dir = out_dir;
+  o.threads = threads;
+  std::string identity = text;  // as the CLI: a resumed sweep must be this one
+  for (const auto& s : sets) identity += '\0' + s;
+  o.fingerprint = io::sha256_hex(identity);
+  sweep::run_sweep(plan, o);
+  std::ifstream in(out_dir + "/summary.json");
+  std::stringstream summary;
+  summary << in.rdbuf();
+  return summary.str();
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_elbench, m) {
+  m.doc() = "elbench's library, for the Python API in elbench/__init__.py";
+  py::register_exception<scenario::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
+  m.attr("version") = kVersion;
+  m.def("read_scenario_file", &scenario::read_scenario_file, "the scenario file's text (checked: UTF-8, a text file)");
+  m.def("check", &check);
+  m.def("run", &run_scenario);
+  m.def("sweep", &sweep_scenario);
+  m.def("register_controller", &python::register_controller);
+}

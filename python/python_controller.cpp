@@ -1,0 +1,86 @@
+#include "python_controller.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <stdexcept>
+
+#include "elbench/control/controller_types.hpp"
+
+namespace py = pybind11;
+
+namespace elbench::python {
+namespace {
+
+py::array_t<double> array_of(ConstVecRef v) { return py::array_t<double>(v.size(), v.data()); }
+
+/// The law: a Python object, called under the GIL (the study runs laws on
+/// worker threads with the GIL released).
+class PythonController final : public control::Controller {
+ public:
+  PythonController(std::string type, py::object law, int n) : type_(std::move(type)), law_(std::move(law)), n_(n) {}
+  ~PythonController() override {
+    py::gil_scoped_acquire gil;
+    law_ = py::object();
+  }
+
+  std::string type() const override { return type_; }
+  int dofs() const override { return n_; }
+  int adaptive_size() const override { return 0; }
+  Vector z0() const override { return Vector(0); }
+  std::optional<control::Infeasibility> check_initial(const control::ControlInput&) const override {
+    return std::nullopt;
+  }
+
+  control::ControlStatus evaluate(const control::ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
+    py::gil_scoped_acquire gil;
+    try {
+      const py::array_t<double, py::array::c_style | py::array::forcecast> out = law_.attr("torque")(
+          in.t, array_of(in.q), array_of(in.qd), array_of(in.q_ref), array_of(in.qd_ref), array_of(in.qdd_ref),
+          array_of(in.b));
+      if (out.ndim() != 1 || out.shape(0) != n_) {
+        throw std::runtime_error("controller '" + type_ + "': torque() returned " + std::to_string(out.size()) +
+                                 " values, not " + std::to_string(n_));
+      }
+      for (int i = 0; i < n_; ++i) tau[i] = out.at(i);
+    } catch (const py::error_already_set& e) {  // carried out of the worker thread as a C++ error
+      throw std::runtime_error("controller '" + type_ + "': " + e.what());
+    }
+    return control::ControlStatus::ok;
+  }
+
+ private:
+  std::string type_;
+  py::object law_;
+  int n_;
+};
+
+/// A gain as Python sees it: a number, a list of numbers, or text.
+py::object python_value(const ParameterValue& v) {
+  if (v.is_text) return py::str(v.text);
+  if (!v.text.empty()) return py::float_(v.numbers[0]);  // one number as written; a list has no text
+  return py::cast(v.numbers);
+}
+
+}  // namespace
+
+void register_controller(const std::string& name, const std::string& summary, py::object factory) {
+  auto shared = std::make_shared<py::object>(std::move(factory));
+  control::controller_types().add(
+      {name, summary, false, control::PayloadKnowledge::Kind::none,
+       [name, shared](ParameterReader& gains, const control::ControllerContext& ctx)
+           -> std::unique_ptr<const control::Controller> {
+         py::gil_scoped_acquire gil;
+         py::dict values;
+         for (const auto& [key, value] : gains.take_all()) values[py::str(key)] = python_value(value);
+         try {
+           return std::make_unique<PythonController>(name, (*shared)(values, ctx.dofs), ctx.dofs);
+         } catch (const py::error_already_set& e) {
+           // Located like a built-in law's bad gain: at the entry's `type`.
+           throw ParameterError("type", "the Python controller '" + name + "' refused its gains: " + e.what());
+         }
+       }});
+}
+
+}  // namespace elbench::python

@@ -1,0 +1,18 @@
+// A controller written in Python, run by the simulator beside the C++ laws.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <string>
+
+namespace elbench::python {
+
+/// Registers controller type `name`: a scenario entry {type: NAME, gains...}
+/// calls `factory(gains: dict, dofs: int)` once per run, and the simulator
+/// calls the object it returns, `law.torque(t, q, qd, q_ref, qd_ref,
+/// qdd_ref, b)` (numpy arrays of n, rad and s), at every stage; it returns
+/// n torques (N·m). A Python exception in either is an error of the run
+/// (raised again in Python, with the controller named), never a crash.
+void register_controller(const std::string& name, const std::string& summary, pybind11::object factory);
+
+}  // namespace elbench::python

@@ -1,0 +1,121 @@
+#!/usr/bin/python3
+"""The Python module (python/elbench) against independent facts: a scenario
+from a file and from a dict give the same summary; overrides reach it; a bad
+value raises ValueError with elbench's location; traces are numpy arrays
+that agree with the summary; a PD law written in Python equals the C++
+pd_gravity law on an arm without gravity (where its Ĝ is zero) to
+round-off; a bad gain or a Python exception is an error naming the
+controller; a sweep from Python is byte-identical to `elbench sweep`."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+build, source = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.join(build, "python"))
+import elbench  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+config = os.path.join(source, "configs", "pick_place.yaml")
+short = {"simulation.duration": 25, "metrics.window": [20, 25]}
+
+# A file and the same scenario as a dict (JSON of its YAML) give one summary.
+scenario = elbench.load(config, short)
+summary, traces = elbench.run(scenario, controllers=["ablf", "pd_gravity"], traces=True)
+import yaml  # noqa: E402  (python3-yaml, for the dict only)
+with open(config) as f:
+    as_dict = yaml.safe_load(f)
+from_dict = elbench.run(elbench.load(as_dict, short), controllers=["ablf", "pd_gravity"])
+check([c["metrics"] for c in summary["controllers"]] == [c["metrics"] for c in from_dict["controllers"]],
+      "a dict scenario gives the file's metrics")
+check(summary["duration_s"] == 25, "overrides reach the scenario")
+
+# Traces: numpy arrays whose RMS over the window is the summary's.
+ablf = traces["ablf"]
+window = (ablf["t"] >= 20) & (ablf["t"] <= 25)
+rms = float(np.sqrt(np.mean(ablf["e1"][window] ** 2)))
+check(isinstance(ablf["e1"], np.ndarray) and abs(rms - summary["controllers"][0]["metrics"]["rms_e_deg"][0]) < 1e-3,
+      f"trace RMS e1 {rms:.6f} = summary's {summary['controllers'][0]['metrics']['rms_e_deg'][0]:.6f}")
+
+# A bad value: ValueError with the --set's location.
+try:
+    elbench.load(config, {"payloads.1.mass": -2})
+    check(False, "a negative payload is refused")
+except ValueError as e:
+    check("--set payloads.1.mass=-2: payloads.1.mass: must be >= 0" in str(e), f"ValueError located: {e}")
+
+
+class PythonPd:
+    """τ = −Kp e − Kd ė, in Python."""
+
+    def __init__(self, gains, dofs):
+        self.kp = np.broadcast_to(np.asarray(gains.get("Kp", 100.0), dtype=float), (dofs,))
+        self.kd = np.broadcast_to(np.asarray(gains.get("Kd", 20.0), dtype=float), (dofs,))
+        if np.any(self.kp <= 0):
+            raise ValueError("Kp must be > 0")
+
+    def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref, b):
+        return -self.kp * (q - q_ref) - self.kd * (qd - qd_ref)
+
+
+elbench.register_controller("python_pd", PythonPd, "test: PD in Python")
+# Without gravity pd_gravity's Ĝ is 0: the same PD, so the same run to round-off.
+flat = elbench.load(config, dict(short, **{"plant.gravity": 0,
+                                           "controllers.9": {"type": "python_pd", "Kp": [100, 100], "Kd": [20, 20]}}))
+both = elbench.run(flat, controllers=["pd_gravity", "python_pd"])
+c_law, py_law = both["controllers"]
+worst = max(abs(a - b) / max(abs(a), 1e-12)
+            for key in ("rms_e_deg", "peak_e_deg", "rms_tau")
+            for a, b in zip(c_law["metrics"][key], py_law["metrics"][key]))
+check(py_law["status"] == "ok" and worst < 1e-9, f"python_pd equals pd_gravity without gravity (worst relative {worst:.1e})")
+
+# Its cost per right-hand-side evaluation, for the docs (printed, not asserted: this machine is shared).
+for c in both["controllers"]:
+    print(f"     {c['name']}: {1e6 * c['wall_s'] / c['steps']['rhs_evaluations']:.2f} us per rhs evaluation "
+          f"({c['steps']['rhs_evaluations']} evaluations)")
+
+try:
+    elbench.load(config, {"controllers.9": {"type": "python_pd", "Kp": [-1, 100]}})
+    check(False, "a bad Python gain is refused")
+except ValueError as e:
+    check("controllers.python_pd.type: the Python controller 'python_pd' refused its gains" in str(e),
+          f"bad Python gain located: {e}")
+
+
+class Broken:
+    def __init__(self, gains, dofs):
+        pass
+
+    def torque(self, *args):
+        raise ZeroDivisionError("oops")
+
+
+elbench.register_controller("broken", Broken)
+try:
+    elbench.run(elbench.load(config, dict(short, **{"controllers.9": {"type": "broken"}})), controllers=["broken"])
+    check(False, "a Python exception in torque() is an error")
+except RuntimeError as e:
+    check("controller 'broken'" in str(e) and "oops" in str(e), f"a Python exception names the controller: {e}")
+
+# A sweep from Python writes what `elbench sweep` writes, byte for byte.
+small = os.path.join(source, "test", "data", "sweep_small.yaml")
+with tempfile.TemporaryDirectory() as d:
+    result = elbench.sweep(small, os.path.join(d, "py"))
+    subprocess.run([os.path.join(build, "apps", "elbench", "elbench"), "sweep", small, "--out", os.path.join(d, "cli"),
+                    "--quiet"], check=True)
+    same = all(open(os.path.join(d, "py", f), "rb").read() == open(os.path.join(d, "cli", f), "rb").read()
+               for f in ("runs.csv", "summary.json"))
+    check(same and len(result["groups"]) > 0, "a sweep from Python is byte-identical to elbench sweep")
+
+sys.exit(1 if failures else 0)
