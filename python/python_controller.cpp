@@ -40,8 +40,10 @@ class PythonController final : public control::Controller {
           in.t, array_of(in.q), array_of(in.qd), array_of(in.q_ref), array_of(in.qd_ref), array_of(in.qdd_ref),
           array_of(in.b));
       if (out.ndim() != 1 || out.shape(0) != n_) {
-        throw std::runtime_error("controller '" + type_ + "': torque() returned " + std::to_string(out.size()) +
-                                 " values, not " + std::to_string(n_));
+        throw std::runtime_error("controller '" + type_ + "': torque() must return " + std::to_string(n_) +
+                                 " torques as one list or 1-d array, got an array of shape (" +
+                                 (out.ndim() ? std::to_string(out.shape(0)) : std::string("")) +
+                                 (out.ndim() > 1 ? ", ..." : "") + ")");
       }
       for (int i = 0; i < n_; ++i) tau[i] = out.at(i);
     } catch (const py::error_already_set& e) {  // carried out of the worker thread as a C++ error
@@ -66,7 +68,18 @@ py::object python_value(const ParameterValue& v) {
 }  // namespace
 
 void register_controller(const std::string& name, const std::string& summary, py::object factory) {
-  auto shared = std::make_shared<py::object>(std::move(factory));
+  // The registry is a static: it is destroyed at exit, after the interpreter
+  // is finalized, when a reference may no longer be released (a lambda's
+  // last one would free it through a dead interpreter). Then it is left.
+  const std::shared_ptr<py::object> shared(new py::object(std::move(factory)), [](py::object* o) {
+    if (Py_IsInitialized()) {
+      py::gil_scoped_acquire gil;
+      delete o;
+    } else {
+      o->release();
+      delete o;
+    }
+  });
   control::controller_types().add(
       {name, summary, false, control::PayloadKnowledge::Kind::none,
        [name, shared](ParameterReader& gains, const control::ControllerContext& ctx)

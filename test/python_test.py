@@ -70,6 +70,11 @@ class PythonPd:
 
 
 elbench.register_controller("python_pd", PythonPd, "test: PD in Python")
+# A lambda: the registry holds its last reference until exit, after the
+# interpreter is gone (this script's exit status checks that it leaves cleanly).
+elbench.register_controller("python_pd_lambda", lambda gains, dofs: PythonPd(gains, dofs))
+check(elbench.run(elbench.load(config, dict(short, **{"controllers.9": {"type": "python_pd_lambda"}})),
+                  controllers=["python_pd_lambda"])["controllers"][0]["status"] == "ok", "a lambda factory runs")
 # Without gravity pd_gravity's Ĝ is 0: the same PD, so the same run to round-off.
 flat = elbench.load(config, dict(short, **{"plant.gravity": 0,
                                            "controllers.9": {"type": "python_pd", "Kp": [100, 100], "Kd": [20, 20]}}))

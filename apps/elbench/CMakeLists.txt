@@ -8,9 +8,10 @@ target_include_directories(elbench_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(elbench_cli PUBLIC elbench::core ${CMAKE_DL_LIBS}
                                   PRIVATE Boost::program_options $<BUILD_INTERFACE:elbench_warnings>)
+# --plugin: a plugin's registration and its parts call into the program that
+# loads it (the registries, ParameterReader, the plants), so every program
+# on the command line exports its symbols: elbench and yours alike.
+target_link_options(elbench_cli INTERFACE -rdynamic)
 
 add_executable(elbench main.cpp)
 target_link_libraries(elbench PRIVATE elbench::cli $<BUILD_INTERFACE:elbench_warnings>)
-# A plugin's registration and its parts call into the executable (the
-# registries, ParameterReader, the plants): export its symbols to them.
-set_target_properties(elbench PROPERTIES ENABLE_EXPORTS ON)

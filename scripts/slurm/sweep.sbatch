@@ -9,10 +9,11 @@
 #SBATCH --time=02:00:00
 #SBATCH --output=slurm-%A_%a.out
 set -euo pipefail
-[ $# -eq 3 ] || { echo "usage: sbatch --array=0-(N-1) scripts/slurm/sweep.sbatch SCENARIO.yaml N OUT_DIR" >&2; exit 2; }
+[ $# -ge 3 ] || { echo "usage: sbatch --array=0-(N-1) scripts/slurm/sweep.sbatch SCENARIO.yaml N OUT_DIR [elbench sweep options: --plugin, --set ...]" >&2; exit 2; }
 scenario=$1 shards=$2 out=$3
+shift 3
 : "${SLURM_ARRAY_TASK_ID:?run this as a job array: sbatch --array=0-$((shards - 1)) ...}"
 root="${SLURM_SUBMIT_DIR:-$(pwd)}"
 elbench="$root/build/apps/elbench/elbench"   # build once on the login node: scripts/setup && cmake --build build
 exec "$elbench" sweep "$scenario" --out "$out/shards" --shard "$SLURM_ARRAY_TASK_ID/$shards" \
-  --threads "${SLURM_CPUS_PER_TASK:-1}" --quiet
+  --threads "${SLURM_CPUS_PER_TASK:-1}" --quiet "$@"

@@ -21,7 +21,7 @@ if(NOT rows MATCHES ",plugin_pd,ok,")
 endif()
 expect(2 "controllers.plugin_pd.Kd.1: must be > 0"
        run ${SCENARIO} --plugin ${GOOD} "--set=controllers.9={type: plugin_pd, Kd: [20, -1]}")
-expect(2 "--plugin ${WRONG}: built for elbench 0.0.9 \\(plugin interface 1\\), this is elbench .*rebuild it"
+expect(2 "--plugin ${WRONG}: built for elbench 0.0.9 \\(git .*\\), this is elbench .*rebuild it"
        run ${SCENARIO} --plugin ${WRONG})
 expect(2 "--plugin ${NO_ENTRY}: not an elbench plugin: it has no entry point 'elbench_plugin'"
        run ${SCENARIO} --plugin ${NO_ENTRY})

@@ -126,7 +126,7 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
         }
         // One past the end appends, so a run can add a controller (or a
         // payload, a move) to a scenario: --set 'controllers.9={type: mine}'.
-        if (last && is_index(part) && index == cur.size()) {
+        if (last && is_index(part) && part.size() <= 9 && index == cur.size()) {
           cur.push_back(value);
           const std::string name = entry_name(value);
           canonical += (canonical.empty() ? "" : ".") +
