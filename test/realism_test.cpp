@@ -20,33 +20,11 @@
 #include "sim_support.hpp"
 
 using namespace elbench;
+using elbench::test::ConstantTorque;
 using elbench::test::Recorder;
 using elbench::test::wide_problem;
 
 namespace {
-
-/// A test-only law: a constant torque, which records the q it is shown at
-/// each evaluation (sampled control: once per tick).
-class RecordingConstant final : public control::Controller {
- public:
-  explicit RecordingConstant(Vector tau) : tau_(std::move(tau)) {}
-  std::string type() const override { return "recording_constant"; }
-  int dofs() const override { return static_cast<int>(tau_.size()); }
-  int adaptive_size() const override { return 0; }
-  Vector z0() const override { return Vector(0); }
-  std::optional<control::Infeasibility> check_initial(const control::ControlInput&) const override {
-    return std::nullopt;
-  }
-  control::ControlStatus evaluate(const control::ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
-    seen.push_back(in.q);
-    tau = tau_;
-    return control::ControlStatus::ok;
-  }
-  mutable std::vector<Vector> seen;
-
- private:
-  Vector tau_;
-};
 
 /// Sampled at 1 kHz and logged at the ticks.
 sim::SimulationOptions sampled_1khz(double duration) {
@@ -152,7 +130,7 @@ TEST_CASE("an actuator lag's response to a step is 1 - exp(-t / T_a)", "[realism
   const Vector q0{{0.3, -0.4}}, step{{4.0, -2.0}};
   sim::Problem p = wide_problem(q0);
   p.actuation.time_constant = 0.02;  // s
-  const RecordingConstant law(step);
+  const ConstantTorque law(step);
   for (const auto mode : {sim::ControlMode::continuous, sim::ControlMode::sampled}) {
     sim::SimulationOptions o = sampled_1khz(0.1);
     o.control = mode;
@@ -181,7 +159,7 @@ TEST_CASE("every controller of a run sees the same noise, whatever it does", "[r
   // they were shown must be the same sequence.
   std::vector<std::vector<Vector>> noise;
   for (const Vector& tau : {Vector{{0.0, 0.0}}, Vector{{30.0, -10.0}}}) {
-    const RecordingConstant law(tau);
+    const ConstantTorque law(tau);
     Recorder rec;
     REQUIRE(sim::simulate(arm, law, p, o, rec).outcome == sim::Outcome::ok);
     REQUIRE(law.seen.size() >= 50);

@@ -17,32 +17,13 @@
 #include "test_support.hpp"
 
 using namespace elbench;
+using elbench::test::ConstantTorque;
 using elbench::test::Recorder;
 using elbench::test::V2;
 using elbench::test::wide_problem;
 using model::TwoLinkArm;
 
 namespace {
-
-/// A test-only law: a constant torque (possibly NaN), no adaptive state.
-class ConstantTorque final : public control::Controller {
- public:
-  explicit ConstantTorque(Vector tau) : tau_(std::move(tau)) {}
-  std::string type() const override { return "constant"; }
-  int dofs() const override { return static_cast<int>(tau_.size()); }
-  int adaptive_size() const override { return 0; }
-  Vector z0() const override { return Vector(0); }
-  std::optional<control::Infeasibility> check_initial(const control::ControlInput&) const override {
-    return std::nullopt;
-  }
-  control::ControlStatus evaluate(const control::ControlInput&, ConstVecRef, VecRef tau, VecRef) const override {
-    tau = tau_;
-    return control::ControlStatus::ok;
-  }
-
- private:
-  Vector tau_;
-};
 
 /// Friction off: a conservative plant.
 model::TwoLinkParameters frictionless() {
