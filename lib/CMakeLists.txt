@@ -25,6 +25,7 @@ add_library(elbench_core
   elbench/model/urdf_chain.cpp
   elbench/model/urdf_plant.cpp
   elbench/control/controller_types.cpp
+  elbench/sim/constraint_monitor.cpp
   elbench/sim/cvode_bdf.cpp
   elbench/sim/dopri5.cpp
   elbench/sim/rk4.cpp

@@ -35,13 +35,29 @@ def fmt(v, d=3):
     return "—" if v is None else f"{v:.{d}f}"
 
 
-def outcome(c):
-    """"ok", "violated at 0.439 s (derivative funnel)", "infeasible at 0 s (joint 2: …)"."""
-    if c["status"] == "ok":
-        return "ok"
-    text = f"{c['status']} at {c['t_fail']:.4g} s"
-    reason = (c.get("reason") or "").replace("|", "\\|")  # a markdown table's cell
-    return text + (f" ({reason})" if reason else "")
+def constraint(c):
+    """The true arm against its bound: "kept", "kept to 0.41 s" (a run that
+    ended early), "violated at 0.66 s (j1)", "not run"."""
+    bound, end = c["constraint"], c["end"]
+    if not bound["kept"]:
+        return f"violated at {bound['violated_at']:.4g} s (j{bound['joint']})"
+    if end["reason"] == "infeasible":
+        return "not run"
+    return "kept" if end["reason"] == "completed" else f"kept to {end['t']:.4g} s"
+
+
+def end(c):
+    """"completed", "law_domain_exit at 0.439 s (derivative funnel left as measured; …)"."""
+    e = c["end"]
+    if e["reason"] == "completed":
+        return "completed"
+    detail = (e.get("detail") or "").replace("|", "\\|")  # a markdown table's cell
+    return f"{e['reason']} at {e['t']:.4g} s" + (f" ({detail})" if detail else "")
+
+
+def verdicts(c):
+    """Both verdicts in one cell: "kept, completed", "kept to 0.41 s, step_floor at 0.41 s (…)"."""
+    return f"{constraint(c)}, {end(c)}"
 
 
 def replace_generated(doc, script, parts):
@@ -62,7 +78,7 @@ def metric(c, key, scale=1.0, d=3, n=2):
 
 
 STUDY_COLUMNS = [("RMS e", "rms_e_deg", 1.0, 3), ("peak e", "peak_e_deg", 1.0, 3),
-                 ("max \\|e\\|/b", "max_bound_ratio", 1.0, 3), ("time outside (%)", "outside_share", 100.0, 2),
+                 ("max \\|e\\|/b (window)", "max_bound_ratio", 1.0, 3), ("time outside (%)", "outside_share", 100.0, 2),
                  ("τ RMS", "rms_tau", 1.0, 2), ("τ peak", "peak_tau", 1.0, 1), ("τ TV", "tv_tau", 1.0, 1)]
 
 
@@ -70,8 +86,8 @@ def study_table(summary):
     """Every controller of a run: errors, bound use and torque cost, per joint."""
     n = len(summary["joints"])
     head = [f"{title} {j}" for title, _, _, _ in STUDY_COLUMNS for j in range(1, n + 1)]
-    lines = ["| controller | outcome | " + " | ".join(head) + " |", "|---" * (2 + len(head)) + "|"]
+    lines = ["| controller | true constraint | run's end | " + " | ".join(head) + " |", "|---" * (3 + len(head)) + "|"]
     for c in summary["controllers"]:
         cells = sum((metric(c, key, scale, d, n) for _, key, scale, d in STUDY_COLUMNS), [])
-        lines.append(f"| {c['name']} | {outcome(c)} | " + " | ".join(cells) + " |")
+        lines.append(f"| {c['name']} | {constraint(c)} | {end(c)} | " + " | ".join(cells) + " |")
     return "\n".join(lines)

@@ -24,6 +24,7 @@ add_executable(elbench_tests
   sweep_test.cpp
   registry_test.cpp
   realism_test.cpp
+  verdict_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)
 target_include_directories(elbench_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
@@ -128,18 +129,18 @@ add_test(NAME cli.csv_traces
 add_test(NAME cli.run_prints_table COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque
                                            --set simulation.duration=25 --set metrics.window=[20,25])
 set_tests_properties(cli.run_prints_table PROPERTIES PASS_REGULAR_EXPRESSION
-  "RMS error \\(deg\\).*pd_gravity +ok .*computed_torque +ok .*% improvement")
+  "RMS error \\(deg\\).*true constraint +run's end.*pd_gravity +kept +completed .*computed_torque +kept +completed .*% improvement")
 add_test(NAME cli.cross_check COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque
                                           --set simulation.duration=25 --set metrics.window=[20,25] --cross-check)
 set_tests_properties(cli.cross_check PROPERTIES PASS_REGULAR_EXPRESSION
-  "cross-check: .*pd_gravity +dopri5 → cvode_bdf +ok → ok .*no figure depends on the solver")
+  "cross-check: .*pd_gravity +dopri5 → cvode_bdf +kept/completed → kept/completed .*no figure depends on the solver")
 expect_exit(bad.cross_check_unknown_integrator 2 "--cross-check: unknown integrator 'euler'; valid: dopri5, rk4, cvode_bdf"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --cross-check=euler)
 add_test(NAME cli.run_prints_three_joint_table COMMAND elbench run ${configs}/three_link_pick_place.yaml
                                                         --controllers pd_gravity,computed_torque
                                                         --set simulation.duration=22 --set metrics.window=[20,22])
 set_tests_properties(cli.run_prints_three_joint_table PROPERTIES PASS_REGULAR_EXPRESSION
-  "three_link.*RMS error \\(deg\\).*θ1 +θ2 +θ3 +θ̇1 +θ̇2 +θ̇3 .*pd_gravity +ok +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*% improvement.*τ1 +τ2 +τ3")
+  "three_link.*RMS error \\(deg\\).*θ1 +θ2 +θ3 +θ̇1 +θ̇2 +θ̇3 .*pd_gravity +kept +completed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*% improvement.*τ1 +τ2 +τ3")
 add_test(NAME cli.run_help COMMAND elbench run --help)
 set_tests_properties(cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controllers.*controller types: proposed, ablf, asmc")
 

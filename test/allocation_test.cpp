@@ -82,7 +82,7 @@ long allocations_of_run(const std::string& controller, double duration, const st
   const long before = allocations;
   const auto r = sim::simulate(*s.plant, *spec->law, s.problem, s.simulation, metrics);
   const long used = allocations - before;
-  REQUIRE(r.outcome == sim::Outcome::ok);
+  REQUIRE(r.end.reason == sim::EndReason::completed);
   return used;
 }
 
@@ -136,7 +136,7 @@ long allocations_of_chain_run(double duration) {
   const long before = allocations;
   const auto r = sim::simulate(plant, law, p, opt, metrics);
   const long used = allocations - before;
-  REQUIRE(r.outcome == sim::Outcome::ok);
+  REQUIRE(r.end.reason == sim::EndReason::completed);
   return used;
 }
 

@@ -245,9 +245,9 @@ TEST_CASE("a broken precondition is the outcome 'infeasible' at t = 0, naming jo
                         Case{"ppc", "joint 2: |q̇(0) − α(0)| = 4.29 rad/s ≥ rho_v0 = 4 rad/s (velocity funnel)"}}) {
     INFO(c.name);
     const auto run = study::run_controller(s, study::select_controllers(s, {c.name}).front());
-    CHECK(run.result.outcome == sim::Outcome::infeasible);
-    CHECK(run.result.t_fail == 0.0);
-    CHECK(run.result.reason == c.reason);
+    CHECK(run.result.end.reason == sim::EndReason::infeasible);
+    CHECK(run.result.end.t == 0.0);
+    CHECK(run.result.end.detail == c.reason);
     CHECK(run.result.rhs_evaluations == 0);  // not run at all
     CHECK(run.metrics.run_samples == 0);
   }
@@ -255,8 +255,8 @@ TEST_CASE("a broken precondition is the outcome 'infeasible' at t = 0, naming jo
   const auto ok = scenario::load_scenario(scenario_path("pick_place.yaml"),
                                           {"controllers.funnel.psi0=[100,59]", "simulation.duration=25",
                                            "metrics.window=[20,25]"});
-  CHECK(study::run_controller(ok, study::select_controllers(ok, {"funnel"}).front()).result.outcome !=
-        sim::Outcome::infeasible);
+  CHECK(study::run_controller(ok, study::select_controllers(ok, {"funnel"}).front()).result.end.reason !=
+        sim::EndReason::infeasible);
 }
 
 TEST_CASE("cbf's preconditions: the barriers' rates at t = 0 and room between l and r", "[sim][baselines]") {
@@ -266,16 +266,16 @@ TEST_CASE("cbf's preconditions: the barriers' rates at t = 0 and room between l 
   const auto moving = scenario::load_scenario(scenario_path("pick_place.yaml"),
                                               {"initial.qd_deg_s=[0,60]", "simulation.duration=25", "metrics.window=[20,25]"});
   const auto a = study::run_controller(moving, study::select_controllers(moving, {"cbf"}).front());
-  CHECK(a.result.outcome == sim::Outcome::infeasible);
-  CHECK(a.result.reason == "joint 2: ḣ(0) + p h(0) = -0.4922 rad/s < 0 for h = b − e, p = 10 1/s (position bound)");
+  CHECK(a.result.end.reason == sim::EndReason::infeasible);
+  CHECK(a.result.end.detail == "joint 2: ḣ(0) + p h(0) = -0.4922 rad/s < 0 for h = b − e, p = 10 1/s (position bound)");
   // k0 = 10 (poles real) with ω = 1: b̈ + k1 ḃ + k0 b at 0 on joint 1 is
   // ω²A − k1 ω A + k0 (A + ρss) = 2.0420 − 40.840 + 20.944 = −17.854 (A = 117°, ρss = 3°, in rad): l > r.
   const auto crossed = scenario::load_scenario(scenario_path("pick_place.yaml"),
                                                {"controllers.cbf.k0=10", "bounds.omega=[1,1]", "simulation.duration=25",
                                                 "metrics.window=[20,25]"});
   const auto b = study::run_controller(crossed, study::select_controllers(crossed, {"cbf"}).front());
-  CHECK(b.result.outcome == sim::Outcome::infeasible);
-  CHECK(b.result.reason ==
+  CHECK(b.result.end.reason == sim::EndReason::infeasible);
+  CHECK(b.result.end.detail ==
         "joint 1: b̈(0) + k1 ḃ(0) + k0 b(0) = -17.85 rad/s² < 0: no acceleration keeps both barriers (position bound)");
 }
 
@@ -290,22 +290,34 @@ TEST_CASE("blf_model states |e(0)| < b(0), the barrier laws' precondition", "[co
   CHECK(broken->condition == "|e(0)| = 0.8 rad ≥ b(0) = 0.5 rad (position bound)");
 }
 
-TEST_CASE("a 'violated' run says which constraint it left", "[sim][baselines]") {
-  // ppc with a velocity funnel shrinking to 1 mrad/s and a weak k2 leaves it
-  // within half a second; proposed at 1 kHz leaves the position bound.
+TEST_CASE("a run that stops on a law's domain says which constraint, and whether the arm left it", "[sim][baselines]") {
+  // ppc with a velocity funnel shrinking to 1 mrad/s and a weak k2 runs
+  // into it within half a second: in continuous control every step's
+  // stages leave the funnel down to dopri5's step floor while the accepted
+  // state stays inside, so the solver gave up and the arm kept its bound.
+  // proposed at 1 kHz measures its error outside the position bound at a
+  // tick; the true arm crossed between the ticks before (e2(0) = 180°
+  // against b2(0) = 185°).
   const auto s = scenario::load_scenario(scenario_path("pick_place.yaml"),
                                          {"controllers.ppc.rho_vinf=[0.001,0.001]", "controllers.ppc.k2=[1,1]",
                                           "simulation.duration=25", "metrics.window=[20,25]"});
   const auto ppc = study::run_controller(s, study::select_controllers(s, {"ppc"}).front());
-  CHECK(ppc.result.outcome == sim::Outcome::violated);
-  CHECK(ppc.result.t_fail < 1.0);
-  CHECK(ppc.result.reason == "velocity funnel");
+  CHECK(ppc.result.end.reason == sim::EndReason::step_floor);
+  CHECK(ppc.result.end.t < 1.0);
+  CHECK(ppc.result.end.detail ==
+        "every step's stages left the law's velocity funnel at the solver's smallest step; the accepted state is inside it");
+  CHECK(ppc.result.constraint.kept);
   const auto sampled = scenario::load_scenario(scenario_path("pick_place_sampled_1khz.yaml"));
   const auto proposed = study::run_controller(sampled, study::select_controllers(sampled, {"proposed"}).front());
-  CHECK(proposed.result.outcome == sim::Outcome::violated);
-  CHECK(proposed.result.reason == "position bound");
+  CHECK(proposed.result.end.reason == sim::EndReason::law_domain_exit);
+  CHECK(proposed.result.end.detail.rfind("position bound left as measured; true state outside (max |e|/b ", 0) == 0);
+  CHECK(proposed.result.end.true_state_inside == false);
+  CHECK_FALSE(proposed.result.constraint.kept);
+  CHECK(proposed.result.constraint.joint == 1);
+  CHECK(proposed.result.constraint.violated_at > proposed.result.end.t - 1e-3);  // inside the last period
+  CHECK(proposed.result.constraint.violated_at < proposed.result.end.t);
   const auto fine = study::run_controller(s, study::select_controllers(s, {"ablf"}).front());
-  CHECK(fine.result.reason.empty());
+  CHECK(fine.result.end.detail.empty());
 }
 
 TEST_CASE("cbf keeps the bound with the exact model and no disturbance, where its nominal alone does not",
@@ -323,8 +335,8 @@ TEST_CASE("cbf keeps the bound with the exact model and no disturbance, where it
   const auto s = scenario::load_scenario(scenario_path("pick_place.yaml"), exact);
   const auto cbf = study::run_controller(s, study::select_controllers(s, {"cbf"}).front());
   const auto nominal = study::run_controller(s, study::select_controllers(s, {"computed_torque"}).front());
-  REQUIRE(cbf.result.outcome == sim::Outcome::ok);
-  REQUIRE(nominal.result.outcome == sim::Outcome::ok);
+  REQUIRE(cbf.result.end.reason == sim::EndReason::completed);
+  REQUIRE(nominal.result.end.reason == sim::EndReason::completed);
   for (int j = 0; j < 2; ++j) {
     CHECK(cbf.metrics[metrics::max_bound_ratio][j] < 1.0);
     CHECK(cbf.metrics[metrics::outside_share][j] == 0.0);

@@ -44,12 +44,12 @@ TEST_CASE("a run that only one step size gets through is named solver-dependent"
   // (it diverges); at 0.002 s (the finer check) it tracks.
   const auto s = pick_place({"simulation.integrator=rk4", "simulation.dt=0.02"});
   const auto runs = study::run_study(s, {{"pd_gravity"}, "", 1});
-  REQUIRE(runs[0].result.outcome == sim::Outcome::diverged);
+  REQUIRE(runs[0].result.end.reason == sim::EndReason::diverged);
   const auto checks = study::cross_check(s, runs, "");
   const auto& c = checks.at(0);
   CHECK(c.finer);
   CHECK(c.check.integrator == "rk4");
-  CHECK(c.check.result.outcome == sim::Outcome::ok);
+  CHECK(c.check.result.end.reason == sim::EndReason::completed);
   CHECK(c.outcome_differs);
   CHECK(c.solver_dependent());
   CHECK_FALSE(c.change[metrics::rms_e]);  // the diverged run has no window figures to compare

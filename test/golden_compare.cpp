@@ -43,6 +43,9 @@ const char* const kBurstingTorque[] = {"proposed"};
 
 Tolerance tolerance_for(const std::string& type, const std::string& metric) {
   if (metric == "outside_share") return {0.0, 0.005};  // half a percentage point of samples
+  // 1 − max |e|/b: the ratio's own 1 % bar, as an absolute share of the
+  // bound (a relative bar on a margin near 0 would flag round-off).
+  if (metric == "bound_margin") return {0.0, 0.01};
   const bool torque = metric == "rms_tau" || metric == "peak_tau" || metric == "tv_tau";
   bool bursting = false;
   for (const char* t : kBurstingTorque) bursting = bursting || type == t;
@@ -103,18 +106,29 @@ int compare(const Json& golden, const Json& fresh, bool across_solvers) {
     next = i + 1;
     const Json& f = fresh["controllers"][i];
     bool complete = true;
-    for (const char* key : {"name", "status", "t_fail", "metrics"}) {
+    for (const char* key : {"name", "constraint", "end", "metrics"}) {
       if (!f.contains(key)) fail(name + ": no '" + key + "' in the fresh summary"), complete = false;
     }
     if (!complete) continue;
-    if (f["status"] != g["status"]) fail(name + ": status " + f["status"].dump() + " vs golden " + g["status"].dump());
-    if (g.contains("reason") && f.value("reason", Json()) != g["reason"]) {
-      fail(name + ": reason " + f.value("reason", Json()).dump() + " vs golden " + g["reason"].dump());
-    }
-    if (!g["t_fail"].is_null() && (f["t_fail"].is_null() ||
-                                   std::abs(f["t_fail"].get<double>() - g["t_fail"].get<double>()) > 1e-3)) {
-      fail(name + ": t_fail " + f["t_fail"].dump() + " vs golden " + g["t_fail"].dump());
-    }
+    // The two verdicts: words exactly, times to 1 ms (a failure time moves
+    // with round-off only where the loop is chaotic, far less than that).
+    const auto same = [&](const char* block, const char* key) {
+      const Json& a = g[block].value(key, Json()), &b = f[block].value(key, Json());
+      if (a != b) fail(name + ": " + block + "." + key + " " + b.dump() + " vs golden " + a.dump());
+    };
+    const auto near = [&](const char* block, const char* key) {
+      const Json& a = g[block].value(key, Json()), &b = f[block].value(key, Json());
+      if (a.is_null() != b.is_null() || (!a.is_null() && std::abs(a.get<double>() - b.get<double>()) > 1e-3)) {
+        fail(name + ": " + block + "." + key + " " + b.dump() + " vs golden " + a.dump());
+      }
+    };
+    same("end", "reason");
+    same("end", "detail");
+    same("end", "true_state_inside");
+    near("end", "t");
+    same("constraint", "kept");
+    same("constraint", "joint");
+    near("constraint", "violated_at");
     for (const auto& [metric, gv] : g["metrics"].items()) {
       if (!f["metrics"].contains(metric)) {
         fail(name + "." + metric + ": missing in the fresh summary");

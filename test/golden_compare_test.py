@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """golden_compare must fail on what it guards: a lost or reordered
-controller, a changed status reason, a metric past its tolerance; and pass
+controller, a changed verdict (the run's end, its detail or time, the true
+constraint kept or its crossing), a metric past its tolerance; and pass
 on the golden itself and on a fresh run with a controller the golden lacks."""
 import copy
 import json
@@ -46,12 +47,28 @@ swapped = copy.deepcopy(golden)
 swapped["controllers"][0], swapped["controllers"][1] = swapped["controllers"][1], swapped["controllers"][0]
 expect(1, swapped, "controllers out of the golden's order fail")
 
-with_reason = copy.deepcopy(golden)
-with_reason["controllers"][0]["reason"] = "position bound"
-reason = copy.deepcopy(with_reason)
-reason["controllers"][0]["reason"] = "velocity funnel"
-expect(0, with_reason, "the same reason passes", with_reason)
-expect(1, reason, "a changed reason fails", with_reason)
+with_detail = copy.deepcopy(golden)
+with_detail["controllers"][0]["end"].update(reason="law_domain_exit", t=1.5, detail="position bound left")
+expect(0, with_detail, "the same end passes", with_detail)
+for what, change in [("a changed end reason", {"reason": "step_floor"}),
+                     ("a changed end detail", {"detail": "velocity funnel left"}),
+                     ("an end 2 ms later", {"t": 1.502})]:
+    changed = copy.deepcopy(with_detail)
+    changed["controllers"][0]["end"].update(change)
+    expect(1, changed, what + " fails", with_detail)
+later = copy.deepcopy(with_detail)
+later["controllers"][0]["end"]["t"] = 1.5004
+expect(0, later, "an end 0.4 ms later passes (the 1 ms bar)", with_detail)
+
+violated = copy.deepcopy(golden)
+violated["controllers"][0]["constraint"].update(kept=False, violated_at=2.0, joint=1)
+expect(0, violated, "the same crossing passes", violated)
+for what, change in [("a kept constraint", {"kept": True, "violated_at": None, "joint": None}),
+                     ("a crossing on another joint", {"joint": 2}),
+                     ("a crossing 2 ms later", {"violated_at": 2.002})]:
+    changed = copy.deepcopy(violated)
+    changed["controllers"][0]["constraint"].update(change)
+    expect(1, changed, what + " fails", violated)
 
 moved = copy.deepcopy(golden)
 moved["controllers"][1]["metrics"]["rms_e_deg"][0] *= 1.02  # past the 1 % bar

@@ -138,7 +138,7 @@ TEST_CASE("an actuator lag's response to a step is 1 - exp(-t / T_a)", "[realism
     o.rtol = 1e-10;
     o.atol = 1e-12;
     Recorder rec;
-    REQUIRE(sim::simulate(arm, law, p, o, rec).outcome == sim::Outcome::ok);
+    REQUIRE(sim::simulate(arm, law, p, o, rec).end.reason == sim::EndReason::completed);
     double worst = 0;
     for (const auto& s : rec.samples) {
       const Vector expected = step * (1 - std::exp(-s.t / 0.02));
@@ -161,7 +161,7 @@ TEST_CASE("every controller of a run sees the same noise, whatever it does", "[r
   for (const Vector& tau : {Vector{{0.0, 0.0}}, Vector{{30.0, -10.0}}}) {
     const ConstantTorque law(tau);
     Recorder rec;
-    REQUIRE(sim::simulate(arm, law, p, o, rec).outcome == sim::Outcome::ok);
+    REQUIRE(sim::simulate(arm, law, p, o, rec).end.reason == sim::EndReason::completed);
     REQUIRE(law.seen.size() >= 50);
     std::vector<Vector> eps;
     for (std::size_t k = 0; k < 50; ++k) {  // the log samples sit at the ticks
@@ -184,8 +184,9 @@ TEST_CASE("the realistic scenario's results, noise included, do not depend on th
   const auto a = study::run_study(s, one), b = study::run_study(s, two);
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    CHECK(a[i].result.outcome == b[i].result.outcome);
-    CHECK((a[i].result.t_fail == b[i].result.t_fail || (std::isnan(a[i].result.t_fail) && std::isnan(b[i].result.t_fail))));
+    CHECK(a[i].result.end.reason == b[i].result.end.reason);
+    CHECK(a[i].result.constraint.kept == b[i].result.constraint.kept);
+    CHECK((a[i].result.end.t == b[i].result.end.t || (std::isnan(a[i].result.end.t) && std::isnan(b[i].result.end.t))));
     CHECK(a[i].metrics[metrics::rms_e] == b[i].metrics[metrics::rms_e]);  // bit for bit
     CHECK(a[i].metrics[metrics::tv_tau] == b[i].metrics[metrics::tv_tau]);
   }
@@ -231,7 +232,7 @@ TEST_CASE("every effect works for n joints: the 7-joint URDF arm through sensors
   const auto ideal = study::run_study(scenario::load_scenario(file, digital), {});
   const auto through = study::run_study(scenario::load_scenario(file, real), {});
   REQUIRE(through.size() == 1);
-  REQUIRE(through[0].result.outcome == sim::Outcome::ok);
+  REQUIRE(through[0].result.end.reason == sim::EndReason::completed);
   const Vector a = ideal[0].metrics[metrics::peak_e], b = through[0].metrics[metrics::peak_e];
   REQUIRE(b.size() == 7);
   // A 20-bit encoder, 1 ms each way and a 1 ms lag are small next to the

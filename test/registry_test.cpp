@@ -51,30 +51,44 @@ class PdTest final : public control::Controller {
   double kp_, kd_;
 };
 
-/// "euler_test": explicit Euler at dt, log samples at the step ends' left.
+/// "euler_test": explicit Euler at dt, its steps' states joined by lines.
 class EulerTest final : public sim::Scheme {
  public:
   explicit EulerTest(double dt) : dt_(dt) {}
   std::optional<sim::Stop> advance(sim::OdeSystem& sys, double& t, sim::OdeSystem::State& x, double t_end,
-                                   sim::LogGrid& grid, const sim::LogEmit& emit, sim::RunResult& counters) override {
+                                   sim::StepSink& sink, sim::RunResult& counters) override {
     dxdt_.resize(x.size());
+    x_new_.resize(x.size());
     while (t < t_end) {
       const double h = std::min(dt_, t_end - t);
       sys.clear_failure();
       sys(x, dxdt_, t);
-      if (sys.failure() != sim::StageFailure::none) return sim::Stop{sim::outcome_of(sys.failure()), t};
-      grid.emit_until(t + h * 0.5, [&](double tl) { emit(tl, x); return true; });
-      for (std::size_t i = 0; i < x.size(); ++i) x[i] += h * dxdt_[i];
-      t = t_end - t <= dt_ ? t_end : t + h;
+      if (sys.failure() != sim::StageFailure::none) return sim::Stop{sys.failure(), t};
+      for (std::size_t i = 0; i < x.size(); ++i) x_new_[i] = x[i] + h * dxdt_[i];
+      const double t_new = t_end - t <= dt_ ? t_end : t + h;
       ++counters.accepted_steps;
+      sink.accepted(t, t_new, Line{x, t, x_new_, t_new});
+      x.swap(x_new_);
+      t = t_new;
     }
-    grid.emit_until(t, [&](double tl) { emit(tl, x); return true; });
     return std::nullopt;
   }
 
  private:
+  struct Line final : sim::StepInterpolant {
+    Line(const sim::OdeSystem::State& a, double ta, const sim::OdeSystem::State& b, double tb)
+        : a(a), b(b), ta(ta), tb(tb) {}
+    void at(double t, sim::OdeSystem::State& x) const override {
+      const double w = (t - ta) / (tb - ta);
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] = (1 - w) * a[i] + w * b[i];
+    }
+    int interior_points() const override { return 0; }
+    const sim::OdeSystem::State &a, &b;
+    double ta, tb;
+  };
+
   double dt_;
-  sim::OdeSystem::State dxdt_;
+  sim::OdeSystem::State dxdt_, x_new_;
 };
 
 void register_test_parts() {
@@ -121,19 +135,22 @@ TEST_CASE("a plant, a controller and a scheme registered from outside run a stud
   // complete (0..2 s at 1 kHz).
   for (const std::size_t i : {0u, 2u}) {
     INFO(runs[i].name);
-    CHECK(runs[i].result.outcome == sim::Outcome::ok);
+    CHECK(runs[i].result.end.reason == sim::EndReason::completed);
     CHECK(runs[i].metrics.window_samples == 2001);
   }
   // Computed torque, told a nominal 0.3 kg (present on [1, 2) s only),
   // tracks far better than PD without gravity.
   CHECK(runs[2].metrics[metrics::rms_e].maxCoeff() < 0.5 * runs[0].metrics[metrics::rms_e].maxCoeff());
   // The barrier law is stiff: explicit Euler at 1e-3 s lets it leave its
-  // domain, a result (outcome and time), not a crash; with dopri5 on the
+  // domain, a result (its end and time), not a crash: the Euler step lands
+  // the true state outside, where the law is undefined; with dopri5 on the
   // same user plant it keeps every joint inside the bound.
-  CHECK(runs[1].result.outcome == sim::Outcome::violated);
+  CHECK(runs[1].result.end.reason == sim::EndReason::law_domain_exit);
+  CHECK_FALSE(runs[1].result.constraint.kept);
+  CHECK(runs[1].result.constraint.violated_at <= runs[1].result.end.t);
   const scenario::Scenario adaptive = scenario::parse_scenario(kScenario, "outside.yaml", {"simulation.integrator=dopri5"});
   const auto proposed = study::run_controller(adaptive, adaptive.controllers[1]);
-  CHECK(proposed.result.outcome == sim::Outcome::ok);
+  CHECK(proposed.result.end.reason == sim::EndReason::completed);
   CHECK(proposed.metrics[metrics::max_bound_ratio].maxCoeff() < 1.0);
 }
 

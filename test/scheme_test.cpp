@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "elbench/sim/log_grid.hpp"
 #include "elbench/sim/scheme.hpp"
 
 using namespace elbench;
@@ -95,6 +96,31 @@ struct Trace {
   std::vector<OdeSystem::State> x;
 };
 
+/// Logs the grid's times inside each accepted step from the step's
+/// interpolant, as the simulator does.
+class GridSink final : public sim::StepSink {
+ public:
+  GridSink(double rate, double t_end, std::size_t dim, Trace& trace) : grid_(rate, t_end), x_(dim), trace_(trace) {}
+  void accepted(double, double t1, const sim::StepInterpolant& x) override {
+    grid_.emit_until(t1, [&](double tl) {
+      x.at(tl, x_);
+      trace_.t.push_back(tl);
+      trace_.x.push_back(x_);
+      return true;
+    });
+  }
+
+ private:
+  sim::LogGrid grid_;
+  OdeSystem::State x_;
+  Trace& trace_;
+};
+
+/// Ignores every step.
+struct NoSink final : sim::StepSink {
+  void accepted(double, double, const sim::StepInterpolant&) override {}
+};
+
 /// Integrates `sys` from (0, x0) to t_end in segments of `segment` s (as the
 /// simulator's events would split it), logging at 100 Hz.
 std::optional<sim::Stop> integrate(const std::string& scheme, OdeSystem& sys, OdeSystem::State x, double t_end,
@@ -102,14 +128,10 @@ std::optional<sim::Stop> integrate(const std::string& scheme, OdeSystem& sys, Od
   sim::SimulationOptions o;
   o.duration = t_end;
   const auto stepper = sim::scheme_types().find(scheme)->make(o);
-  sim::LogGrid grid(100.0, t_end);
-  const sim::LogEmit emit = [&](double t, const OdeSystem::State& xl) {
-    trace.t.push_back(t);
-    trace.x.push_back(xl);
-  };
+  GridSink sink(100.0, t_end, x.size(), trace);
   double t = 0.0;
   while (t < t_end) {
-    if (auto stop = stepper->advance(sys, t, x, std::min(t + segment, t_end), grid, emit, counters)) return stop;
+    if (auto stop = stepper->advance(sys, t, x, std::min(t + segment, t_end), sink, counters)) return stop;
     stepper->restart();
   }
   return std::nullopt;
@@ -156,7 +178,7 @@ TEST_CASE("every scheme stops where the law's domain ends", "[sim][scheme]") {
       sim::RunResult counters;
       const auto stop = integrate(scheme, sys, {0.0}, 3.0, 3.0, trace, counters);
       REQUIRE(stop);
-      CHECK(stop->outcome == sim::outcome_of(failure));
+      CHECK(stop->failure == failure);
       // rk4 stops at the start of the 1e-4 s step that crosses; the
       // adaptive schemes close in on the boundary by shrinking the step.
       CHECK(stop->t <= 1.0);
@@ -166,7 +188,7 @@ TEST_CASE("every scheme stops where the law's domain ends", "[sim][scheme]") {
   }
 }
 
-TEST_CASE("every scheme calls a loop that runs into a barrier 'violated'", "[sim][scheme]") {
+TEST_CASE("every scheme stops a loop that runs into a barrier at the barrier", "[sim][scheme]") {
   for (const std::string scheme : {"dopri5", "rk4", "cvode_bdf"}) {
     INFO(scheme);
     BarrierApproach sys;
@@ -174,7 +196,7 @@ TEST_CASE("every scheme calls a loop that runs into a barrier 'violated'", "[sim
     sim::RunResult counters;
     const auto stop = integrate(scheme, sys, {0.0}, 1.0, 1.0, trace, counters);
     REQUIRE(stop);
-    CHECK(stop->outcome == sim::Outcome::violated);
+    CHECK(stop->failure == StageFailure::outside_domain);
     // Near t = 0.5 the rate is 1/√(1 − 2t): no scheme resolves the last
     // ~1e-3 s with finite steps, and the numerical x may lag the exact one.
     CHECK(stop->t == Approx(0.5).margin(1e-3));
@@ -187,7 +209,7 @@ TEST_CASE("cvode_bdf stops at once when the initial state is outside the domain"
   sim::RunResult counters;
   const auto stop = integrate("cvode_bdf", sys, {2.0}, 1.0, 1.0, trace, counters);
   REQUIRE(stop);
-  CHECK(stop->outcome == sim::Outcome::violated);
+  CHECK(stop->failure == StageFailure::outside_domain);
   CHECK(stop->t == 0.0);
   CHECK(trace.t.empty());
 }
@@ -202,11 +224,11 @@ TEST_CASE("rk4 converges at order 4", "[sim][scheme]") {
     o.dt = dt;
     const auto stepper = sim::scheme_types().find("rk4")->make(o);
     Growth sys;
-    sim::LogGrid grid(1.0, 1.0);
+    NoSink sink;
     OdeSystem::State x{1.0};
     double t = 0.0;
     sim::RunResult counters;
-    REQUIRE_FALSE(stepper->advance(sys, t, x, 1.0, grid, [](double, const OdeSystem::State&) {}, counters));
+    REQUIRE_FALSE(stepper->advance(sys, t, x, 1.0, sink, counters));
     CHECK(counters.accepted_steps == std::lround(1.0 / dt));
     errors.push_back(std::abs(x[0] - std::exp(std::sin(1.0))));
   }
@@ -241,7 +263,7 @@ TEST_CASE("dopri5 quarters a failing step down to the minimum step, then stops",
   sim::RunResult counters;
   const auto stop = integrate("dopri5", sys, {0.0}, 1.0, 1.0, trace, counters);
   REQUIRE(stop);
-  CHECK(stop->outcome == sim::Outcome::violated);
+  CHECK(stop->failure == StageFailure::outside_domain);
   CHECK(stop->t == 0.0);
   CHECK(counters.rejected_steps == tries);  // 15
   CHECK(counters.accepted_steps == 0);

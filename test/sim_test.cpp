@@ -126,7 +126,7 @@ TEST_CASE("dopri5 conserves a free swing's energy, exactly across a payload even
       const ConstantTorque zero(Vector::Zero(n));
       Recorder rec;
       const auto result = sim::simulate(*plant, zero, problem, opt, rec);
-      REQUIRE(result.outcome == sim::Outcome::ok);
+      REQUIRE(result.end.reason == sim::EndReason::completed);
       REQUIRE(rec.samples.size() == 3001);
       // Energy is conserved on each side of the event, but its value jumps
       // there (the tip gains mass at unchanged velocity). A step straddling
@@ -154,8 +154,8 @@ TEST_CASE("dopri5 and rk4 agree on a smooth closed loop", "[sim]") {
     const auto a = study::run_controller(s, spec);
     s.simulation.integrator = "rk4";
     const auto b = study::run_controller(s, spec);
-    REQUIRE(a.result.outcome == sim::Outcome::ok);
-    REQUIRE(b.result.outcome == sim::Outcome::ok);
+    REQUIRE(a.result.end.reason == sim::EndReason::completed);
+    REQUIRE(b.result.end.reason == sim::EndReason::completed);
     // Two integrators of different order and step: agreement to 1e-4
     // relative is far tighter than any modelling slip, looser than either's
     // own error (dopri5 rtol 1e-7; rk4 at 1e-4 s, error ≈ 1e-10).
@@ -166,19 +166,32 @@ TEST_CASE("dopri5 and rk4 agree on a smooth closed loop", "[sim]") {
   }
 }
 
-TEST_CASE("a barrier law pushed out of its domain is 'violated' with partial metrics", "[sim]") {
+TEST_CASE("a barrier law pushed against its bound stops with partial metrics, and the verdicts tell why", "[sim]") {
   // With cvode_bdf this is the dopri5 fallback's case: CVODE's error test
   // fails down to the minimum step at the boundary (CV_ERR_FAILURE) with
   // every stage inside the domain; before the fallback it read 'diverged'.
+  // In continuous control the accepted state never leaves the bound (a
+  // step whose stages do is rejected): the solver's step floor ends the
+  // run and the true arm kept its bound. Sampled, the law measures its
+  // error outside the bound at a tick after the true arm crossed.
   for (const auto& [integrator, control] : modes()) {
     auto s = scenario::load_scenario(scenario_path("pick_place.yaml"),
                                      {"disturbance.amplitude=[400,400]", "simulation.duration=30", "metrics.window=[20,30]"});
     s.simulation.integrator = integrator;
     s.simulation.control = control;
     const auto run = study::run_controller(s, study::select_controllers(s, {"ablf"}).front());
-    CHECK(run.result.outcome == sim::Outcome::violated);
-    CHECK(run.result.t_fail > 0.0);
-    CHECK(run.result.t_fail < 30.0);
+    INFO(integrator << (control == sim::ControlMode::sampled ? " sampled" : " continuous"));
+    if (control == sim::ControlMode::continuous) {
+      CHECK(run.result.end.reason == sim::EndReason::step_floor);
+      CHECK(run.result.constraint.kept);
+    } else {
+      CHECK(run.result.end.reason == sim::EndReason::law_domain_exit);
+      CHECK(run.result.end.true_state_inside == false);
+      CHECK_FALSE(run.result.constraint.kept);
+      CHECK(run.result.constraint.violated_at <= run.result.end.t);
+    }
+    CHECK(run.result.end.t > 0.0);
+    CHECK(run.result.end.t < 30.0);
     CHECK(run.metrics.run_samples > 0);
     CHECK(run.metrics[metrics::max_bound_ratio].allFinite());
   }
@@ -188,8 +201,8 @@ TEST_CASE("proposed as a 1 kHz digital controller leaves its domain within 5 ms"
   // The spec's expected result, not a bug: e2(0) = 180° against b2(0) = 185°.
   const auto s = scenario::load_scenario(scenario_path("pick_place_sampled_1khz.yaml"));
   const auto run = study::run_controller(s, study::select_controllers(s, {"proposed"}).front());
-  CHECK(run.result.outcome == sim::Outcome::violated);
-  CHECK(run.result.t_fail <= 0.005);
+  CHECK(run.result.end.reason == sim::EndReason::law_domain_exit);
+  CHECK(run.result.end.t <= 0.005);
   CHECK(run.metrics.window_samples == 0);  // failed before the window: no window metrics
 }
 
@@ -203,8 +216,8 @@ TEST_CASE("non-finite torque is 'diverged', never a crash", "[sim]") {
     opt.control = control;
     Recorder rec;
     const auto r = sim::simulate(arm, nan_law, wide_problem(V2(0.1, 0.2)), opt, rec);
-    CHECK(r.outcome == sim::Outcome::diverged);
-    CHECK(r.t_fail == 0.0);
+    CHECK(r.end.reason == sim::EndReason::diverged);
+    CHECK(r.end.t == 0.0);
   }
 }
 
@@ -218,8 +231,8 @@ TEST_CASE("a run past its work budget ends 'budget_exhausted', in every scheme",
     s.simulation.control = control;
     auto spec = study::select_controllers(s, {"pd_gravity"}).front();
     const auto run = study::run_controller(s, spec);
-    CHECK(run.result.outcome == sim::Outcome::budget_exhausted);
-    CHECK(run.result.t_fail < 1.0);
+    CHECK(run.result.end.reason == sim::EndReason::budget_exhausted);
+    CHECK(run.result.end.t < 1.0);
     // The budget bounds the work: the last failing stages are all that is
     // spent past it (dopri5 quarters its step down to 1e-12 s, CVODE retries).
     CHECK(run.result.rhs_evaluations < 100 + 400);
@@ -232,7 +245,7 @@ TEST_CASE("a loop too stiff for its scheme ends within its budget, not in minute
                                          {"simulation.duration=0.5", "metrics.window=[0,0.5]",
                                           "controllers.asmc.lambda=[1e7,1e7]"});
   const auto run = study::run_controller(s, study::select_controllers(s, {"asmc"}).front());
-  CHECK(run.result.outcome != sim::Outcome::ok);
+  CHECK(run.result.end.reason != sim::EndReason::completed);
   CHECK(run.result.rhs_evaluations <= 500000 + 400);  // 1e6 per simulated second
 }
 
@@ -242,7 +255,7 @@ TEST_CASE("every controller keeps its adaptive state bounded on the nominal plan
     DYNAMIC_SECTION(spec.name) {
       Recorder rec;
       const auto r = sim::simulate(*s.plant, *spec.law, s.problem, s.simulation, rec);
-      CHECK(r.outcome == sim::Outcome::ok);
+      CHECK(r.end.reason == sim::EndReason::completed);
       double largest = 0.0;
       for (const auto& smp : rec.samples) largest = std::max(largest, smp.z.size() ? smp.z.cwiseAbs().maxCoeff() : 0.0);
       // Leakage (η, σ > 0) keeps estimates of order ‖s‖χ/η; 1e4 flags a runaway.
@@ -287,7 +300,10 @@ TEST_CASE("metrics on a synthetic signal", "[metrics]") {
     s.tau = V2(k % 2 ? 1.0 : -1.0, 2.0);
     acc.on_sample(s);
   }
-  const auto m = acc.result();
+  sim::ConstraintVerdict verdict;  // the bound figures are the continuous check's: passed through
+  verdict.max_ratio_window = V2(0.5, 1.0);
+  verdict.max_ratio_run = V2(0.6, 1.1);
+  const auto m = acc.result(verdict);
   CHECK(m.window_samples == 201);
   CHECK(m[metrics::rms_e][0] == Approx(0.02));
   CHECK(m[metrics::rms_e][1] == Approx(0.03));
@@ -295,8 +311,10 @@ TEST_CASE("metrics on a synthetic signal", "[metrics]") {
   CHECK(m[metrics::tv_tau][0] == Approx(2.0 * 200));  // ±1 alternating: 200 jumps of 2 inside the window
   CHECK(m[metrics::tv_tau][1] == 0.0);
   CHECK(m[metrics::rms_tau][1] == Approx(2.0));
-  CHECK(m[metrics::max_bound_ratio][0] == Approx(0.5));
-  CHECK(m[metrics::max_bound_ratio][1] == Approx(1.0));
+  CHECK(m[metrics::max_bound_ratio][0] == 0.5);
+  CHECK(m[metrics::max_bound_ratio_run][1] == 1.1);
+  CHECK(m[metrics::bound_margin][0] == Approx(0.5));
+  CHECK(m[metrics::bound_margin][1] == Approx(0.0).margin(1e-15));
   CHECK(m[metrics::outside_share][1] == Approx(1.0));  // |e2| = b2 counts as outside
   CHECK(m[metrics::outside_share][0] == 0.0);
 }

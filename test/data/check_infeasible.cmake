@@ -13,14 +13,15 @@ if(at EQUAL -1)
   message(FATAL_ERROR "the table does not say why funnel is infeasible:\n${table}")
 endif()
 file(READ ${WORK}/infeasible.json json)
-string(JSON status GET "${json}" controllers 0 status)
-string(JSON why GET "${json}" controllers 0 reason)
-string(JSON t GET "${json}" controllers 0 t_fail)
-string(JSON other GET "${json}" controllers 1 status)
-string(JSON other_why TYPE "${json}" controllers 1 reason)
-if(NOT status STREQUAL "infeasible" OR NOT why STREQUAL "${reason}" OR NOT t EQUAL 0 OR NOT other STREQUAL "ok"
-   OR NOT other_why STREQUAL "NULL")
-  message(FATAL_ERROR "JSON: funnel ${status} at ${t} (${why}); ppc ${other} (reason ${other_why})")
+string(JSON end GET "${json}" controllers 0 end reason)
+string(JSON why GET "${json}" controllers 0 end detail)
+string(JSON t GET "${json}" controllers 0 end t)
+string(JSON status GET "${json}" controllers 0 status)  # the derived field of earlier outputs
+string(JSON other GET "${json}" controllers 1 end reason)
+string(JSON other_why TYPE "${json}" controllers 1 end detail)
+if(NOT end STREQUAL "infeasible" OR NOT status STREQUAL "infeasible" OR NOT why STREQUAL "${reason}" OR NOT t EQUAL 0
+   OR NOT other STREQUAL "completed" OR NOT other_why STREQUAL "NULL")
+  message(FATAL_ERROR "JSON: funnel ${end} at ${t} (${why}); ppc ${other} (detail ${other_why})")
 endif()
 
 file(REMOVE_RECURSE ${WORK}/sweep_infeasible)
@@ -30,15 +31,15 @@ if(NOT rc EQUAL 0)
 endif()
 file(STRINGS ${WORK}/sweep_infeasible/runs.csv rows ENCODING UTF-8)
 list(GET rows 3 row)  # run 0, grid point 1, funnel
-if(NOT row MATCHES "^0,1,\"\\[0, 150\\]\",funnel,infeasible,0,.*joint 2: \\|w\\(0\\)\\| = 2.618 rad/s ≥ psi0 = 2 rad/s \\(derivative funnel\\)$")
+if(NOT row MATCHES "^0,1,\"\\[0, 150\\]\",funnel,infeasible,0,kept,,,.*joint 2: \\|w\\(0\\)\\| = 2.618 rad/s ≥ psi0 = 2 rad/s \\(derivative funnel\\)$")
   message(FATAL_ERROR "runs.csv: ${row}")
 endif()
 list(GET rows 1 row)  # grid point 0: the same law runs
-if(NOT row MATCHES "^0,0,\"\\[0, 0\\]\",funnel,ok,")
+if(NOT row MATCHES "^0,0,\"\\[0, 0\\]\",funnel,completed,")
   message(FATAL_ERROR "runs.csv: ${row}")
 endif()
 file(READ ${WORK}/sweep_infeasible/summary.json summary)
-string(JSON n GET "${summary}" groups 1 infeasible)  # groups are controller-major: funnel, grid point 1
+string(JSON n GET "${summary}" groups 1 end infeasible)  # groups are controller-major: funnel, grid point 1
 string(JSON c GET "${summary}" groups 1 controller)
 string(JSON g GET "${summary}" groups 1 grid_point)
 if(NOT c STREQUAL "funnel" OR NOT g EQUAL 1 OR NOT n EQUAL 1)

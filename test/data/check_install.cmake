@@ -29,7 +29,7 @@ run(${WORK}/example/my-elbench run ${SOURCE}/configs/pick_place.yaml
     --set=controllers.computed_torque.model_payload=true --set=disturbance.amplitude=[0,0]
     --set=initial.q_deg=[90,-180] --set=simulation.duration=40 --set=metrics.window=[0,40]
     --controllers computed_torque,pd_feedforward --json ${WORK}/summary.json)
-if(NOT out MATCHES "\npd_feedforward +ok")
+if(NOT out MATCHES "\npd_feedforward +kept +completed")
   message(FATAL_ERROR "no pd_feedforward row in:\n${out}")
 endif()
 file(READ ${WORK}/summary.json json)

@@ -25,7 +25,30 @@ Json steps(const sim::RunResult& r) {
   return {{"accepted", r.accepted_steps}, {"rejected", r.rejected_steps}, {"rhs_evaluations", r.rhs_evaluations}};
 }
 
-Json t_fail(const sim::RunResult& r) { return r.outcome == sim::Outcome::ok ? Json(nullptr) : Json(r.t_fail); }
+Json maybe(double v) { return std::isnan(v) ? Json(nullptr) : Json(v); }
+
+/// The run's end: reason, time, detail (and, for a domain exit, where the true state was).
+Json end_json(const sim::RunEnd& e) {
+  return {{"reason", sim::to_string(e.reason)},
+          {"t", e.t},
+          {"detail", e.detail.empty() ? Json(nullptr) : Json(e.detail)},
+          {"true_state_inside", e.true_state_inside ? Json(*e.true_state_inside) : Json(nullptr)}};
+}
+
+/// The true constraint: the verdict, and per joint the window's largest
+/// |e|/b and margin (null before the window opened).
+Json constraint_json(const sim::RunResult& r, const metrics::TrackingMetrics& m) {
+  const sim::ConstraintVerdict& c = r.constraint;
+  return {{"kept", c.kept},
+          {"violated_at", maybe(c.violated_at)},
+          {"joint", c.kept ? Json(nullptr) : Json(c.joint + 1)},
+          {"checked_until", r.end.t},
+          {"max_ratio", joints(m, metrics::max_bound_ratio)},
+          {"margin", joints(m, metrics::bound_margin)}};
+}
+
+/// The single status and failure time of earlier outputs, kept one more release.
+Json legacy_t_fail(const sim::RunEnd& e) { return e.reason == sim::EndReason::completed ? Json(nullptr) : Json(e.t); }
 
 Json cross_check_json(const std::vector<study::ControllerRun>& runs, const std::vector<study::CrossCheck>& checks) {
   Json rows = Json::array();
@@ -37,15 +60,18 @@ Json cross_check_json(const std::vector<study::ControllerRun>& runs, const std::
       change[metrics::kMetrics[id].json_key] = v ? Json(*v) : Json(nullptr);
     }
     Json dependent = Json::array();
-    if (c.outcome_differs) dependent.push_back("outcome");
+    if (c.outcome_differs) dependent.push_back("verdicts");
     for (const auto m : c.dependent) dependent.push_back(metrics::kMetrics[m].json_key);
     rows.push_back({{"name", runs[i].name},
                     {"integrator", runs[i].integrator},
                     {"check_integrator", c.check.integrator},
                     {"check_finer", c.finer},
-                    {"status", sim::to_string(runs[i].result.outcome)},
-                    {"check_status", sim::to_string(c.check.result.outcome)},
-                    {"check_t_fail", t_fail(c.check.result)},
+                    {"end", end_json(runs[i].result.end)},
+                    {"check_end", end_json(c.check.result.end)},
+                    {"constraint_kept", runs[i].result.constraint.kept},
+                    {"check_constraint_kept", c.check.result.constraint.kept},
+                    {"check_violated_at", maybe(c.check.result.constraint.violated_at)},
+                    {"verdicts_differ", c.outcome_differs},
                     {"max_relative_change", change},
                     {"solver_dependent", dependent},
                     {"check_steps", steps(c.check.result)},
@@ -82,9 +108,10 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
         {"type", r.type},
         {"model_payload", r.model_payload.empty() ? Json(nullptr) : Json(r.model_payload)},
         {"integrator", r.integrator},
-        {"status", sim::to_string(r.result.outcome)},
-        {"t_fail", t_fail(r.result)},
-        {"reason", r.result.reason.empty() ? Json(nullptr) : Json(r.result.reason)},
+        {"constraint", constraint_json(r.result, r.metrics)},
+        {"end", end_json(r.result.end)},
+        {"status", sim::legacy_status(r.result.end)},
+        {"t_fail", legacy_t_fail(r.result.end)},
         {"metrics", metrics},
         {"steps", steps(r.result)},
         {"wall_s", r.wall_s},

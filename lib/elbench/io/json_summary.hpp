@@ -16,9 +16,13 @@ struct Provenance {
   std::vector<std::string> overrides;  ///< the --set options, as typed
 };
 
-/// The summary as JSON text: scenario, window, duration, payloads, controllers (name, type, status,
-/// t_fail, metrics in deg / deg/s / N·m, steps, wall_s), improvement_pct,
-/// provenance. Window metrics are null when the run failed before the window.
+/// The summary as JSON text: scenario, window, duration, payloads,
+/// controllers (name, type, the two verdicts `constraint` {kept,
+/// violated_at, joint, checked_until, max_ratio, margin} and `end` {reason,
+/// t, detail, true_state_inside}, the derived `status` and `t_fail` of
+/// earlier outputs, metrics in deg / deg/s / N·m, steps, wall_s),
+/// improvement_pct, provenance. Window metrics are null when the run
+/// failed before the window.
 /// With `checks` (--cross-check), a "cross_check" section too.
 std::string json_summary(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,
                          const Provenance& provenance, const std::vector<study::CrossCheck>* checks = nullptr);

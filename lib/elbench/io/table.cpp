@@ -41,7 +41,8 @@ std::string fixed(double v, int decimals = 3) {
 
 std::string cell(std::optional<double> v, int decimals = 3) { return v ? fixed(*v, decimals) : kMissing; }
 
-constexpr int kName = 17, kOutcome = 28, kNum = 9, kGap = 3;  // "budget_exhausted at 149.9 s" fits
+// "violated at 125.9 s (j2)" and "budget_exhausted at 149.9 s" fit.
+constexpr int kName = 17, kConstraint = 29, kEnd = 29, kNum = 9, kGap = 3;
 
 const scenario::PublishedRow* published_row(const scenario::Scenario& s, const std::string& name) {
   if (!s.published) return nullptr;
@@ -51,9 +52,9 @@ const scenario::PublishedRow* published_row(const scenario::Scenario& s, const s
   return nullptr;
 }
 
-void row(std::ostream& out, const std::string& name, const std::string& outcome,
+void row(std::ostream& out, const std::string& name, const std::string& constraint, const std::string& end,
          const std::vector<std::string>& cells, int per_group) {
-  out << pad(name, kName, false) << pad(outcome, kOutcome, false);
+  out << pad(name, kName, false) << pad(constraint, kConstraint, false) << pad(end, kEnd, false);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (i > 0 && i % static_cast<std::size_t>(per_group) == 0) out << std::string(kGap, ' ');
     out << pad(cells[i], kNum);
@@ -65,10 +66,10 @@ void row(std::ostream& out, const std::string& name, const std::string& outcome,
 void group_header(std::ostream& out, const std::vector<std::string>& groups, const std::vector<std::string>& labels,
                   int per_group) {
   const int group_w = per_group * kNum;
-  out << std::string(kName + kOutcome, ' ');
+  out << std::string(kName + kConstraint + kEnd, ' ');
   for (std::size_t g = 0; g < groups.size(); ++g) out << (g ? std::string(kGap, ' ') : "") << pad(groups[g], group_w);
   out << '\n';
-  row(out, "controller", "outcome", labels, per_group);
+  row(out, "controller", "true constraint", "run's end", labels, per_group);
 }
 
 /// The metrics table `table` of the schema shows, in schema order.
@@ -109,7 +110,7 @@ void metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& r
   for (const auto id : ids) titles.push_back(metrics::kMetrics[id].title);
   group_header(out, titles, labels_of(ids, n), n);
   for (const auto& r : runs) {
-    row(out, r.name, outcome_text(r.result), cells_of(r, ids), n);
+    row(out, r.name, constraint_text(r.result), end_text(r.result.end), cells_of(r, ids), n);
     const scenario::PublishedRow* p = with_published ? published_row(*with_published, r.name) : nullptr;
     if (!p) continue;
     std::vector<std::string> cells;
@@ -117,7 +118,7 @@ void metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& r
       const auto it = p->metrics.find(metrics::kMetrics[id].json_key);
       for (int j = 0; j < n; ++j) cells.push_back(it == p->metrics.end() ? kMissing : fixed(it->second[static_cast<std::size_t>(j)]));
     }
-    row(out, "  paper", "", cells, n);
+    row(out, "  paper", "", "", cells, n);
   }
 }
 
@@ -140,6 +141,11 @@ std::string describe_setup(const scenario::Scenario& s, const std::vector<study:
   std::snprintf(head, sizeof head, "%s — %s; %s, plant by %s, %g s; metrics over [%g, %g] s", s.name.c_str(),
                 s.plant_label.c_str(), control.c_str(), integrator.c_str(), o.duration, s.window_start, s.window_end);
   return head;
+}
+
+/// The two verdicts in two words: "kept/completed", "violated/step_floor".
+std::string verdict_word(const sim::RunResult& r) {
+  return std::string(r.constraint.kept ? "kept" : "violated") + "/" + sim::to_string(r.end.reason);
 }
 
 /// "k periods" or "1 period".
@@ -184,10 +190,25 @@ std::string describe_conditions(const sim::Problem& p) {
 
 }  // namespace
 
-std::string outcome_text(const sim::RunResult& r) {
-  if (r.outcome == sim::Outcome::ok) return sim::to_string(r.outcome);
+std::string constraint_text(const sim::RunResult& r) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%s at %.4g s", sim::to_string(r.outcome), r.t_fail);
+  const sim::ConstraintVerdict& c = r.constraint;
+  if (!c.kept) {
+    std::snprintf(buf, sizeof buf, "violated at %.4g s (j%d)", c.violated_at, c.joint + 1);
+  } else if (r.end.reason == sim::EndReason::infeasible) {
+    return "not run";
+  } else if (!r.completed()) {
+    std::snprintf(buf, sizeof buf, "kept to %.4g s", r.end.t);  // credited with the horizon it ran
+  } else {
+    return "kept";
+  }
+  return buf;
+}
+
+std::string end_text(const sim::RunEnd& end) {
+  if (end.reason == sim::EndReason::completed) return sim::to_string(end.reason);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s at %.4g s", sim::to_string(end.reason), end.t);
   return buf;
 }
 
@@ -200,16 +221,16 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
   // The paper's row: RMS columns only, against the better of ablf and asmc.
   std::vector<std::string> imp;
   for (const auto& v : study::improvement_pct(runs, n)) imp.push_back(cell(v, 2));
-  row(out, "% improvement", "vs best of ablf/asmc", imp, n);
+  row(out, "% improvement", "vs best of ablf/asmc", "", imp, n);
   if (s.published && s.published->improvement_pct.size() == imp.size()) {
     std::vector<std::string> paper;
     for (const double v : s.published->improvement_pct) paper.push_back(fixed(v, 2));
-    row(out, "  paper", "", paper, n);
+    row(out, "  paper", "", "", paper, n);
   }
   if (s.published && !s.published->source.empty()) out << "paper: " << s.published->source << "\n";
   if (s.published && !s.published->note.empty()) out << "       " << s.published->note << "\n";
   for (const auto& r : runs) {
-    if (!r.result.reason.empty()) out << r.name << ": " << outcome_text(r.result) << ", " << r.result.reason << "\n";
+    if (!r.result.end.detail.empty()) out << r.name << ": " << end_text(r.result.end) << ", " << r.result.end.detail << "\n";
   }
 
   out << '\n';
@@ -231,19 +252,19 @@ void print_cross_check(std::ostream& out, const std::vector<study::ControllerRun
                 "* above %g %%\n",
                 100 * study::kCrossCheckTolerance);
   out << '\n' << head;
-  constexpr int kSchemes = 28;
+  constexpr int kSchemes = 28, kVerdicts = 44;
   const auto cell_width = [](const metrics::MetricInfo& m) { return std::max(kNum, width(m.key) + 2); };
-  out << pad("controller", kName, false) << pad("integrators", kSchemes, false) << pad("outcomes", kOutcome, false);
+  out << pad("controller", kName, false) << pad("integrators", kSchemes, false) << pad("verdicts", kVerdicts, false);
   for (const auto& m : metrics::kMetrics) out << pad(m.key, cell_width(m) - 1) << ' ';
   out << '\n';
   std::string dependent;
   for (std::size_t i = 0; i < checks.size(); ++i) {
     const study::CrossCheck& c = checks[i];
-    const std::string outcomes = sim::to_string(runs[i].result.outcome) + std::string(" → ") +
-                                 sim::to_string(c.check.result.outcome) + (c.outcome_differs ? " *" : "");
+    const std::string outcomes = verdict_word(runs[i].result) + " → " + verdict_word(c.check.result) +
+                                 (c.outcome_differs ? " *" : "");
     const std::string schemes = runs[i].integrator + " → " + c.check.integrator + (c.finer ? " finer" : "");
     out << pad(runs[i].name, kName, false) << pad(schemes, kSchemes, false)
-        << pad(outcomes, kOutcome, false);
+        << pad(outcomes, kVerdicts, false);
     for (int id = 0; id < metrics::kMetricCount; ++id) {
       const auto& v = c.change[static_cast<std::size_t>(id)];
       const bool flagged = v && *v > study::kCrossCheckTolerance;
@@ -252,7 +273,7 @@ void print_cross_check(std::ostream& out, const std::vector<study::ControllerRun
     }
     out << '\n';
     if (!c.solver_dependent()) continue;
-    std::string what = c.outcome_differs ? "outcome" : "";
+    std::string what = c.outcome_differs ? "verdicts" : "";
     for (const auto m : c.dependent) what += (what.empty() ? "" : ", ") + std::string(metrics::kMetrics[m].key);
     dependent += (dependent.empty() ? "" : "; ") + runs[i].name + " (" + what + ")";
   }

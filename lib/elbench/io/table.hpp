@@ -19,7 +19,12 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
 void print_cross_check(std::ostream& out, const std::vector<study::ControllerRun>& runs,
                        const std::vector<study::CrossCheck>& checks);
 
-/// "ok", "violated at 0.0043 s", "diverged at 12.5 s".
-std::string outcome_text(const sim::RunResult& r);
+/// The true constraint's verdict: "kept", "kept to 10.7 s" (a run that
+/// ended early is credited with the horizon it ran), "violated at 0.27 s
+/// (j2)", "not run".
+std::string constraint_text(const sim::RunResult& r);
+
+/// The run's end: "completed", "law_domain_exit at 10.7 s".
+std::string end_text(const sim::RunEnd& end);
 
 }  // namespace elbench::io

@@ -22,20 +22,35 @@ struct MetricInfo {
   const char* json_key;  ///< key in the JSON summary, e.g. "rms_e_deg"
   Unit unit;
   bool window;           ///< over the metrics window (else over the whole run)
-  int table;             ///< which terminal table shows it: 1 (the paper's), 2
+  int table;             ///< which terminal table shows it: 1 (the paper's), 2, 0 (files only)
   int decimals;          ///< digits the table prints
   const char* title;     ///< column group title in the table
 };
 
 /// Metric ids, in schema order.
-enum Metric { rms_e, rms_ed, peak_e, peak_ed, max_bound_ratio, outside_share, rms_tau, peak_tau, tv_tau, kMetricCount };
+enum Metric {
+  rms_e,
+  rms_ed,
+  peak_e,
+  peak_ed,
+  max_bound_ratio,
+  max_bound_ratio_run,
+  bound_margin,
+  outside_share,
+  rms_tau,
+  peak_tau,
+  tv_tau,
+  kMetricCount
+};
 
 inline constexpr std::array<MetricInfo, kMetricCount> kMetrics = {{
     {"rms_e", "rms_e_deg", Unit::angle, true, 1, 3, "RMS error (deg)"},
     {"rms_ed", "rms_ed_deg", Unit::rate, true, 1, 3, "RMS vel. err (deg/s)"},
     {"peak_e", "peak_e_deg", Unit::angle, true, 1, 3, "Peak error (deg)"},
     {"peak_ed", "peak_ed_deg", Unit::rate, true, 1, 3, "Peak vel. err (deg/s)"},
-    {"max_bound_ratio", "max_bound_ratio", Unit::ratio, false, 2, 3, "max |e|/b (t ≥ 0)"},
+    {"max_bound_ratio", "max_bound_ratio", Unit::ratio, true, 2, 3, "max |e|/b (window)"},
+    {"max_bound_ratio_run", "max_bound_ratio_run", Unit::ratio, false, 2, 3, "max |e|/b (t > 0)"},
+    {"bound_margin", "bound_margin", Unit::ratio, true, 0, 3, "min (b−|e|)/b (window)"},
     {"outside_share", "outside_share", Unit::share, false, 2, 2, "time |e| ≥ b (%)"},
     {"rms_tau", "rms_tau", Unit::torque, true, 2, 2, "τ RMS (N·m)"},
     {"peak_tau", "peak_tau", Unit::torque, true, 2, 2, "τ peak (N·m)"},

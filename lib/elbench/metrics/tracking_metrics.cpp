@@ -24,9 +24,7 @@ void MetricsAccumulator::on_sample(const sim::Sample& s) {
   const bool first = m_.window_samples == 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double e = s.q[i] - s.q_ref[i], ed = s.qd[i] - s.qd_ref[i], tau = s.tau[i];
-    const double ratio = std::abs(e) / s.b[i];
-    v[max_bound_ratio][i] = std::max(v[max_bound_ratio][i], ratio);
-    outside_[i] += ratio >= 1.0 ? 1.0 : 0.0;
+    outside_[i] += std::abs(e) >= s.b[i] ? 1.0 : 0.0;
     if (!in_window) continue;
     if (!first) v[tv_tau][i] += std::abs(tau - last_tau_[i]);
     last_tau_[i] = tau;
@@ -40,8 +38,11 @@ void MetricsAccumulator::on_sample(const sim::Sample& s) {
   if (in_window) ++m_.window_samples;
 }
 
-TrackingMetrics MetricsAccumulator::result() const {
+TrackingMetrics MetricsAccumulator::result(const sim::ConstraintVerdict& constraint) const {
   TrackingMetrics m = m_;
+  m.values[max_bound_ratio] = constraint.max_ratio_window;
+  m.values[max_bound_ratio_run] = constraint.max_ratio_run;
+  m.values[bound_margin] = (1.0 - constraint.max_ratio_window.array()).matrix();
   if (m.window_samples > 0) {
     const double n = static_cast<double>(m.window_samples);
     m.values[rms_e] = (sum_e2_ / n).cwiseSqrt();

@@ -5,13 +5,15 @@
 #include <array>
 
 #include "elbench/metrics/metric_schema.hpp"
+#include "elbench/sim/run_result.hpp"
 #include "elbench/sim/sample.hpp"
 
 namespace elbench::metrics {
 
 /// Per-joint figures of one run, SI units (rad, rad/s, N·m), indexed by
-/// Metric. Window figures are over log samples with t in [t0, t1]; bound
-/// figures over the whole run.
+/// Metric. Window figures are over log samples with t in [t0, t1]; the
+/// time outside the bound over the whole run's log samples; |e|/b and the
+/// margin from the true constraint's continuous check.
 struct TrackingMetrics {
   long window_samples = 0;  ///< 0: the run failed before the window opened
   long run_samples = 0;
@@ -28,8 +30,9 @@ class MetricsAccumulator final : public sim::SampleObserver {
  public:
   MetricsAccumulator(int dofs, double t0, double t1);
   void on_sample(const sim::Sample& s) override;
-  /// The figures so far (a failed run's are those up to its failure).
-  TrackingMetrics result() const;
+  /// The figures so far (a failed run's are those up to its failure), with
+  /// the bound figures of the run's constraint check.
+  TrackingMetrics result(const sim::ConstraintVerdict& constraint) const;
 
  private:
   double t0_, t1_;

@@ -125,9 +125,17 @@ class ClosedLoop final : public OdeSystem {
     return controller_.check_initial({0.0, q_, qd_, q_ref_, qd_ref_, qdd_ref_, b_, bd_, bdd_});
   }
 
-  /// The constraint whose leaving made the last failing step or hold fail
-  /// (the reason of a `violated` end).
+  /// The constraint whose leaving made the last failing step or hold fail.
   control::ControlStatus last_left_constraint() const { return left_; }
+
+  /// The law's status at (t, x) seen as continuous control sees it (the
+  /// true state): a run whose stages left the domain while this is ok
+  /// stopped at the solver's step floor, not at the law's domain.
+  control::ControlStatus status_at(const State& x, double t) {
+    load_state(x);
+    control(x, t);
+    return status_;
+  }
 
   /// Initial loop state: the problem's q, q̇ and the controller's z0.
   State initial_state() const {

@@ -64,12 +64,27 @@ T* check(T* p, const char* call) {
 /// CVODE prints its failures to stderr by default; here they are outcomes.
 void silent(int, const char*, const char*, char*, void*) {}
 
+/// CVODE's own interpolating polynomial on the step it just took.
+struct Interpolant final : StepInterpolant {
+  Interpolant(const CvodeHandles& h, double t0, double t1) : h(h), t0(t0), t1(t1) {}
+  void at(double t, OdeSystem::State& x) const override {
+    // A caller's round-off may put t a hair outside the step.
+    check(CVodeGetDky(h.mem, std::clamp(t, t0, t1), 0, h.y_log), "CVodeGetDky");
+    const double* y = N_VGetArrayPointer(h.y_log);
+    std::copy(y, y + x.size(), x.begin());
+  }
+  int interior_points() const override { return 3; }
+
+  const CvodeHandles& h;
+  double t0, t1;
+};
+
 class CvodeBdf final : public Scheme {
  public:
   explicit CvodeBdf(const SimulationOptions& o) : opt_(o) {}
 
-  std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
-                              const LogEmit& emit, RunResult& counters) override {
+  std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, StepSink& sink,
+                              RunResult& counters) override {
     sys_ = &sys;
     if (!h_.mem) create(sys.dimension(), t, x);
     if (!fresh_) {
@@ -90,29 +105,22 @@ class CvodeBdf final : public Scheme {
         // Repeated recoverable right-hand-side failures: the law's domain
         // (or a non-finite stage) stopped it, as a dopri5 stage would.
         const bool stage_failed = flag == CV_REPTD_RHSFUNC_ERR || flag == CV_FIRST_RHSFUNC_ERR;
-        if (stage_failed && last_failure_ != StageFailure::none) return Stop{outcome_of(last_failure_), t};
+        if (stage_failed && last_failure_ != StageFailure::none) return Stop{last_failure_, t};
         // Any other breakdown (error test or Newton failing at the minimum
         // step): the state is at a singularity, typically a barrier law's
         // boundary, whose stages still evaluate. dopri5 takes over the rest
         // of the segment from the last accepted state, so the outcome
         // follows the same rules as a dopri5 run.
-        if (auto stop = fall_back(sys, t, x, t_end, grid, emit, counters)) return stop;
+        if (auto stop = fall_back(sys, t, x, t_end, sink, counters)) return stop;
         continue;
       }
       x.assign(y, y + x.size());
       if (!sane(x)) {
         count_rejections(counters);
-        return Stop{Outcome::diverged, t};
+        return Stop{StageFailure::non_finite, t};
       }
       ++counters.accepted_steps;
-      double* y_log = N_VGetArrayPointer(h_.y_log);
-      grid.emit_until(t_new, [&](double tl) {
-        // The log grid's slack may put tl a hair past the step's end.
-        check(CVodeGetDky(h_.mem, std::min(tl, t_new), 0, h_.y_log), "CVodeGetDky");
-        x_log_.assign(y_log, y_log + x.size());
-        emit(tl, x_log_);
-        return true;
-      });
+      sink.accepted(t, t_new, Interpolant{h_, t, t_new});
       t = t_new;
     }
     count_rejections(counters);
@@ -128,11 +136,11 @@ class CvodeBdf final : public Scheme {
   // of its size; 30 lets it shrink to min_step, as dopri5's quartering does.
   static constexpr int kMaxFailures = 30;
 
-  std::optional<Stop> fall_back(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
-                                const LogEmit& emit, RunResult& counters) {
+  std::optional<Stop> fall_back(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, StepSink& sink,
+                                RunResult& counters) {
     if (!fallback_) fallback_ = dopri5_type().make(opt_);
     fallback_->restart();
-    auto stop = fallback_->advance(sys, t, x, t_end, grid, emit, counters);
+    auto stop = fallback_->advance(sys, t, x, t_end, sink, counters);
     fresh_ = false;  // CVODE resumes from dopri5's state at the next segment
     return stop;
   }
@@ -200,7 +208,7 @@ class CvodeBdf final : public Scheme {
   CvodeHandles h_;
   std::unique_ptr<Scheme> fallback_;  // dopri5, made on CVODE's first breakdown
   OdeSystem* sys_ = nullptr;
-  OdeSystem::State x_, dxdt_, x_log_;
+  OdeSystem::State x_, dxdt_;
   StageFailure last_failure_ = StageFailure::none;
   std::exception_ptr thrown_;  // from the system, inside CVODE's call
   long counted_rejections_ = 0;

@@ -15,20 +15,35 @@
 namespace elbench::sim {
 namespace {
 
+using Stepper = boost::numeric::odeint::runge_kutta_dopri5<OdeSystem::State>;
+
+/// The stepper's dense output (Hermite, 4th order) on one accepted step.
+struct DenseOutput final : StepInterpolant {
+  DenseOutput(const Stepper& s, const OdeSystem::State& x0, const OdeSystem::State& d0, double t0,
+              const OdeSystem::State& x1, const OdeSystem::State& d1, double t1)
+      : stepper(s), x0(x0), d0(d0), x1(x1), d1(d1), t0(t0), t1(t1) {}
+  void at(double t, OdeSystem::State& x) const override { stepper.calc_state(t, x, x0, d0, t0, x1, d1, t1); }
+  int interior_points() const override { return 3; }
+
+  const Stepper& stepper;
+  const OdeSystem::State &x0, &d0, &x1, &d1;
+  double t0, t1;
+};
+
 class Dopri5 final : public Scheme {
  public:
   explicit Dopri5(const SimulationOptions& o) : opt_(o), h_(o.first_step) {}
 
-  std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
-                              const LogEmit& emit, RunResult& counters) override {
+  std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, StepSink& sink,
+                              RunResult& counters) override {
     const int dim = sys.dimension();
     if (x_new_.size() != x.size()) {
-      for (auto* v : {&dxdt_, &x_new_, &dxdt_new_, &x_err_, &x_log_}) v->resize(x.size());
+      for (auto* v : {&dxdt_, &x_new_, &dxdt_new_, &x_err_}) v->resize(x.size());
     }
     if (!fresh_) {
       sys.clear_failure();
       sys(x, dxdt_, t);
-      if (sys.failure() != StageFailure::none) return Stop{outcome_of(sys.failure()), t};
+      if (sys.failure() != StageFailure::none) return Stop{sys.failure(), t};
       fresh_ = true;
     }
     while (t < t_end) {
@@ -41,7 +56,7 @@ class Dopri5 final : public Scheme {
       if (failure == StageFailure::none && !sane(x_new_)) failure = StageFailure::non_finite;
       if (failure != StageFailure::none) {
         ++counters.rejected_steps;
-        if (h_try < opt_.min_step) return Stop{outcome_of(failure), t};
+        if (h_try < opt_.min_step) return Stop{failure, t};
         h_ = h_try / 4.0;
         continue;
       }
@@ -55,17 +70,13 @@ class Dopri5 final : public Scheme {
       const double factor = err > 0.0 ? std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0) : 5.0;
       if (err > 1.0) {
         ++counters.rejected_steps;
-        if (h_try < opt_.min_step) return Stop{Outcome::diverged, t};
+        if (h_try < opt_.min_step) return Stop{StageFailure::none, t};
         h_ = h_try * factor;
         continue;
       }
       ++counters.accepted_steps;
       const double t_new = t + h_try;
-      grid.emit_until(t_new, [&](double tl) {
-        stepper_.calc_state(tl, x_log_, x, dxdt_, t, x_new_, dxdt_new_, t_new);
-        emit(tl, x_log_);
-        return true;
-      });
+      sink.accepted(t, t_new, DenseOutput{stepper_, x, dxdt_, t, x_new_, dxdt_new_, t_new});
       t = t_new;
       x.swap(x_new_);
       dxdt_.swap(dxdt_new_);
@@ -80,8 +91,8 @@ class Dopri5 final : public Scheme {
 
  private:
   SimulationOptions opt_;
-  boost::numeric::odeint::runge_kutta_dopri5<OdeSystem::State> stepper_;
-  OdeSystem::State dxdt_, x_new_, dxdt_new_, x_err_, x_log_;
+  Stepper stepper_;
+  OdeSystem::State dxdt_, x_new_, dxdt_new_, x_err_;
   double h_;
   bool fresh_ = false;  // dxdt_ is f(t, x) of the current system
 };

@@ -14,12 +14,23 @@
 namespace elbench::sim {
 namespace {
 
+/// The straight line between a step's ends: rk4 has no dense output.
+struct Linear final : StepInterpolant {
+  Linear(const OdeSystem::State& x0, double t0, const OdeSystem::State& x1, double t1)
+      : x0(x0), x1(x1), t0(t0), t1(t1) {}
+  void at(double t, OdeSystem::State& x) const override { interpolate(x0, t0, x1, t1, t, x); }
+  int interior_points() const override { return 0; }
+
+  const OdeSystem::State &x0, &x1;
+  double t0, t1;
+};
+
 class Rk4 final : public Scheme {
  public:
   explicit Rk4(const SimulationOptions& o) : dt_(o.dt) {}
 
-  std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
-                              const LogEmit& emit, RunResult& counters) override {
+  std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, StepSink& sink,
+                              RunResult& counters) override {
     x_new_.resize(x.size());
     const EqualSteps steps(t, t_end, dt_);
     for (long k = 0; k < steps.count(); ++k) {
@@ -28,13 +39,9 @@ class Rk4 final : public Scheme {
       stepper_.do_step(std::ref(sys), x, t, x_new_, t_new - t);
       StageFailure failure = sys.failure();
       if (failure == StageFailure::none && !sane(x_new_)) failure = StageFailure::non_finite;
-      if (failure != StageFailure::none) return Stop{outcome_of(failure), t};
+      if (failure != StageFailure::none) return Stop{failure, t};
       ++counters.accepted_steps;
-      grid.emit_until(t_new, [&](double tl) {
-        interpolate(x, t, x_new_, t_new, tl, x_log_);
-        emit(tl, x_log_);
-        return true;
-      });
+      sink.accepted(t, t_new, Linear{x, t, x_new_, t_new});
       t = t_new;
       x.swap(x_new_);
     }
@@ -45,7 +52,7 @@ class Rk4 final : public Scheme {
  private:
   double dt_;
   boost::numeric::odeint::runge_kutta4<OdeSystem::State> stepper_;
-  OdeSystem::State x_new_, x_log_;
+  OdeSystem::State x_new_;
 };
 
 }  // namespace

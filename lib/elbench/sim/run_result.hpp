@@ -1,44 +1,89 @@
-// How a simulated run ended, and what it cost.
+// How a simulated run ended, what the true arm did against its bound, and
+// what the run cost. Two verdicts, never one: the constraint is a property
+// of the arm's true state; the end says what the software could do.
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
+
+#include "elbench/model/joint_types.hpp"
 
 namespace elbench::sim {
 
-enum class Outcome {
-  ok,        ///< ran to the end
-  violated,  ///< a law could not be evaluated: the state left its domain (the position bound or a second funnel)
-  diverged,  ///< a non-finite (or runaway) state or torque
-  budget_exhausted,  ///< the run used its work budget (simulation.work_budget) before its end
-  infeasible,  ///< the initial state breaks a precondition of the law's guarantee: not run
+/// Why a run stopped.
+enum class EndReason {
+  completed,        ///< ran to the end
+  law_domain_exit,  ///< the law's input, as the law measured it, left its domain (a bound or a funnel)
+  step_floor,       ///< the solver's step fell below its floor: the loop is unresolved at this tolerance
+  budget_exhausted, ///< the run used its work budget (simulation.work_budget) before its end
+  diverged,         ///< a non-finite (or runaway) state or torque
+  infeasible,       ///< the initial state breaks a precondition of the law's guarantee: not run
 };
 
-/// Every outcome, in enum order.
-inline constexpr Outcome kOutcomes[] = {Outcome::ok, Outcome::violated, Outcome::diverged, Outcome::budget_exhausted,
-                                       Outcome::infeasible};
+/// Every end reason, in enum order.
+inline constexpr EndReason kEndReasons[] = {EndReason::completed,        EndReason::law_domain_exit,
+                                            EndReason::step_floor,       EndReason::budget_exhausted,
+                                            EndReason::diverged,         EndReason::infeasible};
 
-inline const char* to_string(Outcome o) {
-  switch (o) {
-    case Outcome::ok: return "ok";
-    case Outcome::violated: return "violated";
-    case Outcome::diverged: return "diverged";
-    case Outcome::budget_exhausted: return "budget_exhausted";
-    case Outcome::infeasible: return "infeasible";
+inline const char* to_string(EndReason r) {
+  switch (r) {
+    case EndReason::completed: return "completed";
+    case EndReason::law_domain_exit: return "law_domain_exit";
+    case EndReason::step_floor: return "step_floor";
+    case EndReason::budget_exhausted: return "budget_exhausted";
+    case EndReason::diverged: return "diverged";
+    case EndReason::infeasible: return "infeasible";
   }
   return "?";
 }
 
+/// The run's end: why, when, and in words.
+struct RunEnd {
+  EndReason reason = EndReason::completed;
+  double t = 0.0;  ///< s: the run's end time (the duration when completed, 0 when infeasible)
+  /// For law_domain_exit the constraint left and where the true state was;
+  /// for step_floor what could not be resolved; for infeasible the joint
+  /// (1-based) and the broken condition; empty otherwise.
+  std::string detail;
+  /// law_domain_exit only: whether the true state was still inside the bound.
+  std::optional<bool> true_state_inside;
+};
+
+/// Did the true arm keep |e_i(t)| < b_i(t), up to the run's end? Checked on
+/// the integrator's continuous solution (each accepted step's dense output),
+/// on the plant's state whatever the law measured.
+struct ConstraintVerdict {
+  bool kept = true;
+  double violated_at = std::numeric_limits<double>::quiet_NaN();  ///< s, the first crossing (±1e-9 s); NaN when kept
+  int joint = -1;                                                 ///< 0-based joint that crossed; −1 when kept
+  /// Largest |e_i|/b_i per joint over the metrics window, and over the
+  /// whole run with t = 0 excluded; zero where no point was checked.
+  Vector max_ratio_window, max_ratio_run;
+  long window_points = 0;  ///< points checked inside the window (0: the run ended before it)
+};
+
 struct RunResult {
-  Outcome outcome = Outcome::ok;
-  double t_fail = std::numeric_limits<double>::quiet_NaN();  ///< s; NaN when ok
-  /// Why: for `violated` the constraint left ("position bound", "velocity
-  /// funnel", "derivative funnel"); for `infeasible` the joint (1-based, as
-  /// in the table) and the broken condition; empty otherwise.
-  std::string reason;
+  RunEnd end;
+  ConstraintVerdict constraint;
   long accepted_steps = 0;
   long rejected_steps = 0;   ///< error-control and domain rejections (dopri5)
   long rhs_evaluations = 0;  ///< closed-loop (or plant, in sampled mode) evaluations
+
+  bool completed() const { return end.reason == EndReason::completed; }
 };
+
+/// The single status that outputs carried before the two verdicts, derived
+/// for one more release:
+/// "ok" (completed), "violated" (law_domain_exit or step_floor, which it
+/// lumped together), or the end reason's own name.
+inline const char* legacy_status(const RunEnd& end) {
+  switch (end.reason) {
+    case EndReason::completed: return "ok";
+    case EndReason::law_domain_exit:
+    case EndReason::step_floor: return "violated";
+    default: return to_string(end.reason);
+  }
+}
 
 }  // namespace elbench::sim

@@ -8,21 +8,43 @@
 #include <string>
 
 #include "elbench/base/registry.hpp"
-#include "elbench/sim/log_grid.hpp"
 #include "elbench/sim/ode_system.hpp"
 #include "elbench/sim/run_result.hpp"
 #include "elbench/sim/simulation_options.hpp"
 
 namespace elbench::sim {
 
-/// Where and why a run stopped early.
+/// Why a scheme stopped early, and where: the last accepted time.
 struct Stop {
-  Outcome outcome;
+  /// The stage failure that stopped it; none: the error test still failed
+  /// at the step floor (simulation.min_step).
+  StageFailure failure;
   double t;  ///< s
 };
 
-/// Receives the state at a log time (dense output or interpolation).
-using LogEmit = std::function<void(double t, const OdeSystem::State& x)>;
+/// The state anywhere on the step just accepted: the scheme's dense output
+/// (dopri5, CVODE) or its interpolant (rk4, linear).
+class StepInterpolant {
+ public:
+  /// x(t) for t in the step, into `x` (sized as the state; no allocation).
+  virtual void at(double t, OdeSystem::State& x) const = 0;
+  /// Interior points worth checking besides the step's end: a dense output
+  /// can bulge between the ends; a linear interpolant cannot.
+  virtual int interior_points() const = 0;
+
+ protected:
+  ~StepInterpolant() = default;
+};
+
+/// What the simulator does with every accepted step: checks the true
+/// constraint on it and logs the grid's samples inside it.
+class StepSink {
+ public:
+  virtual void accepted(double t0, double t1, const StepInterpolant& x) = 0;
+
+ protected:
+  ~StepSink() = default;
+};
 
 /// Advances an OdeSystem over segments with no event inside. One object per
 /// run: it may carry a step size or derivative from one segment to the next.
@@ -30,10 +52,10 @@ class Scheme {
  public:
   virtual ~Scheme() = default;
   /// From (t, x) to t_end: on success t == t_end and x is the state there;
-  /// every log time of `grid` up to t_end is sent to `emit` on the way.
-  /// Counts steps into `counters`. A failure is a Stop, never an exception.
-  virtual std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, LogGrid& grid,
-                                      const LogEmit& emit, RunResult& counters) = 0;
+  /// every accepted step is sent to `sink` on the way. Counts steps into
+  /// `counters`. A failure is a Stop, never an exception.
+  virtual std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, StepSink& sink,
+                                      RunResult& counters) = 0;
   /// The system changed at the current time (an event): forget what was
   /// carried over (a first-same-as-last derivative).
   virtual void restart() {}
@@ -62,13 +84,5 @@ inline constexpr double kRunaway = 1e10;
 
 /// Whether every entry is finite and below kRunaway.
 bool sane(const OdeSystem::State& x);
-
-/// The outcome a stage failure means: violated (outside a law's domain),
-/// budget_exhausted, or diverged.
-inline Outcome outcome_of(StageFailure f) {
-  if (f == StageFailure::outside_domain) return Outcome::violated;
-  if (f == StageFailure::over_budget) return Outcome::budget_exhausted;
-  return Outcome::diverged;
-}
 
 }  // namespace elbench::sim

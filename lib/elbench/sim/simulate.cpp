@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "elbench/sim/closed_loop.hpp"
+#include "elbench/sim/constraint_monitor.hpp"
+#include "elbench/sim/log_grid.hpp"
 #include "elbench/sim/scheme.hpp"
 
 namespace elbench::sim {
@@ -42,6 +45,39 @@ class EventClock {
   long tick_ = 0;
 };
 
+/// Every accepted step: the true constraint checked on it, then the log
+/// samples inside it from the same interpolant.
+template <int N>
+class RunSink final : public StepSink {
+ public:
+  RunSink(ClosedLoop<N>& loop, ConstraintMonitor& monitor, LogGrid& grid, Sample& sample, SampleObserver& observer)
+      : loop_(loop), monitor_(monitor), grid_(grid), sample_(sample), observer_(observer) {}
+
+  void accepted(double t0, double t1, const StepInterpolant& x) override {
+    monitor_.check(t0, t1, x);
+    grid_.emit_until(t1, [&](double tl) {
+      x_.resize(static_cast<std::size_t>(loop_.dimension()));
+      x.at(tl, x_);
+      log(tl, x_);
+      return true;
+    });
+  }
+
+  /// The log sample at (t, x).
+  void log(double t, const OdeSystem::State& x) {
+    loop_.sample(x, t, sample_);
+    observer_.on_sample(sample_);
+  }
+
+ private:
+  ClosedLoop<N>& loop_;
+  ConstraintMonitor& monitor_;
+  LogGrid& grid_;
+  Sample& sample_;
+  SampleObserver& observer_;
+  OdeSystem::State x_;  // a log time's state
+};
+
 template <int N>
 RunResult run(const model::Plant& plant, const control::Controller& controller, const Problem& problem,
               const SimulationOptions& opt, SampleObserver& observer, const SchemeType& scheme_type) {
@@ -52,37 +88,69 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
   RunResult result;
   LogGrid grid(opt.log_rate, opt.duration);
   Sample sample(plant.dofs(), controller.adaptive_size());
-  const LogEmit emit = [&](double tl, const OdeSystem::State& xl) {
-    loop.sample(xl, tl, sample);
-    observer.on_sample(sample);
-  };
-  const auto stop = [&](Stop s) {
-    result.outcome = s.outcome;
-    result.t_fail = s.t;
-    if (s.outcome == Outcome::violated) result.reason = control::constraint_name(loop.last_left_constraint());
-    result.rhs_evaluations = loop.evaluations();
-    return result;
-  };
+  ConstraintMonitor monitor(problem, plant.dofs(), opt.window_start, opt.window_end);
+  RunSink<N> sink(loop, monitor, grid, sample, observer);
 
   double t = 0.0, last_tick = 0.0;
   long tick = 0;  // control ticks held so far, from 0 at t = 0
-  if (sampled) loop.use_control_period(1.0 / opt.control_rate);
   OdeSystem::State x = loop.initial_state();
+  const auto finish = [&](RunEnd end) {
+    end.t = t;
+    result.end = std::move(end);
+    result.constraint = monitor.verdict();
+    result.rhs_evaluations = loop.evaluations();
+    return result;
+  };
+  // A law that left its domain at a tick, as its sensors measured it: the
+  // true state may still be inside.
+  const auto domain_exit = [&](const char* how) {
+    int joint = 0;
+    const double ratio = monitor.ratio_at(t, x, joint);
+    char where[160];
+    std::snprintf(where, sizeof where, "; true state %s (max |e|/b %.4g, joint %d)",
+                  ratio < 1.0 ? "inside" : "outside", ratio, joint + 1);
+    return RunEnd{EndReason::law_domain_exit, t,
+                  std::string(control::constraint_name(loop.last_left_constraint())) + how + where, ratio < 1.0};
+  };
+  const auto held = [&](StageFailure f) {
+    return f == StageFailure::outside_domain ? domain_exit(" left as measured") : RunEnd{EndReason::diverged, t, "", {}};
+  };
+  const auto stopped = [&](const Stop& s) {
+    t = s.t;
+    switch (s.failure) {
+      case StageFailure::over_budget: return RunEnd{EndReason::budget_exhausted, t, "", {}};
+      case StageFailure::non_finite: return RunEnd{EndReason::diverged, t, "", {}};
+      case StageFailure::none:
+        return RunEnd{EndReason::step_floor, t, "the error test fails below the step floor (min_step)", {}};
+      case StageFailure::outside_domain: break;
+    }
+    // The stages of every step left the law's domain; whether the accepted
+    // state itself is outside tells the law's exit from the solver's floor.
+    const control::ControlStatus at_state = loop.status_at(x, t);
+    if (at_state != control::ControlStatus::ok) return domain_exit(" left");
+    return RunEnd{EndReason::step_floor, t,
+                  std::string("every step's stages left the law's ") +
+                      control::constraint_name(loop.last_left_constraint()) +
+                      " at the solver's smallest step; the accepted state is inside it",
+                  {}};
+  };
+
+  if (sampled) loop.use_control_period(1.0 / opt.control_rate);
+  monitor.start(x);
   if (const auto broken = loop.check_initial(x)) {
-    result.reason = "joint " + std::to_string(broken->joint + 1) + ": " + broken->condition;
-    return stop({Outcome::infeasible, 0.0});
+    return finish({EndReason::infeasible, 0.0, "joint " + std::to_string(broken->joint + 1) + ": " + broken->condition, {}});
   }
   double payload = model::payload_at(problem.payloads, t);
   loop.set_payload(payload);
   if (sampled) {
-    if (const StageFailure f = loop.hold(x, t, tick); f != StageFailure::none) return stop({outcome_of(f), t});
+    if (const StageFailure f = loop.hold(x, t, tick); f != StageFailure::none) return finish(held(f));
   }
-  grid.emit_until(t, [&](double tl) { emit(tl, x); return true; });
+  grid.emit_until(t, [&](double tl) { sink.log(tl, x); return true; });
 
   EventClock events(problem.payloads, opt);
   while (t < opt.duration) {
     const double t_end = events.next(t);
-    if (const auto s = scheme->advance(loop, t, x, t_end, grid, emit, result)) return stop(*s);
+    if (const auto s = scheme->advance(loop, t, x, t_end, sink, result)) return finish(stopped(*s));
     bool changed = false;
     if (const double now = model::payload_at(problem.payloads, t); now != payload) {
       payload = now;
@@ -93,14 +161,13 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
       loop.advance_adaptive(x, t - last_tick);
       last_tick = t;
       if (t < opt.duration) {
-        if (const StageFailure f = loop.hold(x, t, ++tick); f != StageFailure::none) return stop({outcome_of(f), t});
+        if (const StageFailure f = loop.hold(x, t, ++tick); f != StageFailure::none) return finish(held(f));
       }
       changed = true;
     }
     if (changed) scheme->restart();
   }
-  result.rhs_evaluations = loop.evaluations();
-  return result;
+  return finish({});
 }
 
 }  // namespace

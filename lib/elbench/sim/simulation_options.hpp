@@ -1,6 +1,7 @@
 // How a scenario is integrated (shared/spec/scenario.md, "Simulation modes").
 #pragma once
 
+#include <limits>
 #include <string>
 
 namespace elbench::sim {
@@ -28,6 +29,10 @@ struct SimulationOptions {
   /// stiff or runaway loop ends `budget_exhausted` instead of running for
   /// minutes. The shipped scenarios use at most 1.3e5 per second.
   double work_budget = 1e6;
+  /// The metrics window [window_start, window_end] (s): the true
+  /// constraint's margin figures are taken over it (the scenario's window).
+  double window_start = 0.0;
+  double window_end = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace elbench::sim

@@ -29,10 +29,19 @@ std::optional<double> change_of(const ControllerRun& a, const ControllerRun& b, 
   return worst;
 }
 
-bool outcomes_differ(const sim::RunResult& a, const sim::RunResult& b) {
-  if (a.outcome != b.outcome) return true;
-  if (a.outcome == sim::Outcome::ok) return false;
-  return std::abs(a.t_fail - b.t_fail) > kCrossCheckTolerance * std::max(std::abs(a.t_fail), 1e-3);
+bool times_differ(double a, double b) {
+  return std::abs(a - b) > kCrossCheckTolerance * std::max(std::abs(a), 1e-3);
+}
+
+/// Another end or constraint verdict, or a time of either that moved more
+/// than the tolerance.
+bool verdicts_differ(const sim::RunResult& a, const sim::RunResult& b) {
+  if (a.end.reason != b.end.reason || a.constraint.kept != b.constraint.kept) return true;
+  if (!a.constraint.kept && (a.constraint.joint != b.constraint.joint ||
+                             times_differ(a.constraint.violated_at, b.constraint.violated_at))) {
+    return true;
+  }
+  return !a.completed() && times_differ(a.end.t, b.end.t);
 }
 
 }  // namespace
@@ -61,7 +70,7 @@ std::vector<CrossCheck> cross_check(const scenario::Scenario& s, const std::vect
       again.simulation.work_budget *= 10;  // ten times the steps are the point, not a runaway
     }
     c.check = run_controller(again, check_spec);
-    c.outcome_differs = outcomes_differ(first.result, c.check.result);
+    c.outcome_differs = verdicts_differ(first.result, c.check.result);
     for (int id = 0; id < metrics::kMetricCount; ++id) {
       const auto m = static_cast<metrics::Metric>(id);
       c.change.push_back(change_of(first, c.check, m));

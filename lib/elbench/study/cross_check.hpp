@@ -24,7 +24,9 @@ struct CrossCheck {
   /// max(|a|, floor) in the units files show (floors: 1e-3 of that unit);
   /// nullopt when either run has no value for it.
   std::vector<std::optional<double>> change;
-  bool outcome_differs = false;  ///< another outcome, or a failure time that moved more than the tolerance
+  /// Another end or constraint verdict, or a time of either (end, crossing)
+  /// that moved more than the tolerance.
+  bool outcome_differs = false;
   std::vector<metrics::Metric> dependent;  ///< metrics whose change exceeds kCrossCheckTolerance
 
   bool solver_dependent() const { return outcome_differs || !dependent.empty(); }

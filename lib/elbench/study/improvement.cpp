@@ -10,7 +10,7 @@ namespace {
 const ControllerRun* first_ok(const std::vector<ControllerRun>& runs, const char* type) {
   for (const auto& r : runs) {
     if (r.type == type) {
-      return r.result.outcome == sim::Outcome::ok && r.metrics.window_samples > 0 ? &r : nullptr;
+      return r.result.completed() && r.metrics.window_samples > 0 ? &r : nullptr;
     }
   }
   return nullptr;

@@ -59,10 +59,12 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   run.model_payload = spec.model_payload;
   sim::SimulationOptions options = s.simulation;
   if (!spec.integrator.empty()) options.integrator = spec.integrator;
+  options.window_start = s.window_start;
+  options.window_end = s.window_end;
   run.integrator = options.integrator;
   run.result = sim::simulate(*s.plant, *spec.law, s.problem, options, observer);
   if (trace) trace->close();
-  run.metrics = metrics.result();
+  run.metrics = metrics.result(run.result.constraint);
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

@@ -68,9 +68,13 @@ std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vecto
       const study::ControllerRun r = study::run_controller(s, spec);
       SweepRow row = base;
       row.controller = spec.name;
-      row.outcome = sim::to_string(r.result.outcome);
-      row.t_fail = r.result.t_fail;
-      row.message = r.result.reason;
+      row.end = sim::to_string(r.result.end.reason);
+      row.end_t = r.result.end.t;
+      const sim::ConstraintVerdict& c = r.result.constraint;
+      row.constraint = c.kept ? kKept : kViolated;
+      row.violated_at = c.violated_at;
+      row.violated_joint = c.kept ? 0 : c.joint + 1;
+      row.message = r.result.end.detail;
       row.metrics = metric_values(r, dofs);
       rows.push_back(std::move(row));
     }
@@ -78,7 +82,7 @@ std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vecto
     for (const auto& name : controllers) {
       SweepRow row = base;
       row.controller = name;
-      row.outcome = kInvalid;
+      row.end = kInvalid;
       row.metrics.assign(static_cast<std::size_t>(metrics::kMetricCount * dofs), NAN);
       row.message = e.what();
       rows.push_back(std::move(row));
@@ -130,14 +134,16 @@ std::string rows_csv(const SweepInfo& info, const std::vector<SweepRow>& rows) {
 }
 
 /// A shard's rows are exactly the units it owns, once each, with known
-/// outcomes: a merge must not turn a damaged file into a valid-looking result.
+/// verdicts: a merge must not turn a damaged file into a valid-looking result.
 void check_shard_rows(const std::vector<SweepRow>& rows, const SweepInfo& info, long shard, long shards,
                       const std::string& file) {
   std::set<std::tuple<long, long, std::string>> seen;
-  const auto known = [](const std::string& outcome) {
-    if (outcome == kInvalid) return true;
-    for (const auto o : sim::kOutcomes) {
-      if (outcome == sim::to_string(o)) return true;
+  const auto known = [](const SweepRow& r) {
+    if (r.end == kInvalid) return r.constraint.empty();
+    const bool verdict = (r.constraint == kKept && r.violated_joint == 0 && std::isnan(r.violated_at)) ||
+                         (r.constraint == kViolated && r.violated_joint > 0 && !std::isnan(r.violated_at));
+    for (const auto e : sim::kEndReasons) {
+      if (r.end == sim::to_string(e)) return verdict && !std::isnan(r.end_t);
     }
     return false;
   };
@@ -152,7 +158,9 @@ void check_shard_rows(const std::vector<SweepRow>& rows, const SweepInfo& info, 
     if (std::find(info.controllers.begin(), info.controllers.end(), r.controller) == info.controllers.end()) {
       throw std::runtime_error(at + "controller '" + r.controller + "' is not one of this sweep's");
     }
-    if (!known(r.outcome)) throw std::runtime_error(at + "unknown outcome '" + r.outcome + "'");
+    if (!known(r)) {
+      throw std::runtime_error(at + "unknown verdicts: end '" + r.end + "', constraint '" + r.constraint + "'");
+    }
     if (!seen.emplace(r.run, r.grid, r.controller).second) throw std::runtime_error(at + "a duplicate row");
   }
   const long owned = info.runs > shard ? (info.runs - 1 - shard) / shards + 1 : 0;

@@ -58,7 +58,7 @@ std::string csv_header(const std::vector<std::string>& grid_paths, const std::ve
   std::string h = "run,grid";
   for (const auto& p : grid_paths) h += "," + quoted(p);
   for (const auto& p : draw_paths) h += "," + quoted(p);
-  h += ",controller,outcome,t_fail";
+  h += ",controller,end,end_t,constraint,violated_at,violated_joint";
   for (const auto& m : metrics::kMetrics) {
     for (int j = 0; j < dofs; ++j) h += "," + metrics::column_name(m, j);
   }
@@ -69,7 +69,8 @@ std::string csv_line(const SweepRow& r) {
   std::string l = std::to_string(r.run) + "," + std::to_string(r.grid);
   for (const auto& v : r.grid_values) l += "," + quoted(v);
   for (const auto& v : r.drawn) l += "," + quoted(v);
-  l += "," + quoted(r.controller) + "," + r.outcome + "," + number(r.t_fail);
+  l += "," + quoted(r.controller) + "," + r.end + "," + number(r.end_t) + "," + r.constraint + "," +
+       number(r.violated_at) + "," + (r.violated_joint ? std::to_string(r.violated_joint) : "");
   for (double m : r.metrics) l += "," + number(m);
   return l + "," + quoted(r.message) + "\n";
 }
@@ -81,7 +82,7 @@ std::vector<SweepRow> parse_rows(const std::string& text, const std::string& fil
   std::string line;
   std::getline(in, line);  // header
   const std::size_t n_metrics = static_cast<std::size_t>(metrics::kMetricCount * dofs);
-  const std::size_t width = 2 + grid_axes + draws + 3 + n_metrics + 1;
+  const std::size_t width = 2 + grid_axes + draws + 6 + n_metrics + 1;
   for (long n = 2; std::getline(in, line); ++n) {
     const auto f = split_csv(line);
     try {
@@ -93,8 +94,15 @@ std::vector<SweepRow> parse_rows(const std::string& text, const std::string& fil
       for (std::size_t a = 0; a < grid_axes; ++a) r.grid_values.push_back(f[k++]);
       for (std::size_t d = 0; d < draws; ++d) r.drawn.push_back(f[k++]);
       r.controller = f[k++];
-      r.outcome = f[k++];
-      r.t_fail = parse_number(f[k++]);
+      r.end = f[k++];
+      r.end_t = parse_number(f[k++]);
+      r.constraint = f[k++];
+      r.violated_at = parse_number(f[k++]);
+      const double joint = parse_number(f[k++]);
+      if (!std::isnan(joint) && (joint < 1 || joint > dofs || joint != std::floor(joint))) {
+        throw std::invalid_argument("violated_joint is not a joint: " + f[k - 1]);
+      }
+      r.violated_joint = std::isnan(joint) ? 0 : static_cast<long>(joint);
       r.metrics.resize(n_metrics);
       for (double& m : r.metrics) m = parse_number(f[k++]);
       r.message = f[k++];

@@ -11,9 +11,14 @@ namespace elbench::sweep {
 /// metrics in order, each over the n joints (see metrics::kMetrics).
 inline std::size_t metric_column(int m, int j, int dofs) { return static_cast<std::size_t>(m * dofs + j); }
 
-/// The outcome of a row whose drawn scenario failed validation (besides
-/// the run outcomes of sim::to_string).
+/// The end of a row whose drawn scenario failed validation (besides the
+/// run ends of sim::to_string).
 inline constexpr const char* kInvalid = "invalid";
+
+/// The constraint column's words: the true arm kept its bound up to the
+/// row's end, or left it ("" for an invalid row).
+inline constexpr const char* kKept = "kept";
+inline constexpr const char* kViolated = "violated";
 
 struct SweepRow {
   long run = 0;
@@ -21,10 +26,13 @@ struct SweepRow {
   std::vector<std::string> grid_values;  ///< one per grid axis, as YAML text
   std::vector<std::string> drawn;        ///< one per draw, as YAML text
   std::string controller;
-  std::string outcome;  ///< sim::to_string(Outcome) or kInvalid
-  double t_fail = std::numeric_limits<double>::quiet_NaN();
+  std::string end;  ///< sim::to_string(EndReason) or kInvalid
+  double end_t = std::numeric_limits<double>::quiet_NaN();        ///< s; NaN for an invalid row
+  std::string constraint;                                         ///< kKept, kViolated, or "" (invalid)
+  double violated_at = std::numeric_limits<double>::quiet_NaN();  ///< s; NaN when kept
+  long violated_joint = 0;                                        ///< 1-based; 0 when kept
   std::vector<double> metrics;  ///< kMetricCount × n, in file units; NaN: not available
-  std::string message;  ///< why a drawn scenario was invalid
+  std::string message;  ///< why a drawn scenario was invalid, or the run end's detail
 };
 
 /// runs.csv's header for these grid and draw paths and n joints.

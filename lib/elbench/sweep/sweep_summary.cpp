@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "elbench/metrics/metric_schema.hpp"
@@ -28,46 +29,51 @@ Json json_of(const Distribution& d) {
 
 /// Everything summary.json and the table say about one group of rows.
 struct GroupStats {
-  long runs = 0, invalid = 0, ok = 0, violated = 0, diverged = 0, budget_exhausted = 0, infeasible = 0, kept = 0;
-  std::vector<double> t_fail;
-  std::vector<Distribution> rms, peak, peak_tau;  ///< per joint
-  double t_fail_median = NAN;
+  long runs = 0, invalid = 0;
+  std::map<std::string, long> ends;  ///< rows per end reason
+  long kept = 0;         ///< rows whose true arm kept its bound up to their end
+  long kept_to_end = 0;  ///< ... and that completed: kept over the whole run
+  std::vector<double> end_t, violated_at;  ///< of the runs that ended early (not infeasible), that left the bound
+  std::vector<Distribution> rms, peak, peak_tau;  ///< per joint, over the completed runs
+  double end_t_median = NAN, violated_at_median = NAN;
+
+  long count(sim::EndReason e) const {
+    const auto it = ends.find(sim::to_string(e));
+    return it == ends.end() ? 0 : it->second;
+  }
 };
 
 GroupStats stats_of(const std::vector<const SweepRow*>& rows, int n) {
   GroupStats g;
   const auto at = [n](const SweepRow* r, int metric, int j) { return r->metrics[metric_column(metric, j, n)]; };
   std::vector<std::vector<double>> rms(n), peak(n), tau(n);
+  const std::string completed = sim::to_string(sim::EndReason::completed);
   for (const SweepRow* r : rows) {
     ++g.runs;
-    if (r->outcome == kInvalid) { ++g.invalid; continue; }
-    if (r->outcome == sim::to_string(sim::Outcome::violated)) ++g.violated;
-    if (r->outcome == sim::to_string(sim::Outcome::diverged)) ++g.diverged;
-    if (r->outcome == sim::to_string(sim::Outcome::budget_exhausted)) ++g.budget_exhausted;
-    if (r->outcome == sim::to_string(sim::Outcome::infeasible)) {
-      ++g.infeasible;  // never ran: no failure time to count
+    if (r->end == kInvalid) { ++g.invalid; continue; }
+    ++g.ends[r->end];
+    const bool kept = r->constraint == kKept;
+    g.kept += kept;
+    if (!kept) g.violated_at.push_back(r->violated_at);
+    if (r->end == sim::to_string(sim::EndReason::infeasible)) continue;  // never ran: no end time to count
+    if (r->end != completed) {
+      g.end_t.push_back(r->end_t);
       continue;
     }
-    if (r->outcome != sim::to_string(sim::Outcome::ok)) {
-      g.t_fail.push_back(r->t_fail);
-      continue;
-    }
-    ++g.ok;
-    bool kept = true;
+    g.kept_to_end += kept;
     for (int j = 0; j < n; ++j) {
-      kept = kept && at(r, metrics::max_bound_ratio, j) < 1.0;
       rms[j].push_back(at(r, metrics::rms_e, j));
       peak[j].push_back(at(r, metrics::peak_e, j));
       tau[j].push_back(at(r, metrics::peak_tau, j));
     }
-    g.kept += kept;
   }
   for (int j = 0; j < n; ++j) {
     g.rms.push_back(distribution_of(rms[j]));
     g.peak.push_back(distribution_of(peak[j]));
     g.peak_tau.push_back(distribution_of(tau[j]));
   }
-  if (!g.t_fail.empty()) g.t_fail_median = distribution_of(g.t_fail).median;
+  if (!g.end_t.empty()) g.end_t_median = distribution_of(g.end_t).median;
+  if (!g.violated_at.empty()) g.violated_at_median = distribution_of(g.violated_at).median;
   return g;
 }
 
@@ -121,20 +127,22 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
         peak.push_back(json_of(s.peak[j]));
         peak_tau.push_back(s.peak_tau[j].n ? Json(s.peak_tau[j].median) : Json(nullptr));
       }
+      Json ends = Json::object();
+      for (const auto e : sim::kEndReasons) ends[sim::to_string(e)] = s.count(e);
       groups.push_back({
           {"controller", c},
           {"grid_point", g},
           {"grid_values", grid_values_of(rows, g)},
           {"runs", s.runs},
           {"invalid", s.invalid},
-          {"ok", s.ok},
-          {"violated", s.violated},
-          {"diverged", s.diverged},
-          {"budget_exhausted", s.budget_exhausted},
-          {"infeasible", s.infeasible},
-          {"kept_bound_share", maybe(share(s.kept, valid))},
-          {"diverged_share", maybe(share(s.diverged, valid))},
-          {"t_fail_median_s", maybe(s.t_fail_median)},
+          {"end", ends},
+          {"constraint_kept", s.kept},
+          {"kept_to_end", s.kept_to_end},
+          {"kept_bound_share", maybe(share(s.kept_to_end, valid))},
+          {"completed_share", maybe(share(s.count(sim::EndReason::completed), valid))},
+          {"diverged_share", maybe(share(s.count(sim::EndReason::diverged), valid))},
+          {"end_t_median_s", maybe(s.end_t_median)},
+          {"violated_at_median_s", maybe(s.violated_at_median)},
           {"rms_e_deg", rms},
           {"peak_e_deg", peak},
           {"peak_tau_median", peak_tau},
@@ -148,7 +156,7 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
 
 void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<SweepRow>& rows) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%s — sweep of %ld runs (seed %llu) × %ld grid point(s); errors over runs that finished ok\n\n",
+  std::snprintf(buf, sizeof buf, "%s — sweep of %ld runs (seed %llu) × %ld grid point(s); errors over runs that completed\n\n",
                 info.scenario.c_str(), info.runs, static_cast<unsigned long long>(info.seed), info.grid_points);
   out << buf;
   // A number, or a dash where there is none (no run finished ok, no failure).
@@ -170,18 +178,21 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
       out << "\n";
     }
     // Joint 1 in full, the others by median and p95: one line per controller.
-    out << "                  ok/     kept  diverged   t_fail  ---------- RMS e1 (deg) ----------";
+    out << "                 done/     kept   domain    floor diverged   end at  ---------- RMS e1 (deg) ----------";
     for (int j = 2; j <= info.dofs; ++j) out << "  -- RMS e" << j << " (deg) --";
     out << "  - peak e1 (deg) -  peak τ1\n"
-        << "controller        runs   bound       (%)  med (s)   median     p95   worst  CVaR90";
+        << "controller        runs  bound %   exit %      (%)      (%)  med (s)   median     p95   worst  CVaR90";
     for (int j = 2; j <= info.dofs; ++j) out << "   median     p95";
     out << "   median     p95   median\n";
     for (const auto& c : info.controllers) {
       const GroupStats s = stats_of(select(rows, c, g), info.dofs);
       const long valid = s.runs - s.invalid;
-      std::snprintf(buf, sizeof buf, "%-16s %3ld/%-3ld", c.c_str(), s.ok, valid);
-      out << buf << num(100 * share(s.kept, valid), 7, 1) << "%" << num(100 * share(s.diverged, valid), 9, 1)
-          << num(s.t_fail_median, 9, 2) << " " << dist(s.rms[0], s.rms[0].median) << " " << dist(s.rms[0], s.rms[0].p95)
+      std::snprintf(buf, sizeof buf, "%-16s %3ld/%-3ld", c.c_str(), s.count(sim::EndReason::completed), valid);
+      out << buf << num(100 * share(s.kept_to_end, valid), 8, 1)
+          << num(100 * share(s.count(sim::EndReason::law_domain_exit), valid), 9, 1)
+          << num(100 * share(s.count(sim::EndReason::step_floor), valid), 9, 1)
+          << num(100 * share(s.count(sim::EndReason::diverged), valid), 9, 1) << num(s.end_t_median, 9, 2) << " "
+          << dist(s.rms[0], s.rms[0].median) << " " << dist(s.rms[0], s.rms[0].p95)
           << " " << dist(s.rms[0], s.rms[0].worst) << " " << dist(s.rms[0], s.rms[0].cvar90);
       for (int j = 1; j < info.dofs; ++j) out << "  " << dist(s.rms[j], s.rms[j].median) << " " << dist(s.rms[j], s.rms[j].p95);
       out << "  " << dist(s.peak[0], s.peak[0].median) << " " << dist(s.peak[0], s.peak[0].p95) << "  "
@@ -191,8 +202,8 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
   }
   long invalid = 0, infeasible = 0;
   for (const auto& r : rows) {
-    invalid += r.outcome == kInvalid;
-    infeasible += r.outcome == sim::to_string(sim::Outcome::infeasible);
+    invalid += r.end == kInvalid;
+    infeasible += r.end == sim::to_string(sim::EndReason::infeasible);
   }
   if (invalid) out << invalid << " row(s) invalid: the drawn scenario failed validation (see runs.csv, column message)\n";
   if (infeasible) {
