@@ -83,6 +83,7 @@ class EulerTest final : public sim::Scheme {
       for (std::size_t i = 0; i < x.size(); ++i) x[i] = (1 - w) * a[i] + w * b[i];
     }
     int interior_points() const override { return 0; }
+    const sim::OdeSystem::State& end() const override { return b; }
     const sim::OdeSystem::State &a, &b;
     double ta, tb;
   };

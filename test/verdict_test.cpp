@@ -127,6 +127,28 @@ TEST_CASE("a quadratic crossing is located on dopri5's dense output", "[sim][ver
   CHECK(r.constraint.max_ratio_window[1] == Approx(3.0).epsilon(1e-9));
 }
 
+TEST_CASE("a crossing inside one step, both of whose ends are inside, is found", "[sim][verdict]") {
+  // q2 = 0.5 t − 0.5 t² (τ2 = −1, v0 = 0.5) peaks at 0.125 rad at 0.5 s and
+  // is above b = 0.124 on (0.4553, 0.5447). dopri5's error estimate is zero
+  // on a quadratic, so its steps grow fivefold up to t = 0.3906 (|e2|/b =
+  // 0.96) and the next one, max_step 1 s allowing, ends at 1 s (|e2| = 0):
+  // both ends inside, the crossing in between. The screen of the step's
+  // interior must not skip it, and the dense output (exact for a quadratic)
+  // locates it.
+  const UnitMasses plant(2);
+  const PushLaw law(V2(0.0, -1.0), 20.0);
+  sim::Problem p = moving(0.5);
+  p.bound = {Vector::Constant(2, 0.124), Vector::Constant(2, 0.124), Vector::Zero(2)};
+  auto o = options("dopri5", sim::ControlMode::continuous);
+  o.max_step = 1.0;
+  Recorder rec;
+  const auto r = sim::simulate(plant, law, p, o, rec);
+  REQUIRE(r.accepted_steps == 7);  // the step pattern the case is built on
+  REQUIRE_FALSE(r.constraint.kept);
+  CHECK(r.constraint.joint == 1);
+  CHECK(std::abs(r.constraint.violated_at - (1.0 - std::sqrt(0.008)) / 2.0) < kCrossing);
+}
+
 TEST_CASE("each end reason on a constructed case", "[sim][verdict]") {
   const UnitMasses plant(2);
   Recorder rec;

@@ -2,18 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace elbench::sim {
 namespace {
-constexpr double kSlack = 1e-9;   // s: window ends carry round-off, as the log grid's
-constexpr double kLocate = 1e-10; // s: a crossing's bracket, inside the 1e-9 s the verdict promises
+constexpr double kSlack = 1e-9;    // s: window ends carry round-off, as the log grid's
+constexpr double kLocate = 1e-10;  // s: a crossing's bracket, inside the 1e-9 s the verdict promises
+// max over s in [0, 1] of the cubic Hermite basis |s(1 − s)²| (at s = 1/3):
+// what a slope at one end can add to a cubic between the ends, per unit of h·slope.
+constexpr double kHermiteBulge = 4.0 / 27.0;
+// Below 1 − this, a step's interior is taken to be inside: the cubic from
+// the ends and the solver's dense output agree to the solver's own error,
+// orders of magnitude below 1 % of the bound.
+constexpr double kScreenMargin = 0.01;
 }  // namespace
 
 ConstraintMonitor::ConstraintMonitor(const Problem& problem, int n, double window_start, double window_end)
     : problem_(problem), n_(n), window_start_(window_start), window_end_(window_end), q_ref_(n), qd_ref_(n),
-      qdd_ref_(n), b_(n), bd_(n), bdd_(n) {
+      qdd_ref_(n), b_(n), bd_(n), bdd_(n), start_{Vector(n), Vector(n), Vector(n), Vector(n)},
+      end_{Vector(n), Vector(n), Vector(n), Vector(n)} {
   verdict_.max_ratio_window = Vector::Zero(n);
   verdict_.max_ratio_run = Vector::Zero(n);
+}
+
+bool ConstraintMonitor::in_window(double t) const {
+  return t >= window_start_ - kSlack && t <= window_end_ + kSlack;
 }
 
 double ConstraintMonitor::ratio_at(double t, const OdeSystem::State& x, int& joint) {
@@ -27,35 +40,72 @@ double ConstraintMonitor::ratio_at(double t, const OdeSystem::State& x, int& joi
   return worst;
 }
 
+void ConstraintMonitor::keep_ends(const OdeSystem::State& x, Ends& ends) const {
+  for (int i = 0; i < n_; ++i) {
+    ends.e[i] = x[static_cast<std::size_t>(i)] - q_ref_[i];
+    ends.ed[i] = x[static_cast<std::size_t>(n_ + i)] - qd_ref_[i];
+    ends.b[i] = b_[i];
+    ends.bd[i] = bd_[i];
+  }
+}
+
 void ConstraintMonitor::start(const OdeSystem::State& x0) {
   x_.resize(x0.size());
   int joint = 0;
-  if (ratio_at(0.0, x0, joint) >= 1.0) verdict_ = {false, 0.0, joint, verdict_.max_ratio_window, verdict_.max_ratio_run, 0};
+  if (ratio_at(0.0, x0, joint) >= 1.0) {
+    verdict_.kept = false;
+    verdict_.violated_at = 0.0;
+    verdict_.joint = joint;
+  }
+  keep_ends(x0, start_);
 }
 
-double ConstraintMonitor::visit(double t, int& joint) {
+double ConstraintMonitor::visit(double t, const OdeSystem::State& x, int& joint) {
   // ratio_at leaves b_ and q_ref_ at t: the per-joint figures reuse them.
-  const double worst = ratio_at(t, x_, joint);
-  const bool in_window = t >= window_start_ - kSlack && t <= window_end_ + kSlack;
-  verdict_.window_points += in_window;
+  const double worst = ratio_at(t, x, joint);
+  const bool window = in_window(t);
+  verdict_.window_points += window;
   for (int i = 0; i < n_; ++i) {
-    const double r = std::abs(x_[static_cast<std::size_t>(i)] - q_ref_[i]) / b_[i];
+    const double r = std::abs(x[static_cast<std::size_t>(i)] - q_ref_[i]) / b_[i];
     verdict_.max_ratio_run[i] = std::max(verdict_.max_ratio_run[i], r);
-    if (in_window) verdict_.max_ratio_window[i] = std::max(verdict_.max_ratio_window[i], r);
+    if (window) verdict_.max_ratio_window[i] = std::max(verdict_.max_ratio_window[i], r);
   }
   return worst;
 }
 
-void ConstraintMonitor::check(double t0, double t1, const StepInterpolant& x) {
-  const int points = x.interior_points() + 1;
-  double previous = t0;
-  for (int k = 1; k <= points; ++k) {
-    const double t = k == points ? t1 : t0 + (t1 - t0) * k / points;
-    x.at(t, x_);
-    int joint = 0;
-    if (visit(t, joint) >= 1.0 && verdict_.kept) locate(previous, t, x);
-    previous = t;
+bool ConstraintMonitor::interior_is_below(double t0, double t1) const {
+  // The cubic Hermite of e through both ends' e and ė stays within
+  // max(|e0|, |e1|) + 4/27 h (|ė0| + |ė1|), and b's above the same bound
+  // from below: if their ratio is below 1 − kScreenMargin and below the
+  // figure already recorded, no interior point can cross or raise it.
+  const double h = t1 - t0;
+  const bool window = in_window(t0) || in_window(t1) || (t0 < window_start_ && t1 > window_end_);
+  const Vector& recorded = window ? verdict_.max_ratio_window : verdict_.max_ratio_run;
+  for (int i = 0; i < n_; ++i) {
+    const double e = std::max(std::abs(start_.e[i]), std::abs(end_.e[i])) +
+                     kHermiteBulge * h * (std::abs(start_.ed[i]) + std::abs(end_.ed[i]));
+    const double b = std::min(start_.b[i], end_.b[i]) - kHermiteBulge * h * (std::abs(start_.bd[i]) + std::abs(end_.bd[i]));
+    if (b <= 0.0 || e >= (1.0 - kScreenMargin) * b || e > recorded[i] * b) return false;
   }
+  return true;
+}
+
+void ConstraintMonitor::check(double t0, double t1, const StepInterpolant& x) {
+  int joint = 0;
+  const double at_end = visit(t1, x.end(), joint);
+  keep_ends(x.end(), end_);
+  double previous = t0;  // the last point checked inside the bound
+  if (!interior_is_below(t0, t1)) {
+    const int points = x.interior_points();
+    for (int k = 1; k <= points; ++k) {
+      const double t = t0 + (t1 - t0) * k / (points + 1);
+      x.at(t, x_);
+      if (visit(t, x_, joint) >= 1.0 && verdict_.kept) locate(previous, t, x);
+      if (verdict_.kept) previous = t;
+    }
+  }
+  if (at_end >= 1.0 && verdict_.kept) locate(previous, t1, x);
+  std::swap(start_, end_);
 }
 
 void ConstraintMonitor::locate(double lo, double hi, const StepInterpolant& x) {

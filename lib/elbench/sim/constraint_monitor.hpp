@@ -29,10 +29,21 @@ class ConstraintMonitor {
   const ConstraintVerdict& verdict() const { return verdict_; }
 
  private:
-  /// Records the figures of the point (t, x_) and returns its largest ratio.
-  double visit(double t, int& joint);
+  /// e, ė, b, ḃ per joint at a step's end.
+  struct Ends {
+    Vector e, ed, b, bd;
+  };
+
+  /// Records the figures of the point (t, x) and returns its largest ratio.
+  double visit(double t, const OdeSystem::State& x, int& joint);
+  /// Whether the step cannot cross the bound nor raise a recorded figure
+  /// between its ends, so its interior need not be evaluated.
+  bool interior_is_below(double t0, double t1) const;
+  /// Keeps e, ė, b, ḃ at (t, x) in `ends` (the reference and bound loaded at t).
+  void keep_ends(const OdeSystem::State& x, Ends& ends) const;
   /// The first crossing in (lo, hi], where lo is inside and hi is not.
   void locate(double lo, double hi, const StepInterpolant& x);
+  bool in_window(double t) const;
 
   const Problem& problem_;
   int n_;
@@ -40,6 +51,7 @@ class ConstraintMonitor {
   ConstraintVerdict verdict_;
   OdeSystem::State x_;  // the interpolant's state at a checked point
   Vector q_ref_, qd_ref_, qdd_ref_, b_, bd_, bdd_;
+  Ends start_, end_;  // of the step being checked
 };
 
 }  // namespace elbench::sim

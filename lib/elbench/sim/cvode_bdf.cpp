@@ -66,7 +66,7 @@ void silent(int, const char*, const char*, char*, void*) {}
 
 /// CVODE's own interpolating polynomial on the step it just took.
 struct Interpolant final : StepInterpolant {
-  Interpolant(const CvodeHandles& h, double t0, double t1) : h(h), t0(t0), t1(t1) {}
+  Interpolant(const CvodeHandles& h, const OdeSystem::State& x1, double t0, double t1) : h(h), x1(x1), t0(t0), t1(t1) {}
   void at(double t, OdeSystem::State& x) const override {
     // A caller's round-off may put t a hair outside the step.
     check(CVodeGetDky(h.mem, std::clamp(t, t0, t1), 0, h.y_log), "CVodeGetDky");
@@ -74,8 +74,10 @@ struct Interpolant final : StepInterpolant {
     std::copy(y, y + x.size(), x.begin());
   }
   int interior_points() const override { return 3; }
+  const OdeSystem::State& end() const override { return x1; }
 
   const CvodeHandles& h;
+  const OdeSystem::State& x1;
   double t0, t1;
 };
 
@@ -120,7 +122,7 @@ class CvodeBdf final : public Scheme {
         return Stop{StageFailure::non_finite, t};
       }
       ++counters.accepted_steps;
-      sink.accepted(t, t_new, Interpolant{h_, t, t_new});
+      sink.accepted(t, t_new, Interpolant{h_, x, t, t_new});
       t = t_new;
     }
     count_rejections(counters);

@@ -24,6 +24,7 @@ struct DenseOutput final : StepInterpolant {
       : stepper(s), x0(x0), d0(d0), x1(x1), d1(d1), t0(t0), t1(t1) {}
   void at(double t, OdeSystem::State& x) const override { stepper.calc_state(t, x, x0, d0, t0, x1, d1, t1); }
   int interior_points() const override { return 3; }
+  const OdeSystem::State& end() const override { return x1; }
 
   const Stepper& stepper;
   const OdeSystem::State &x0, &d0, &x1, &d1;

@@ -20,6 +20,7 @@ struct Linear final : StepInterpolant {
       : x0(x0), x1(x1), t0(t0), t1(t1) {}
   void at(double t, OdeSystem::State& x) const override { interpolate(x0, t0, x1, t1, t, x); }
   int interior_points() const override { return 0; }
+  const OdeSystem::State& end() const override { return x1; }
 
   const OdeSystem::State &x0, &x1;
   double t0, t1;

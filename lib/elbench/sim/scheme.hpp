@@ -31,6 +31,8 @@ class StepInterpolant {
   /// Interior points worth checking besides the step's end: a dense output
   /// can bulge between the ends; a linear interpolant cannot.
   virtual int interior_points() const = 0;
+  /// The state at the step's end, as accepted (no interpolation needed).
+  virtual const OdeSystem::State& end() const = 0;
 
  protected:
   ~StepInterpolant() = default;
