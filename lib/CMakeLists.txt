@@ -40,12 +40,19 @@ add_library(elbench_core
   elbench/scenario/yaml_tree_check.cpp
   elbench/scenario/load_scenario.cpp
   elbench/scenario/sweep_plan.cpp
+  elbench/stats/intervals.cpp
+  elbench/stats/paired.cpp
+  elbench/stats/sample_quantile.cpp
+  elbench/stats/wilcoxon.cpp
   elbench/study/run_study.cpp
+  elbench/study/ensemble.cpp
+  elbench/study/ensemble_summary.cpp
   elbench/study/improvement.cpp
   elbench/study/cross_check.cpp
   elbench/sweep/run_sweep.cpp
   elbench/sweep/sweep_rows.cpp
   elbench/sweep/sweep_summary.cpp
+  elbench/io/ensemble_table.cpp
   elbench/io/table.cpp
   elbench/io/atomic_output.cpp
   elbench/io/json_summary.cpp

@@ -25,6 +25,8 @@ add_executable(elbench_tests
   registry_test.cpp
   realism_test.cpp
   verdict_test.cpp
+  stats_test.cpp
+  ensemble_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)
 target_include_directories(elbench_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
@@ -266,3 +268,14 @@ add_test(NAME cli.infeasible_in_table_json_and_sweep
 add_test(NAME cli.json_summary_shape
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/shape.json -P ${data}/check_json.cmake)
+
+# --repeat: replicas, shares and paired differences with their intervals, in the table and the JSON.
+add_test(NAME cli.repeat_ensemble
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ensemble.json -P ${data}/check_ensemble.cmake)
+expect_exit(bad.repeat_zero 2 "--repeat: must be a whole number from 1 to 100000"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --repeat 0)
+expect_exit(bad.against_unknown 2 "--against: 'nosuch' is not one of the controllers run"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --repeat 2 --controllers ablf --against nosuch)
+expect_exit(bad.perturbation_too_large 2 "--perturbation-deg: must be from 0 to 1 deg"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --repeat 2 --perturbation-deg 5)

@@ -1,5 +1,7 @@
 // elbench run: one scenario, every controller, the table and its files.
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <memory>
 
@@ -7,9 +9,13 @@
 #include "elbench/control/controller_types.hpp"
 #include "elbench/sim/scheme.hpp"
 #include "elbench/io/atomic_output.hpp"
+#include "elbench/base/units.hpp"
+#include "elbench/io/ensemble_table.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/table.hpp"
 #include "elbench/scenario/load_scenario.hpp"
+#include "elbench/study/ensemble.hpp"
+#include "elbench/study/ensemble_summary.hpp"
 #include "elbench/study/run_study.hpp"
 
 namespace elbench::cli {
@@ -51,6 +57,13 @@ po::options_description run_options() {
       "cross-check", po::value<std::string>()->implicit_value(""),
       "rerun every controller by a second integrator (--cross-check=NAME; default dopri5 <-> cvode_bdf, "
       "otherwise the same scheme finer) and name the figures that move by more than 1 %")(
+      "repeat", po::value<int>()->default_value(1),
+      "run R replicas of every controller, q(0) moved within +-perturbation and the sensor noise redrawn per "
+      "replica (replica 0 is the scenario as written), and print medians, shares and paired differences with "
+      "95 % intervals")(
+      "perturbation-deg", po::value<double>()->default_value(1e-6),
+      "--repeat: half-width (deg) of the uniform move of each q_i(0)")(
+      "against", po::value<std::string>(), "--repeat: the law every other is compared with (default: the first)")(
       "quiet,q", "print no table")("help,h", "print this help");
   return o;
 }
@@ -83,10 +96,22 @@ int run_command(const std::vector<std::string>& args) {
   study::StudyOptions options;
   if (vm.count("controllers")) options.only = controller_list(vm);
   options.threads = thread_option(vm);
+  std::vector<std::string> chosen;
   try {
-    study::select_controllers(s, options.only);
+    for (const auto& c : study::select_controllers(s, options.only)) chosen.push_back(c.name);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--controllers: ") + e.what());
+  }
+  study::RepeatOptions repeat;
+  repeat.replicas = vm["repeat"].as<int>();
+  repeat.perturbation = vm["perturbation-deg"].as<double>() / kDegPerRad;
+  if (repeat.replicas < 1 || repeat.replicas > 100000) throw UsageError("--repeat: must be a whole number from 1 to 100000");
+  if (!(vm["perturbation-deg"].as<double>() >= 0.0 && vm["perturbation-deg"].as<double>() <= 1.0)) {
+    throw UsageError("--perturbation-deg: must be from 0 to 1 deg (it models what no sensor resolves)");
+  }
+  const std::string against = vm.count("against") ? vm["against"].as<std::string>() : "";
+  if (!against.empty() && std::find(chosen.begin(), chosen.end(), against) == chosen.end()) {
+    throw UsageError("--against: '" + against + "' is not one of the controllers run");
   }
   // Output places are checked before the work, not after it.
   std::unique_ptr<io::StagedFolder> traces;  // --csv DIR, swapped in whole when complete
@@ -103,14 +128,23 @@ int run_command(const std::vector<std::string>& args) {
   const bool json_in_traces = traces && !json_path.empty() &&
                               std::filesystem::absolute(json_path).lexically_normal().parent_path() == trace_dir;
   if (!json_path.empty() && !json_in_traces) io::check_file_target(json_path);
-  const auto runs = study::run_study(s, options);
+  const auto replicas = study::run_replicas(s, options, repeat);
+  const std::vector<study::ControllerRun>& runs = replicas.front();
   if (!vm.count("quiet")) io::print_table(std::cout, s, runs);
+  std::optional<study::EnsembleSummary> ensemble;
+  if (repeat.replicas > 1) {
+    ensemble = study::summarize_ensemble(replicas, against);
+    if (!vm.count("quiet")) io::print_ensemble(std::cout, *ensemble, repeat, s.plant->joint_names());
+  }
   std::vector<study::CrossCheck> checks;
   if (checking) {
     checks = study::cross_check(s, runs, check_integrator, options.threads);
     if (!vm.count("quiet")) io::print_cross_check(std::cout, runs, checks);
   }
-  const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets}, checking ? &checks : nullptr);
+  const std::optional<io::EnsembleReport> report =
+      ensemble ? std::optional<io::EnsembleReport>(io::EnsembleReport{replicas, *ensemble, repeat}) : std::nullopt;
+  const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets}, checking ? &checks : nullptr,
+                                               report ? &*report : nullptr);
   if (traces) {
     // Beside the traces, so scripts/plot knows outcomes, payloads and the window.
     io::write_file_atomically(traces->path() / "summary.json", summary);

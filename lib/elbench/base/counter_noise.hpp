@@ -21,9 +21,19 @@ inline std::uint64_t mix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+/// 64 random bits at (seed, stream, tick, index).
+inline std::uint64_t counter_bits(std::uint64_t seed, std::uint64_t stream, std::uint64_t tick, std::uint64_t index) {
+  return mix64(mix64(mix64(mix64(seed) ^ stream) ^ tick) ^ index);
+}
+
+/// A uniform number on [0, 1) at (seed, stream, tick, index): the top 53 bits.
+inline double counter_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t tick, std::uint64_t index) {
+  return static_cast<double>(counter_bits(seed, stream, tick, index) >> 11) * 0x1.0p-53;
+}
+
 /// A standard normal number (mean 0, variance 1) at (seed, stream, tick, index).
 inline double counter_gaussian(std::uint64_t seed, std::uint64_t stream, std::uint64_t tick, std::uint64_t index) {
-  const std::uint64_t h = mix64(mix64(mix64(mix64(seed) ^ stream) ^ tick) ^ index);
+  const std::uint64_t h = counter_bits(seed, stream, tick, index);
   const std::uint64_t h2 = mix64(h);
   // Uniforms on (0, 1) and [0, 1) from the top 53 bits of each word.
   const double u1 = (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <openssl/evp.h>
 
+#include "elbench/base/units.hpp"
 #include "elbench/study/improvement.hpp"
 #include "elbench/version.hpp"
 
@@ -80,6 +81,63 @@ Json cross_check_json(const std::vector<study::ControllerRun>& runs, const std::
   return {{"tolerance", study::kCrossCheckTolerance}, {"controllers", rows}};
 }
 
+Json interval_json(const stats::Interval& i) {
+  return {{"median", maybe(i.estimate)}, {"lo", maybe(i.lo)}, {"hi", maybe(i.hi)}, {"n", i.n}};
+}
+
+Json share_json(const stats::Interval& i) {
+  return {{"count", std::lround(i.estimate * static_cast<double>(i.n))}, {"n", i.n}, {"share", maybe(i.estimate)},
+          {"lo", maybe(i.lo)}, {"hi", maybe(i.hi)}};
+}
+
+Json paired_json(const stats::PairedComparison& c) {
+  return {{"median_difference", maybe(c.difference.estimate)}, {"lo", maybe(c.difference.lo)},
+          {"hi", maybe(c.difference.hi)}, {"wins", c.wins}, {"pairs", c.pairs}, {"w_plus", c.test.w_plus},
+          {"p", maybe(c.test.p)}, {"exact", c.test.exact}};
+}
+
+/// Every metric of a run, per joint in file units (null where it has no samples).
+Json metrics_json(const metrics::TrackingMetrics& m) {
+  Json out = Json::object();
+  for (int id = 0; id < metrics::kMetricCount; ++id) {
+    out[metrics::kMetrics[id].json_key] = joints(m, static_cast<metrics::Metric>(id));
+  }
+  return out;
+}
+
+Json ensemble_json(const EnsembleReport& e) {
+  Json controllers = Json::array();
+  for (std::size_t c = 0; c < e.summary.controllers.size(); ++c) {
+    const study::ControllerEnsemble& ce = e.summary.controllers[c];
+    Json medians = Json::object(), against = Json::object();
+    for (int id = 0; id < metrics::kMetricCount; ++id) {
+      Json m = Json::array(), a = Json::array();
+      for (const auto& i : ce.metrics[static_cast<std::size_t>(id)]) m.push_back(interval_json(i));
+      for (const auto& p : ce.against[static_cast<std::size_t>(id)]) a.push_back(paired_json(p));
+      medians[metrics::kMetrics[id].json_key] = m;
+      if (!a.empty()) against[metrics::kMetrics[id].json_key] = a;
+    }
+    Json replicas = Json::array();
+    for (const auto& replica : e.runs) {
+      const study::ControllerRun& r = replica[c];
+      replicas.push_back({{"constraint", constraint_json(r.result, r.metrics)},
+                          {"end", end_json(r.result.end)},
+                          {"metrics", metrics_json(r.metrics)}});
+    }
+    Json row = {{"name", ce.name}, {"kept", share_json(ce.kept)}, {"completed", share_json(ce.completed)},
+                {"metrics", medians}};
+    if (!against.empty()) row["against_reference"] = against;
+    row["replicas"] = replicas;
+    controllers.push_back(row);
+  }
+  return {{"replicas", e.summary.replicas},
+          {"perturbation_deg", e.repeat.perturbation * kDegPerRad},
+          {"level", stats::kLevel},
+          {"bootstrap", {{"resamples", stats::kBootstrapResamples}, {"seed", stats::kBootstrapSeed}}},
+          {"reference", e.summary.reference},
+          {"controllers", controllers}};
+}
+
 }  // namespace
 
 std::string sha256_hex(const std::string& bytes) {
@@ -96,13 +154,10 @@ std::string sha256_hex(const std::string& bytes) {
 }
 
 std::string json_summary(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,
-                         const Provenance& provenance, const std::vector<study::CrossCheck>* checks) {
+                         const Provenance& provenance, const std::vector<study::CrossCheck>* checks,
+                         const EnsembleReport* ensemble) {
   Json controllers = Json::array();
   for (const auto& r : runs) {
-    Json metrics = Json::object();
-    for (int id = 0; id < metrics::kMetricCount; ++id) {
-      metrics[metrics::kMetrics[id].json_key] = joints(r.metrics, static_cast<metrics::Metric>(id));
-    }
     controllers.push_back({
         {"name", r.name},
         {"type", r.type},
@@ -112,7 +167,7 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
         {"end", end_json(r.result.end)},
         {"status", sim::legacy_status(r.result.end)},
         {"t_fail", legacy_t_fail(r.result.end)},
-        {"metrics", metrics},
+        {"metrics", metrics_json(r.metrics)},
         {"steps", steps(r.result)},
         {"wall_s", r.wall_s},
     });
@@ -139,6 +194,7 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
         {"overrides", provenance.overrides}}},
   };
   if (checks) doc["cross_check"] = cross_check_json(runs, *checks);
+  if (ensemble) doc["ensemble"] = ensemble_json(*ensemble);
   return doc.dump(2) + "\n";
 }
 

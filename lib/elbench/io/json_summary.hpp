@@ -6,6 +6,8 @@
 
 #include "elbench/scenario/scenario.hpp"
 #include "elbench/study/cross_check.hpp"
+#include "elbench/study/ensemble.hpp"
+#include "elbench/study/ensemble_summary.hpp"
 #include "elbench/study/run_study.hpp"
 
 namespace elbench::io {
@@ -16,6 +18,13 @@ struct Provenance {
   std::vector<std::string> overrides;  ///< the --set options, as typed
 };
 
+/// An ensemble's replicas and what they say (elbench run --repeat R).
+struct EnsembleReport {
+  const std::vector<std::vector<study::ControllerRun>>& runs;  ///< [replica][controller]
+  const study::EnsembleSummary& summary;
+  const study::RepeatOptions& repeat;
+};
+
 /// The summary as JSON text: scenario, window, duration, payloads,
 /// controllers (name, type, the two verdicts `constraint` {kept,
 /// violated_at, joint, checked_until, max_ratio, margin} and `end` {reason,
@@ -23,9 +32,13 @@ struct Provenance {
 /// earlier outputs, metrics in deg / deg/s / N·m, steps, wall_s),
 /// improvement_pct, provenance. Window metrics are null when the run
 /// failed before the window.
-/// With `checks` (--cross-check), a "cross_check" section too.
+/// With `checks` (--cross-check), a "cross_check" section too; with
+/// `ensemble` (--repeat R > 1), an "ensemble" section: its settings, and
+/// per controller the shares, medians and paired differences with their
+/// intervals and every replica's verdicts and metrics (`runs` is replica 0).
 std::string json_summary(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,
-                         const Provenance& provenance, const std::vector<study::CrossCheck>* checks = nullptr);
+                         const Provenance& provenance, const std::vector<study::CrossCheck>* checks = nullptr,
+                         const EnsembleReport* ensemble = nullptr);
 
 /// SHA-256 of `bytes`, lower-case hex (OpenSSL).
 std::string sha256_hex(const std::string& bytes);

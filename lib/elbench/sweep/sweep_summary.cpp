@@ -8,19 +8,13 @@
 
 #include "elbench/metrics/metric_schema.hpp"
 #include "elbench/sim/run_result.hpp"
+#include "elbench/stats/sample_quantile.hpp"
 
 namespace elbench::sweep {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-
-double quantile(const std::vector<double>& sorted, double q) {
-  const double pos = q * static_cast<double>(sorted.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
 
 Json json_of(const Distribution& d) {
   if (d.n == 0) return nullptr;
@@ -105,8 +99,8 @@ Distribution distribution_of(std::vector<double> values) {
   d.n = static_cast<long>(values.size());
   if (values.empty()) return d;
   std::sort(values.begin(), values.end());
-  d.median = quantile(values, 0.5);
-  d.p95 = quantile(values, 0.95);
+  d.median = stats::sample_quantile(values, 0.5);
+  d.p95 = stats::sample_quantile(values, 0.95);
   d.worst = values.back();
   const std::size_t tail = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(0.1 * static_cast<double>(values.size()))));
   double sum = 0;

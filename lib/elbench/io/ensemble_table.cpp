@@ -1,0 +1,94 @@
+#include "elbench/io/ensemble_table.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "elbench/base/units.hpp"
+#include "elbench/io/text_cells.hpp"
+
+namespace elbench::io {
+namespace {
+
+constexpr const char* kMissing = "—";
+
+std::string number(double v) {
+  if (std::isnan(v)) return kMissing;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+/// "10/10 [0.69, 1]".
+std::string share(const stats::Interval& i) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%ld/%ld [%.2g, %.2g]", std::lround(i.estimate * static_cast<double>(i.n)), i.n,
+                i.lo, i.hi);
+  return buf;
+}
+
+/// "0.1191 [0.119, 0.1192]", or a dash without values.
+std::string median(const stats::Interval& i) {
+  if (i.n == 0) return kMissing;
+  return number(i.estimate) + " [" + number(i.lo) + ", " + number(i.hi) + "]";
+}
+
+/// "+2.422 [2.421, 2.424]  0/10  p 0.002".
+std::string paired(const stats::PairedComparison& c) {
+  if (c.pairs == 0) return kMissing;
+  const std::string sign = c.difference.estimate > 0 ? "+" : "";
+  char p[32];
+  std::snprintf(p, sizeof p, "p %.2g", c.test.p);
+  return sign + number(c.difference.estimate) + " [" + number(c.difference.lo) + ", " + number(c.difference.hi) +
+         "]  " + std::to_string(c.wins) + "/" + std::to_string(c.pairs) + "  " + (std::isnan(c.test.p) ? "p —" : p);
+}
+
+/// Rows of cells, each column padded to its widest cell.
+void print_rows(std::ostream& out, const std::vector<std::vector<std::string>>& rows) {
+  std::vector<int> widths;
+  for (const auto& r : rows) {
+    widths.resize(std::max(widths.size(), r.size()), 0);
+    for (std::size_t c = 0; c < r.size(); ++c) widths[c] = std::max(widths[c], width(r[c]));
+  }
+  for (const auto& r : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < r.size(); ++c) line += (c ? "   " : "") + pad(r[c], widths[c], c > 0);
+    out << line << '\n';
+  }
+}
+
+}  // namespace
+
+void print_ensemble(std::ostream& out, const study::EnsembleSummary& e, const study::RepeatOptions& repeat,
+                    const std::vector<std::string>& joints) {
+  char head[320];
+  std::snprintf(head, sizeof head,
+                "\nensemble of %d replicas: q(0) moved by a uniform draw within ±%g deg per joint, each replica its own "
+                "sensor noise;\nmedians over the replicas that completed, with 95 %% percentile-bootstrap intervals "
+                "(B = %d); shares with 95 %% Clopper-Pearson intervals\n",
+                e.replicas, repeat.perturbation * kDegPerRad, stats::kBootstrapResamples);
+  out << head;
+  const std::size_t n = e.controllers.empty() ? 0 : e.controllers[0].metrics[metrics::rms_e].size();
+  const auto joint = [&](std::size_t j) { return j < joints.size() ? joints[j] : "θ" + std::to_string(j + 1); };
+  std::vector<std::vector<std::string>> rows{{"controller", "true constraint kept", "completed"}};
+  for (std::size_t j = 0; j < n; ++j) rows[0].push_back("RMS e " + joint(j) + " (deg)");
+  for (const auto& c : e.controllers) {
+    std::vector<std::string> r{c.name, share(c.kept), share(c.completed)};
+    for (const auto& m : c.metrics[metrics::rms_e]) r.push_back(median(m));
+    rows.push_back(r);
+  }
+  print_rows(out, rows);
+  if (e.controllers.size() < 2) return;
+  out << "\nagainst " << e.reference << ", over the replicas both completed: median of (law − " << e.reference
+      << ") [95 %], replicas where the law is lower, Wilcoxon signed-rank p\n";
+  rows = {{"controller"}};
+  for (std::size_t j = 0; j < n; ++j) rows[0].push_back("RMS e " + joint(j) + " (deg)");
+  for (const auto& c : e.controllers) {
+    if (c.name == e.reference) continue;
+    std::vector<std::string> r{c.name};
+    for (const auto& p : c.against[metrics::rms_e]) r.push_back(paired(p));
+    rows.push_back(r);
+  }
+  print_rows(out, rows);
+}
+
+}  // namespace elbench::io

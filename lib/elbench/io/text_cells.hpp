@@ -1,0 +1,27 @@
+// Terminal table cells: text padded to a display width (UTF-8 aware).
+#pragma once
+
+#include <algorithm>
+#include <string>
+
+namespace elbench::io {
+
+/// Display width of UTF-8 text: code points, combining marks (U+0300–U+036F) counted as 0.
+inline int width(const std::string& s) {
+  int w = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if ((c & 0xC0) == 0x80) continue;
+    const bool combining = c == 0xCC || (c == 0xCD && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) < 0xB0);
+    if (!combining) ++w;
+  }
+  return w;
+}
+
+/// `s` padded with spaces to `w` columns, on the left (right-aligned) or the right.
+inline std::string pad(const std::string& s, int w, bool right = true) {
+  const std::string fill(static_cast<std::size_t>(std::max(0, w - width(s))), ' ');
+  return right ? fill + s : s + fill;
+}
+
+}  // namespace elbench::io

@@ -1,0 +1,24 @@
+// A law against a reference law on the same replicas: the paired
+// difference with its interval, how often the law wins, and the signed-rank
+// test (rliable's and Agarwal et al. 2021's advice: differences, not two
+// means side by side).
+#pragma once
+
+#include <vector>
+
+#include "elbench/stats/intervals.hpp"
+#include "elbench/stats/wilcoxon.hpp"
+
+namespace elbench::stats {
+
+struct PairedComparison {
+  Interval difference;  ///< median of law − reference over the replicas, with its bootstrap interval
+  long wins = 0;        ///< replicas where the law's value is lower (better, for an error or a cost)
+  long pairs = 0;       ///< replicas where both values exist
+  SignedRankTest test;
+};
+
+/// law[k] against reference[k] for every replica k where both are numbers.
+PairedComparison compare_paired(const std::vector<double>& law, const std::vector<double>& reference);
+
+}  // namespace elbench::stats
