@@ -88,5 +88,13 @@ TEST_CASE("summary order statistics", "[sweep]") {
   CHECK(d.p95 == Approx(19.05));
   CHECK(d.worst == 20.0);
   CHECK(d.cvar90 == Approx(19.5));
+  // The median's bootstrap interval (stats::bootstrap_median): around it,
+  // inside the sample's range; for {1, 2, 3} exactly [1, 3] (stats_test.cpp).
+  CHECK(d.median_lo < d.median);
+  CHECK(d.median < d.median_hi);
+  CHECK(d.median_lo >= 1.0);
+  CHECK(d.median_hi <= 20.0);
+  const auto three = sweep::distribution_of({3.0, 1.0, 2.0});
+  CHECK((three.median_lo == 1.0 && three.median_hi == 3.0));
   CHECK(sweep::distribution_of({}).n == 0);
 }

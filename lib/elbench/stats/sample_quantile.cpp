@@ -15,8 +15,13 @@ double sample_quantile(const std::vector<double>& sorted, double q) {
 }
 
 double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return sample_quantile(values, 0.5);
+  // The middle order statistic(s) by selection, O(n): the bootstrap calls
+  // this thousands of times per figure.
+  const std::size_t n = values.size(), mid = n / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  const double upper = values[mid];
+  if (n % 2) return upper;
+  return 0.5 * (*std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid)) + upper);
 }
 
 }  // namespace elbench::stats

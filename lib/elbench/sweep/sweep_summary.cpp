@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "elbench/metrics/metric_schema.hpp"
 #include "elbench/sim/run_result.hpp"
+#include "elbench/stats/intervals.hpp"
 #include "elbench/stats/sample_quantile.hpp"
 
 namespace elbench::sweep {
@@ -18,7 +20,8 @@ using Json = nlohmann::ordered_json;
 
 Json json_of(const Distribution& d) {
   if (d.n == 0) return nullptr;
-  return {{"median", d.median}, {"p95", d.p95}, {"worst", d.worst}, {"cvar90", d.cvar90}};
+  return {{"median", d.median}, {"median_interval", {d.median_lo, d.median_hi}}, {"p95", d.p95}, {"worst", d.worst},
+          {"cvar90", d.cvar90}};
 }
 
 /// Everything summary.json and the table say about one group of rows.
@@ -91,6 +94,9 @@ double share(long part, long whole) { return whole ? static_cast<double>(part) /
 
 Json maybe(double v) { return std::isnan(v) ? Json(nullptr) : Json(v); }
 
+/// [lo, hi] of a share's 95 % Clopper–Pearson interval; null without trials.
+Json interval(const stats::Interval& i) { return i.n ? Json{i.lo, i.hi} : Json(nullptr); }
+
 }  // namespace
 
 Distribution distribution_of(std::vector<double> values) {
@@ -99,7 +105,10 @@ Distribution distribution_of(std::vector<double> values) {
   d.n = static_cast<long>(values.size());
   if (values.empty()) return d;
   std::sort(values.begin(), values.end());
-  d.median = stats::sample_quantile(values, 0.5);
+  const stats::Interval median = stats::bootstrap_median(values);
+  d.median = median.estimate;
+  d.median_lo = median.lo;
+  d.median_hi = median.hi;
   d.p95 = stats::sample_quantile(values, 0.95);
   d.worst = values.back();
   const std::size_t tail = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(0.1 * static_cast<double>(values.size()))));
@@ -133,7 +142,9 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
           {"constraint_kept", s.kept},
           {"kept_to_end", s.kept_to_end},
           {"kept_bound_share", maybe(share(s.kept_to_end, valid))},
+          {"kept_bound_interval", interval(stats::clopper_pearson(s.kept_to_end, valid))},
           {"completed_share", maybe(share(s.count(sim::EndReason::completed), valid))},
+          {"completed_interval", interval(stats::clopper_pearson(s.count(sim::EndReason::completed), valid))},
           {"diverged_share", maybe(share(s.count(sim::EndReason::diverged), valid))},
           {"end_t_median_s", maybe(s.end_t_median)},
           {"violated_at_median_s", maybe(s.violated_at_median)},
@@ -150,7 +161,9 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
 
 void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<SweepRow>& rows) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%s — sweep of %ld runs (seed %llu) × %ld grid point(s); errors over runs that completed\n\n",
+  std::snprintf(buf, sizeof buf,
+                "%s — sweep of %ld runs (seed %llu) × %ld grid point(s); errors over runs that completed;\n"
+                "[95 %% intervals]: Clopper-Pearson for the share kept, percentile bootstrap for the median\n\n",
                 info.scenario.c_str(), info.runs, static_cast<unsigned long long>(info.seed), info.grid_points);
   out << buf;
   // A number, or a dash where there is none (no run finished ok, no failure).
@@ -164,6 +177,21 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
     return std::string(b);
   };
   const auto dist = [&](const Distribution& d, double v) { return num(d.n ? v : NAN, 7, 3); };
+  // "100 [69,100]": a share in percent with its interval, 13 columns.
+  const auto percent = [](long part, long whole) {
+    char b[48];
+    if (whole == 0) return std::string("            —");
+    const stats::Interval i = stats::clopper_pearson(part, whole);
+    std::snprintf(b, sizeof b, "%4.0f [%.0f,%.0f]", 100 * i.estimate, 100 * i.lo, 100 * i.hi);
+    return std::string(13 - std::min<std::size_t>(13, std::strlen(b)), ' ') + b;
+  };
+  // "[0.119, 0.121]": a median's interval, 17 columns.
+  const auto around = [](const Distribution& d) {
+    char b[48];
+    if (d.n == 0) return std::string("                —");
+    std::snprintf(b, sizeof b, "[%.3f, %.3f]", d.median_lo, d.median_hi);
+    return std::string(17 - std::min<std::size_t>(17, std::strlen(b)), ' ') + b;
+  };
   for (long g = 0; g < info.grid_points; ++g) {
     const auto values = grid_values_of(rows, g);
     if (!info.grid_paths.empty()) {
@@ -172,21 +200,23 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
       out << "\n";
     }
     // Joint 1 in full, the others by median and p95: one line per controller.
-    out << "                 done/     kept   domain    floor diverged   end at  ---------- RMS e1 (deg) ----------";
+    out << "                 done/   kept bound   domain    floor diverged   end at  ------------------ RMS e1 (deg) "
+           "------------------";
     for (int j = 2; j <= info.dofs; ++j) out << "  -- RMS e" << j << " (deg) --";
     out << "  - peak e1 (deg) -  peak τ1\n"
-        << "controller        runs  bound %   exit %      (%)      (%)  med (s)   median     p95   worst  CVaR90";
+        << "controller        runs  % [95 % CI]   exit %      (%)      (%)  med (s)   median   [95 % CI]           "
+           "p95   worst  CVaR90";
     for (int j = 2; j <= info.dofs; ++j) out << "   median     p95";
     out << "   median     p95   median\n";
     for (const auto& c : info.controllers) {
       const GroupStats s = stats_of(select(rows, c, g), info.dofs);
       const long valid = s.runs - s.invalid;
       std::snprintf(buf, sizeof buf, "%-16s %3ld/%-3ld", c.c_str(), s.count(sim::EndReason::completed), valid);
-      out << buf << num(100 * share(s.kept_to_end, valid), 8, 1)
+      out << buf << percent(s.kept_to_end, valid)
           << num(100 * share(s.count(sim::EndReason::law_domain_exit), valid), 9, 1)
           << num(100 * share(s.count(sim::EndReason::step_floor), valid), 9, 1)
           << num(100 * share(s.count(sim::EndReason::diverged), valid), 9, 1) << num(s.end_t_median, 9, 2) << " "
-          << dist(s.rms[0], s.rms[0].median) << " " << dist(s.rms[0], s.rms[0].p95)
+          << dist(s.rms[0], s.rms[0].median) << " " << around(s.rms[0]) << " " << dist(s.rms[0], s.rms[0].p95)
           << " " << dist(s.rms[0], s.rms[0].worst) << " " << dist(s.rms[0], s.rms[0].cvar90);
       for (int j = 1; j < info.dofs; ++j) out << "  " << dist(s.rms[j], s.rms[j].median) << " " << dist(s.rms[j], s.rms[j].p95);
       out << "  " << dist(s.peak[0], s.peak[0].median) << " " << dist(s.peak[0], s.peak[0].p95) << "  "

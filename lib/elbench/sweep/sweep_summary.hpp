@@ -21,10 +21,11 @@ struct SweepInfo {
   std::vector<std::string> grid_paths, draw_paths, controllers;
 };
 
-/// Order statistics of one column over the runs that finished ok.
+/// Order statistics of one column over the runs that completed.
 struct Distribution {
   long n = 0;
   double median = 0, p95 = 0, worst = 0, cvar90 = 0;  ///< cvar90: mean of the worst 10% (at least one run)
+  double median_lo = 0, median_hi = 0;  ///< the median's 95 % percentile-bootstrap interval (stats::bootstrap_median)
 };
 
 /// Distribution of `values` (NaNs dropped). p95 interpolates linearly
