@@ -78,7 +78,7 @@ long allocations_of_run(const std::string& controller, double duration, const st
   for (const auto& c : s.controllers) {
     if (c.name == controller) spec = &c;
   }
-  metrics::MetricsAccumulator metrics(s.dofs(), s.window_start, s.window_end);
+  metrics::MetricsAccumulator metrics(s.dofs(), s.window_start, s.window_end, s.simulation.log_rate);
   const long before = allocations;
   const auto r = sim::simulate(*s.plant, *spec->law, s.problem, s.simulation, metrics);
   const long used = allocations - before;
@@ -132,7 +132,7 @@ long allocations_of_chain_run(double duration) {
   p.bound = {Vector::Constant(4, 10), Vector::Constant(4, 10), Vector::Zero(4)};
   sim::SimulationOptions opt;
   opt.duration = duration;
-  metrics::MetricsAccumulator metrics(4, 0.0, duration);
+  metrics::MetricsAccumulator metrics(4, 0.0, duration, opt.log_rate);
   const long before = allocations;
   const auto r = sim::simulate(plant, law, p, opt, metrics);
   const long used = allocations - before;

@@ -46,6 +46,11 @@ Tolerance tolerance_for(const std::string& type, const std::string& metric) {
   // 1 − max |e|/b: the ratio's own 1 % bar, as an absolute share of the
   // bound (a relative bar on a margin near 0 would flag round-off).
   if (metric == "bound_margin") return {0.0, 0.01};
+  // The 99th percentile of |τ| is not a burst's size: proposed's moved by
+  // < 0.5 % (24.9-25.0 / 21.4 N·m) over dopri5 and cvode_bdf at rtol 1e-7 to
+  // 1e-11, while its peak went 785-2857 N·m; it gets the torque bar of the
+  // other laws.
+  if (metric == "p99_tau") return {0.02, 1e-6};
   const bool torque = metric == "rms_tau" || metric == "peak_tau" || metric == "tv_tau";
   bool bursting = false;
   for (const char* t : kBurstingTorque) bursting = bursting || type == t;

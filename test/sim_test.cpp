@@ -287,6 +287,29 @@ TEST_CASE("results do not depend on the number of threads", "[sim][study]") {
   }
 }
 
+TEST_CASE("the 99th percentile of |τ| over the window", "[metrics]") {
+  // τ1 = −k at the k-th of 201 window samples: |τ1| runs over 0..200, whose
+  // type-7 quantile at 0.99 is 0.99 · 200 = 198; a spike outside the window
+  // does not count. τ2 = 3 throughout.
+  metrics::MetricsAccumulator acc(2, 1.0, 3.0, 100.0);
+  sim::Sample s(2, 0);
+  s.q.setZero();
+  s.q_ref.setZero();
+  s.qd.setZero();
+  s.qd_ref.setZero();
+  s.b = V2(1.0, 1.0);
+  for (int k = 0; k <= 400; ++k) {
+    s.t = k * 0.01;
+    const int w = k - 100;  // 0..200 inside the window [1, 3]
+    s.tau = V2(w >= 0 && w <= 200 ? -w : 1e6, 3.0);
+    acc.on_sample(s);
+  }
+  const auto m = acc.result(sim::ConstraintVerdict{true, 0.0, -1, V2(0, 0), V2(0, 0), 0});
+  CHECK(m[metrics::p99_tau][0] == Approx(198.0));
+  CHECK(m[metrics::p99_tau][1] == 3.0);
+  CHECK(m[metrics::peak_tau][0] == 200.0);
+}
+
 TEST_CASE("metrics on a synthetic signal", "[metrics]") {
   metrics::MetricsAccumulator acc(2, 1.0, 3.0);
   sim::Sample s(2, 0);

@@ -39,6 +39,7 @@ enum Metric {
   outside_share,
   rms_tau,
   peak_tau,
+  p99_tau,
   tv_tau,
   kMetricCount
 };
@@ -54,6 +55,7 @@ inline constexpr std::array<MetricInfo, kMetricCount> kMetrics = {{
     {"outside_share", "outside_share", Unit::share, false, 2, 2, "time |e| ≥ b (%)"},
     {"rms_tau", "rms_tau", Unit::torque, true, 2, 2, "τ RMS (N·m)"},
     {"peak_tau", "peak_tau", Unit::torque, true, 2, 2, "τ peak (N·m)"},
+    {"p99_tau", "p99_tau", Unit::torque, true, 2, 2, "τ p99 (N·m)"},
     {"tv_tau", "tv_tau", Unit::torque, true, 2, 1, "τ tot. var. (N·m)"},
 }};
 

@@ -3,15 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include "elbench/stats/sample_quantile.hpp"
+
 namespace elbench::metrics {
 namespace {
 constexpr double kSlack = 1e-9;  // s: log times carry round-off
 }
 
-MetricsAccumulator::MetricsAccumulator(int n, double t0, double t1)
+MetricsAccumulator::MetricsAccumulator(int n, double t0, double t1, double log_rate)
     : t0_(t0), t1_(t1), sum_e2_(Vector::Zero(n)), sum_ed2_(Vector::Zero(n)),
-      sum_tau2_(Vector::Zero(n)), outside_(Vector::Zero(n)), last_tau_(Vector::Zero(n)) {
+      sum_tau2_(Vector::Zero(n)), outside_(Vector::Zero(n)), last_tau_(Vector::Zero(n)),
+      abs_tau_(static_cast<std::size_t>(n)) {
   for (auto& v : m_.values) v = Vector::Zero(n);
+  const double window = std::isfinite(t1) ? std::max(0.0, t1 - t0) : 0.0;
+  for (auto& v : abs_tau_) v.reserve(static_cast<std::size_t>(std::ceil(window * log_rate)) + 2);
 }
 
 void MetricsAccumulator::on_sample(const sim::Sample& s) {
@@ -34,6 +39,7 @@ void MetricsAccumulator::on_sample(const sim::Sample& s) {
     v[peak_e][i] = std::max(v[peak_e][i], std::abs(e));
     v[peak_ed][i] = std::max(v[peak_ed][i], std::abs(ed));
     v[peak_tau][i] = std::max(v[peak_tau][i], std::abs(tau));
+    abs_tau_[static_cast<std::size_t>(i)].push_back(std::abs(tau));
   }
   if (in_window) ++m_.window_samples;
 }
@@ -48,6 +54,11 @@ TrackingMetrics MetricsAccumulator::result(const sim::ConstraintVerdict& constra
     m.values[rms_e] = (sum_e2_ / n).cwiseSqrt();
     m.values[rms_ed] = (sum_ed2_ / n).cwiseSqrt();
     m.values[rms_tau] = (sum_tau2_ / n).cwiseSqrt();
+    for (std::size_t i = 0; i < abs_tau_.size(); ++i) {
+      std::vector<double> sorted = abs_tau_[i];
+      std::sort(sorted.begin(), sorted.end());
+      m.values[p99_tau][static_cast<Eigen::Index>(i)] = stats::sample_quantile(sorted, 0.99);
+    }
   }
   if (m.run_samples > 0) m.values[outside_share] = outside_ / static_cast<double>(m.run_samples);
   return m;

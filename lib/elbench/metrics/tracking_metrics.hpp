@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "elbench/metrics/metric_schema.hpp"
 #include "elbench/sim/run_result.hpp"
@@ -25,10 +26,11 @@ struct TrackingMetrics {
 };
 
 /// Accumulates TrackingMetrics from the samples it is sent; allocates only
-/// when built.
+/// when built, given the log rate (Hz) that sizes the window's |τ| samples
+/// kept for their 99th percentile (without it they grow as they come).
 class MetricsAccumulator final : public sim::SampleObserver {
  public:
-  MetricsAccumulator(int dofs, double t0, double t1);
+  MetricsAccumulator(int dofs, double t0, double t1, double log_rate = 0.0);
   void on_sample(const sim::Sample& s) override;
   /// The figures so far (a failed run's are those up to its failure), with
   /// the bound figures of the run's constraint check.
@@ -38,6 +40,7 @@ class MetricsAccumulator final : public sim::SampleObserver {
   double t0_, t1_;
   TrackingMetrics m_;
   Vector sum_e2_, sum_ed2_, sum_tau2_, outside_, last_tau_;
+  std::vector<std::vector<double>> abs_tau_;  // per joint, the window's |τ| samples
 };
 
 }  // namespace elbench::metrics
