@@ -136,6 +136,13 @@ add_test(NAME cli.cross_check COMMAND elbench run ${configs}/pick_place.yaml --c
                                           --set simulation.duration=25 --set metrics.window=[20,25] --cross-check)
 set_tests_properties(cli.cross_check PROPERTIES PASS_REGULAR_EXPRESSION
   "cross-check: .*pd_gravity +dopri5 → cvode_bdf +kept/completed → kept/completed .*no figure depends on the solver")
+# A figure that moves between integrators is marked in the table itself:
+# proposed's torque peak is the size of one burst (measured: 570 N·m by
+# cvode_bdf, 38 % off by dopri5, over 20-60 s), its p99 moves < 0.01 %.
+add_test(NAME cli.cross_check_marks_the_table COMMAND elbench run ${configs}/pick_place.yaml --controllers proposed,pd_gravity
+                                                      --set simulation.duration=60 --set metrics.window=[20,60] --cross-check)
+set_tests_properties(cli.cross_check_marks_the_table PROPERTIES PASS_REGULAR_EXPRESSION
+  "τ p99.*proposed +kept +completed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+ +[0-9.]+ +[0-9.]+\\* +[0-9.]+\\*.*\\* moves by more than 1 % between integrators")
 expect_exit(bad.cross_check_unknown_integrator 2 "--cross-check: unknown integrator 'euler'; valid: dopri5, rk4, cvode_bdf"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --cross-check=euler)
 add_test(NAME cli.run_prints_three_joint_table COMMAND elbench run ${configs}/three_link_pick_place.yaml

@@ -130,16 +130,14 @@ int run_command(const std::vector<std::string>& args) {
   if (!json_path.empty() && !json_in_traces) io::check_file_target(json_path);
   const auto replicas = study::run_replicas(s, options, repeat);
   const std::vector<study::ControllerRun>& runs = replicas.front();
-  if (!vm.count("quiet")) io::print_table(std::cout, s, runs);
+  std::vector<study::CrossCheck> checks;
+  if (checking) checks = study::cross_check(s, runs, check_integrator, options.threads);
+  if (!vm.count("quiet")) io::print_table(std::cout, s, runs, checking ? &checks : nullptr);
+  if (checking && !vm.count("quiet")) io::print_cross_check(std::cout, runs, checks);
   std::optional<study::EnsembleSummary> ensemble;
   if (repeat.replicas > 1) {
     ensemble = study::summarize_ensemble(replicas, against);
     if (!vm.count("quiet")) io::print_ensemble(std::cout, *ensemble, repeat, s.plant->joint_names());
-  }
-  std::vector<study::CrossCheck> checks;
-  if (checking) {
-    checks = study::cross_check(s, runs, check_integrator, options.threads);
-    if (!vm.count("quiet")) io::print_cross_check(std::cout, runs, checks);
   }
   const std::optional<io::EnsembleReport> report =
       ensemble ? std::optional<io::EnsembleReport>(io::EnsembleReport{replicas, *ensemble, repeat}) : std::nullopt;

@@ -2,6 +2,7 @@
 
 #include "elbench/base/units.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -76,34 +77,50 @@ std::vector<std::string> labels_of(const std::vector<metrics::Metric>& ids, int 
   return out;
 }
 
-/// One controller's cells of a table, in the units the table shows.
-std::vector<std::string> cells_of(const study::ControllerRun& r, const std::vector<metrics::Metric>& ids) {
+/// One controller's cells of a table, in the units the table shows; a
+/// figure its cross-check found solver-dependent is marked `*`.
+std::vector<std::string> cells_of(const study::ControllerRun& r, const std::vector<metrics::Metric>& ids,
+                                  const study::CrossCheck* check) {
   std::vector<std::string> out;
   for (const auto id : ids) {
     const metrics::MetricInfo& info = metrics::kMetrics[id];
     const double scale = info.unit == metrics::Unit::share ? 100.0 : metrics::file_scale(info.unit);
-    for (const double v : r.metrics[id]) out.push_back(r.metrics.available(id) ? fixed(v * scale, info.decimals) : kMissing);
+    const bool marked = check && std::find(check->dependent.begin(), check->dependent.end(), id) != check->dependent.end();
+    for (const double v : r.metrics[id]) {
+      out.push_back(r.metrics.available(id) ? fixed(v * scale, info.decimals) + (marked ? "*" : "") : kMissing);
+    }
   }
   return out;
 }
 
-void metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& runs, int table, int n,
-                   const scenario::Scenario* with_published) {
+/// One of the metrics tables; returns whether a cell was marked.
+bool metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& runs, int table, int n,
+                   const scenario::Scenario* with_published, const std::vector<study::CrossCheck>* checks) {
   const auto ids = table_metrics(table);
   std::vector<std::string> titles;
   for (const auto id : ids) titles.push_back(metrics::kMetrics[id].title);
   group_header(out, titles, labels_of(ids, n), n);
-  for (const auto& r : runs) {
-    row(out, r.name, constraint_text(r.result), end_text(r.result.end), cells_of(r, ids), n);
+  bool marked = false;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const study::ControllerRun& r = runs[i];
+    const std::vector<std::string> cells = cells_of(r, ids, checks ? &(*checks)[i] : nullptr);
+    for (const auto& c : cells) marked = marked || (!c.empty() && c.back() == '*');
+    row(out, r.name, constraint_text(r.result), end_text(r.result.end), cells, n);
     const scenario::PublishedRow* p = with_published ? published_row(*with_published, r.name) : nullptr;
     if (!p) continue;
-    std::vector<std::string> cells;
+    std::vector<std::string> paper;
     for (const auto id : ids) {
       const auto it = p->metrics.find(metrics::kMetrics[id].json_key);
-      for (int j = 0; j < n; ++j) cells.push_back(it == p->metrics.end() ? kMissing : fixed(it->second[static_cast<std::size_t>(j)]));
+      for (int j = 0; j < n; ++j) paper.push_back(it == p->metrics.end() ? kMissing : fixed(it->second[static_cast<std::size_t>(j)]));
     }
-    row(out, "  paper", "", "", cells, n);
+    row(out, "  paper", "", "", paper, n);
   }
+  return marked;
+}
+
+/// The footnote of a table with marked cells.
+void solver_footnote(std::ostream& out, bool marked) {
+  if (marked) out << "* moves by more than 1 % between integrators (the cross-check below): one solver's figure\n";
 }
 
 std::string describe_setup(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs) {
@@ -196,12 +213,13 @@ std::string end_text(const sim::RunEnd& end) {
   return buf;
 }
 
-void print_table(std::ostream& out, const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs) {
+void print_table(std::ostream& out, const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,
+                 const std::vector<study::CrossCheck>* checks) {
   const int n = s.dofs();
   out << describe_setup(s, runs) << "\n";
   if (const std::string conditions = describe_conditions(s.problem); !conditions.empty()) out << conditions << "\n";
   out << "\n";
-  metrics_table(out, runs, 1, n, &s);
+  const bool marked = metrics_table(out, runs, 1, n, &s, checks);
   // The paper's row: RMS columns only, against the better of ablf and asmc.
   std::vector<std::string> imp;
   for (const auto& v : study::improvement_pct(runs, n)) imp.push_back(cell(v, 2));
@@ -213,12 +231,13 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
   }
   if (s.published && !s.published->source.empty()) out << "paper: " << s.published->source << "\n";
   if (s.published && !s.published->note.empty()) out << "       " << s.published->note << "\n";
+  solver_footnote(out, marked);
   for (const auto& r : runs) {
     if (!r.result.end.detail.empty()) out << r.name << ": " << end_text(r.result.end) << ", " << r.result.end.detail << "\n";
   }
 
   out << '\n';
-  metrics_table(out, runs, 2, n, nullptr);
+  solver_footnote(out, metrics_table(out, runs, 2, n, nullptr, checks));
   out << '\n' << pad("controller", kName, false) << pad("integrator", 12, false) << pad("steps accepted", 16)
       << pad("rejected", 12) << pad("rhs evals", 12) << pad("wall (s)", 10) << '\n';
   for (const auto& r : runs) {

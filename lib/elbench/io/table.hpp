@@ -11,8 +11,12 @@
 
 namespace elbench::io {
 
-/// Prints the report; a scenario's `published` rows appear under ours.
-void print_table(std::ostream& out, const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs);
+/// Prints the report; a scenario's `published` rows appear under ours. With
+/// `checks` (one per run, --cross-check), every figure that moved more than
+/// the cross-check's tolerance between integrators is marked `*`, with a
+/// footnote.
+void print_table(std::ostream& out, const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,
+                 const std::vector<study::CrossCheck>* checks = nullptr);
 
 /// The cross-check block: per controller, both schemes and outcomes, the
 /// largest relative change of every metric (%), flagged above the tolerance.
