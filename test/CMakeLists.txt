@@ -136,6 +136,12 @@ add_test(NAME cli.cross_check COMMAND elbench run ${configs}/pick_place.yaml --c
                                           --set simulation.duration=25 --set metrics.window=[20,25] --cross-check)
 set_tests_properties(cli.cross_check PROPERTIES PASS_REGULAR_EXPRESSION
   "cross-check: .*pd_gravity +dopri5 → cvode_bdf +kept/completed → kept/completed .*no figure depends on the solver")
+# A law kept inside its bound by saturating actuators says so in its row:
+# proposed in the realistic scenario is at its torque limit 92 % of 20-30 s.
+add_test(NAME cli.saturation_in_the_row COMMAND elbench run ${configs}/pick_place_realistic.yaml --controllers proposed,ablf
+                                                --set simulation.duration=30 --set metrics.window=[20,30])
+set_tests_properties(cli.saturation_in_the_row PROPERTIES PASS_REGULAR_EXPRESSION
+  "proposed +kept \\(τ at limit [0-9]+ %\\) +completed.*ablf +kept +completed")
 # A figure that moves between integrators is marked in the table itself:
 # proposed's torque peak is the size of one burst (measured: 570 N·m by
 # cvode_bdf, 38 % off by dopri5, over 20-60 s), its p99 moves < 0.01 %.

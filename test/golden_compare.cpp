@@ -42,7 +42,8 @@ struct Tolerance {
 const char* const kBurstingTorque[] = {"proposed"};
 
 Tolerance tolerance_for(const std::string& type, const std::string& metric) {
-  if (metric == "outside_share") return {0.0, 0.005};  // half a percentage point of samples
+  // Shares of samples: half a percentage point of them.
+  if (metric == "outside_share" || metric == "saturated_share") return {0.0, 0.005};
   // 1 − max |e|/b: the ratio's own 1 % bar, as an absolute share of the
   // bound (a relative bar on a margin near 0 would flag round-off).
   if (metric == "bound_margin") return {0.0, 0.01};

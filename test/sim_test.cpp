@@ -287,11 +287,12 @@ TEST_CASE("results do not depend on the number of threads", "[sim][study]") {
   }
 }
 
-TEST_CASE("the 99th percentile of |τ| over the window", "[metrics]") {
+TEST_CASE("the 99th percentile of |τ| and the time at the torque limit, over the window", "[metrics]") {
   // τ1 = −k at the k-th of 201 window samples: |τ1| runs over 0..200, whose
   // type-7 quantile at 0.99 is 0.99 · 200 = 198; a spike outside the window
-  // does not count. τ2 = 3 throughout.
-  metrics::MetricsAccumulator acc(2, 1.0, 3.0, 100.0);
+  // does not count. τ2 = 3 throughout. With limits of 150 and 10 N·m, τ1 is
+  // at its limit in 51 of the 201 window samples (150..200), τ2 never.
+  metrics::MetricsAccumulator acc(2, 1.0, 3.0, 100.0, Vector(V2(150.0, 10.0)));
   sim::Sample s(2, 0);
   s.q.setZero();
   s.q_ref.setZero();
@@ -308,6 +309,8 @@ TEST_CASE("the 99th percentile of |τ| over the window", "[metrics]") {
   CHECK(m[metrics::p99_tau][0] == Approx(198.0));
   CHECK(m[metrics::p99_tau][1] == 3.0);
   CHECK(m[metrics::peak_tau][0] == 200.0);
+  CHECK(m[metrics::saturated_share][0] == Approx(51.0 / 201.0));
+  CHECK(m[metrics::saturated_share][1] == 0.0);
 }
 
 TEST_CASE("metrics on a synthetic signal", "[metrics]") {

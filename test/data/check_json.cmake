@@ -17,7 +17,7 @@ foreach(key name type integrator constraint end status t_fail metrics wall_s ste
   endif()
 endforeach()
 foreach(metric rms_e_deg rms_ed_deg peak_e_deg peak_ed_deg max_bound_ratio max_bound_ratio_run bound_margin
-               outside_share rms_tau peak_tau tv_tau)
+               outside_share rms_tau peak_tau p99_tau saturated_share tv_tau)
   string(JSON len ERROR_VARIABLE err LENGTH "${json}" controllers 0 metrics ${metric})
   if(err OR NOT len EQUAL 2)
     message(FATAL_ERROR "controllers[0].metrics.${metric}: two joints expected (${err})")
@@ -69,6 +69,6 @@ foreach(key name integrator check_integrator check_finer end check_end constrain
   endif()
 endforeach()
 string(JSON changes LENGTH "${json}" cross_check controllers 1 max_relative_change)
-if(NOT changes EQUAL 11)
-  message(FATAL_ERROR "cross_check: ${changes} metrics compared, 11 expected")
+if(NOT changes EQUAL 13)
+  message(FATAL_ERROR "cross_check: ${changes} metrics compared, 13 expected")
 endif()

@@ -93,6 +93,18 @@ std::vector<std::string> cells_of(const study::ControllerRun& r, const std::vect
   return out;
 }
 
+/// " (τ at limit 97 %)" for a law that kept its bound with some joint's
+/// torque at its actuator's limit in at least a tenth of the window: kept,
+/// but as a bang-bang law the scenario's saturation made of it.
+std::string saturation_note(const study::ControllerRun& r) {
+  if (!r.result.constraint.kept || !r.metrics.available(metrics::saturated_share)) return "";
+  const double worst = r.metrics[metrics::saturated_share].maxCoeff();
+  if (worst < 0.1) return "";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, " (τ at limit %.0f %%)", 100 * worst);
+  return buf;
+}
+
 /// One of the metrics tables; returns whether a cell was marked.
 bool metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& runs, int table, int n,
                    const scenario::Scenario* with_published, const std::vector<study::CrossCheck>* checks) {
@@ -105,7 +117,7 @@ bool metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& r
     const study::ControllerRun& r = runs[i];
     const std::vector<std::string> cells = cells_of(r, ids, checks ? &(*checks)[i] : nullptr);
     for (const auto& c : cells) marked = marked || (!c.empty() && c.back() == '*');
-    row(out, r.name, constraint_text(r.result), end_text(r.result.end), cells, n);
+    row(out, r.name, constraint_text(r.result) + saturation_note(r), end_text(r.result.end), cells, n);
     const scenario::PublishedRow* p = with_published ? published_row(*with_published, r.name) : nullptr;
     if (!p) continue;
     std::vector<std::string> paper;

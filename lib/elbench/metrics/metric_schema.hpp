@@ -40,6 +40,7 @@ enum Metric {
   rms_tau,
   peak_tau,
   p99_tau,
+  saturated_share,
   tv_tau,
   kMetricCount
 };
@@ -56,6 +57,7 @@ inline constexpr std::array<MetricInfo, kMetricCount> kMetrics = {{
     {"rms_tau", "rms_tau", Unit::torque, true, 2, 2, "τ RMS (N·m)"},
     {"peak_tau", "peak_tau", Unit::torque, true, 2, 2, "τ peak (N·m)"},
     {"p99_tau", "p99_tau", Unit::torque, true, 2, 2, "τ p99 (N·m)"},
+    {"saturated_share", "saturated_share", Unit::share, true, 0, 2, "time at τ limit (%)"},
     {"tv_tau", "tv_tau", Unit::torque, true, 2, 1, "τ tot. var. (N·m)"},
 }};
 

@@ -10,10 +10,10 @@ namespace {
 constexpr double kSlack = 1e-9;  // s: log times carry round-off
 }
 
-MetricsAccumulator::MetricsAccumulator(int n, double t0, double t1, double log_rate)
+MetricsAccumulator::MetricsAccumulator(int n, double t0, double t1, double log_rate, std::optional<Vector> torque_limit)
     : t0_(t0), t1_(t1), sum_e2_(Vector::Zero(n)), sum_ed2_(Vector::Zero(n)),
-      sum_tau2_(Vector::Zero(n)), outside_(Vector::Zero(n)), last_tau_(Vector::Zero(n)),
-      abs_tau_(static_cast<std::size_t>(n)) {
+      sum_tau2_(Vector::Zero(n)), outside_(Vector::Zero(n)), last_tau_(Vector::Zero(n)), saturated_(Vector::Zero(n)),
+      limit_(std::move(torque_limit)), abs_tau_(static_cast<std::size_t>(n)) {
   for (auto& v : m_.values) v = Vector::Zero(n);
   const double window = std::isfinite(t1) ? std::max(0.0, t1 - t0) : 0.0;
   for (auto& v : abs_tau_) v.reserve(static_cast<std::size_t>(std::ceil(window * log_rate)) + 2);
@@ -40,6 +40,8 @@ void MetricsAccumulator::on_sample(const sim::Sample& s) {
     v[peak_ed][i] = std::max(v[peak_ed][i], std::abs(ed));
     v[peak_tau][i] = std::max(v[peak_tau][i], std::abs(tau));
     abs_tau_[static_cast<std::size_t>(i)].push_back(std::abs(tau));
+    // At the limit to round-off: the simulator clamps the command to it.
+    if (limit_) saturated_[i] += std::abs(tau) >= (*limit_)[i] * (1.0 - 1e-12) ? 1.0 : 0.0;
   }
   if (in_window) ++m_.window_samples;
 }
@@ -54,6 +56,7 @@ TrackingMetrics MetricsAccumulator::result(const sim::ConstraintVerdict& constra
     m.values[rms_e] = (sum_e2_ / n).cwiseSqrt();
     m.values[rms_ed] = (sum_ed2_ / n).cwiseSqrt();
     m.values[rms_tau] = (sum_tau2_ / n).cwiseSqrt();
+    m.values[saturated_share] = saturated_ / n;
     for (std::size_t i = 0; i < abs_tau_.size(); ++i) {
       std::vector<double> sorted = abs_tau_[i];
       std::sort(sorted.begin(), sorted.end());

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "elbench/metrics/metric_schema.hpp"
@@ -30,7 +31,10 @@ struct TrackingMetrics {
 /// kept for their 99th percentile (without it they grow as they come).
 class MetricsAccumulator final : public sim::SampleObserver {
  public:
-  MetricsAccumulator(int dofs, double t0, double t1, double log_rate = 0.0);
+  /// `torque_limit`: the actuators' saturation (N·m per joint), whose share
+  /// of window samples at the limit is counted; none: never saturated.
+  MetricsAccumulator(int dofs, double t0, double t1, double log_rate = 0.0,
+                     std::optional<Vector> torque_limit = std::nullopt);
   void on_sample(const sim::Sample& s) override;
   /// The figures so far (a failed run's are those up to its failure), with
   /// the bound figures of the run's constraint check.
@@ -39,7 +43,8 @@ class MetricsAccumulator final : public sim::SampleObserver {
  private:
   double t0_, t1_;
   TrackingMetrics m_;
-  Vector sum_e2_, sum_ed2_, sum_tau2_, outside_, last_tau_;
+  Vector sum_e2_, sum_ed2_, sum_tau2_, outside_, last_tau_, saturated_;
+  std::optional<Vector> limit_;
   std::vector<std::vector<double>> abs_tau_;  // per joint, the window's |τ| samples
 };
 

@@ -47,7 +47,8 @@ std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenari
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
                              const std::string& csv_dir) {
   const auto start = std::chrono::steady_clock::now();
-  metrics::MetricsAccumulator metrics(s.dofs(), s.window_start, s.window_end, s.simulation.log_rate);
+  metrics::MetricsAccumulator metrics(s.dofs(), s.window_start, s.window_end, s.simulation.log_rate,
+                                      s.problem.torque_limit);
   std::unique_ptr<metrics::CsvTrace> trace;
   if (!csv_dir.empty()) {
     trace = std::make_unique<metrics::CsvTrace>(csv_dir + "/" + spec.name + ".csv", s.dofs(), spec.law->adaptive_size());
