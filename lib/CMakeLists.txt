@@ -47,6 +47,7 @@ add_library(elbench_core
   elbench/study/run_study.cpp
   elbench/study/ensemble.cpp
   elbench/study/ensemble_summary.cpp
+  elbench/study/breaking_point.cpp
   elbench/study/improvement.cpp
   elbench/study/cross_check.cpp
   elbench/sweep/run_sweep.cpp

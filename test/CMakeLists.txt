@@ -27,6 +27,7 @@ add_executable(elbench_tests
   verdict_test.cpp
   stats_test.cpp
   ensemble_test.cpp
+  breaking_point_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)
 target_include_directories(elbench_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
@@ -281,6 +282,18 @@ add_test(NAME cli.infeasible_in_table_json_and_sweep
 add_test(NAME cli.json_summary_shape
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/shape.json -P ${data}/check_json.cmake)
+
+# elbench break: a breaking point bracketed, and what it refuses before any run.
+add_test(NAME cli.break_brackets COMMAND elbench break ${configs}/pick_place.yaml --axis bounds.rho_ss_deg --from 30 --to 0.5
+                                         --controllers pd_gravity --replicas 1 --steps 3 --perturbation-deg 0)
+set_tests_properties(cli.break_brackets PROPERTIES PASS_REGULAR_EXPRESSION
+  "along bounds.rho_ss_deg.*pd_gravity +breaks between [0-9.]+ \\(holds\\) and [0-9.]+.*kept / replicas at 30: 1/1, 0.5: 0/1")
+expect_exit(bad.break_without_axis 2 "break needs --axis"
+            $<TARGET_FILE:elbench> break ${configs}/pick_place.yaml --from 1 --to 2)
+expect_exit(bad.break_unknown_axis 2 "--set bounds.nope=1: bounds.nope: unknown key; valid keys: rho0_deg, rho_ss_deg, omega"
+            $<TARGET_FILE:elbench> break ${configs}/pick_place.yaml --axis bounds.nope --from 1 --to 2)
+expect_exit(bad.break_log_through_zero 2 "--log: --from and --to must be non-zero, of one sign"
+            $<TARGET_FILE:elbench> break ${configs}/pick_place.yaml --axis bounds.rho_ss_deg --from 0 --to 2 --log)
 
 # --repeat: replicas, shares and paired differences with their intervals, in the table and the JSON.
 add_test(NAME cli.repeat_ensemble

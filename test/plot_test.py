@@ -120,5 +120,18 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([plot, "--sweep", csv, os.path.join(tmp, "out2")], capture_output=True, text=True)
     check(r.returncode == 2 and "not an elbench sweep" in r.stderr, f"--sweep on a run's traces: exit 2 ({r.stderr.strip()})")
 
+    # elbench break --json, drawn: a short search of pd_gravity's breaking bound.
+    found = os.path.join(tmp, "break.json")
+    subprocess.run([elbench, "break", os.path.join(root, "configs", "pick_place.yaml"), "--axis", "bounds.rho_ss_deg",
+                    "--from", "30", "--to", "0.5", "--controllers", "pd_gravity", "--replicas", "2", "--steps", "2",
+                    "--set", "simulation.duration=80", "--set", "metrics.window=[20,80]", "--json", found, "--quiet"],
+                   check=True)
+    r = subprocess.run([plot, "--break", found, figs], capture_output=True, text=True)
+    png = os.path.join(figs, "breaking_points.png")
+    check(r.returncode == 0 and os.path.exists(png) and png_size(png) == (1000, 650) and os.path.getsize(png) > 20000,
+          f"plot --break writes breaking_points.png, 1000x650, > 20 kB ({r.stderr.strip()})")
+    r = subprocess.run([plot, "--break", os.path.join(sweep, "summary.json"), figs], capture_output=True, text=True)
+    check(r.returncode == 2 and "not an elbench break file" in r.stderr, f"--break on a sweep summary: exit 2 ({r.stderr.strip()})")
+
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)

@@ -12,9 +12,11 @@ namespace po = boost::program_options;
 
 inline constexpr const char* kUsage =
     "usage: elbench run SCENARIO.yaml [--controllers a,b,...] [--set key.path=value ...]\n"
-    "                                 [--json FILE] [--csv DIR] [--plugin LIB.so ...] [--quiet]\n"
+    "                                 [--json FILE] [--csv DIR] [--repeat R [--against NAME]] [--plugin LIB.so ...]\n"
+    "                                 [--quiet]\n"
     "       elbench sweep SCENARIO.yaml [--out DIR] [--threads N] [--shard K/N] [--set ...] [--controllers ...]\n"
     "       elbench merge DIR... [--out DIR]\n"
+    "       elbench break SCENARIO.yaml --axis KEY --from A --to B [--log] [--replicas R] [--share S] [--json FILE]\n"
     "       elbench --help | --version\n";
 
 /// Bad command-line usage: exit code 2.
@@ -55,7 +57,9 @@ po::variables_map parse_command(const std::vector<std::string>& args, const po::
 int run_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);
 int merge_command(const std::vector<std::string>& args);
+int break_command(const std::vector<std::string>& args);
 po::options_description run_options();
 po::options_description sweep_options();
+po::options_description break_options();
 
 }  // namespace elbench::cli
