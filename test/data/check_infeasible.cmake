@@ -31,11 +31,11 @@ if(NOT rc EQUAL 0)
 endif()
 file(STRINGS ${WORK}/sweep_infeasible/runs.csv rows ENCODING UTF-8)
 list(GET rows 3 row)  # run 0, grid point 1, funnel
-if(NOT row MATCHES "^0,1,\"\\[0, 150\\]\",funnel,infeasible,0,kept,,,.*joint 2: \\|w\\(0\\)\\| = 2.618 rad/s ≥ psi0 = 2 rad/s \\(derivative funnel\\)$")
+if(NOT row MATCHES "^0,1,0,\"\\[0, 150\\]\",funnel,infeasible,0,kept,,,.*joint 2: \\|w\\(0\\)\\| = 2.618 rad/s ≥ psi0 = 2 rad/s \\(derivative funnel\\)$")
   message(FATAL_ERROR "runs.csv: ${row}")
 endif()
 list(GET rows 1 row)  # grid point 0: the same law runs
-if(NOT row MATCHES "^0,0,\"\\[0, 0\\]\",funnel,completed,")
+if(NOT row MATCHES "^0,0,0,\"\\[0, 0\\]\",funnel,completed,")
   message(FATAL_ERROR "runs.csv: ${row}")
 endif()
 file(READ ${WORK}/sweep_infeasible/summary.json summary)

@@ -104,11 +104,20 @@ SweepPlan SweepPlan::parse(const std::string& text, const std::string& file, con
   const YamlNode top(plan.tree_->root, "", plan.tree_->source, plan.tree_->root.Mark());
   const auto block = top.find("sweep");
   if (!block || block->is_null()) top.fail("no 'sweep:' block: elbench sweep needs one (see docs/sweeps.md)");
-  block->expect_keys({"runs", "seed", "draws", "grid"});
+  block->expect_keys({"runs", "seed", "repeat", "draws", "grid"});
   if (auto n = block->find("runs")) {
     const double r = n->number();
     if (r < 1 || r > 1e6 || r != std::floor(r)) n->fail("must be a whole number from 1 to 1000000, got " + describe(r));
     plan.runs_ = static_cast<long>(r);
+  }
+  if (auto n = block->find("repeat")) {
+    const double r = n->number();
+    if (r < 1 || r > 1000 || r != std::floor(r)) n->fail("must be a whole number from 1 to 1000, got " + describe(r));
+    plan.replicas_ = static_cast<long>(r);
+    if (static_cast<double>(plan.runs_ * plan.replicas_) > kMaxUnits) {
+      n->fail("the sweep would be " + describe(static_cast<double>(plan.runs_)) + " runs × " + describe(r) +
+              " replicas; at most " + describe(kMaxUnits) + " simulations per controller");
+    }
   }
   if (auto n = block->find("seed")) {
     const double s = n->number();
@@ -152,10 +161,10 @@ SweepPlan SweepPlan::parse(const std::string& text, const std::string& file, con
         plan.grid_.push_back({path, texts});
         points *= static_cast<double>(texts.size());
         // Checked as the grid grows, so the count never overflows.
-        if (points * static_cast<double>(plan.runs_) > kMaxUnits) {
+        if (points * static_cast<double>(plan.runs_ * plan.replicas_) > kMaxUnits) {
           values.fail("the sweep would be " + describe(static_cast<double>(plan.runs_)) + " runs × " +
-                      describe(points) + " grid points so far; at most " + describe(kMaxUnits) +
-                      " simulations per controller");
+                      describe(static_cast<double>(plan.replicas_)) + " replicas × " + describe(points) +
+                      " grid points so far; at most " + describe(kMaxUnits) + " simulations per controller");
         }
       }
     }

@@ -29,7 +29,7 @@ struct GridAxis {
   std::vector<std::string> values;
 };
 
-/// At most this many simulations per controller (runs × grid points): 1e6
+/// At most this many simulations per controller (runs × grid points × replicas): 1e6
 /// five-controller runs take a day on two cores; more is a typo.
 inline constexpr double kMaxUnits = 1e6;
 
@@ -47,6 +47,8 @@ class SweepPlan {
   /// Joint count of the base scenario's plant (a sweep cannot change it).
   int dofs() const { return dofs_; }
   long runs() const { return runs_; }
+  /// Replicas of every run and grid point (sweep.repeat; study::replica_of).
+  long replicas() const { return replicas_; }
   std::uint64_t seed() const { return seed_; }
   const std::vector<Draw>& draws() const { return draws_; }
   const std::vector<GridAxis>& grid() const { return grid_; }
@@ -70,6 +72,7 @@ class SweepPlan {
   std::string name_;
   int dofs_ = 0;
   long runs_ = 1;
+  long replicas_ = 1;
   std::uint64_t seed_ = 0;
   std::vector<Draw> draws_;
   std::vector<GridAxis> grid_;

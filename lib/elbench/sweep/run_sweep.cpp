@@ -19,6 +19,7 @@
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/study/ensemble.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/version.hpp"
 
@@ -49,7 +50,24 @@ std::vector<double> metric_values(const study::ControllerRun& run, int dofs) {
   return out;
 }
 
-/// Every controller of one (run, grid point), or one `invalid` row each.
+/// The row of one controller's run in a unit.
+SweepRow row_of(const SweepRow& base, long replica, const study::ControllerRun& r, int dofs) {
+  SweepRow row = base;
+  row.replica = replica;
+  row.controller = r.name;
+  row.end = sim::to_string(r.result.end.reason);
+  row.end_t = r.result.end.t;
+  const sim::ConstraintVerdict& c = r.result.constraint;
+  row.constraint = c.kept ? kKept : kViolated;
+  row.violated_at = c.violated_at;
+  row.violated_joint = c.kept ? 0 : c.joint + 1;
+  row.message = r.result.end.detail;
+  row.metrics = metric_values(r, dofs);
+  return row;
+}
+
+/// Every replica of every controller of one (run, grid point), replica by
+/// replica, or one `invalid` row each.
 std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vector<std::string>& controllers, long run,
                                long grid, int dofs) {
   SweepRow base;
@@ -64,35 +82,31 @@ std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vecto
       throw scenario::ScenarioError(s.name, "plant", "a sweep must keep the joint count (" + std::to_string(dofs) +
                                                          "), this draw has " + std::to_string(s.dofs()));
     }
-    for (const auto& spec : study::select_controllers(s, controllers)) {
-      const study::ControllerRun r = study::run_controller(s, spec);
-      SweepRow row = base;
-      row.controller = spec.name;
-      row.end = sim::to_string(r.result.end.reason);
-      row.end_t = r.result.end.t;
-      const sim::ConstraintVerdict& c = r.result.constraint;
-      row.constraint = c.kept ? kKept : kViolated;
-      row.violated_at = c.violated_at;
-      row.violated_joint = c.kept ? 0 : c.joint + 1;
-      row.message = r.result.end.detail;
-      row.metrics = metric_values(r, dofs);
-      rows.push_back(std::move(row));
+    for (long k = 0; k < plan.replicas(); ++k) {
+      const scenario::Scenario replica = study::replica_of(s, static_cast<int>(k), study::kDefaultPerturbation);
+      for (const auto& spec : study::select_controllers(replica, controllers)) {
+        rows.push_back(row_of(base, k, study::run_controller(replica, spec), dofs));
+      }
     }
   } catch (const scenario::ScenarioError& e) {
-    for (const auto& name : controllers) {
-      SweepRow row = base;
-      row.controller = name;
-      row.end = kInvalid;
-      row.metrics.assign(static_cast<std::size_t>(metrics::kMetricCount * dofs), NAN);
-      row.message = e.what();
-      rows.push_back(std::move(row));
+    for (long k = 0; k < plan.replicas(); ++k) {
+      for (const auto& name : controllers) {
+        SweepRow row = base;
+        row.replica = k;
+        row.controller = name;
+        row.end = kInvalid;
+        row.metrics.assign(static_cast<std::size_t>(metrics::kMetricCount * dofs), NAN);
+        row.message = e.what();
+        rows.push_back(std::move(row));
+      }
     }
   }
   return rows;
 }
 
 Json info_json(const SweepInfo& i) {
-  return {{"scenario", i.scenario}, {"dofs", i.dofs}, {"runs", i.runs}, {"seed", i.seed}, {"grid_points", i.grid_points},
+  return {{"scenario", i.scenario}, {"dofs", i.dofs}, {"runs", i.runs}, {"replicas", i.replicas}, {"seed", i.seed},
+          {"grid_points", i.grid_points},
           {"grid_paths", i.grid_paths}, {"draw_paths", i.draw_paths}, {"controllers", i.controllers}};
 }
 
@@ -112,6 +126,7 @@ SweepInfo info_from(const Json& j) {
   i.scenario = j.at("scenario");
   i.dofs = static_cast<int>(std::clamp(whole(j, "dofs"), -1L, 1000L));
   i.runs = whole(j, "runs");
+  i.replicas = whole(j, "replicas");
   if (!j.at("seed").is_number_unsigned()) throw std::runtime_error("a shard marker's 'seed' is not a whole number >= 0");
   i.seed = j.at("seed").get<std::uint64_t>();
   i.grid_points = whole(j, "grid_points");
@@ -119,8 +134,11 @@ SweepInfo info_from(const Json& j) {
   i.draw_paths = j.at("draw_paths").get<std::vector<std::string>>();
   i.controllers = j.at("controllers").get<std::vector<std::string>>();
   // A marker is data from disk: its sizes bound what is read and computed.
-  if (i.dofs < 1 || i.dofs > 64 || i.runs < 1 || i.runs > 1000000 || i.grid_points < 1 ||
-      static_cast<double>(i.grid_points) * static_cast<double>(i.runs) > scenario::kMaxUnits || i.controllers.empty() ||
+  if (i.dofs < 1 || i.dofs > 64 || i.runs < 1 || i.runs > 1000000 || i.replicas < 1 || i.replicas > 1000 ||
+      i.grid_points < 1 ||
+      static_cast<double>(i.grid_points) * static_cast<double>(i.runs) * static_cast<double>(i.replicas) >
+          scenario::kMaxUnits ||
+      i.controllers.empty() ||
       i.controllers.size() > 1000) {
     throw std::runtime_error("a shard marker with impossible sizes (joints, runs, grid points or controllers)");
   }
@@ -137,7 +155,7 @@ std::string rows_csv(const SweepInfo& info, const std::vector<SweepRow>& rows) {
 /// verdicts: a merge must not turn a damaged file into a valid-looking result.
 void check_shard_rows(const std::vector<SweepRow>& rows, const SweepInfo& info, long shard, long shards,
                       const std::string& file) {
-  std::set<std::tuple<long, long, std::string>> seen;
+  std::set<std::tuple<long, long, long, std::string>> seen;
   const auto known = [](const SweepRow& r) {
     if (r.end == kInvalid) return r.constraint.empty();
     const bool verdict = (r.constraint == kKept && r.violated_joint == 0 && std::isnan(r.violated_at)) ||
@@ -155,16 +173,19 @@ void check_shard_rows(const std::vector<SweepRow>& rows, const SweepInfo& info, 
                                " of " + std::to_string(shards) + " (runs 0.." + std::to_string(info.runs - 1) + ")");
     }
     if (r.grid < 0 || r.grid >= info.grid_points) throw std::runtime_error(at + "grid point " + std::to_string(r.grid) + " out of range");
+    if (r.replica < 0 || r.replica >= info.replicas) {
+      throw std::runtime_error(at + "replica " + std::to_string(r.replica) + " out of range");
+    }
     if (std::find(info.controllers.begin(), info.controllers.end(), r.controller) == info.controllers.end()) {
       throw std::runtime_error(at + "controller '" + r.controller + "' is not one of this sweep's");
     }
     if (!known(r)) {
       throw std::runtime_error(at + "unknown verdicts: end '" + r.end + "', constraint '" + r.constraint + "'");
     }
-    if (!seen.emplace(r.run, r.grid, r.controller).second) throw std::runtime_error(at + "a duplicate row");
+    if (!seen.emplace(r.run, r.grid, r.replica, r.controller).second) throw std::runtime_error(at + "a duplicate row");
   }
   const long owned = info.runs > shard ? (info.runs - 1 - shard) / shards + 1 : 0;
-  const long expected = owned * info.grid_points * static_cast<long>(info.controllers.size());
+  const long expected = owned * info.grid_points * info.replicas * static_cast<long>(info.controllers.size());
   if (static_cast<long>(rows.size()) != expected) {
     throw std::runtime_error(file + ": " + std::to_string(rows.size()) + " rows, the shard owns " + std::to_string(expected));
   }
@@ -202,6 +223,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   SweepInfo& info = result.info;
   info.scenario = plan.name();
   info.runs = plan.runs();
+  info.replicas = plan.replicas();
   info.dofs = plan.dofs();
   info.seed = plan.seed();
   info.grid_points = static_cast<long>(plan.grid_points());
@@ -318,10 +340,11 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
     check_shard_rows(rows, result.info, k, count, csv.string());
     for (auto& r : rows) result.rows.push_back(std::move(r));
   }
-  // The order an unsharded run writes: run, grid point, then controller order
-  // (stable: each unit's rows are already in controller order).
-  std::stable_sort(result.rows.begin(), result.rows.end(),
-                   [](const SweepRow& a, const SweepRow& b) { return std::tie(a.run, a.grid) < std::tie(b.run, b.grid); });
+  // The order an unsharded run writes: run, grid point, replica, then
+  // controller order (stable: each unit's rows are already in that order).
+  std::stable_sort(result.rows.begin(), result.rows.end(), [](const SweepRow& a, const SweepRow& b) {
+    return std::tie(a.run, a.grid, a.replica) < std::tie(b.run, b.grid, b.replica);
+  });
   fs::create_directories(out_dir);
   write_outputs(out_dir, result,
                 {{"merged_shards", count}, {"fingerprint", fingerprint}, {"provenance", provenance()}});

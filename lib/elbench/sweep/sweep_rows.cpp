@@ -55,7 +55,7 @@ double parse_number(const std::string& s) {
 
 std::string csv_header(const std::vector<std::string>& grid_paths, const std::vector<std::string>& draw_paths,
                        int dofs) {
-  std::string h = "run,grid";
+  std::string h = "run,grid,replica";
   for (const auto& p : grid_paths) h += "," + quoted(p);
   for (const auto& p : draw_paths) h += "," + quoted(p);
   h += ",controller,end,end_t,constraint,violated_at,violated_joint";
@@ -66,7 +66,7 @@ std::string csv_header(const std::vector<std::string>& grid_paths, const std::ve
 }
 
 std::string csv_line(const SweepRow& r) {
-  std::string l = std::to_string(r.run) + "," + std::to_string(r.grid);
+  std::string l = std::to_string(r.run) + "," + std::to_string(r.grid) + "," + std::to_string(r.replica);
   for (const auto& v : r.grid_values) l += "," + quoted(v);
   for (const auto& v : r.drawn) l += "," + quoted(v);
   l += "," + quoted(r.controller) + "," + r.end + "," + number(r.end_t) + "," + r.constraint + "," +
@@ -82,7 +82,7 @@ std::vector<SweepRow> parse_rows(const std::string& text, const std::string& fil
   std::string line;
   std::getline(in, line);  // header
   const std::size_t n_metrics = static_cast<std::size_t>(metrics::kMetricCount * dofs);
-  const std::size_t width = 2 + grid_axes + draws + 6 + n_metrics + 1;
+  const std::size_t width = 3 + grid_axes + draws + 6 + n_metrics + 1;
   for (long n = 2; std::getline(in, line); ++n) {
     const auto f = split_csv(line);
     try {
@@ -91,6 +91,7 @@ std::vector<SweepRow> parse_rows(const std::string& text, const std::string& fil
       std::size_t k = 0;
       r.run = std::stol(f[k++]);
       r.grid = std::stol(f[k++]);
+      r.replica = std::stol(f[k++]);
       for (std::size_t a = 0; a < grid_axes; ++a) r.grid_values.push_back(f[k++]);
       for (std::size_t d = 0; d < draws; ++d) r.drawn.push_back(f[k++]);
       r.controller = f[k++];

@@ -23,6 +23,7 @@ inline constexpr const char* kViolated = "violated";
 struct SweepRow {
   long run = 0;
   long grid = 0;
+  long replica = 0;  ///< 0: the drawn scenario itself; k ≥ 1: study::replica_of(…, k, …)
   std::vector<std::string> grid_values;  ///< one per grid axis, as YAML text
   std::vector<std::string> drawn;        ///< one per draw, as YAML text
   std::string controller;

@@ -154,7 +154,7 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
       });
     }
   }
-  const Json doc = {{"scenario", info.scenario}, {"runs", info.runs},        {"seed", info.seed},
+  const Json doc = {{"scenario", info.scenario}, {"runs", info.runs},        {"replicas", info.replicas}, {"seed", info.seed},
                     {"grid", info.grid_paths},   {"draws", info.draw_paths}, {"groups", groups}};
   return doc.dump(2) + "\n";
 }
@@ -162,9 +162,10 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
 void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<SweepRow>& rows) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "%s — sweep of %ld runs (seed %llu) × %ld grid point(s); errors over runs that completed;\n"
+                "%s — sweep of %ld runs (seed %llu) × %ld replica(s) × %ld grid point(s); errors over runs that completed;\n"
                 "[95 %% intervals]: Clopper-Pearson for the share kept, percentile bootstrap for the median\n\n",
-                info.scenario.c_str(), info.runs, static_cast<unsigned long long>(info.seed), info.grid_points);
+                info.scenario.c_str(), info.runs, static_cast<unsigned long long>(info.seed), info.replicas,
+                info.grid_points);
   out << buf;
   // A number, or a dash where there is none (no run finished ok, no failure).
   const auto num = [](double v, int width, int decimals) {

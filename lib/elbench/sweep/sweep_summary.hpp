@@ -16,6 +16,7 @@ struct SweepInfo {
   std::string scenario;
   int dofs = 0;  ///< joint count n: runs.csv has each metric for n joints
   long runs = 0;
+  long replicas = 1;  ///< of every run and grid point (sweep.repeat)
   std::uint64_t seed = 0;
   long grid_points = 1;
   std::vector<std::string> grid_paths, draw_paths, controllers;
