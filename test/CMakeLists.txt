@@ -288,6 +288,15 @@ add_test(NAME cli.break_brackets COMMAND elbench break ${configs}/pick_place.yam
                                          --controllers pd_gravity --replicas 1 --steps 3 --perturbation-deg 0)
 set_tests_properties(cli.break_brackets PROPERTIES PASS_REGULAR_EXPRESSION
   "along bounds.rho_ss_deg.*pd_gravity +breaks between [0-9.]+ \\(holds\\) and [0-9.]+.*kept / replicas at 30: 1/1, 0.5: 0/1")
+# A midpoint the scenario refuses (half a control period of delay) ends the
+# bisection with the bracket so far, saying why.
+add_test(NAME cli.break_stops_on_a_refused_midpoint COMMAND elbench break ${configs}/pick_place_realistic.yaml
+         --axis actuation.delay --from 0.001 --to 0.2 --controllers proposed --replicas 1 --steps 3 --share 1
+         --set simulation.duration=3 --set metrics.window=[0,3])
+set_tests_properties(cli.break_stops_on_a_refused_midpoint PROPERTIES PASS_REGULAR_EXPRESSION
+  "proposed +breaks between 0.001 \\(holds\\) and 0.2.*bisection stopped: --set actuation.delay=0.1005: actuation.delay: must be a whole number of control periods")
+expect_exit(bad.against_without_repeat 2 "--against: compares replicas; it needs --repeat 2 or more"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --against ablf)
 expect_exit(bad.break_without_axis 2 "break needs --axis"
             $<TARGET_FILE:elbench> break ${configs}/pick_place.yaml --from 1 --to 2)
 expect_exit(bad.break_unknown_axis 2 "--set bounds.nope=1: bounds.nope: unknown key; valid keys: rho0_deg, rho_ss_deg, omega"

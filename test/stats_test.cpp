@@ -151,3 +151,34 @@ TEST_CASE("a paired comparison: the difference, the wins and the test", "[stats]
   CHECK(missing.pairs == 1);  // only replica 0 has both
   CHECK(missing.wins == 1);
 }
+
+TEST_CASE("clustered figures: a run's replicas count as one draw", "[stats]") {
+  // Four runs, all three replicas of each kept: the interval is four runs'
+  // Clopper-Pearson interval, [0.398, 1], not twelve trials' [0.735, 1].
+  const stats::Interval all = stats::clustered_share({{3, 3}, {3, 3}, {3, 3}, {3, 3}});
+  CHECK(all.estimate == 1.0);
+  CHECK(all.lo == Approx(stats::clopper_pearson(4, 4).lo).epsilon(1e-12));
+  CHECK(all.hi == 1.0);
+  CHECK(all.n == 12);
+  // Pooled share 3/4 over two runs: 1.5 successes of 2, whose beta quantiles
+  // are SciPy's beta.ppf(0.025, 1.5, 1.5) and beta.ppf(0.975, 2.5, 0.5).
+  const stats::Interval half = stats::clustered_share({{1, 2}, {2, 2}});
+  CHECK(half.estimate == 0.75);
+  CHECK(half.lo == Approx(0.06083027592009732).epsilon(1e-9));
+  CHECK(half.hi == Approx(0.999783091529969).epsilon(1e-9));
+
+  // Singleton clusters are the plain bootstrap, number for number.
+  const std::vector<double> x{0.3, 1.7, 0.2, 0.9, 1.1, 2.5, 0.4};
+  std::vector<std::vector<double>> singletons;
+  for (const double v : x) singletons.push_back({v});
+  const stats::Interval plain = stats::bootstrap_median(x), clustered = stats::cluster_bootstrap_median(singletons);
+  CHECK((plain.lo == clustered.lo && plain.hi == clustered.hi && plain.estimate == clustered.estimate));
+  // Two runs of three equal replicas each, at 1 and 5: a resample holds
+  // both runs (median 3) or one twice (1 or 5), each one-run case with
+  // probability 1/4, so the 95 % interval is [1, 5] around the pooled 3.
+  const stats::Interval runs = stats::cluster_bootstrap_median({{1, 1, 1}, {5, 5, 5}});
+  CHECK(runs.estimate == 3.0);
+  CHECK(runs.lo == 1.0);
+  CHECK(runs.hi == 5.0);
+  CHECK(runs.n == 6);
+}

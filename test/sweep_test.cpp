@@ -94,7 +94,7 @@ TEST_CASE("summary order statistics", "[sweep]") {
   CHECK(d.median < d.median_hi);
   CHECK(d.median_lo >= 1.0);
   CHECK(d.median_hi <= 20.0);
-  const auto three = sweep::distribution_of({3.0, 1.0, 2.0});
+  const auto three = sweep::distribution_of(std::vector<double>{3.0, 1.0, 2.0});
   CHECK((three.median_lo == 1.0 && three.median_hi == 3.0));
-  CHECK(sweep::distribution_of({}).n == 0);
+  CHECK(sweep::distribution_of(std::vector<double>{}).n == 0);
 }

@@ -36,7 +36,8 @@ Json result_json(const std::string& scenario, const std::string& axis, const stu
                         {"kept_interval", {p.kept_share.lo, p.kept_share.hi}}});
     }
     controllers.push_back({{"name", b.controller}, {"verdict", study::to_string(b.verdict)},
-                           {"holds_at", maybe(b.holds_at)}, {"breaks_at", maybe(b.breaks_at)}, {"points", points}});
+                           {"holds_at", maybe(b.holds_at)}, {"breaks_at", maybe(b.breaks_at)}, {"points", points},
+                           {"stopped_early", b.stopped_early.empty() ? Json(nullptr) : Json(b.stopped_early)}});
   }
   return {{"scenario", scenario},
           {"axis", axis},
@@ -77,6 +78,7 @@ void print_result(std::ostream& out, const std::string& scenario, const std::str
     char name[32];
     std::snprintf(name, sizeof name, "%-16s ", b.controller.c_str());
     out << name << verdict << "\n" << std::string(17, ' ') << "kept / replicas at " << points << "\n";
+    if (!b.stopped_early.empty()) out << std::string(17, ' ') << "bisection stopped: " << b.stopped_early << "\n";
   }
 }
 

@@ -16,7 +16,8 @@ inline constexpr const char* kUsage =
     "                                 [--quiet]\n"
     "       elbench sweep SCENARIO.yaml [--out DIR] [--threads N] [--shard K/N] [--set ...] [--controllers ...]\n"
     "       elbench merge DIR... [--out DIR]\n"
-    "       elbench break SCENARIO.yaml --axis KEY --from A --to B [--log] [--replicas R] [--share S] [--json FILE]\n"
+    "       elbench break SCENARIO.yaml --axis KEY --from A --to B [--log] [--steps K] [--replicas R] [--share S]\n"
+    "                                   [--perturbation-deg D] [--controllers ...] [--set ...] [--json FILE]\n"
     "       elbench --help | --version\n";
 
 /// Bad command-line usage: exit code 2.

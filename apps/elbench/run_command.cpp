@@ -110,6 +110,7 @@ int run_command(const std::vector<std::string>& args) {
     throw UsageError("--perturbation-deg: must be from 0 to 1 deg (it models what no sensor resolves)");
   }
   const std::string against = vm.count("against") ? vm["against"].as<std::string>() : "";
+  if (!against.empty() && repeat.replicas < 2) throw UsageError("--against: compares replicas; it needs --repeat 2 or more");
   if (!against.empty() && std::find(chosen.begin(), chosen.end(), against) == chosen.end()) {
     throw UsageError("--against: '" + against + "' is not one of the controllers run");
   }

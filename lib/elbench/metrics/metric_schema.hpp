@@ -25,6 +25,7 @@ struct MetricInfo {
   int table;             ///< which terminal table shows it: 1 (the paper's), 2, 0 (files only)
   int decimals;          ///< digits the table prints
   const char* title;     ///< column group title in the table
+  bool higher_is_better = false;  ///< for paired comparisons: a margin; errors and costs are better lower
 };
 
 /// Metric ids, in schema order.
@@ -52,7 +53,7 @@ inline constexpr std::array<MetricInfo, kMetricCount> kMetrics = {{
     {"peak_ed", "peak_ed_deg", Unit::rate, true, 1, 3, "Peak vel. err (deg/s)"},
     {"max_bound_ratio", "max_bound_ratio", Unit::ratio, true, 2, 3, "max |e|/b (window)"},
     {"max_bound_ratio_run", "max_bound_ratio_run", Unit::ratio, false, 2, 3, "max |e|/b (t > 0)"},
-    {"bound_margin", "bound_margin", Unit::ratio, true, 0, 3, "min (b−|e|)/b (window)"},
+    {"bound_margin", "bound_margin", Unit::ratio, true, 0, 3, "min (b−|e|)/b (window)", true},
     {"outside_share", "outside_share", Unit::share, false, 2, 2, "time |e| ≥ b (%)"},
     {"rms_tau", "rms_tau", Unit::torque, true, 2, 2, "τ RMS (N·m)"},
     {"peak_tau", "peak_tau", Unit::torque, true, 2, 2, "τ peak (N·m)"},

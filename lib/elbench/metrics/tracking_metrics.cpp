@@ -48,6 +48,7 @@ void MetricsAccumulator::on_sample(const sim::Sample& s) {
 
 TrackingMetrics MetricsAccumulator::result(const sim::ConstraintVerdict& constraint) const {
   TrackingMetrics m = m_;
+  m.checked_window_points = constraint.window_points;
   m.values[max_bound_ratio] = constraint.max_ratio_window;
   m.values[max_bound_ratio_run] = constraint.max_ratio_run;
   m.values[bound_margin] = (1.0 - constraint.max_ratio_window.array()).matrix();

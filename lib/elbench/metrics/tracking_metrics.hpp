@@ -19,11 +19,16 @@ namespace elbench::metrics {
 struct TrackingMetrics {
   long window_samples = 0;  ///< 0: the run failed before the window opened
   long run_samples = 0;
+  long checked_window_points = 0;  ///< points of the continuous constraint check inside the window
   std::array<Vector, kMetricCount> values;  ///< each of dim n
 
   const Vector& operator[](Metric m) const { return values[m]; }
-  /// Whether metric m has a value: its samples exist.
-  bool available(Metric m) const { return kMetrics[m].window ? window_samples > 0 : run_samples > 0; }
+  /// Whether metric m has a value: its samples exist (for the window's bound
+  /// figures, points of the continuous check inside the window).
+  bool available(Metric m) const {
+    if (m == max_bound_ratio || m == bound_margin) return checked_window_points > 0;
+    return kMetrics[m].window ? window_samples > 0 : run_samples > 0;
+  }
 };
 
 /// Accumulates TrackingMetrics from the samples it is sent; allocates only

@@ -112,6 +112,7 @@ void ConstraintMonitor::locate(double lo, double hi, const StepInterpolant& x) {
   int joint = 0;
   while (hi - lo > kLocate) {
     const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;  // adjacent doubles: late in a very long run, ulp(t) > kLocate
     x.at(mid, x_);
     (ratio_at(mid, x_, joint) >= 1.0 ? hi : lo) = mid;
   }

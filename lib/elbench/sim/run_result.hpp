@@ -48,6 +48,9 @@ struct RunEnd {
   std::string detail;
   /// law_domain_exit only: whether the true state was still inside the bound.
   std::optional<bool> true_state_inside;
+  /// step_floor only: the error test, not a stage, failed at the floor
+  /// (earlier outputs called that `diverged`).
+  bool error_test_floor = false;
 };
 
 /// Did the true arm keep |e_i(t)| < b_i(t), up to the run's end? Checked on
@@ -74,14 +77,15 @@ struct RunResult {
 };
 
 /// The single status that outputs carried before the two verdicts, derived
-/// for one more release:
-/// "ok" (completed), "violated" (law_domain_exit or step_floor, which it
-/// lumped together), or the end reason's own name.
+/// for one more release: "ok" (completed), "violated" (law_domain_exit, or
+/// step_floor on a stage outside the law's domain, which it lumped
+/// together), "diverged" (step_floor of the error test, as it said), or the
+/// end reason's own name.
 inline const char* legacy_status(const RunEnd& end) {
   switch (end.reason) {
     case EndReason::completed: return "ok";
-    case EndReason::law_domain_exit:
-    case EndReason::step_floor: return "violated";
+    case EndReason::law_domain_exit: return "violated";
+    case EndReason::step_floor: return end.error_test_floor ? "diverged" : "violated";
     default: return to_string(end.reason);
   }
 }

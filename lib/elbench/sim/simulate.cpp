@@ -51,12 +51,12 @@ template <int N>
 class RunSink final : public StepSink {
  public:
   RunSink(ClosedLoop<N>& loop, ConstraintMonitor& monitor, LogGrid& grid, Sample& sample, SampleObserver& observer)
-      : loop_(loop), monitor_(monitor), grid_(grid), sample_(sample), observer_(observer) {}
+      : loop_(loop), monitor_(monitor), grid_(grid), sample_(sample), observer_(observer),
+        x_(static_cast<std::size_t>(loop.dimension())) {}
 
   void accepted(double t0, double t1, const StepInterpolant& x) override {
     monitor_.check(t0, t1, x);
     grid_.emit_until(t1, [&](double tl) {
-      x_.resize(static_cast<std::size_t>(loop_.dimension()));
       x.at(tl, x_);
       log(tl, x_);
       return true;
@@ -121,7 +121,7 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
       case StageFailure::over_budget: return RunEnd{EndReason::budget_exhausted, t, "", {}};
       case StageFailure::non_finite: return RunEnd{EndReason::diverged, t, "", {}};
       case StageFailure::none:
-        return RunEnd{EndReason::step_floor, t, "the error test fails below the step floor (min_step)", {}};
+        return RunEnd{EndReason::step_floor, t, "the error test fails below the step floor (min_step)", {}, true};
       case StageFailure::outside_domain: break;
     }
     // The stages of every step left the law's domain; whether the accepted

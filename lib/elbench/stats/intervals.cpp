@@ -24,25 +24,68 @@ Interval clopper_pearson(long successes, long trials, double level) {
 }
 
 Interval bootstrap_median(const std::vector<double>& values, int resamples, std::uint64_t seed, double level) {
-  std::vector<double> x;
-  for (const double v : values) {
-    if (!std::isnan(v)) x.push_back(v);
+  std::vector<std::vector<double>> singletons;
+  for (const double v : values) singletons.push_back({v});
+  return cluster_bootstrap_median(singletons, resamples, seed, level);
+}
+
+namespace {
+
+/// Index of the cluster the i-th draw of resample b takes, of `count`.
+std::size_t draw(std::uint64_t seed, int b, std::size_t i, std::size_t count) {
+  const auto pick = static_cast<std::size_t>(counter_uniform(seed, static_cast<std::uint64_t>(b), 0, i) *
+                                             static_cast<double>(count));
+  return std::min(pick, count - 1);
+}
+
+/// The percentile interval of sorted resample statistics.
+std::pair<double, double> percentile(std::vector<double>& stats, double level) {
+  std::sort(stats.begin(), stats.end());
+  const double alpha = (1.0 - level) / 2.0;
+  return {sample_quantile(stats, alpha), sample_quantile(stats, 1.0 - alpha)};
+}
+
+}  // namespace
+
+Interval cluster_bootstrap_median(const std::vector<std::vector<double>>& clusters, int resamples,
+                                  std::uint64_t seed, double level) {
+  std::vector<std::vector<double>> x;  // NaNs left out, empty clusters with them
+  std::vector<double> pooled;
+  for (const auto& c : clusters) {
+    std::vector<double> kept;
+    for (const double v : c) {
+      if (!std::isnan(v)) kept.push_back(v);
+    }
+    pooled.insert(pooled.end(), kept.begin(), kept.end());
+    if (!kept.empty()) x.push_back(std::move(kept));
   }
   if (x.empty()) return {kNaN, kNaN, kNaN, 0};
-  const double estimate = median(x);
-  const std::size_t n = x.size();
-  std::vector<double> medians(static_cast<std::size_t>(resamples)), draw(n);
+  const double estimate = median(pooled);
+  std::vector<double> medians(static_cast<std::size_t>(resamples)), resample;
   for (int b = 0; b < resamples; ++b) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto pick = static_cast<std::size_t>(counter_uniform(seed, static_cast<std::uint64_t>(b), 0, i) *
-                                                 static_cast<double>(n));
-      draw[i] = x[std::min(pick, n - 1)];
+    resample.clear();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto& c = x[draw(seed, b, i, x.size())];
+      resample.insert(resample.end(), c.begin(), c.end());
     }
-    medians[static_cast<std::size_t>(b)] = median(draw);
+    medians[static_cast<std::size_t>(b)] = median(resample);
   }
-  std::sort(medians.begin(), medians.end());
-  const double alpha = (1.0 - level) / 2.0;
-  return {estimate, sample_quantile(medians, alpha), sample_quantile(medians, 1.0 - alpha), static_cast<long>(n)};
+  const auto [lo, hi] = percentile(medians, level);
+  return {estimate, lo, hi, static_cast<long>(pooled.size())};
+}
+
+Interval clustered_share(const std::vector<std::pair<long, long>>& clusters, double level) {
+  long successes = 0, trials = 0, runs = 0;
+  for (const auto& [k, n] : clusters) {
+    successes += k, trials += n;
+    runs += n > 0;
+  }
+  if (trials == 0) return {kNaN, kNaN, kNaN, 0};
+  using boost::math::binomial_distribution;
+  const double share = static_cast<double>(successes) / static_cast<double>(trials);
+  const double n = static_cast<double>(runs), k = share * n, alpha = (1.0 - level) / 2.0;
+  return {share, binomial_distribution<>::find_lower_bound_on_p(n, k, alpha),
+          binomial_distribution<>::find_upper_bound_on_p(n, k, alpha), trials};
 }
 
 }  // namespace elbench::stats

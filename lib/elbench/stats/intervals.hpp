@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace elbench::stats {
@@ -34,5 +35,21 @@ Interval clopper_pearson(long successes, long trials, double level = kLevel);
 /// are left out (a figure a run did not reach).
 Interval bootstrap_median(const std::vector<double>& values, int resamples = kBootstrapResamples,
                           std::uint64_t seed = kBootstrapSeed, double level = kLevel);
+
+/// The median of values that come in clusters (the replicas of one sweep
+/// run, which differ only below sensor resolution and are not independent
+/// draws) with the cluster bootstrap's percentile interval: each resample
+/// draws whole clusters with replacement and pools them. Clusters of one
+/// value give bootstrap_median's numbers exactly.
+Interval cluster_bootstrap_median(const std::vector<std::vector<double>>& clusters,
+                                  int resamples = kBootstrapResamples, std::uint64_t seed = kBootstrapSeed,
+                                  double level = kLevel);
+
+/// The share of successes pooled over clusters (successes, trials), with
+/// the Clopper–Pearson interval of as many trials as there are clusters at
+/// that share: the replicas of a run may agree entirely, so they are
+/// counted as one draw (conservative; a bootstrap over clusters would call
+/// 10 of 10 certain). Real-valued successes are what the beta quantiles take.
+Interval clustered_share(const std::vector<std::pair<long, long>>& clusters, double level = kLevel);
 
 }  // namespace elbench::stats

@@ -5,14 +5,15 @@
 
 namespace elbench::stats {
 
-PairedComparison compare_paired(const std::vector<double>& law, const std::vector<double>& reference) {
+PairedComparison compare_paired(const std::vector<double>& law, const std::vector<double>& reference,
+                                bool higher_is_better) {
   assert(law.size() == reference.size());
   std::vector<double> d;
   PairedComparison c;
   for (std::size_t k = 0; k < law.size(); ++k) {
     if (std::isnan(law[k]) || std::isnan(reference[k])) continue;
     d.push_back(law[k] - reference[k]);
-    c.wins += law[k] < reference[k];
+    c.wins += higher_is_better ? law[k] > reference[k] : law[k] < reference[k];
   }
   c.pairs = static_cast<long>(d.size());
   c.difference = bootstrap_median(d);

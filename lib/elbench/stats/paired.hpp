@@ -13,12 +13,13 @@ namespace elbench::stats {
 
 struct PairedComparison {
   Interval difference;  ///< median of law − reference over the replicas, with its bootstrap interval
-  long wins = 0;        ///< replicas where the law's value is lower (better, for an error or a cost)
+  long wins = 0;        ///< replicas where the law's value is better (lower, unless higher is better)
   long pairs = 0;       ///< replicas where both values exist
   SignedRankTest test;
 };
 
 /// law[k] against reference[k] for every replica k where both are numbers.
-PairedComparison compare_paired(const std::vector<double>& law, const std::vector<double>& reference);
+PairedComparison compare_paired(const std::vector<double>& law, const std::vector<double>& reference,
+                                bool higher_is_better = false);
 
 }  // namespace elbench::stats

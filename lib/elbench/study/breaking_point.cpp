@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "elbench/scenario/scenario_error.hpp"
+
 namespace elbench::study {
 namespace {
 
@@ -42,7 +44,12 @@ std::vector<BreakingPoint> find_breaking_points(const std::function<scenario::Sc
       double lo = search.from, hi = search.to;
       for (int k = 0; k < search.steps; ++k) {
         const double mid = search.log ? std::copysign(std::sqrt(lo * hi), lo) : 0.5 * (lo + hi);
-        (at(mid) ? lo : hi) = mid;
+        try {
+          (at(mid) ? lo : hi) = mid;
+        } catch (const scenario::ScenarioError& e) {
+          b.stopped_early = e.what();
+          break;
+        }
       }
       b.holds_at = lo;
       b.breaks_at = hi;

@@ -52,12 +52,17 @@ struct BreakingPoint {
   BreakVerdict verdict = BreakVerdict::bracketed;
   double holds_at = 0.0, breaks_at = 0.0;  ///< the bracket (bracketed only; NaN otherwise)
   std::vector<AxisPoint> points;           ///< every evaluated value, in evaluation order
+  /// Why the bisection stopped before its steps: the scenario refused a
+  /// midpoint (a key that takes whole periods or counts), with its message.
+  std::string stopped_early;
 };
 
 /// Searches every controller of `controllers` (names of the scenario's)
 /// along the axis: both ends first, then `steps` bisections of the bracket.
-/// `scenario_at(v)` is the scenario with the axis at v (it throws for a
-/// value the scenario refuses). Each value runs R replicas of the law
+/// `scenario_at(v)` is the scenario with the axis at v; it throws
+/// ScenarioError for a value the scenario refuses: at an end that is the
+/// caller's error (rethrown), at a midpoint it ends the bisection with the
+/// bracket so far (`stopped_early`). Each value runs R replicas of the law
 /// (RepeatOptions), in parallel on `threads`.
 std::vector<BreakingPoint> find_breaking_points(const std::function<scenario::Scenario(double)>& scenario_at,
                                                 const std::vector<std::string>& controllers, const AxisSearch& search,

@@ -45,7 +45,8 @@ EnsembleSummary summarize_ensemble(const std::vector<std::vector<ControllerRun>>
     e.name = runs[0][c].name;
     long kept = 0, completed = 0;
     for (const auto& replica : runs) {
-      kept += replica[c].result.constraint.kept;
+      // A replica that never ran (infeasible) kept nothing: it counts as not kept.
+      kept += replica[c].result.constraint.kept && replica[c].result.end.reason != sim::EndReason::infeasible;
       completed += replica[c].result.completed();
     }
     e.kept = stats::clopper_pearson(kept, out.replicas);
@@ -54,7 +55,10 @@ EnsembleSummary summarize_ensemble(const std::vector<std::vector<ControllerRun>>
       for (int j = 0; j < dofs; ++j) {
         const std::vector<double> v = values_of(runs, c, m, j);
         e.metrics[static_cast<std::size_t>(m)].push_back(stats::bootstrap_median(v));
-        if (c != ref) e.against[static_cast<std::size_t>(m)].push_back(stats::compare_paired(v, values_of(runs, ref, m, j)));
+        if (c != ref) {
+          e.against[static_cast<std::size_t>(m)].push_back(stats::compare_paired(
+              v, values_of(runs, ref, m, j), metrics::kMetrics[static_cast<std::size_t>(m)].higher_is_better));
+        }
       }
     }
     out.controllers.push_back(std::move(e));

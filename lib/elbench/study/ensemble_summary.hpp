@@ -16,7 +16,7 @@ namespace elbench::study {
 
 struct ControllerEnsemble {
   std::string name;
-  stats::Interval kept;       ///< share of replicas whose true arm kept its bound up to the run's end
+  stats::Interval kept;       ///< share of replicas that ran and whose true arm kept its bound up to their end
   stats::Interval completed;  ///< share of replicas that ran to the end
   /// Per metric, per joint: the median over the replicas that completed, in
   /// the units files show (deg, deg/s, N·m, plain).

@@ -40,6 +40,16 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
+/// A whole number ≥ 0 in the field, nothing else ("1.9" and "2x" are corruptions).
+long parse_index(const std::string& s) {
+  long v = 0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || v < 0) {
+    throw std::invalid_argument("not an index: " + s);
+  }
+  return v;
+}
+
 double parse_number(const std::string& s) {
   if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
   double v = 0;
@@ -89,9 +99,9 @@ std::vector<SweepRow> parse_rows(const std::string& text, const std::string& fil
       if (f.size() != width) throw std::invalid_argument(std::to_string(f.size()) + " fields, expected " + std::to_string(width));
       SweepRow r;
       std::size_t k = 0;
-      r.run = std::stol(f[k++]);
-      r.grid = std::stol(f[k++]);
-      r.replica = std::stol(f[k++]);
+      r.run = parse_index(f[k++]);
+      r.grid = parse_index(f[k++]);
+      r.replica = parse_index(f[k++]);
       for (std::size_t a = 0; a < grid_axes; ++a) r.grid_values.push_back(f[k++]);
       for (std::size_t d = 0; d < draws; ++d) r.drawn.push_back(f[k++]);
       r.controller = f[k++];

@@ -28,10 +28,14 @@ Json json_of(const Distribution& d) {
 struct GroupStats {
   long runs = 0, invalid = 0;
   std::map<std::string, long> ends;  ///< rows per end reason
-  long kept = 0;         ///< rows whose true arm kept its bound up to their end
+  long kept = 0;         ///< rows that ran and whose true arm kept its bound up to their end
   long kept_to_end = 0;  ///< ... and that completed: kept over the whole run
   std::vector<double> end_t, violated_at;  ///< of the runs that ended early (not infeasible), that left the bound
   std::vector<Distribution> rms, peak, peak_tau;  ///< per joint, over the completed runs
+  /// kept_to_end over the valid rows with its 95 % interval: Clopper–Pearson
+  /// for one replica a run, else counting each run once (stats::clustered_share:
+  /// a run's replicas are not independent draws).
+  stats::Interval kept_interval, completed_interval;
   double end_t_median = NAN, violated_at_median = NAN;
 
   long count(sim::EndReason e) const {
@@ -40,16 +44,29 @@ struct GroupStats {
   }
 };
 
-GroupStats stats_of(const std::vector<const SweepRow*>& rows, int n) {
+GroupStats stats_of(const std::vector<const SweepRow*>& rows, int n, long replicas) {
   GroupStats g;
   const auto at = [n](const SweepRow* r, int metric, int j) { return r->metrics[metric_column(metric, j, n)]; };
-  std::vector<std::vector<double>> rms(n), peak(n), tau(n);
+  // Per joint, one cluster per run: its completed replicas' values.
+  std::vector<std::vector<std::vector<double>>> rms(n), peak(n), tau(n);
+  std::vector<std::pair<long, long>> kept_of_run, completed_of_run;  // (count, valid rows) per run
+  std::map<long, std::size_t> cluster_of;  // run index -> its cluster, in file order
   const std::string completed = sim::to_string(sim::EndReason::completed);
   for (const SweepRow* r : rows) {
     ++g.runs;
     if (r->end == kInvalid) { ++g.invalid; continue; }
+    const auto [it, fresh] = cluster_of.emplace(r->run, kept_of_run.size());
+    if (fresh) {
+      kept_of_run.emplace_back(0, 0);
+      completed_of_run.emplace_back(0, 0);
+      for (int j = 0; j < n; ++j) rms[j].emplace_back(), peak[j].emplace_back(), tau[j].emplace_back();
+    }
+    const std::size_t c = it->second;
+    ++kept_of_run[c].second;
+    ++completed_of_run[c].second;
     ++g.ends[r->end];
-    const bool kept = r->constraint == kKept;
+    // An infeasible row never ran: it kept nothing (docs/sweeps.md).
+    const bool kept = r->constraint == kKept && r->end != sim::to_string(sim::EndReason::infeasible);
     g.kept += kept;
     if (!kept) g.violated_at.push_back(r->violated_at);
     if (r->end == sim::to_string(sim::EndReason::infeasible)) continue;  // never ran: no end time to count
@@ -58,12 +75,18 @@ GroupStats stats_of(const std::vector<const SweepRow*>& rows, int n) {
       continue;
     }
     g.kept_to_end += kept;
+    kept_of_run[c].first += kept;
+    ++completed_of_run[c].first;
     for (int j = 0; j < n; ++j) {
-      rms[j].push_back(at(r, metrics::rms_e, j));
-      peak[j].push_back(at(r, metrics::peak_e, j));
-      tau[j].push_back(at(r, metrics::peak_tau, j));
+      rms[j][c].push_back(at(r, metrics::rms_e, j));
+      peak[j][c].push_back(at(r, metrics::peak_e, j));
+      tau[j][c].push_back(at(r, metrics::peak_tau, j));
     }
   }
+  const long valid = g.runs - g.invalid;
+  g.kept_interval = replicas > 1 ? stats::clustered_share(kept_of_run) : stats::clopper_pearson(g.kept_to_end, valid);
+  g.completed_interval = replicas > 1 ? stats::clustered_share(completed_of_run)
+                                      : stats::clopper_pearson(g.count(sim::EndReason::completed), valid);
   for (int j = 0; j < n; ++j) {
     g.rms.push_back(distribution_of(rms[j]));
     g.peak.push_back(distribution_of(peak[j]));
@@ -100,12 +123,24 @@ Json interval(const stats::Interval& i) { return i.n ? Json{i.lo, i.hi} : Json(n
 }  // namespace
 
 Distribution distribution_of(std::vector<double> values) {
-  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return std::isnan(v); }), values.end());
+  std::sort(values.begin(), values.end());
+  std::vector<std::vector<double>> singletons;
+  for (const double v : values) singletons.push_back({v});
+  return distribution_of(singletons);
+}
+
+Distribution distribution_of(const std::vector<std::vector<double>>& clusters) {
+  std::vector<double> values;
+  for (const auto& c : clusters) {
+    for (const double v : c) {
+      if (!std::isnan(v)) values.push_back(v);
+    }
+  }
   Distribution d;
   d.n = static_cast<long>(values.size());
   if (values.empty()) return d;
   std::sort(values.begin(), values.end());
-  const stats::Interval median = stats::bootstrap_median(values);
+  const stats::Interval median = stats::cluster_bootstrap_median(clusters);
   d.median = median.estimate;
   d.median_lo = median.lo;
   d.median_hi = median.hi;
@@ -122,7 +157,7 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
   Json groups = Json::array();
   for (const auto& c : info.controllers) {
     for (long g = 0; g < info.grid_points; ++g) {
-      const GroupStats s = stats_of(select(rows, c, g), info.dofs);
+      const GroupStats s = stats_of(select(rows, c, g), info.dofs, info.replicas);
       const long valid = s.runs - s.invalid;
       Json rms = Json::array(), peak = Json::array(), peak_tau = Json::array();
       for (int j = 0; j < info.dofs; ++j) {
@@ -142,9 +177,9 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
           {"constraint_kept", s.kept},
           {"kept_to_end", s.kept_to_end},
           {"kept_bound_share", maybe(share(s.kept_to_end, valid))},
-          {"kept_bound_interval", interval(stats::clopper_pearson(s.kept_to_end, valid))},
+          {"kept_bound_interval", interval(s.kept_interval)},
           {"completed_share", maybe(share(s.count(sim::EndReason::completed), valid))},
-          {"completed_interval", interval(stats::clopper_pearson(s.count(sim::EndReason::completed), valid))},
+          {"completed_interval", interval(s.completed_interval)},
           {"diverged_share", maybe(share(s.count(sim::EndReason::diverged), valid))},
           {"end_t_median_s", maybe(s.end_t_median)},
           {"violated_at_median_s", maybe(s.violated_at_median)},
@@ -163,7 +198,8 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%s — sweep of %ld runs (seed %llu) × %ld replica(s) × %ld grid point(s); errors over runs that completed;\n"
-                "[95 %% intervals]: Clopper-Pearson for the share kept, percentile bootstrap for the median\n\n",
+                "[95 %% intervals]: the share kept by Clopper-Pearson (with replicas, each run counted once), the "
+                "median by percentile bootstrap over runs\n\n",
                 info.scenario.c_str(), info.runs, static_cast<unsigned long long>(info.seed), info.replicas,
                 info.grid_points);
   out << buf;
@@ -179,10 +215,9 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
   };
   const auto dist = [&](const Distribution& d, double v) { return num(d.n ? v : NAN, 7, 3); };
   // "100 [69,100]": a share in percent with its interval, 13 columns.
-  const auto percent = [](long part, long whole) {
+  const auto percent = [](const stats::Interval& i) {
     char b[48];
-    if (whole == 0) return std::string("            —");
-    const stats::Interval i = stats::clopper_pearson(part, whole);
+    if (i.n == 0) return std::string("            —");
     std::snprintf(b, sizeof b, "%4.0f [%.0f,%.0f]", 100 * i.estimate, 100 * i.lo, 100 * i.hi);
     return std::string(13 - std::min<std::size_t>(13, std::strlen(b)), ' ') + b;
   };
@@ -210,10 +245,10 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
     for (int j = 2; j <= info.dofs; ++j) out << "   median     p95";
     out << "   median     p95   median\n";
     for (const auto& c : info.controllers) {
-      const GroupStats s = stats_of(select(rows, c, g), info.dofs);
+      const GroupStats s = stats_of(select(rows, c, g), info.dofs, info.replicas);
       const long valid = s.runs - s.invalid;
       std::snprintf(buf, sizeof buf, "%-16s %3ld/%-3ld", c.c_str(), s.count(sim::EndReason::completed), valid);
-      out << buf << percent(s.kept_to_end, valid)
+      out << buf << percent(s.kept_interval)
           << num(100 * share(s.count(sim::EndReason::law_domain_exit), valid), 9, 1)
           << num(100 * share(s.count(sim::EndReason::step_floor), valid), 9, 1)
           << num(100 * share(s.count(sim::EndReason::diverged), valid), 9, 1) << num(s.end_t_median, 9, 2) << " "

@@ -33,6 +33,11 @@ struct Distribution {
 /// between order statistics.
 Distribution distribution_of(std::vector<double> values);
 
+/// The same of values in clusters (a run's replicas): the order statistics
+/// over all values, the median's interval by the cluster bootstrap
+/// (stats::cluster_bootstrap_median), which resamples whole runs.
+Distribution distribution_of(const std::vector<std::vector<double>>& clusters);
+
 /// summary.json text: one group per controller and grid point, in the
 /// order of `info.controllers` then grid point. Rows must be sorted.
 std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& rows);
