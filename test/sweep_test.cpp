@@ -3,9 +3,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "elbench/metrics/metric_schema.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/sweep/sweep_summary.hpp"
+
+#include <nlohmann/json.hpp>
 
 using namespace elbench;
 
@@ -97,4 +100,49 @@ TEST_CASE("summary order statistics", "[sweep]") {
   const auto three = sweep::distribution_of(std::vector<double>{3.0, 1.0, 2.0});
   CHECK((three.median_lo == 1.0 && three.median_hi == 3.0));
   CHECK(sweep::distribution_of(std::vector<double>{}).n == 0);
+}
+
+TEST_CASE("a sweep's summary pairs each law with the first by run, replicas averaged", "[sweep]") {
+  // Two laws, three runs, two replicas each, one joint. Law b's RMS e1 is
+  // a's + 1 deg in every replica of runs 0 and 1, and a's − 2 deg in run 2
+  // (averaged over its replicas: b's replica 1 there did not complete, so
+  // run 2 pairs replica 0 only). Paired by run: differences +1, +1, −2.
+  sweep::SweepInfo info;
+  info.scenario = "constructed";
+  info.dofs = 1;
+  info.runs = 3;
+  info.replicas = 2;
+  info.controllers = {"a", "b"};
+  std::vector<sweep::SweepRow> rows;
+  const auto row = [&](long run, long replica, const std::string& law, double rms, bool completed) {
+    sweep::SweepRow r;
+    r.run = run;
+    r.replica = replica;
+    r.controller = law;
+    r.end = completed ? "completed" : "law_domain_exit";
+    r.end_t = 1.0;
+    r.constraint = "kept";
+    r.metrics.assign(metrics::kMetricCount, 0.0);
+    r.metrics[sweep::metric_column(metrics::rms_e, 0, 1)] = rms;
+    rows.push_back(r);
+  };
+  for (long run = 0; run < 3; ++run) {
+    for (long k = 0; k < 2; ++k) {
+      const double base = 10.0 + static_cast<double>(run) + 0.1 * static_cast<double>(k);
+      row(run, k, "a", base, true);
+      row(run, k, "b", run < 2 ? base + 1.0 : base - 2.0, !(run == 2 && k == 1));
+    }
+  }
+  const auto doc = nlohmann::json::parse(sweep::summary_json(info, rows));
+  CHECK(doc["groups"][0]["against_reference"].is_null());  // a is the reference
+  const auto& p = doc["groups"][1]["against_reference"];
+  CHECK(p["reference"] == "a");
+  const auto& j1 = p["rms_e_deg"][0];
+  CHECK(j1["pairs"] == 3);
+  CHECK(j1["wins"] == 1);  // run 2
+  CHECK(j1["median_difference"].get<double>() == Approx(1.0));
+  // Differences {+1, +1, −2}: |d| ranks 1.5, 1.5, 3, W+ = 3; a tie, so the
+  // normal approximation (stats_test.cpp checks it against SciPy).
+  CHECK(j1["w_plus"].get<double>() == 3.0);
+  CHECK(j1["exact"] == false);
 }

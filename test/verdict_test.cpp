@@ -241,3 +241,21 @@ TEST_CASE("the margin figures exclude t = 0 and take the window only", "[sim][ve
   CHECK(r.constraint.max_ratio_run[1] == Approx(0.9 * (1 - 1e-4)).epsilon(1e-12));
   CHECK(r.constraint.window_points > 0);
 }
+
+TEST_CASE("the derived status of earlier outputs keeps its old meaning", "[sim][verdict]") {
+  // Before the two verdicts a stage outside the domain at the step floor
+  // read 'violated', the error test failing there 'diverged'.
+  const auto status = [](sim::EndReason r, bool error_test = false) {
+    sim::RunEnd e;
+    e.reason = r;
+    e.error_test_floor = error_test;
+    return std::string(sim::legacy_status(e));
+  };
+  CHECK(status(sim::EndReason::completed) == "ok");
+  CHECK(status(sim::EndReason::law_domain_exit) == "violated");
+  CHECK(status(sim::EndReason::step_floor) == "violated");
+  CHECK(status(sim::EndReason::step_floor, true) == "diverged");
+  CHECK(status(sim::EndReason::diverged) == "diverged");
+  CHECK(status(sim::EndReason::budget_exhausted) == "budget_exhausted");
+  CHECK(status(sim::EndReason::infeasible) == "infeasible");
+}

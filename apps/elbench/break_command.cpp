@@ -8,6 +8,7 @@
 #include "elbench/base/units.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
+#include "elbench/io/stats_json.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/breaking_point.hpp"
@@ -16,15 +17,14 @@
 namespace elbench::cli {
 namespace {
 
-using Json = nlohmann::ordered_json;
+using io::Json;
+using io::maybe;
 
 std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
-
-Json maybe(double v) { return std::isnan(v) ? Json(nullptr) : Json(v); }
 
 Json result_json(const std::string& scenario, const std::string& axis, const study::AxisSearch& search,
                  const std::vector<study::BreakingPoint>& found, const io::Provenance& provenance) {

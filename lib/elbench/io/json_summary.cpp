@@ -5,13 +5,13 @@
 #include <openssl/evp.h>
 
 #include "elbench/base/units.hpp"
+#include "elbench/io/stats_json.hpp"
 #include "elbench/study/improvement.hpp"
 #include "elbench/version.hpp"
 
 namespace elbench::io {
 namespace {
 
-using Json = nlohmann::ordered_json;
 
 /// A per-joint metric in the file's unit, null when it has no samples.
 Json joints(const metrics::TrackingMetrics& m, metrics::Metric id) {
@@ -25,8 +25,6 @@ Json joints(const metrics::TrackingMetrics& m, metrics::Metric id) {
 Json steps(const sim::RunResult& r) {
   return {{"accepted", r.accepted_steps}, {"rejected", r.rejected_steps}, {"rhs_evaluations", r.rhs_evaluations}};
 }
-
-Json maybe(double v) { return std::isnan(v) ? Json(nullptr) : Json(v); }
 
 /// The run's end: reason, time, detail (and, for a domain exit, where the true state was).
 Json end_json(const sim::RunEnd& e) {
@@ -79,21 +77,6 @@ Json cross_check_json(const std::vector<study::ControllerRun>& runs, const std::
                     {"check_wall_s", c.check.wall_s}});
   }
   return {{"tolerance", study::kCrossCheckTolerance}, {"controllers", rows}};
-}
-
-Json interval_json(const stats::Interval& i) {
-  return {{"median", maybe(i.estimate)}, {"lo", maybe(i.lo)}, {"hi", maybe(i.hi)}, {"n", i.n}};
-}
-
-Json share_json(const stats::Interval& i) {
-  return {{"count", std::lround(i.estimate * static_cast<double>(i.n))}, {"n", i.n}, {"share", maybe(i.estimate)},
-          {"lo", maybe(i.lo)}, {"hi", maybe(i.hi)}};
-}
-
-Json paired_json(const stats::PairedComparison& c) {
-  return {{"median_difference", maybe(c.difference.estimate)}, {"lo", maybe(c.difference.lo)},
-          {"hi", maybe(c.difference.hi)}, {"wins", c.wins}, {"pairs", c.pairs}, {"w_plus", c.test.w_plus},
-          {"p", maybe(c.test.p)}, {"exact", c.test.exact}};
 }
 
 /// Every metric of a run, per joint in file units (null where it has no samples).

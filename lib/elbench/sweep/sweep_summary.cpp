@@ -1,6 +1,7 @@
 #include "elbench/sweep/sweep_summary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "elbench/metrics/metric_schema.hpp"
+#include "elbench/io/stats_json.hpp"
 #include "elbench/sim/run_result.hpp"
 #include "elbench/stats/intervals.hpp"
 #include "elbench/stats/sample_quantile.hpp"
@@ -15,7 +17,8 @@
 namespace elbench::sweep {
 namespace {
 
-using Json = nlohmann::ordered_json;
+using io::Json;
+using io::maybe;
 
 
 Json json_of(const Distribution& d) {
@@ -115,7 +118,31 @@ std::vector<std::string> grid_values_of(const std::vector<SweepRow>& rows, long 
 
 double share(long part, long whole) { return whole ? static_cast<double>(part) / static_cast<double>(whole) : NAN; }
 
-Json maybe(double v) { return std::isnan(v) ? Json(nullptr) : Json(v); }
+/// law against reference on RMS e_j at grid point g, paired by run: each
+/// run's mean over the replicas both laws completed (replicas of a run are
+/// one draw), then the paired difference, wins and signed-rank test over runs.
+stats::PairedComparison against(const std::vector<SweepRow>& rows, const std::string& law,
+                                const std::string& reference, long g, int j, int n) {
+  const std::string completed = sim::to_string(sim::EndReason::completed);
+  std::map<std::pair<long, long>, double> ref;  // (run, replica) -> the reference's value
+  for (const auto& r : rows) {
+    if (r.controller == reference && r.grid == g && r.end == completed) {
+      ref[{r.run, r.replica}] = r.metrics[metric_column(metrics::rms_e, j, n)];
+    }
+  }
+  std::map<long, std::array<double, 3>> runs;  // run -> {Σ law, Σ reference, count}
+  for (const auto& r : rows) {
+    if (r.controller != law || r.grid != g || r.end != completed) continue;
+    const auto it = ref.find({r.run, r.replica});
+    const double v = r.metrics[metric_column(metrics::rms_e, j, n)];
+    if (it == ref.end() || std::isnan(v) || std::isnan(it->second)) continue;
+    auto& sums = runs[r.run];
+    sums[0] += v, sums[1] += it->second, sums[2] += 1.0;
+  }
+  std::vector<double> law_means, ref_means;
+  for (const auto& [run, sums] : runs) law_means.push_back(sums[0] / sums[2]), ref_means.push_back(sums[1] / sums[2]);
+  return stats::compare_paired(law_means, ref_means);
+}
 
 /// [lo, hi] of a share's 95 % Clopper–Pearson interval; null without trials.
 Json interval(const stats::Interval& i) { return i.n ? Json{i.lo, i.hi} : Json(nullptr); }
@@ -167,6 +194,15 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
       }
       Json ends = Json::object();
       for (const auto e : sim::kEndReasons) ends[sim::to_string(e)] = s.count(e);
+      // Against the first controller, paired by run: null for the reference itself.
+      Json paired = nullptr;
+      if (c != info.controllers.front()) {
+        Json per_joint = Json::array();
+        for (int j = 0; j < info.dofs; ++j) {
+          per_joint.push_back(io::paired_json(against(rows, c, info.controllers.front(), g, j, info.dofs)));
+        }
+        paired = {{"reference", info.controllers.front()}, {"rms_e_deg", per_joint}};
+      }
       groups.push_back({
           {"controller", c},
           {"grid_point", g},
@@ -186,6 +222,7 @@ std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& row
           {"rms_e_deg", rms},
           {"peak_e_deg", peak},
           {"peak_tau_median", peak_tau},
+          {"against_reference", paired},
       });
     }
   }
@@ -257,6 +294,23 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
       for (int j = 1; j < info.dofs; ++j) out << "  " << dist(s.rms[j], s.rms[j].median) << " " << dist(s.rms[j], s.rms[j].p95);
       out << "  " << dist(s.peak[0], s.peak[0].median) << " " << dist(s.peak[0], s.peak[0].p95) << "  "
           << num(s.peak_tau[0].n ? s.peak_tau[0].median : NAN, 7, 1) << "\n";
+    }
+    // Each law against the first, paired by run, on RMS e1.
+    const std::string& reference = info.controllers.front();
+    if (info.controllers.size() > 1) {
+      out << "against " << reference << ", paired by run: RMS e1 (deg) median difference [95 % CI], runs where lower, "
+          << "Wilcoxon p\n";
+    }
+    for (const auto& c : info.controllers) {
+      if (c == reference) continue;
+      const stats::PairedComparison p = against(rows, c, reference, g, 0, info.dofs);
+      if (p.pairs == 0) {
+        std::snprintf(buf, sizeof buf, "  %-16s no run both completed\n", c.c_str());
+      } else {
+        std::snprintf(buf, sizeof buf, "  %-16s %+.4g [%.4g, %.4g]  %ld/%ld  p %.2g\n", c.c_str(), p.difference.estimate,
+                      p.difference.lo, p.difference.hi, p.wins, p.pairs, p.test.p);
+      }
+      out << buf;
     }
     out << "\n";
   }
