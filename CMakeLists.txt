@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)  # find_library(... REQUIRED)
-project(elbench VERSION 0.1.0 LANGUAGES CXX)
+project(elbench VERSION 0.2.0 LANGUAGES CXX)
 
 # Release by default: elbench exists to run many studies fast.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

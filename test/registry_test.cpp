@@ -75,17 +75,20 @@ class EulerTest final : public sim::Scheme {
   }
 
  private:
-  struct Line final : sim::StepInterpolant {
+  class Line final : public sim::StepInterpolant {
+   public:
     Line(const sim::OdeSystem::State& a, double ta, const sim::OdeSystem::State& b, double tb)
-        : a(a), b(b), ta(ta), tb(tb) {}
+        : a_(a), b_(b), ta_(ta), tb_(tb) {}
     void at(double t, sim::OdeSystem::State& x) const override {
-      const double w = (t - ta) / (tb - ta);
-      for (std::size_t i = 0; i < x.size(); ++i) x[i] = (1 - w) * a[i] + w * b[i];
+      const double w = (t - ta_) / (tb_ - ta_);
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] = (1 - w) * a_[i] + w * b_[i];
     }
     int interior_points() const override { return 0; }
-    const sim::OdeSystem::State& end() const override { return b; }
-    const sim::OdeSystem::State &a, &b;
-    double ta, tb;
+    const sim::OdeSystem::State& end() const override { return b_; }
+
+   private:
+    const sim::OdeSystem::State &a_, &b_;
+    double ta_, tb_;
   };
 
   double dt_;

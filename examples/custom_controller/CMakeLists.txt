@@ -15,7 +15,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(elbench 0.1 CONFIG REQUIRED)
+find_package(elbench 0.2 CONFIG REQUIRED)
 
 add_executable(my-elbench my_elbench.cpp)
 target_link_libraries(my-elbench PRIVATE elbench::cli)

@@ -31,7 +31,7 @@ extern "C" {
 /// What a plugin exports, under the symbol name `elbench_plugin`.
 struct ElbenchPlugin {
   int interface_version;   ///< ELBENCH_PLUGIN_INTERFACE when it was built
-  const char* built_for;   ///< the elbench version of its headers, e.g. "0.1.0"
+  const char* built_for;   ///< the elbench version of its headers, e.g. "0.2.0"
   const char* built_at;    ///< their commit, e.g. "55fafad1c2e0"
   void (*register_parts)();  ///< adds its controllers, plants, schemes to the registries
 };

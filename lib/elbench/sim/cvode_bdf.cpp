@@ -65,20 +65,23 @@ T* check(T* p, const char* call) {
 void silent(int, const char*, const char*, char*, void*) {}
 
 /// CVODE's own interpolating polynomial on the step it just took.
-struct Interpolant final : StepInterpolant {
-  Interpolant(const CvodeHandles& h, const OdeSystem::State& x1, double t0, double t1) : h(h), x1(x1), t0(t0), t1(t1) {}
+class Interpolant final : public StepInterpolant {
+ public:
+  Interpolant(const CvodeHandles& h, const OdeSystem::State& x1, double t0, double t1)
+      : h_(h), x1_(x1), t0_(t0), t1_(t1) {}
   void at(double t, OdeSystem::State& x) const override {
     // A caller's round-off may put t a hair outside the step.
-    check(CVodeGetDky(h.mem, std::clamp(t, t0, t1), 0, h.y_log), "CVodeGetDky");
-    const double* y = N_VGetArrayPointer(h.y_log);
+    check(CVodeGetDky(h_.mem, std::clamp(t, t0_, t1_), 0, h_.y_log), "CVodeGetDky");
+    const double* y = N_VGetArrayPointer(h_.y_log);
     std::copy(y, y + x.size(), x.begin());
   }
   int interior_points() const override { return 3; }
-  const OdeSystem::State& end() const override { return x1; }
+  const OdeSystem::State& end() const override { return x1_; }
 
-  const CvodeHandles& h;
-  const OdeSystem::State& x1;
-  double t0, t1;
+ private:
+  const CvodeHandles& h_;
+  const OdeSystem::State& x1_;
+  double t0_, t1_;
 };
 
 class CvodeBdf final : public Scheme {

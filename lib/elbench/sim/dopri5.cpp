@@ -18,17 +18,19 @@ namespace {
 using Stepper = boost::numeric::odeint::runge_kutta_dopri5<OdeSystem::State>;
 
 /// The stepper's dense output (Hermite, 4th order) on one accepted step.
-struct DenseOutput final : StepInterpolant {
+class DenseOutput final : public StepInterpolant {
+ public:
   DenseOutput(const Stepper& s, const OdeSystem::State& x0, const OdeSystem::State& d0, double t0,
               const OdeSystem::State& x1, const OdeSystem::State& d1, double t1)
-      : stepper(s), x0(x0), d0(d0), x1(x1), d1(d1), t0(t0), t1(t1) {}
-  void at(double t, OdeSystem::State& x) const override { stepper.calc_state(t, x, x0, d0, t0, x1, d1, t1); }
+      : stepper_(s), x0_(x0), d0_(d0), x1_(x1), d1_(d1), t0_(t0), t1_(t1) {}
+  void at(double t, OdeSystem::State& x) const override { stepper_.calc_state(t, x, x0_, d0_, t0_, x1_, d1_, t1_); }
   int interior_points() const override { return 3; }
-  const OdeSystem::State& end() const override { return x1; }
+  const OdeSystem::State& end() const override { return x1_; }
 
-  const Stepper& stepper;
-  const OdeSystem::State &x0, &d0, &x1, &d1;
-  double t0, t1;
+ private:
+  const Stepper& stepper_;
+  const OdeSystem::State &x0_, &d0_, &x1_, &d1_;
+  double t0_, t1_;
 };
 
 class Dopri5 final : public Scheme {

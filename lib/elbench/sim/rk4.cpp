@@ -15,15 +15,17 @@ namespace elbench::sim {
 namespace {
 
 /// The straight line between a step's ends: rk4 has no dense output.
-struct Linear final : StepInterpolant {
+class Linear final : public StepInterpolant {
+ public:
   Linear(const OdeSystem::State& x0, double t0, const OdeSystem::State& x1, double t1)
-      : x0(x0), x1(x1), t0(t0), t1(t1) {}
-  void at(double t, OdeSystem::State& x) const override { interpolate(x0, t0, x1, t1, t, x); }
+      : x0_(x0), x1_(x1), t0_(t0), t1_(t1) {}
+  void at(double t, OdeSystem::State& x) const override { interpolate(x0_, t0_, x1_, t1_, t, x); }
   int interior_points() const override { return 0; }
-  const OdeSystem::State& end() const override { return x1; }
+  const OdeSystem::State& end() const override { return x1_; }
 
-  const OdeSystem::State &x0, &x1;
-  double t0, t1;
+ private:
+  const OdeSystem::State &x0_, &x1_;
+  double t0_, t1_;
 };
 
 class Rk4 final : public Scheme {
