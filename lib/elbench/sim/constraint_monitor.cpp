@@ -19,7 +19,7 @@ constexpr double kScreenMargin = 0.01;
 
 ConstraintMonitor::ConstraintMonitor(const Problem& problem, int n, double window_start, double window_end)
     : problem_(problem), n_(n), window_start_(window_start), window_end_(window_end), q_ref_(n), qd_ref_(n),
-      qdd_ref_(n), b_(n), bd_(n), bdd_(n), start_{Vector(n), Vector(n), Vector(n), Vector(n)},
+      qdd_ref_(n), b_(n), bd_(n), bdd_(n), ratio_(n), start_{Vector(n), Vector(n), Vector(n), Vector(n)},
       end_{Vector(n), Vector(n), Vector(n), Vector(n)} {
   verdict_.max_ratio_window = Vector::Zero(n);
   verdict_.max_ratio_run = Vector::Zero(n);
@@ -34,8 +34,8 @@ double ConstraintMonitor::ratio_at(double t, const OdeSystem::State& x, int& joi
   problem_.bound.at(t, b_, bd_, bdd_);
   double worst = -1.0;
   for (int i = 0; i < n_; ++i) {
-    const double r = std::abs(x[static_cast<std::size_t>(i)] - q_ref_[i]) / b_[i];
-    if (r > worst) worst = r, joint = i;
+    ratio_[i] = std::abs(x[static_cast<std::size_t>(i)] - q_ref_[i]) / b_[i];
+    if (ratio_[i] > worst) worst = ratio_[i], joint = i;
   }
   return worst;
 }
@@ -61,14 +61,13 @@ void ConstraintMonitor::start(const OdeSystem::State& x0) {
 }
 
 double ConstraintMonitor::visit(double t, const OdeSystem::State& x, int& joint) {
-  // ratio_at leaves b_ and q_ref_ at t: the per-joint figures reuse them.
+  // ratio_at leaves each joint's ratio at t in ratio_: the figures take them.
   const double worst = ratio_at(t, x, joint);
   const bool window = in_window(t);
   verdict_.window_points += window;
   for (int i = 0; i < n_; ++i) {
-    const double r = std::abs(x[static_cast<std::size_t>(i)] - q_ref_[i]) / b_[i];
-    verdict_.max_ratio_run[i] = std::max(verdict_.max_ratio_run[i], r);
-    if (window) verdict_.max_ratio_window[i] = std::max(verdict_.max_ratio_window[i], r);
+    verdict_.max_ratio_run[i] = std::max(verdict_.max_ratio_run[i], ratio_[i]);
+    if (window) verdict_.max_ratio_window[i] = std::max(verdict_.max_ratio_window[i], ratio_[i]);
   }
   return worst;
 }

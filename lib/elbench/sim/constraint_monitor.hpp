@@ -23,7 +23,8 @@ class ConstraintMonitor {
   /// The step (t0, t1], after the scheme accepted it.
   void check(double t0, double t1, const StepInterpolant& x);
 
-  /// max_i |e_i|/b_i at (t, x), and the joint where it is reached.
+  /// max_i |e_i|/b_i at (t, x), and the joint where it is reached; each
+  /// joint's ratio is left in ratio_.
   double ratio_at(double t, const OdeSystem::State& x, int& joint);
 
   const ConstraintVerdict& verdict() const { return verdict_; }
@@ -50,7 +51,7 @@ class ConstraintMonitor {
   double window_start_, window_end_;
   ConstraintVerdict verdict_;
   OdeSystem::State x_;  // the interpolant's state at a checked point
-  Vector q_ref_, qd_ref_, qdd_ref_, b_, bd_, bdd_;
+  Vector q_ref_, qd_ref_, qdd_ref_, b_, bd_, bdd_, ratio_;
   Ends start_, end_;  // of the step being checked
 };
 
