@@ -32,6 +32,7 @@ add_library(elbench_core
   elbench/sim/scheme_types.cpp
   elbench/sim/simulate.cpp
   elbench/metrics/metric_schema.cpp
+  elbench/metrics/burst_counter.cpp
   elbench/metrics/tracking_metrics.cpp
   elbench/metrics/csv_trace.cpp
   elbench/scenario/yaml_node.cpp

@@ -28,6 +28,7 @@ add_executable(elbench_tests
   stats_test.cpp
   ensemble_test.cpp
   breaking_point_test.cpp
+  burst_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)
 target_include_directories(elbench_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
@@ -149,7 +150,7 @@ set_tests_properties(cli.saturation_in_the_row PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.cross_check_marks_the_table COMMAND elbench run ${configs}/pick_place.yaml --controllers proposed,pd_gravity
                                                       --set simulation.duration=60 --set metrics.window=[20,60] --cross-check)
 set_tests_properties(cli.cross_check_marks_the_table PROPERTIES PASS_REGULAR_EXPRESSION
-  "τ p99.*proposed +kept +completed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+ +[0-9.]+ +[0-9.]+\\* +[0-9.]+\\*.*\\* moves by more than 1 % between integrators")
+  "τ p99.*proposed +kept +completed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+ +[0-9.]+ +[0-9]+ +[0-9]+ +[0-9.]+\\* +[0-9.]+\\*.*\\* moves by more than its tolerance between integrators")
 expect_exit(bad.cross_check_unknown_integrator 2 "--cross-check: unknown integrator 'euler'; valid: dopri5, rk4, cvode_bdf"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --cross-check=euler)
 add_test(NAME cli.run_prints_three_joint_table COMMAND elbench run ${configs}/three_link_pick_place.yaml
@@ -171,10 +172,11 @@ add_test(NAME golden.compare_refuses_what_it_guards
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden_compare_test.py $<TARGET_FILE:golden_compare>
                  ${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place.json)
 
-# scripts/plot on a short run: every figure, its size and pixels; bad CSVs exit 2.
-# scripts/count-bursts counts exactly the bursts of a synthetic trace (docs/reproduction.md).
+# scripts/count-bursts counts exactly the bursts of a synthetic trace, and
+# per joint what elbench's bursts metric counts on pick_place (docs/verdicts.md).
 add_test(NAME count_bursts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/count_bursts_test.py
-                                   ${PROJECT_SOURCE_DIR}/scripts/count-bursts)
+                                   ${PROJECT_SOURCE_DIR}/scripts/count-bursts $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
+# scripts/plot on a short run: every figure, its size and pixels; bad CSVs exit 2.
 add_test(NAME plot.figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py
                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
 

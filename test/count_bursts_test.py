@@ -3,7 +3,12 @@
 torque (moves, disturbance) with three 3-ms pulses that jump the velocity
 error, one pulse before the start time, one torque step at a payload change,
 and one shallow dip without a velocity jump. It must count exactly the
-three."""
+three (test/burst_test.cpp gives elbench's counter the same trace).
+
+Given elbench and the source folder too, it then runs pick_place's proposed
+law, whose trace has some 200 bursts, and the script with --joint J must
+count, per joint, exactly what elbench's `bursts` metric reports: the same
+definition written twice, once streaming in C++ and once on the file."""
 import json
 import math
 import os
@@ -43,3 +48,18 @@ print(out)
 first = out.splitlines()[0]
 if ": 3 bursts at t >= 20 s" not in first or "1 more groups" not in out:
     sys.exit("expected exactly 3 bursts and 1 dip")
+
+if len(sys.argv) > 2:
+    elbench, source = sys.argv[2], sys.argv[3]
+    with tempfile.TemporaryDirectory() as d:
+        subprocess.run([elbench, "run", os.path.join(source, "configs", "pick_place.yaml"), "--controllers",
+                        "proposed", "--csv", d, "--json", os.path.join(d, "run.json"), "--quiet"], check=True)
+        with open(os.path.join(d, "run.json")) as f:
+            counts = json.load(f)["controllers"][0]["metrics"]["bursts"]
+        for j, expected in enumerate(counts, start=1):
+            out = subprocess.run([script, os.path.join(d, "proposed.csv"), "--joint", str(j)], capture_output=True,
+                                 text=True, check=True).stdout.splitlines()[0]
+            found = int(out.split(": ")[1].split(" ")[0])
+            print(f"joint {j}: elbench {expected:g}, script {found}")
+            if found != expected or expected < 10:
+                sys.exit(f"joint {j}: elbench counts {expected:g} bursts, scripts/count-bursts {found}")

@@ -52,6 +52,10 @@ Tolerance tolerance_for(const std::string& type, const std::string& metric) {
   // 1e-11, while its peak went 785-2857 N·m; it gets the torque bar of the
   // other laws.
   if (metric == "p99_tau") return {0.02, 1e-6};
+  // The burst count is a number of the system: proposed's moved 136-140 over
+  // those tolerances and both solvers (3 %). 5 %, and a law that never
+  // bursts must still count 0.
+  if (metric == "bursts") return {0.05, 0.5};
   const bool torque = metric == "rms_tau" || metric == "peak_tau" || metric == "tv_tau";
   bool bursting = false;
   for (const char* t : kBurstingTorque) bursting = bursting || type == t;

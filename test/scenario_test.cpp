@@ -165,3 +165,21 @@ TEST_CASE("UTF-8 validation: the first byte that starts no well-formed sequence"
   CHECK(first_invalid_utf8("\xE2\x82") == 0u);          // cut short
   CHECK(first_invalid_utf8("\x80") == 0u);               // a lone continuation byte
 }
+
+TEST_CASE("metrics.bursts: the rule's keys, in the units they name, and what they refuse", "[scenario][bursts]") {
+  const Scenario s = load_scenario(path("pick_place.yaml"), {"metrics.bursts={threshold: 2, min_velocity_step_deg_s2: 180}"});
+  CHECK(s.bursts.threshold == 2.0);
+  CHECK(s.bursts.min_velocity_step == Approx(M_PI));  // 180 deg/s² in rad/s²
+  CHECK(s.bursts.half_window == 0.025);               // the default, untouched
+  for (const auto& [set, rule] : {std::pair<std::string, std::string>{"metrics.bursts.threshold=0", "must be > 0"},
+                                  {"metrics.bursts.gap=-1", "must be >= 0"},
+                                  {"metrics.bursts.width=3", "unknown key"}}) {
+    INFO(set);
+    try {
+      load_scenario(path("pick_place.yaml"), {set});
+      FAIL("accepted " + set);
+    } catch (const ScenarioError& e) {
+      CHECK_THAT(e.what(), Catch::Matchers::Contains(rule));
+    }
+  }
+}

@@ -292,7 +292,12 @@ TEST_CASE("the 99th percentile of |τ| and the time at the torque limit, over th
   // type-7 quantile at 0.99 is 0.99 · 200 = 198; a spike outside the window
   // does not count. τ2 = 3 throughout. With limits of 150 and 10 N·m, τ1 is
   // at its limit in 51 of the 201 window samples (150..200), τ2 never.
-  metrics::MetricsAccumulator acc(2, 1.0, 3.0, 100.0, Vector(V2(150.0, 10.0)));
+  metrics::MetricsPlan plan;
+  plan.t0 = 1.0;
+  plan.t1 = 3.0;
+  plan.log_rate = 100.0;
+  plan.torque_limit = Vector(V2(150.0, 10.0));
+  metrics::MetricsAccumulator acc(2, plan);
   sim::Sample s(2, 0);
   s.q.setZero();
   s.q_ref.setZero();

@@ -69,6 +69,6 @@ foreach(key name integrator check_integrator check_finer end check_end constrain
   endif()
 endforeach()
 string(JSON changes LENGTH "${json}" cross_check controllers 1 max_relative_change)
-if(NOT changes EQUAL 13)
-  message(FATAL_ERROR "cross_check: ${changes} metrics compared, 13 expected")
+if(NOT changes EQUAL 14)  # one per metric of the schema
+  message(FATAL_ERROR "cross_check: ${changes} metrics compared, 14 expected")
 endif()

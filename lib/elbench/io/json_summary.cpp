@@ -76,7 +76,12 @@ Json cross_check_json(const std::vector<study::ControllerRun>& runs, const std::
                     {"check_steps", steps(c.check.result)},
                     {"check_wall_s", c.check.wall_s}});
   }
-  return {{"tolerance", study::kCrossCheckTolerance}, {"controllers", rows}};
+  Json own = Json::object();  // the metrics whose tolerance is not the default
+  for (int id = 0; id < metrics::kMetricCount; ++id) {
+    const double t = study::cross_check_tolerance(static_cast<metrics::Metric>(id));
+    if (t != study::kCrossCheckTolerance) own[metrics::kMetrics[static_cast<std::size_t>(id)].json_key] = t;
+  }
+  return {{"tolerance", study::kCrossCheckTolerance}, {"tolerance_by_metric", own}, {"controllers", rows}};
 }
 
 /// Every metric of a run, per joint in file units (null where it has no samples).

@@ -66,12 +66,13 @@ std::vector<metrics::Metric> table_metrics(int table) {
   return out;
 }
 
-/// Column labels: θ1..θn for angles and bound use, θ̇i for rates, τi for torques.
+/// Column labels: θ1..θn for angles and bound use, θ̇i for rates, τi for torques and their bursts.
 std::vector<std::string> labels_of(const std::vector<metrics::Metric>& ids, int n) {
   std::vector<std::string> out;
   for (const auto id : ids) {
     const metrics::Unit u = metrics::kMetrics[id].unit;
-    const std::string stem = u == metrics::Unit::rate ? "θ̇" : u == metrics::Unit::torque ? "τ" : "θ";
+    const bool torque = u == metrics::Unit::torque || u == metrics::Unit::count;
+    const std::string stem = u == metrics::Unit::rate ? "θ̇" : torque ? "τ" : "θ";
     for (int i = 1; i <= n; ++i) out.push_back(stem + std::to_string(i));
   }
   return out;
@@ -132,7 +133,7 @@ bool metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& r
 
 /// The footnote of a table with marked cells.
 void solver_footnote(std::ostream& out, bool marked) {
-  if (marked) out << "* moves by more than 1 % between integrators (the cross-check below): one solver's figure\n";
+  if (marked) out << "* moves by more than its tolerance between integrators (the cross-check below): one solver's figure\n";
 }
 
 std::string describe_setup(const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs) {
@@ -264,8 +265,8 @@ void print_cross_check(std::ostream& out, const std::vector<study::ControllerRun
   char head[160];
   std::snprintf(head, sizeof head,
                 "cross-check: each controller rerun by a second integrator; largest change over the joints (%%), "
-                "* above %g %%\n",
-                100 * study::kCrossCheckTolerance);
+                "* above %g %% (counts: %g %%)\n",
+                100 * study::kCrossCheckTolerance, 100 * study::cross_check_tolerance(metrics::bursts));
   out << '\n' << head;
   constexpr int kSchemes = 28, kVerdicts = 44;
   const auto cell_width = [](const metrics::MetricInfo& m) { return std::max(kNum, width(m.key) + 2); };
@@ -282,7 +283,7 @@ void print_cross_check(std::ostream& out, const std::vector<study::ControllerRun
         << pad(outcomes, kVerdicts, false);
     for (int id = 0; id < metrics::kMetricCount; ++id) {
       const auto& v = c.change[static_cast<std::size_t>(id)];
-      const bool flagged = v && *v > study::kCrossCheckTolerance;
+      const bool flagged = v && *v > study::cross_check_tolerance(static_cast<metrics::Metric>(id));
       out << pad(v ? fixed(100 * *v, 2) + (flagged ? "*" : " ") : std::string(kMissing) + " ",
                  cell_width(metrics::kMetrics[static_cast<std::size_t>(id)]));
     }

@@ -14,6 +14,7 @@ enum class Unit {
   torque,  ///< N·m
   ratio,   ///< dimensionless
   share,   ///< fraction of samples; the table shows percent
+  count,   ///< events counted (bursts)
 };
 
 /// One per-joint metric of a run.
@@ -41,6 +42,7 @@ enum Metric {
   rms_tau,
   peak_tau,
   p99_tau,
+  bursts,
   saturated_share,
   tv_tau,
   kMetricCount
@@ -58,6 +60,7 @@ inline constexpr std::array<MetricInfo, kMetricCount> kMetrics = {{
     {"rms_tau", "rms_tau", Unit::torque, true, 2, 2, "τ RMS (N·m)"},
     {"peak_tau", "peak_tau", Unit::torque, true, 2, 2, "τ peak (N·m)"},
     {"p99_tau", "p99_tau", Unit::torque, true, 2, 2, "τ p99 (N·m)"},
+    {"bursts", "bursts", Unit::count, true, 2, 0, "τ bursts"},
     {"saturated_share", "saturated_share", Unit::share, true, 0, 2, "time at τ limit (%)"},
     {"tv_tau", "tv_tau", Unit::torque, true, 2, 1, "τ tot. var. (N·m)"},
 }};

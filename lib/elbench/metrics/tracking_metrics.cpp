@@ -3,21 +3,32 @@
 #include <algorithm>
 #include <cmath>
 
+#include "elbench/sim/metrics_window.hpp"
 #include "elbench/stats/sample_quantile.hpp"
 
 namespace elbench::metrics {
-namespace {
-constexpr double kSlack = 1e-9;  // s: log times carry round-off
+
+MetricsAccumulator::MetricsAccumulator(int n, MetricsPlan plan)
+    : t0_(plan.t0), t1_(plan.t1), sum_e2_(Vector::Zero(n)), sum_ed2_(Vector::Zero(n)),
+      sum_tau2_(Vector::Zero(n)), outside_(Vector::Zero(n)), last_tau_(Vector::Zero(n)), saturated_(Vector::Zero(n)),
+      limit_(std::move(plan.torque_limit)), abs_tau_(static_cast<std::size_t>(n)), ed_(n) {
+  for (auto& v : m_.values) v = Vector::Zero(n);
+  const double window = std::isfinite(t1_) ? std::max(0.0, t1_ - t0_) : 0.0;
+  for (auto& v : abs_tau_) v.reserve(static_cast<std::size_t>(std::ceil(window * plan.log_rate)) + 2);
+  if (plan.log_rate > 0.0) {
+    bursts_.emplace(n, plan.log_rate, plan.bursts, std::move(plan.payload_changes), t0_, t1_);
+    m_.bursts_counted = true;
+  }
 }
 
-MetricsAccumulator::MetricsAccumulator(int n, double t0, double t1, double log_rate, std::optional<Vector> torque_limit)
-    : t0_(t0), t1_(t1), sum_e2_(Vector::Zero(n)), sum_ed2_(Vector::Zero(n)),
-      sum_tau2_(Vector::Zero(n)), outside_(Vector::Zero(n)), last_tau_(Vector::Zero(n)), saturated_(Vector::Zero(n)),
-      limit_(std::move(torque_limit)), abs_tau_(static_cast<std::size_t>(n)) {
-  for (auto& v : m_.values) v = Vector::Zero(n);
-  const double window = std::isfinite(t1) ? std::max(0.0, t1 - t0) : 0.0;
-  for (auto& v : abs_tau_) v.reserve(static_cast<std::size_t>(std::ceil(window * log_rate)) + 2);
-}
+MetricsAccumulator::MetricsAccumulator(int n, double t0, double t1, double log_rate)
+    : MetricsAccumulator(n, [&] {
+        MetricsPlan plan;
+        plan.t0 = t0;
+        plan.t1 = t1;
+        plan.log_rate = log_rate;
+        return plan;
+      }()) {}
 
 void MetricsAccumulator::on_sample(const sim::Sample& s) {
   // One scalar pass over the joints: called for every log sample, where n is
@@ -25,10 +36,11 @@ void MetricsAccumulator::on_sample(const sim::Sample& s) {
   auto& v = m_.values;
   const Eigen::Index n = s.q.size();
   ++m_.run_samples;
-  const bool in_window = s.t >= t0_ - kSlack && s.t <= t1_ + kSlack;
+  const bool in_window = sim::in_metrics_window(s.t, t0_, t1_);
   const bool first = m_.window_samples == 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double e = s.q[i] - s.q_ref[i], ed = s.qd[i] - s.qd_ref[i], tau = s.tau[i];
+    ed_[i] = ed;
     outside_[i] += std::abs(e) >= s.b[i] ? 1.0 : 0.0;
     if (!in_window) continue;
     if (!first) v[tv_tau][i] += std::abs(tau - last_tau_[i]);
@@ -44,6 +56,8 @@ void MetricsAccumulator::on_sample(const sim::Sample& s) {
     if (limit_) saturated_[i] += std::abs(tau) >= (*limit_)[i] * (1.0 - 1e-12) ? 1.0 : 0.0;
   }
   if (in_window) ++m_.window_samples;
+  // Every sample, in the window or not: the running median looks past the window's ends.
+  if (bursts_) bursts_->add(s.t, s.tau, ed_);
 }
 
 TrackingMetrics MetricsAccumulator::result(const sim::ConstraintVerdict& constraint) const {
@@ -58,6 +72,7 @@ TrackingMetrics MetricsAccumulator::result(const sim::ConstraintVerdict& constra
     m.values[rms_ed] = (sum_ed2_ / n).cwiseSqrt();
     m.values[rms_tau] = (sum_tau2_ / n).cwiseSqrt();
     m.values[saturated_share] = saturated_ / n;
+    if (bursts_) m.values[bursts] = bursts_->counts();
     for (std::size_t i = 0; i < abs_tau_.size(); ++i) {
       std::vector<double> sorted = abs_tau_[i];
       std::sort(sorted.begin(), sorted.end());

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "elbench/metrics/burst_counter.hpp"
 #include "elbench/metrics/metric_schema.hpp"
 #include "elbench/sim/run_result.hpp"
 #include "elbench/sim/sample.hpp"
@@ -20,6 +21,7 @@ struct TrackingMetrics {
   long window_samples = 0;  ///< 0: the run failed before the window opened
   long run_samples = 0;
   long checked_window_points = 0;  ///< points of the continuous constraint check inside the window
+  bool bursts_counted = false;     ///< whether the log rate was known, which the burst count needs
   std::array<Vector, kMetricCount> values;  ///< each of dim n
 
   const Vector& operator[](Metric m) const { return values[m]; }
@@ -27,19 +29,32 @@ struct TrackingMetrics {
   /// figures, points of the continuous check inside the window).
   bool available(Metric m) const {
     if (m == max_bound_ratio || m == bound_margin) return checked_window_points > 0;
+    if (m == bursts) return bursts_counted && window_samples > 0;
     return kMetrics[m].window ? window_samples > 0 : run_samples > 0;
   }
 };
 
+/// What a run's metrics need to know of it besides its samples.
+struct MetricsPlan {
+  double t0 = 0.0, t1 = 0.0;  ///< the metrics window (s)
+  /// The log rate (Hz): sizes the window's |τ| samples kept for their 99th
+  /// percentile (without it they grow as they come) and the bursts' running
+  /// median; 0: unknown, and no bursts are counted.
+  double log_rate = 0.0;
+  /// The actuators' saturation (N·m per joint), whose share of window samples
+  /// at the limit is counted; none: never saturated.
+  std::optional<Vector> torque_limit;
+  BurstRule bursts;
+  std::vector<double> payload_changes;  ///< attach and detach times (s), where the bursts' guard applies
+};
+
 /// Accumulates TrackingMetrics from the samples it is sent; allocates only
-/// when built, given the log rate (Hz) that sizes the window's |τ| samples
-/// kept for their 99th percentile (without it they grow as they come).
+/// when built and when the result is read.
 class MetricsAccumulator final : public sim::SampleObserver {
  public:
-  /// `torque_limit`: the actuators' saturation (N·m per joint), whose share
-  /// of window samples at the limit is counted; none: never saturated.
-  MetricsAccumulator(int dofs, double t0, double t1, double log_rate = 0.0,
-                     std::optional<Vector> torque_limit = std::nullopt);
+  MetricsAccumulator(int dofs, MetricsPlan plan);
+  /// The window [t0, t1] (s) alone: no saturation, no bursts unless log_rate (Hz) is given.
+  MetricsAccumulator(int dofs, double t0, double t1, double log_rate = 0.0);
   void on_sample(const sim::Sample& s) override;
   /// The figures so far (a failed run's are those up to its failure), with
   /// the bound figures of the run's constraint check.
@@ -51,6 +66,8 @@ class MetricsAccumulator final : public sim::SampleObserver {
   Vector sum_e2_, sum_ed2_, sum_tau2_, outside_, last_tau_, saturated_;
   std::optional<Vector> limit_;
   std::vector<std::vector<double>> abs_tau_;  // per joint, the window's |τ| samples
+  std::optional<BurstCounter> bursts_;
+  Vector ed_;  // the sample's velocity error, for the burst counter
 };
 
 }  // namespace elbench::metrics

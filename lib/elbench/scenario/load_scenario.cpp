@@ -291,8 +291,20 @@ void read_simulation(const YamlNode& n, Scenario& s) {
   cap("log_rate", o.duration * o.log_rate);
 }
 
+/// `bursts: {threshold, half_window, gap, payload_guard, min_velocity_step_deg_s2}`.
+void read_bursts(const YamlNode& n, metrics::BurstRule& r) {
+  n.expect_keys({"threshold", "half_window", "gap", "payload_guard", "min_velocity_step_deg_s2"});
+  optional(n, "threshold", [&](const YamlNode& v) { r.threshold = positive(v); });
+  optional(n, "half_window", [&](const YamlNode& v) { r.half_window = positive(v); });
+  optional(n, "gap", [&](const YamlNode& v) { r.gap = nonnegative(v); });
+  optional(n, "payload_guard", [&](const YamlNode& v) { r.payload_guard = nonnegative(v); });
+  optional(n, "min_velocity_step_deg_s2",
+           [&](const YamlNode& v) { r.min_velocity_step = nonnegative(v) / kDegPerRad; });
+}
+
 void read_metrics(const YamlNode& n, Scenario& s) {
-  n.expect_keys({"window"});
+  n.expect_keys({"window", "bursts"});
+  optional(n, "bursts", [&](const YamlNode& b) { read_bursts(b, s.bursts); });
   optional(n, "window", [&](const YamlNode& w) {
     const auto v = w.numbers(2);  // [t0, t1]
     if (!(v[0] >= 0 && v[0] < v[1] && v[1] <= s.simulation.duration)) {

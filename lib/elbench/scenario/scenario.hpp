@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "elbench/control/controller.hpp"
+#include "elbench/metrics/burst_counter.hpp"
 #include "elbench/model/plant.hpp"
 #include "elbench/sim/problem.hpp"
 #include "elbench/sim/simulation_options.hpp"
@@ -48,6 +49,7 @@ struct Scenario {
   sim::SimulationOptions simulation;
   double window_start = 20.0;  ///< metrics window [start, end] (s)
   double window_end = 150.0;
+  metrics::BurstRule bursts;  ///< what counts as a torque burst
   std::vector<ControllerSpec> controllers;  ///< run in this order
   std::optional<Published> published;
 

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "elbench/sim/metrics_window.hpp"
+
 namespace elbench::sim {
 namespace {
-constexpr double kSlack = 1e-9;    // s: window ends carry round-off, as the log grid's
 constexpr double kLocate = 1e-10;  // s: a crossing's bracket, inside the 1e-9 s the verdict promises
 // max over s in [0, 1] of the cubic Hermite basis |s(1 − s)²| (at s = 1/3):
 // what a slope at one end can add to a cubic between the ends, per unit of h·slope.
@@ -26,7 +27,7 @@ ConstraintMonitor::ConstraintMonitor(const Problem& problem, int n, double windo
 }
 
 bool ConstraintMonitor::in_window(double t) const {
-  return t >= window_start_ - kSlack && t <= window_end_ + kSlack;
+  return in_metrics_window(t, window_start_, window_end_);
 }
 
 double ConstraintMonitor::ratio_at(double t, const OdeSystem::State& x, int& joint) {

@@ -74,7 +74,7 @@ std::vector<CrossCheck> cross_check(const scenario::Scenario& s, const std::vect
     for (int id = 0; id < metrics::kMetricCount; ++id) {
       const auto m = static_cast<metrics::Metric>(id);
       c.change.push_back(change_of(first, c.check, m));
-      if (c.change.back() && *c.change.back() > kCrossCheckTolerance) c.dependent.push_back(m);
+      if (c.change.back() && *c.change.back() > cross_check_tolerance(m)) c.dependent.push_back(m);
     }
   });
   return out;

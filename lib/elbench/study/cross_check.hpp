@@ -16,6 +16,13 @@ namespace elbench::study {
 /// table's three significant digits would see).
 inline constexpr double kCrossCheckTolerance = 0.01;
 
+/// The tolerance of metric m: kCrossCheckTolerance, but 5 % for a count of
+/// events (bursts), which moves by whole events: proposed's on pick_place
+/// counts 136-140 and 65-71 over dopri5 and cvode_bdf at rtol 1e-7 to 1e-11.
+inline double cross_check_tolerance(metrics::Metric m) {
+  return metrics::kMetrics[m].unit == metrics::Unit::count ? 0.05 : kCrossCheckTolerance;
+}
+
 /// One controller's two runs compared.
 struct CrossCheck {
   ControllerRun check;  ///< the second run (its `integrator` names the scheme)
@@ -27,7 +34,7 @@ struct CrossCheck {
   /// Another end or constraint verdict, or a time of either (end, crossing)
   /// that moved more than the tolerance.
   bool outcome_differs = false;
-  std::vector<metrics::Metric> dependent;  ///< metrics whose change exceeds kCrossCheckTolerance
+  std::vector<metrics::Metric> dependent;  ///< metrics whose change exceeds their cross_check_tolerance
 
   bool solver_dependent() const { return outcome_differs || !dependent.empty(); }
 };

@@ -47,8 +47,14 @@ std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenari
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
                              const std::string& csv_dir) {
   const auto start = std::chrono::steady_clock::now();
-  metrics::MetricsAccumulator metrics(s.dofs(), s.window_start, s.window_end, s.simulation.log_rate,
-                                      s.problem.torque_limit);
+  metrics::MetricsPlan plan;
+  plan.t0 = s.window_start;
+  plan.t1 = s.window_end;
+  plan.log_rate = s.simulation.log_rate;
+  plan.torque_limit = s.problem.torque_limit;
+  plan.bursts = s.bursts;
+  plan.payload_changes = model::event_times(s.problem.payloads, s.simulation.duration);
+  metrics::MetricsAccumulator metrics(s.dofs(), std::move(plan));
   std::unique_ptr<metrics::CsvTrace> trace;
   if (!csv_dir.empty()) {
     trace = std::make_unique<metrics::CsvTrace>(csv_dir + "/" + spec.name + ".csv", s.dofs(), spec.law->adaptive_size());
