@@ -41,7 +41,7 @@ struct Tolerance {
 // by up to 9.5 % over the 200 draws of sweep_payload; --cross-check says so.)
 const char* const kBurstingTorque[] = {"proposed"};
 
-Tolerance tolerance_for(const std::string& type, const std::string& metric) {
+Tolerance tolerance_for(const std::string& type, const std::string& metric, bool across_solvers) {
   // Shares of samples: half a percentage point of them.
   if (metric == "outside_share" || metric == "saturated_share") return {0.0, 0.005};
   // 1 − max |e|/b: the ratio's own 1 % bar, as an absolute share of the
@@ -52,10 +52,14 @@ Tolerance tolerance_for(const std::string& type, const std::string& metric) {
   // 1e-11, while its peak went 785-2857 N·m; it gets the torque bar of the
   // other laws.
   if (metric == "p99_tau") return {0.02, 1e-6};
-  // The burst count is a number of the system: proposed's moved 136-140 over
-  // those tolerances and both solvers (3 %). 5 %, and a law that never
-  // bursts must still count 0.
-  if (metric == "bursts") return {0.05, 0.5};
+  // The burst count is a number of the system, but of a chaotic one:
+  // proposed's counts 136-145 and 65-71 over dopri5 and cvode_bdf at rtol
+  // 1e-7 to 1e-11 and on the URDF plant (a 7-9 % spread), which
+  // --across-solvers runs get (10 %, study::cross_check_tolerance). A
+  // golden of the same settings differs by round-off only: 5 % or one event,
+  // whichever is more (funnel's 4 bursts must stay 3-5; a law with none may
+  // show one, not two).
+  if (metric == "bursts") return {across_solvers ? 0.10 : 0.05, 1.0};
   const bool torque = metric == "rms_tau" || metric == "peak_tau" || metric == "tv_tau";
   bool bursting = false;
   for (const char* t : kBurstingTorque) bursting = bursting || type == t;
@@ -157,7 +161,7 @@ int compare(const Json& golden, const Json& fresh, bool across_solvers) {
         std::cout << "skipped  " << name << "." << metric << " (solver-dependent)\n";
         continue;
       }
-      const Tolerance tol = tolerance_for(g["type"], metric);
+      const Tolerance tol = tolerance_for(g["type"], metric, across_solvers);
       for (std::size_t j = 0; j < gv.size(); ++j) {
         const double a = gv[j], b = fv[j];
         bool ok;

@@ -16,11 +16,12 @@ namespace elbench::study {
 /// table's three significant digits would see).
 inline constexpr double kCrossCheckTolerance = 0.01;
 
-/// The tolerance of metric m: kCrossCheckTolerance, but 5 % for a count of
-/// events (bursts), which moves by whole events: proposed's on pick_place
-/// counts 136-140 and 65-71 over dopri5 and cvode_bdf at rtol 1e-7 to 1e-11.
+/// The tolerance of metric m: kCrossCheckTolerance, but 10 % for a count of
+/// events (bursts) of a chaotic loop: proposed's on pick_place counts 136-145
+/// and 65-71 over dopri5 and cvode_bdf at rtol 1e-7 to 1e-11 and on the URDF
+/// plant, a spread of 7-9 % that is the system's, not one solver's.
 inline double cross_check_tolerance(metrics::Metric m) {
-  return metrics::kMetrics[m].unit == metrics::Unit::count ? 0.05 : kCrossCheckTolerance;
+  return metrics::kMetrics[m].unit == metrics::Unit::count ? 0.10 : kCrossCheckTolerance;
 }
 
 /// One controller's two runs compared.
