@@ -232,6 +232,8 @@ expect_exit(bad_sweep.shard_count_overflow 2 "--shard: expected K/N with 0 <= K 
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 5/9223372036854775807)
 expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N <= 1000000, got .3/3."
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 3/3)
+expect_exit(bad_sweep.against_not_run 2 "--against: 'asmc' is not one of the controllers run"
+            $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --controllers ablf,pd_gravity --against asmc)
 # yaml-cpp 0.7's LoadAll loops forever on this (found by fuzz/scenario_fuzz).
 expect_exit(bad.comma_only 2 "comma_only.yaml:1:1: empty scenario" $<TARGET_FILE:elbench> run ${data}/comma_only.yaml)
 set_tests_properties(bad.comma_only PROPERTIES TIMEOUT 20)

@@ -133,7 +133,7 @@ TEST_CASE("a sweep's summary pairs each law with the first by run, replicas aver
       row(run, k, "b", run < 2 ? base + 1.0 : base - 2.0, !(run == 2 && k == 1));
     }
   }
-  const auto doc = nlohmann::json::parse(sweep::summary_json(info, rows));
+  const auto doc = nlohmann::json::parse(sweep::summary_json(info, sweep::summarize(info, rows)));
   CHECK(doc["groups"][0]["against_reference"].is_null());  // a is the reference
   const auto& p = doc["groups"][1]["against_reference"];
   CHECK(p["reference"] == "a");
@@ -145,4 +145,15 @@ TEST_CASE("a sweep's summary pairs each law with the first by run, replicas aver
   // normal approximation (stats_test.cpp checks it against SciPy).
   CHECK(j1["w_plus"].get<double>() == 3.0);
   CHECK(j1["exact"] == false);
+
+  // Against b instead (--against b): a is paired with b, the differences
+  // change sign (−1, −1, +2), and b has none of its own.
+  info.reference = "b";
+  const auto turned = nlohmann::json::parse(sweep::summary_json(info, sweep::summarize(info, rows)));
+  CHECK(turned["reference"] == "b");
+  CHECK(turned["groups"][1]["against_reference"].is_null());
+  const auto& a1 = turned["groups"][0]["against_reference"]["rms_e_deg"][0];
+  CHECK(turned["groups"][0]["against_reference"]["reference"] == "b");
+  CHECK(a1["median_difference"].get<double>() == Approx(-1.0));
+  CHECK(a1["wins"] == 2);  // runs 0 and 1, where a is lower
 }

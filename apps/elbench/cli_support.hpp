@@ -15,6 +15,7 @@ inline constexpr const char* kUsage =
     "                                 [--json FILE] [--csv DIR] [--repeat R [--against NAME]] [--plugin LIB.so ...]\n"
     "                                 [--quiet]\n"
     "       elbench sweep SCENARIO.yaml [--out DIR] [--threads N] [--shard K/N] [--set ...] [--controllers ...]\n"
+    "                                   [--against NAME]\n"
     "       elbench merge DIR... [--out DIR]\n"
     "       elbench break SCENARIO.yaml --axis KEY --from A --to B [--log] [--steps K] [--replicas R] [--share S]\n"
     "                                   [--perturbation-deg D] [--controllers ...] [--set ...] [--json FILE]\n"

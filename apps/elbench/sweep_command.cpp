@@ -41,7 +41,9 @@ po::options_description sweep_options() {
       "shard", po::value<std::string>(), "run only shard K of N (K from 0): --shard K/N")(
       "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)(
       "set", po::value<std::vector<std::string>>()->composing(), "override a scenario or sweep value, repeatable")(
-      "controllers", po::value<std::string>(), "comma-separated controller names")("quiet,q", "print no table")(
+      "controllers", po::value<std::string>(), "comma-separated controller names")(
+      "against", po::value<std::string>(), "the law every other is paired with (default: the first)")(
+      "quiet,q", "print no table")(
       "help,h", "print this help");
   return o;
 }
@@ -71,6 +73,13 @@ int sweep_command(const std::vector<std::string>& args) {
       if (std::find(known.begin(), known.end(), name) == known.end()) throw UsageError("--controllers: unknown controller '" + name + "'");
     }
   }
+  if (vm.count("against")) {
+    o.against = vm["against"].as<std::string>();
+    const auto& run = o.only.empty() ? plan.controller_names() : o.only;
+    if (std::find(run.begin(), run.end(), o.against) == run.end()) {
+      throw UsageError("--against: '" + o.against + "' is not one of the controllers run");
+    }
+  }
   if (vm.count("shard")) std::tie(o.shard, o.shards) = parse_shard(vm["shard"].as<std::string>());
   o.progress = !vm.count("quiet") && isatty(STDERR_FILENO);
   std::string identity = text;
@@ -90,7 +99,7 @@ int sweep_command(const std::vector<std::string>& args) {
   } else if (o.shards > 1) {
     std::cerr << "elbench: wrote shard " << o.shard << "/" << o.shards << " to " << o.out_dir << "\n";
   } else if (!vm.count("quiet")) {
-    sweep::print_summary(std::cout, r.info, r.rows);
+    sweep::print_summary(std::cout, r.info, r.summary);
     std::cout << "wrote " << o.out_dir << "/runs.csv, summary.json, meta.json\n";
   }
   return 0;
@@ -116,7 +125,7 @@ int merge_command(const std::vector<std::string>& args) {
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  if (!vm.count("quiet")) sweep::print_summary(std::cout, r.info, r.rows);
+  if (!vm.count("quiet")) sweep::print_summary(std::cout, r.info, r.summary);
   return 0;
 }
 

@@ -107,7 +107,8 @@ std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vecto
 Json info_json(const SweepInfo& i) {
   return {{"scenario", i.scenario}, {"dofs", i.dofs}, {"runs", i.runs}, {"replicas", i.replicas}, {"seed", i.seed},
           {"grid_points", i.grid_points},
-          {"grid_paths", i.grid_paths}, {"draw_paths", i.draw_paths}, {"controllers", i.controllers}};
+          {"grid_paths", i.grid_paths}, {"draw_paths", i.draw_paths}, {"controllers", i.controllers},
+          {"reference", i.reference}};
 }
 
 /// A whole number from a marker: converting a JSON float such as 1e300 to an
@@ -133,6 +134,7 @@ SweepInfo info_from(const Json& j) {
   i.grid_paths = j.at("grid_paths").get<std::vector<std::string>>();
   i.draw_paths = j.at("draw_paths").get<std::vector<std::string>>();
   i.controllers = j.at("controllers").get<std::vector<std::string>>();
+  i.reference = j.value("reference", "");
   // A marker is data from disk: its sizes bound what is read and computed.
   if (i.dofs < 1 || i.dofs > 64 || i.runs < 1 || i.runs > 1000000 || i.replicas < 1 || i.replicas > 1000 ||
       i.grid_points < 1 ||
@@ -141,6 +143,9 @@ SweepInfo info_from(const Json& j) {
       i.controllers.empty() ||
       i.controllers.size() > 1000) {
     throw std::runtime_error("a shard marker with impossible sizes (joints, runs, grid points or controllers)");
+  }
+  if (!i.reference.empty() && std::find(i.controllers.begin(), i.controllers.end(), i.reference) == i.controllers.end()) {
+    throw std::runtime_error("a shard marker whose reference law '" + i.reference + "' is not one of its controllers");
   }
   return i;
 }
@@ -207,8 +212,9 @@ std::string shard_stem(long k, long n) { return "shard-" + std::to_string(k) + "
 /// runs.csv and summary.json, then meta.json last with both files' SHA-256:
 /// the completion marker. A crash between the renames leaves a meta.json
 /// whose checksums do not match, which readers (scripts/plot) refuse.
-void write_outputs(const fs::path& dir, const SweepResult& r, Json meta) {
-  const std::string runs = rows_csv(r.info, r.rows), summary = summary_json(r.info, r.rows);
+void write_outputs(const fs::path& dir, SweepResult& r, Json meta) {
+  r.summary = summarize(r.info, r.rows);
+  const std::string runs = rows_csv(r.info, r.rows), summary = summary_json(r.info, r.summary);
   io::write_file_atomically(dir / "runs.csv", runs);
   io::write_file_atomically(dir / "summary.json", summary);
   meta["sha256"] = {{"runs.csv", io::sha256_hex(runs)}, {"summary.json", io::sha256_hex(summary)}};
@@ -230,6 +236,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   for (const auto& a : plan.grid()) info.grid_paths.push_back(a.path);
   for (const auto& d : plan.draws()) info.draw_paths.push_back(d.path);
   info.controllers = o.only.empty() ? plan.controller_names() : o.only;
+  info.reference = o.against;
 
   const fs::path dir(o.out_dir);
   fs::create_directories(dir);
@@ -238,8 +245,9 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   if (sharded && fs::exists(marker)) {
     const Json m = Json::parse(read_all(marker));
     const fs::path csv = dir / (shard_stem(o.shard, o.shards) + ".csv");
-    if (m.value("fingerprint", "") == o.fingerprint && info_from(m.at("info")).controllers == info.controllers &&
-        matches_marker(csv, m)) {
+    const SweepInfo done = info_from(m.at("info"));
+    if (m.value("fingerprint", "") == o.fingerprint && done.controllers == info.controllers &&
+        done.reference == info.reference && matches_marker(csv, m)) {
       result.skipped = true;
       return result;
     }
@@ -314,8 +322,9 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
         fingerprint = m.value("fingerprint", "");
         result.info = info;
       } else if (m.value("fingerprint", "") != fingerprint || m.at("shards") != count ||
-                 info.controllers != result.info.controllers) {
-        throw std::runtime_error(entry.path().string() + ": from another sweep (scenario, overrides or shard count differ)");
+                 info.controllers != result.info.controllers || info.reference != result.info.reference) {
+        throw std::runtime_error(entry.path().string() +
+                                 ": from another sweep (scenario, overrides, controllers, --against or shard count differ)");
       }
       fs::path csv = entry.path();
       csv.replace_extension(".csv");

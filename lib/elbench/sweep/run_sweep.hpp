@@ -14,6 +14,7 @@ struct SweepOptions {
   unsigned threads = 0;            ///< 0: one per core
   long shard = 0, shards = 1;      ///< run only runs with index % shards == shard
   std::vector<std::string> only;   ///< controller names; empty: all
+  std::string against;             ///< the law every other is paired with; empty: the first
   bool progress = false;           ///< a progress line on stderr
   std::string fingerprint;         ///< identifies the sweep (scenario bytes + overrides)
 };
@@ -21,6 +22,7 @@ struct SweepOptions {
 struct SweepResult {
   SweepInfo info;
   std::vector<SweepRow> rows;  ///< sorted by run, grid point, controller order
+  std::vector<GroupSummary> summary;  ///< of the rows; empty for a shard, which has no summary
   bool skipped = false;        ///< a complete shard file was already there
   double wall_s = 0.0;
 };

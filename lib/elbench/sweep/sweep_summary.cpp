@@ -27,28 +27,8 @@ Json json_of(const Distribution& d) {
           {"cvar90", d.cvar90}};
 }
 
-/// Everything summary.json and the table say about one group of rows.
-struct GroupStats {
-  long runs = 0, invalid = 0;
-  std::map<std::string, long> ends;  ///< rows per end reason
-  long kept = 0;         ///< rows that ran and whose true arm kept its bound up to their end
-  long kept_to_end = 0;  ///< ... and that completed: kept over the whole run
-  std::vector<double> end_t, violated_at;  ///< of the runs that ended early (not infeasible), that left the bound
-  std::vector<Distribution> rms, peak, peak_tau;  ///< per joint, over the completed runs
-  /// kept_to_end over the valid rows with its 95 % interval: Clopper–Pearson
-  /// for one replica a run, else counting each run once (stats::clustered_share:
-  /// a run's replicas are not independent draws).
-  stats::Interval kept_interval, completed_interval;
-  double end_t_median = NAN, violated_at_median = NAN;
-
-  long count(sim::EndReason e) const {
-    const auto it = ends.find(sim::to_string(e));
-    return it == ends.end() ? 0 : it->second;
-  }
-};
-
-GroupStats stats_of(const std::vector<const SweepRow*>& rows, int n, long replicas) {
-  GroupStats g;
+GroupSummary stats_of(const std::vector<const SweepRow*>& rows, int n, long replicas) {
+  GroupSummary g;
   const auto at = [n](const SweepRow* r, int metric, int j) { return r->metrics[metric_column(metric, j, n)]; };
   // Per joint, one cluster per run: its completed replicas' values.
   std::vector<std::vector<std::vector<double>>> rms(n), peak(n), tau(n);
@@ -180,58 +160,72 @@ Distribution distribution_of(const std::vector<std::vector<double>>& clusters) {
   return d;
 }
 
-std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& rows) {
-  Json groups = Json::array();
+std::vector<GroupSummary> summarize(const SweepInfo& info, const std::vector<SweepRow>& rows) {
+  std::vector<GroupSummary> groups;
+  const std::string& reference = info.reference_law();
   for (const auto& c : info.controllers) {
     for (long g = 0; g < info.grid_points; ++g) {
-      const GroupStats s = stats_of(select(rows, c, g), info.dofs, info.replicas);
-      const long valid = s.runs - s.invalid;
-      Json rms = Json::array(), peak = Json::array(), peak_tau = Json::array();
-      for (int j = 0; j < info.dofs; ++j) {
-        rms.push_back(json_of(s.rms[j]));
-        peak.push_back(json_of(s.peak[j]));
-        peak_tau.push_back(s.peak_tau[j].n ? Json(s.peak_tau[j].median) : Json(nullptr));
+      GroupSummary s = stats_of(select(rows, c, g), info.dofs, info.replicas);
+      s.controller = c;
+      s.grid = g;
+      s.grid_values = grid_values_of(rows, g);
+      if (c != reference) {
+        for (int j = 0; j < info.dofs; ++j) s.against.push_back(against(rows, c, reference, g, j, info.dofs));
       }
-      Json ends = Json::object();
-      for (const auto e : sim::kEndReasons) ends[sim::to_string(e)] = s.count(e);
-      // Against the first controller, paired by run: null for the reference itself.
-      Json paired = nullptr;
-      if (c != info.controllers.front()) {
-        Json per_joint = Json::array();
-        for (int j = 0; j < info.dofs; ++j) {
-          per_joint.push_back(io::paired_json(against(rows, c, info.controllers.front(), g, j, info.dofs)));
-        }
-        paired = {{"reference", info.controllers.front()}, {"rms_e_deg", per_joint}};
-      }
-      groups.push_back({
-          {"controller", c},
-          {"grid_point", g},
-          {"grid_values", grid_values_of(rows, g)},
-          {"runs", s.runs},
-          {"invalid", s.invalid},
-          {"end", ends},
-          {"constraint_kept", s.kept},
-          {"kept_to_end", s.kept_to_end},
-          {"kept_bound_share", maybe(share(s.kept_to_end, valid))},
-          {"kept_bound_interval", interval(s.kept_interval)},
-          {"completed_share", maybe(share(s.count(sim::EndReason::completed), valid))},
-          {"completed_interval", interval(s.completed_interval)},
-          {"diverged_share", maybe(share(s.count(sim::EndReason::diverged), valid))},
-          {"end_t_median_s", maybe(s.end_t_median)},
-          {"violated_at_median_s", maybe(s.violated_at_median)},
-          {"rms_e_deg", rms},
-          {"peak_e_deg", peak},
-          {"peak_tau_median", peak_tau},
-          {"against_reference", paired},
-      });
+      groups.push_back(std::move(s));
     }
   }
+  return groups;
+}
+
+std::string summary_json(const SweepInfo& info, const std::vector<GroupSummary>& summary) {
+  Json groups = Json::array();
+  for (const GroupSummary& s : summary) {
+    const long valid = s.runs - s.invalid;
+    Json rms = Json::array(), peak = Json::array(), peak_tau = Json::array();
+    for (int j = 0; j < info.dofs; ++j) {
+      rms.push_back(json_of(s.rms[j]));
+      peak.push_back(json_of(s.peak[j]));
+      peak_tau.push_back(s.peak_tau[j].n ? Json(s.peak_tau[j].median) : Json(nullptr));
+    }
+    Json ends = Json::object();
+    for (const auto e : sim::kEndReasons) ends[sim::to_string(e)] = s.count(e);
+    // Against the reference, paired by run: null for the reference itself.
+    Json paired = nullptr;
+    if (!s.against.empty()) {
+      Json per_joint = Json::array();
+      for (const auto& p : s.against) per_joint.push_back(io::paired_json(p));
+      paired = {{"reference", info.reference_law()}, {"rms_e_deg", per_joint}};
+    }
+    groups.push_back({
+        {"controller", s.controller},
+        {"grid_point", s.grid},
+        {"grid_values", s.grid_values},
+        {"runs", s.runs},
+        {"invalid", s.invalid},
+        {"end", ends},
+        {"constraint_kept", s.kept},
+        {"kept_to_end", s.kept_to_end},
+        {"kept_bound_share", maybe(share(s.kept_to_end, valid))},
+        {"kept_bound_interval", interval(s.kept_interval)},
+        {"completed_share", maybe(share(s.count(sim::EndReason::completed), valid))},
+        {"completed_interval", interval(s.completed_interval)},
+        {"diverged_share", maybe(share(s.count(sim::EndReason::diverged), valid))},
+        {"end_t_median_s", maybe(s.end_t_median)},
+        {"violated_at_median_s", maybe(s.violated_at_median)},
+        {"rms_e_deg", rms},
+        {"peak_e_deg", peak},
+        {"peak_tau_median", peak_tau},
+        {"against_reference", paired},
+    });
+  }
   const Json doc = {{"scenario", info.scenario}, {"runs", info.runs},        {"replicas", info.replicas}, {"seed", info.seed},
-                    {"grid", info.grid_paths},   {"draws", info.draw_paths}, {"groups", groups}};
+                    {"grid", info.grid_paths},   {"draws", info.draw_paths}, {"reference", info.reference_law()},
+                    {"groups", groups}};
   return doc.dump(2) + "\n";
 }
 
-void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<SweepRow>& rows) {
+void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<GroupSummary>& groups) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%s — sweep of %ld runs (seed %llu) × %ld replica(s) × %ld grid point(s); errors over runs that completed;\n"
@@ -266,7 +260,13 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
     return std::string(17 - std::min<std::size_t>(17, std::strlen(b)), ' ') + b;
   };
   for (long g = 0; g < info.grid_points; ++g) {
-    const auto values = grid_values_of(rows, g);
+    // The groups of grid point g, in controller order.
+    std::vector<const GroupSummary*> here;
+    for (const auto& s : groups) {
+      if (s.grid == g) here.push_back(&s);
+    }
+    if (here.empty()) continue;
+    const auto& values = here.front()->grid_values;
     if (!info.grid_paths.empty()) {
       out << "grid point " << g << ":";
       for (std::size_t a = 0; a < values.size(); ++a) out << " " << info.grid_paths[a] << "=" << values[a];
@@ -281,10 +281,10 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
            "p95   worst  CVaR90";
     for (int j = 2; j <= info.dofs; ++j) out << "   median     p95";
     out << "   median     p95   median\n";
-    for (const auto& c : info.controllers) {
-      const GroupStats s = stats_of(select(rows, c, g), info.dofs, info.replicas);
+    for (const GroupSummary* group : here) {
+      const GroupSummary& s = *group;
       const long valid = s.runs - s.invalid;
-      std::snprintf(buf, sizeof buf, "%-16s %3ld/%-3ld", c.c_str(), s.count(sim::EndReason::completed), valid);
+      std::snprintf(buf, sizeof buf, "%-16s %3ld/%-3ld", s.controller.c_str(), s.count(sim::EndReason::completed), valid);
       out << buf << percent(s.kept_interval)
           << num(100 * share(s.count(sim::EndReason::law_domain_exit), valid), 9, 1)
           << num(100 * share(s.count(sim::EndReason::step_floor), valid), 9, 1)
@@ -295,29 +295,28 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<S
       out << "  " << dist(s.peak[0], s.peak[0].median) << " " << dist(s.peak[0], s.peak[0].p95) << "  "
           << num(s.peak_tau[0].n ? s.peak_tau[0].median : NAN, 7, 1) << "\n";
     }
-    // Each law against the first, paired by run, on RMS e1.
-    const std::string& reference = info.controllers.front();
+    // Each law against the reference, paired by run, on RMS e1.
     if (info.controllers.size() > 1) {
-      out << "against " << reference << ", paired by run: RMS e1 (deg) median difference [95 % CI], runs where lower, "
-          << "Wilcoxon p\n";
+      out << "against " << info.reference_law()
+          << ", paired by run: RMS e1 (deg) median difference [95 % CI], runs where lower, Wilcoxon p\n";
     }
-    for (const auto& c : info.controllers) {
-      if (c == reference) continue;
-      const stats::PairedComparison p = against(rows, c, reference, g, 0, info.dofs);
+    for (const GroupSummary* s : here) {
+      if (s->against.empty()) continue;
+      const stats::PairedComparison& p = s->against.front();
       if (p.pairs == 0) {
-        std::snprintf(buf, sizeof buf, "  %-16s no run both completed\n", c.c_str());
+        std::snprintf(buf, sizeof buf, "  %-16s no run both completed\n", s->controller.c_str());
       } else {
-        std::snprintf(buf, sizeof buf, "  %-16s %+.4g [%.4g, %.4g]  %ld/%ld  p %.2g\n", c.c_str(), p.difference.estimate,
-                      p.difference.lo, p.difference.hi, p.wins, p.pairs, p.test.p);
+        std::snprintf(buf, sizeof buf, "  %-16s %+.4g [%.4g, %.4g]  %ld/%ld  p %.2g\n", s->controller.c_str(),
+                      p.difference.estimate, p.difference.lo, p.difference.hi, p.wins, p.pairs, p.test.p);
       }
       out << buf;
     }
     out << "\n";
   }
   long invalid = 0, infeasible = 0;
-  for (const auto& r : rows) {
-    invalid += r.end == kInvalid;
-    infeasible += r.end == sim::to_string(sim::EndReason::infeasible);
+  for (const auto& s : groups) {
+    invalid += s.invalid;
+    infeasible += s.count(sim::EndReason::infeasible);
   }
   if (invalid) out << invalid << " row(s) invalid: the drawn scenario failed validation (see runs.csv, column message)\n";
   if (infeasible) {

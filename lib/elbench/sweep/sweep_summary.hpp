@@ -2,11 +2,16 @@
 // run failed, and the distribution of the errors.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "elbench/sim/run_result.hpp"
+#include "elbench/stats/intervals.hpp"
+#include "elbench/stats/paired.hpp"
 #include "elbench/sweep/sweep_rows.hpp"
 
 namespace elbench::sweep {
@@ -20,6 +25,10 @@ struct SweepInfo {
   std::uint64_t seed = 0;
   long grid_points = 1;
   std::vector<std::string> grid_paths, draw_paths, controllers;
+  std::string reference;  ///< the law every other is paired with (`--against`); empty: the first controller
+
+  /// The reference law's name: `reference`, or the first controller.
+  const std::string& reference_law() const { return reference.empty() ? controllers.front() : reference; }
 };
 
 /// Order statistics of one column over the runs that completed.
@@ -38,11 +47,41 @@ Distribution distribution_of(std::vector<double> values);
 /// (stats::cluster_bootstrap_median), which resamples whole runs.
 Distribution distribution_of(const std::vector<std::vector<double>>& clusters);
 
-/// summary.json text: one group per controller and grid point, in the
-/// order of `info.controllers` then grid point. Rows must be sorted.
-std::string summary_json(const SweepInfo& info, const std::vector<SweepRow>& rows);
+/// Everything summary.json and the table say about one controller at one
+/// grid point, computed once for both.
+struct GroupSummary {
+  std::string controller;
+  long grid = 0;
+  std::vector<std::string> grid_values;
+  long runs = 0, invalid = 0;
+  std::map<std::string, long> ends;  ///< rows per end reason
+  long kept = 0;         ///< rows that ran and whose true arm kept its bound up to their end
+  long kept_to_end = 0;  ///< ... and that completed: kept over the whole run
+  std::vector<double> end_t, violated_at;  ///< of the runs that ended early (not infeasible), that left the bound
+  std::vector<Distribution> rms, peak, peak_tau;  ///< per joint, over the completed runs
+  /// kept_to_end over the valid rows with its 95 % interval: Clopper–Pearson
+  /// for one replica a run, else counting each run once (stats::clustered_share:
+  /// a run's replicas are not independent draws).
+  stats::Interval kept_interval, completed_interval;
+  double end_t_median = NAN, violated_at_median = NAN;
+  /// Per joint, RMS e against the reference law, paired by run (each run's
+  /// mean over the replicas both completed); empty for the reference itself.
+  std::vector<stats::PairedComparison> against;
+
+  long count(sim::EndReason e) const {
+    const auto it = ends.find(sim::to_string(e));
+    return it == ends.end() ? 0 : it->second;
+  }
+};
+
+/// One group per controller and grid point, in the order of
+/// `info.controllers` then grid point. Rows must be sorted.
+std::vector<GroupSummary> summarize(const SweepInfo& info, const std::vector<SweepRow>& rows);
+
+/// summary.json text of `groups` (summarize's).
+std::string summary_json(const SweepInfo& info, const std::vector<GroupSummary>& groups);
 
 /// The same as a terminal table.
-void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<SweepRow>& rows);
+void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<GroupSummary>& groups);
 
 }  // namespace elbench::sweep
