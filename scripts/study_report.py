@@ -80,7 +80,7 @@ def metric(c, key, scale=1.0, d=3, n=2):
 STUDY_COLUMNS = [("RMS e", "rms_e_deg", 1.0, 3), ("peak e", "peak_e_deg", 1.0, 3),
                  ("max \\|e\\|/b (window)", "max_bound_ratio", 1.0, 3), ("time outside (%)", "outside_share", 100.0, 2),
                  ("τ RMS", "rms_tau", 1.0, 2), ("τ peak", "peak_tau", 1.0, 1), ("τ p99", "p99_tau", 1.0, 1),
-                 ("τ TV", "tv_tau", 1.0, 1)]
+                 ("τ bursts", "bursts", 1.0, 0), ("τ TV", "tv_tau", 1.0, 1)]
 
 
 def study_table(summary):
