@@ -44,6 +44,7 @@ add_library(elbench_core
   elbench/stats/intervals.cpp
   elbench/stats/paired.cpp
   elbench/stats/sample_quantile.cpp
+  elbench/stats/upper_quantile.cpp
   elbench/stats/wilcoxon.cpp
   elbench/study/run_study.cpp
   elbench/study/ensemble.cpp

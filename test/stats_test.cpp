@@ -2,15 +2,18 @@
 // 1.10.1 (scipy.stats.binomtest(...).proportion_ci(method="exact") and
 // scipy.stats.wilcoxon, run once, their output pasted below), facts that
 // follow by hand, and the bootstrap's coverage on samples of known median.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "elbench/base/counter_noise.hpp"
 #include "elbench/stats/intervals.hpp"
 #include "elbench/stats/paired.hpp"
 #include "elbench/stats/sample_quantile.hpp"
+#include "elbench/stats/upper_quantile.hpp"
 #include "elbench/stats/wilcoxon.hpp"
 
 using namespace elbench;
@@ -181,4 +184,37 @@ TEST_CASE("clustered figures: a run's replicas count as one draw", "[stats]") {
   CHECK(runs.lo == 1.0);
   CHECK(runs.hi == 5.0);
   CHECK(runs.n == 6);
+}
+
+TEST_CASE("the 99th percentile from the largest values only equals the full sample's", "[stats]") {
+  // Against sample_quantile of the whole sorted sample: the same order
+  // statistics, so equal to the last bit. Sizes around the steps of
+  // ⌈0.01 (n − 1)⌉, streams that end early (fewer values than max_count),
+  // and ties.
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  for (const long max_count : {1L, 2L, 3L, 99L, 100L, 101L, 102L, 201L, 1000L, 12345L}) {
+    for (const long n : {max_count, (max_count + 1) / 2, 1L}) {
+      for (const bool ties : {false, true}) {
+        INFO(n << " of at most " << max_count << (ties ? ", ties" : ""));
+        stats::UpperQuantile p99(0.99, max_count);
+        std::vector<double> all;
+        for (long k = 0; k < n; ++k) {
+          const double v = ties ? std::floor(u(rng) / 10.0) : u(rng);
+          p99.add(v);
+          all.push_back(v);
+        }
+        std::sort(all.begin(), all.end());
+        CHECK(p99.value() == stats::sample_quantile(all, 0.99));
+      }
+    }
+  }
+  // Past max_count the kept values no longer suffice: NaN, not a wrong figure.
+  stats::UpperQuantile small(0.99, 10);
+  for (int k = 0; k < 11; ++k) small.add(k);
+  CHECK(std::isnan(small.value()));
+  // max_count unknown: every value kept.
+  stats::UpperQuantile open(0.5, 0);
+  for (int k = 1; k <= 5; ++k) open.add(k);
+  CHECK(open.value() == 3.0);
 }

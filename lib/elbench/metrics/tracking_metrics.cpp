@@ -4,17 +4,20 @@
 #include <cmath>
 
 #include "elbench/sim/metrics_window.hpp"
-#include "elbench/stats/sample_quantile.hpp"
 
 namespace elbench::metrics {
 
 MetricsAccumulator::MetricsAccumulator(int n, MetricsPlan plan)
     : t0_(plan.t0), t1_(plan.t1), sum_e2_(Vector::Zero(n)), sum_ed2_(Vector::Zero(n)),
       sum_tau2_(Vector::Zero(n)), outside_(Vector::Zero(n)), last_tau_(Vector::Zero(n)), saturated_(Vector::Zero(n)),
-      limit_(std::move(plan.torque_limit)), abs_tau_(static_cast<std::size_t>(n)), ed_(n) {
+      limit_(std::move(plan.torque_limit)), ed_(n) {
   for (auto& v : m_.values) v = Vector::Zero(n);
-  const double window = std::isfinite(t1_) ? std::max(0.0, t1_ - t0_) : 0.0;
-  for (auto& v : abs_tau_) v.reserve(static_cast<std::size_t>(std::ceil(window * plan.log_rate)) + 2);
+  // The log grid t_k = k / rate holds at most ⌈window · rate⌉ + 1 points of
+  // [t0, t1] (its slack is a nanosecond); one more for safety. Unknown
+  // (no rate, an open window): 0, every sample kept.
+  const bool bounded = plan.log_rate > 0.0 && std::isfinite(t1_);
+  const long most = bounded ? static_cast<long>(std::ceil(std::max(0.0, t1_ - t0_) * plan.log_rate)) + 2 : 0;
+  for (int i = 0; i < n; ++i) abs_tau_.emplace_back(0.99, most);
   if (plan.log_rate > 0.0) {
     bursts_.emplace(n, plan.log_rate, plan.bursts, std::move(plan.payload_changes), t0_, t1_);
     m_.bursts_counted = true;
@@ -51,7 +54,7 @@ void MetricsAccumulator::on_sample(const sim::Sample& s) {
     v[peak_e][i] = std::max(v[peak_e][i], std::abs(e));
     v[peak_ed][i] = std::max(v[peak_ed][i], std::abs(ed));
     v[peak_tau][i] = std::max(v[peak_tau][i], std::abs(tau));
-    abs_tau_[static_cast<std::size_t>(i)].push_back(std::abs(tau));
+    abs_tau_[static_cast<std::size_t>(i)].add(std::abs(tau));
     // At the limit to round-off: the simulator clamps the command to it.
     if (limit_) saturated_[i] += std::abs(tau) >= (*limit_)[i] * (1.0 - 1e-12) ? 1.0 : 0.0;
   }
@@ -74,9 +77,7 @@ TrackingMetrics MetricsAccumulator::result(const sim::ConstraintVerdict& constra
     m.values[saturated_share] = saturated_ / n;
     if (bursts_) m.values[bursts] = bursts_->counts();
     for (std::size_t i = 0; i < abs_tau_.size(); ++i) {
-      std::vector<double> sorted = abs_tau_[i];
-      std::sort(sorted.begin(), sorted.end());
-      m.values[p99_tau][static_cast<Eigen::Index>(i)] = stats::sample_quantile(sorted, 0.99);
+      m.values[p99_tau][static_cast<Eigen::Index>(i)] = abs_tau_[i].value();
     }
   }
   if (m.run_samples > 0) m.values[outside_share] = outside_ / static_cast<double>(m.run_samples);

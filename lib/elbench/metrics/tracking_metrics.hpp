@@ -10,6 +10,7 @@
 #include "elbench/metrics/metric_schema.hpp"
 #include "elbench/sim/run_result.hpp"
 #include "elbench/sim/sample.hpp"
+#include "elbench/stats/upper_quantile.hpp"
 
 namespace elbench::metrics {
 
@@ -37,9 +38,10 @@ struct TrackingMetrics {
 /// What a run's metrics need to know of it besides its samples.
 struct MetricsPlan {
   double t0 = 0.0, t1 = 0.0;  ///< the metrics window (s)
-  /// The log rate (Hz): sizes the window's |τ| samples kept for their 99th
-  /// percentile (without it they grow as they come) and the bursts' running
-  /// median; 0: unknown, and no bursts are counted.
+  /// The log rate (Hz): bounds the window's sample count, so that the 99th
+  /// percentile of |τ| keeps its largest 1 % only (without it every sample
+  /// is kept), and sizes the bursts' running median; 0: unknown, and no
+  /// bursts are counted.
   double log_rate = 0.0;
   /// The actuators' saturation (N·m per joint), whose share of window samples
   /// at the limit is counted; none: never saturated.
@@ -65,7 +67,7 @@ class MetricsAccumulator final : public sim::SampleObserver {
   TrackingMetrics m_;
   Vector sum_e2_, sum_ed2_, sum_tau2_, outside_, last_tau_, saturated_;
   std::optional<Vector> limit_;
-  std::vector<std::vector<double>> abs_tau_;  // per joint, the window's |τ| samples
+  std::vector<stats::UpperQuantile> abs_tau_;  // per joint, the 99th percentile of the window's |τ|
   std::optional<BurstCounter> bursts_;
   Vector ed_;  // the sample's velocity error, for the burst counter
 };
