@@ -94,3 +94,22 @@ execute_process(COMMAND ${ELBENCH} merge ${dir} --out ${dir}/merged --quiet RESU
 if(NOT rc EQUAL 2 OR NOT e MATCHES "shard 1 of 0 is impossible")
   message(FATAL_ERROR "a marker with 0 shards: exit ${rc}, '${e}'")
 endif()
+
+# A marker whose count is the most negative 64-bit integer (whose absolute
+# value does not exist), or names a reference law it does not run, is refused.
+foreach(case "runs;-9223372036854775808;is not a whole number of sensible size"
+             "reference;\"nobody\";whose reference law 'nobody' is not one of its controllers")
+  list(GET case 0 key)
+  list(GET case 1 value)
+  list(GET case 2 expected)
+  set(dir ${out}/bad_${key})
+  file(REMOVE_RECURSE ${dir})
+  file(COPY ${out}/good/ DESTINATION ${dir})
+  file(READ ${dir}/shard-1-of-3.json marker)
+  string(JSON marker SET "${marker}" info ${key} "${value}")
+  file(WRITE ${dir}/shard-1-of-3.json "${marker}")
+  execute_process(COMMAND ${ELBENCH} merge ${dir} --out ${dir}/merged --quiet RESULT_VARIABLE rc ERROR_VARIABLE e)
+  if(NOT rc EQUAL 2 OR NOT e MATCHES "${expected}")
+    message(FATAL_ERROR "a marker with info.${key} = ${value}: exit ${rc}, '${e}'")
+  endif()
+endforeach()

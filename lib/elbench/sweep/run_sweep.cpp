@@ -115,8 +115,10 @@ Json info_json(const SweepInfo& i) {
 /// integer type would be undefined behaviour, so anything else is refused.
 long whole(const Json& j, const char* key) {
   const Json& v = j.at(key);
-  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > 1000000000000ULL) ||
-      (!v.is_number_unsigned() && std::abs(v.get<long long>()) > 1000000000000LL)) {
+  // No std::abs: of LLONG_MIN it is undefined.
+  constexpr long long kMost = 1000000000000LL;
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(kMost)) ||
+      (!v.is_number_unsigned() && (v.get<long long>() > kMost || v.get<long long>() < -kMost))) {
     throw std::runtime_error(std::string("a shard marker's '") + key + "' is not a whole number of sensible size");
   }
   return static_cast<long>(v.get<long long>());
