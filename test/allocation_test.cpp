@@ -2,6 +2,7 @@
 // for a shorter and a longer run (set-up only).
 #include <atomic>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 
@@ -197,5 +198,29 @@ TEST_CASE("the two-joint step loop allocates nothing", "[sim][allocation]") {
       CHECK(allocations_of_run("proposed", 50.0, integrator, "continuous") ==
             allocations_of_run("proposed", 31.0, integrator, "continuous"));
     }
+  }
+}
+
+TEST_CASE("the metrics allocate nothing per sample once built, bursts and p99 included", "[metrics][allocation]") {
+  // A run's step loop comparison cannot see an allocation made once at a
+  // fixed sample (both runs make it): count around the samples themselves.
+  for (const int n : {2, 7}) {
+    INFO(n << " joints");
+    metrics::MetricsAccumulator acc(n, 0.0, 10.0, 1000.0);
+    sim::Sample s(n, 0);
+    s.q.setZero();
+    s.q_ref.setZero();
+    s.qd_ref.setZero();
+    s.b.setOnes();
+    const long before = allocations;
+    for (long k = 0; k <= 10000; ++k) {
+      s.t = static_cast<double>(k) * 1e-3;
+      for (int i = 0; i < n; ++i) {
+        s.tau[i] = 10.0 * std::sin(0.37 * static_cast<double>(k + i)) + (k % 700 == 0 ? 80.0 : 0.0);
+        s.qd[i] = k % 700 == 1 ? 0.05 : 0.0;
+      }
+      acc.on_sample(s);
+    }
+    CHECK(allocations - before == 0);
   }
 }

@@ -69,7 +69,7 @@ TEST_CASE("a burst needs the velocity jump, which may come one sample after the 
   CHECK(count(2.0, 0.0, {}, tau, late)[0] == 1.0);
   CHECK(count(2.0, 0.0, {}, tau, [](double) { return 0.0; })[0] == 0.0);
   // Two samples after the pulse (1.003 s) is too late.
-  const auto later = [](double t) { return t >= 1.0035 ? 1.0 : 0.0; };
+  const auto later = [](double t) { return t >= 1.0025 ? 1.0 : 0.0; };
   CHECK(count(2.0, 0.0, {}, tau, later)[0] == 0.0);
   // A step of 0.4 deg/s in 1 ms (400 deg/s²) is below the rule's 500.
   const auto small = [](double t) { return t >= 1.0 ? 0.4 : 0.0; };

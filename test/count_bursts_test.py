@@ -57,7 +57,8 @@ if len(sys.argv) > 2:
         with open(os.path.join(d, "run.json")) as f:
             counts = json.load(f)["controllers"][0]["metrics"]["bursts"]
         for j, expected in enumerate(counts, start=1):
-            out = subprocess.run([script, os.path.join(d, "proposed.csv"), "--joint", str(j)], capture_output=True,
+            out = subprocess.run([script, os.path.join(d, "proposed.csv"), "--joint", str(j), "--start", "20",
+                                  "--end", "150"], capture_output=True,
                                  text=True, check=True).stdout.splitlines()[0]
             found = int(out.split(": ")[1].split(" ")[0])
             print(f"joint {j}: elbench {expected:g}, script {found}")

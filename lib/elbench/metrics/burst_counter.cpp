@@ -17,7 +17,8 @@ BurstCounter::BurstCounter(int n, double log_rate, const BurstRule& rule, std::v
       t_(static_cast<std::size_t>(ring_)), tau_(static_cast<std::size_t>(ring_ * n)),
       jump_(static_cast<std::size_t>(ring_)), last_ed_(static_cast<std::size_t>(n)),
       sorted_(static_cast<std::size_t>(n)), groups_(static_cast<std::size_t>(n)), bursts_(Vector::Zero(n)) {
-  for (auto& s : sorted_) s.reserve(static_cast<std::size_t>(2 * half_ + 1));
+  // add() inserts the new sample before judge() drops the leaving one: 2·half + 2 at most.
+  for (auto& s : sorted_) s.reserve(static_cast<std::size_t>(2 * half_ + 2));
 }
 
 void BurstCounter::insert(int joint, double v) {

@@ -24,6 +24,13 @@ std::optional<double> change_of(const ControllerRun& a, const ControllerRun& b, 
       if (!(std::isnan(x) && std::isnan(y)) && x != y) worst = std::numeric_limits<double>::infinity();
       continue;
     }
+    if (metrics::kMetrics[id].unit == metrics::Unit::count) {
+      // A count moves by whole events: one more or fewer is no change (the
+      // golden comparison's bar too), and the floor is one event.
+      const double d = std::abs(y - x);
+      worst = std::max(worst, d <= 1.0 ? 0.0 : d / std::max(std::abs(x), 1.0));
+      continue;
+    }
     worst = std::max(worst, std::abs(y - x) / std::max(std::abs(x), kFloor));
   }
   return worst;

@@ -29,8 +29,9 @@ struct CrossCheck {
   ControllerRun check;  ///< the second run (its `integrator` names the scheme)
   bool finer = false;   ///< the run's own scheme again, at dt/10 and rtol, atol/100
   /// Per metric: the largest relative change over the joints, |b − a| /
-  /// max(|a|, floor) in the units files show (floors: 1e-3 of that unit);
-  /// nullopt when either run has no value for it.
+  /// max(|a|, floor) in the units files show (floors: 1e-3 of that unit;
+  /// counts: one event, and a change of one event is none); nullopt when
+  /// either run has no value for it.
   std::vector<std::optional<double>> change;
   /// Another end or constraint verdict, or a time of either (end, crossing)
   /// that moved more than the tolerance.

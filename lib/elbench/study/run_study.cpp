@@ -53,7 +53,10 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   plan.log_rate = s.simulation.log_rate;
   plan.torque_limit = s.problem.torque_limit;
   plan.bursts = s.bursts;
-  plan.payload_changes = model::event_times(s.problem.payloads, s.simulation.duration);
+  for (const auto& p : s.problem.payloads) {  // all of them, t = 0 too: the script's guard
+    plan.payload_changes.push_back(p.attach);
+    plan.payload_changes.push_back(p.detach);
+  }
   metrics::MetricsAccumulator metrics(s.dofs(), std::move(plan));
   std::unique_ptr<metrics::CsvTrace> trace;
   if (!csv_dir.empty()) {

@@ -238,7 +238,8 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   for (const auto& a : plan.grid()) info.grid_paths.push_back(a.path);
   for (const auto& d : plan.draws()) info.draw_paths.push_back(d.path);
   info.controllers = o.only.empty() ? plan.controller_names() : o.only;
-  info.reference = o.against;
+  // The first controller is the reference anyway: such a sweep is the one without --against.
+  info.reference = o.against == info.controllers.front() ? "" : o.against;
 
   const fs::path dir(o.out_dir);
   fs::create_directories(dir);
@@ -247,9 +248,13 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   if (sharded && fs::exists(marker)) {
     const Json m = Json::parse(read_all(marker));
     const fs::path csv = dir / (shard_stem(o.shard, o.shards) + ".csv");
-    const SweepInfo done = info_from(m.at("info"));
-    if (m.value("fingerprint", "") == o.fingerprint && done.controllers == info.controllers &&
-        done.reference == info.reference && matches_marker(csv, m)) {
+    // A marker of another sweep is not read further: the shard just runs again.
+    const auto same_sweep = [&] {
+      if (m.value("fingerprint", "") != o.fingerprint) return false;
+      const SweepInfo done = info_from(m.at("info"));
+      return done.controllers == info.controllers && done.reference == info.reference;
+    };
+    if (same_sweep() && matches_marker(csv, m)) {
       result.skipped = true;
       return result;
     }
