@@ -22,6 +22,7 @@ add_library(elbench_core
   elbench/model/plant_types.cpp
   elbench/model/two_link_arm.cpp
   elbench/model/three_link_arm.cpp
+  elbench/model/chain_dynamics.cpp
   elbench/model/urdf_chain.cpp
   elbench/model/urdf_plant.cpp
   elbench/control/controller_types.cpp

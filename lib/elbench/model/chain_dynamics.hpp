@@ -1,0 +1,90 @@
+// elbench's own rigid-body dynamics of a serial chain (Featherstone's
+// spatial algebra, "Rigid Body Dynamics Algorithms", 2008): the chain a
+// URDF describes, compiled once into joint axes, fixed transforms and
+// spatial inertias, then RNEA (Table 5.1) for inverse dynamics and the bias
+// term, CRBA (Table 6.2) for M, and M's Cholesky solve for forward
+// dynamics. Every evaluation works in scratch on the stack: no allocation,
+// no mutex, no thread_local, so one model serves every thread at once.
+#pragma once
+
+#include <Eigen/Core>
+#include <kdl/chain.hpp>
+#include <kdl/rigidbodyinertia.hpp>
+#include <vector>
+
+#include "elbench/model/joint_types.hpp"
+
+namespace elbench::model {
+
+/// A body's spatial inertia about its frame's origin, in its frame: mass m
+/// (kg), first moment h = m c (kg·m), rotational inertia Ī about the origin (kg·m²).
+struct SpatialInertia {
+  double mass = 0.0;
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();
+};
+
+/// One moving body: the joint that moves it and everything rigidly attached
+/// beyond that joint up to the next one (fixed URDF joints folded in).
+struct ChainBody {
+  /// Its frame's pose in the previous body's (the base's for the first) at q = 0.
+  Eigen::Matrix3d rotation0 = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation0 = Eigen::Vector3d::Zero();
+  /// The joint's motion per unit rate in this body's frame, S = [ω; v]:
+  /// revolute, a unit axis ω through `axis_point`; prismatic, ω = 0, v the direction.
+  Eigen::Vector3d angular = Eigen::Vector3d::Zero(), linear = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();  ///< the point of the axis nearest the origin
+  bool prismatic = false;
+  SpatialInertia inertia;  ///< its links' inertia without a payload
+};
+
+/// The dynamics of a serial chain of at most kMaxJoints moving bodies.
+class ChainDynamics {
+ public:
+  static constexpr int kMaxJoints = 32;
+
+  /// From KDL's chain (kdl_parser's reading of a URDF): each segment with a
+  /// joint starts a body, each fixed segment joins the body before it (or
+  /// the base, where it neither moves nor counts but for its potential
+  /// energy). `unit_payload`: 1 kg of payload in the frame of segment
+  /// `payload_segment`. `gravity`: in the base frame (m/s²). Throws
+  /// std::invalid_argument for more than kMaxJoints joints.
+  ChainDynamics(const KDL::Chain& chain, std::size_t payload_segment, const KDL::RigidBodyInertia& unit_payload,
+                const Eigen::Vector3d& gravity);
+
+  int dofs() const { return static_cast<int>(bodies_.size()); }
+  const std::vector<ChainBody>& bodies() const { return bodies_; }
+
+  /// M(q) (n×n) of the rigid bodies, payload m_p (kg) included.
+  void mass_matrix(ConstVecRef q, double payload, MatRef m) const;
+  /// τ = M(q) q̈ + C(q, q̇) q̇ + G(q) when `with_gravity`, else without G (N·m).
+  void inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd, double payload, bool with_gravity,
+                        VecRef tau) const;
+  /// C(q, q̇), the Christoffel matrix, by polarization of the bias
+  /// h(x) = C(q, x) x: column j is ½ [h(v + e_j) − h(v) − h(e_j)].
+  void coriolis_matrix(ConstVecRef q, ConstVecRef qd, double payload, MatRef c) const;
+  /// G(q) (N·m).
+  void gravity(ConstVecRef q, double payload, VecRef g) const;
+  /// V(q) (J), every link's mass against gravity, base-fixed links included.
+  double potential_energy(ConstVecRef q, double payload) const;
+  /// q̈ = (M + diag(armature))⁻¹ (τ − C q̇ − G − f) (rad/s²); NaN where that
+  /// matrix is not positive definite. `f`: the friction torque at q̇.
+  void forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, ConstVecRef armature,
+                        ConstVecRef f, VecRef qdd) const;
+
+ private:
+  struct Poses;
+  void poses(ConstVecRef q, Poses& x) const;
+  /// RNEA with the poses computed: τ for rates qd, accelerations qdd (either may be null: zero).
+  void rnea(const Poses& x, const double* qd, const double* qdd, double payload, bool with_gravity, double* tau) const;
+  void crba(const Poses& x, double payload, MatRef m) const;
+  SpatialInertia inertia_of(int body, double payload) const;
+
+  std::vector<ChainBody> bodies_;
+  int payload_body_ = -1;  ///< the body the payload rides on; −1: the base (it moves nothing)
+  SpatialInertia unit_payload_;  ///< 1 kg of payload in that body's frame
+  Eigen::Vector3d gravity_;
+  double base_potential_ = 0.0;  ///< V of the links fixed to the base (J)
+};
+
+}  // namespace elbench::model
