@@ -71,7 +71,35 @@ void kdl_fd_solver_rne(benchmark::State& state, const char* file) {
   }
 }
 
+/// The own kernel's parts on the same chains: where forward dynamics spends.
+enum class Part { mass_matrix, bias, coriolis_matrix };
+
+void chain_part(benchmark::State& state, const char* file, Part part) {
+  const auto arm = urdf_arm(file);
+  const elbench::model::ChainDynamics& k = arm->dynamics();
+  const int n = k.dofs();
+  elbench::Vector q = elbench::Vector::LinSpaced(n, 0.3, -1.2), qd = elbench::Vector::LinSpaced(n, 0.5, -0.4);
+  const elbench::Vector zero = elbench::Vector::Zero(n);
+  elbench::Vector h(n);
+  elbench::Matrix m(n, n);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    if (part == Part::mass_matrix) k.mass_matrix(q, 0.5, m);
+    if (part == Part::bias) k.inverse_dynamics(q, qd, zero, 0.5, true, h);
+    if (part == Part::coriolis_matrix) k.coriolis_matrix(q, qd, 0.5, m);
+    benchmark::DoNotOptimize(m);
+    benchmark::DoNotOptimize(h);
+  }
+}
+
 }  // namespace
+
+BENCHMARK_CAPTURE(chain_part, mass_matrix_2, "models/two_link.urdf", Part::mass_matrix);
+BENCHMARK_CAPTURE(chain_part, mass_matrix_7, "test/data/urdf/synthetic_7dof.urdf", Part::mass_matrix);
+BENCHMARK_CAPTURE(chain_part, bias_2, "models/two_link.urdf", Part::bias);
+BENCHMARK_CAPTURE(chain_part, bias_7, "test/data/urdf/synthetic_7dof.urdf", Part::bias);
+BENCHMARK_CAPTURE(chain_part, coriolis_matrix_2, "models/two_link.urdf", Part::coriolis_matrix);
+BENCHMARK_CAPTURE(chain_part, coriolis_matrix_7, "test/data/urdf/synthetic_7dof.urdf", Part::coriolis_matrix);
 
 BENCHMARK_CAPTURE(urdf_forward_dynamics, two_link_unloaded, "models/two_link.urdf", 0.0);
 BENCHMARK_CAPTURE(urdf_forward_dynamics, two_link_payload, "models/two_link.urdf", 1.5);

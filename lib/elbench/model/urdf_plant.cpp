@@ -2,10 +2,6 @@
 
 #include <Eigen/Cholesky>
 #include <iostream>
-#include <limits>
-#include <kdl/chaindynparam.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <stdexcept>
 
 #include "elbench/model/parameter_error.hpp"
@@ -24,102 +20,31 @@ std::size_t segment_of(const KDL::Chain& chain, const std::string& link) {
   throw ParameterError("payload_link", "'" + link + "' is not a link of the chain below the base");
 }
 
-void check(int kdl_status, const char* what) {
-  if (kdl_status < 0) throw std::logic_error(std::string("KDL ") + what + " failed with code " + std::to_string(kdl_status));
+/// 1 kg at the payload point with its radii of gyration, in its link's frame.
+KDL::RigidBodyInertia unit_payload(const UrdfPlantOptions& o) {
+  const Eigen::Vector3d& k = o.payload_gyration;
+  return KDL::RigidBodyInertia(1.0, to_kdl(o.payload_offset),
+                               KDL::RotationalInertia(k.x() * k.x(), k.y() * k.y(), k.z() * k.z()));
 }
 
+/// The chain compiled for the dynamics; too long a chain is the tip's fault.
+ChainDynamics compile(const UrdfChain& chain, const UrdfPlantOptions& o) {
+  try {
+    return ChainDynamics(chain.chain, segment_of(chain.chain, o.payload_link), unit_payload(o), o.gravity);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("tip", e.what());
+  }
+}
+
+/// A joint-space vector on the stack, for the friction torque.
+using StackVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, ChainDynamics::kMaxJoints, 1>;
+
 }  // namespace
-
-/// KDL's solvers and their buffers, all sized once: an evaluation allocates
-/// nothing. The set owns its copy of the chain: KDL's solvers keep a
-/// reference to their chain, and a chain's joints cache their last pose in
-/// mutable members, so two threads evaluating one chain race (measured: a
-/// study's results changed with the thread count before the copies). The
-/// payload is folded into the copy's segment inertia when it changes (at
-/// events only), so every evaluation is one pass of each algorithm.
-struct UrdfPlant::Solvers {
-  Solvers(const UrdfPlant& p)
-      : chain(p.chain_.chain),
-        n(chain.getNrOfJoints()),
-        payload_segment(p.payload_segment_),
-        unloaded(chain.segments[payload_segment].getInertia()),
-        unit(p.unit_payload_),
-        mass(chain, to_kdl(p.gravity_)),
-        with_gravity(chain, to_kdl(p.gravity_)),
-        bias(chain, KDL::Vector::Zero()),
-        position(chain),
-        q(n), v(n), a(n), zero(n), out(n), h(n),
-        f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero()), m(n, n), rhs(n), hv(n), he(n), hve(n), f(n), llt(n) {
-    SetToZero(zero);
-  }
-
-  /// The chain carries `payload` kg at the payload point from now on.
-  void carry(double payload) {
-    if (payload == carried) return;
-    chain.segments[payload_segment].setInertia(unloaded + payload * unit);
-    carried = payload;
-  }
-
-  /// RNE at (q, vel, acc) into `result`.
-  void rne(KDL::ChainIdSolver_RNE& solver, const KDL::JntArray& vel, const KDL::JntArray& acc, Vector& result) {
-    check(solver.CartToJnt(q, vel, acc, f_ext, out), "inverse dynamics");
-    result = out.data;
-  }
-
-  KDL::Chain chain;  ///< referenced by the solvers below: declared first
-  unsigned n;
-  std::size_t payload_segment;
-  KDL::RigidBodyInertia unloaded, unit;
-  double carried = 0.0;
-  KDL::ChainDynParam mass;
-  KDL::ChainIdSolver_RNE with_gravity;  ///< M q̈ + C q̇ + G
-  KDL::ChainIdSolver_RNE bias;          ///< C(q, v) v
-  KDL::ChainFkSolverPos_recursive position;
-  KDL::JntArray q, v, a, zero, out;
-  KDL::JntSpaceInertiaMatrix h;
-  KDL::Wrenches f_ext;
-  Matrix m;
-  Vector rhs, hv, he, hve, f;
-  Eigen::LLT<Matrix> llt;
-};
-
-/// Borrows a solver set for one evaluation and returns it to the pool.
-class UrdfPlant::Lease {
- public:
-  /// A set carrying `payload` kg.
-  Lease(const UrdfPlant& p, double payload) : plant_(p) {
-    {
-      const std::lock_guard<std::mutex> lock(p.pool_mutex_);
-      if (!p.pool_.empty()) {
-        solvers_ = std::move(p.pool_.back());
-        p.pool_.pop_back();
-      }
-    }
-    if (!solvers_) solvers_ = std::make_unique<Solvers>(p);
-    solvers_->carry(payload);
-  }
-  ~Lease() {
-    const std::lock_guard<std::mutex> lock(plant_.pool_mutex_);
-    plant_.pool_.push_back(std::move(solvers_));
-  }
-  Lease(const Lease&) = delete;
-  Lease& operator=(const Lease&) = delete;
-  Solvers* operator->() const { return solvers_.get(); }
-
- private:
-  const UrdfPlant& plant_;
-  std::unique_ptr<Solvers> solvers_;
-};
 
 UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
     : Plant(chain.joint_names),
       chain_(std::move(chain)),
-      payload_segment_(segment_of(chain_.chain, o.payload_link)),
-      unit_payload_(1.0, to_kdl(o.payload_offset),
-                    KDL::RotationalInertia(o.payload_gyration.x() * o.payload_gyration.x(),
-                                           o.payload_gyration.y() * o.payload_gyration.y(),
-                                           o.payload_gyration.z() * o.payload_gyration.z())),
-      gravity_(o.gravity),
+      dynamics_(compile(chain_, o)),
       friction_(o.viscous_friction.size() ? o.viscous_friction : chain_.damping),
       coulomb_(o.coulomb),
       armature_(o.armature.size() ? o.armature : Vector::Zero(dofs())) {
@@ -143,78 +68,32 @@ UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
   }
 }
 
-UrdfPlant::~UrdfPlant() = default;
-
 void UrdfPlant::mass_matrix(ConstVecRef q, double payload, MatRef m) const {
-  const Lease s(*this, payload);
-  s->q.data = q;
-  check(s->mass.JntToMass(s->q, s->h), "mass matrix");
-  m = s->h.data;
+  dynamics_.mass_matrix(q, payload, m);
   m.diagonal() += armature_;
 }
 
 void UrdfPlant::coriolis_matrix(ConstVecRef q, ConstVecRef qd, double payload, MatRef c) const {
-  const Lease s(*this, payload);
-  s->q.data = q;
-  s->v.data = qd;
-  s->rne(s->bias, s->v, s->zero, s->hv);  // h(v)
-  for (int j = 0; j < dofs(); ++j) {
-    s->a.data.setZero();  // a holds e_j here, then v + e_j
-    s->a.data[j] = 1.0;
-    s->rne(s->bias, s->a, s->zero, s->he);
-    s->a.data += qd;
-    s->rne(s->bias, s->a, s->zero, s->hve);
-    c.col(j) = 0.5 * (s->hve - s->hv - s->he);
-  }
+  dynamics_.coriolis_matrix(q, qd, payload, c);
 }
 
-void UrdfPlant::gravity(ConstVecRef q, double payload, VecRef g) const {
-  const Lease s(*this, payload);
-  s->q.data = q;
-  s->rne(s->with_gravity, s->zero, s->zero, s->rhs);
-  g = s->rhs;
-}
+void UrdfPlant::gravity(ConstVecRef q, double payload, VecRef g) const { dynamics_.gravity(q, payload, g); }
 
 double UrdfPlant::potential_energy(ConstVecRef q, double payload) const {
-  const Lease s(*this, payload);
-  s->q.data = q;
-  double v = 0.0;
-  for (unsigned i = 0; i < s->chain.getNrOfSegments(); ++i) {
-    const KDL::RigidBodyInertia& inertia = s->chain.getSegment(i).getInertia();
-    if (inertia.getMass() == 0.0) continue;
-    KDL::Frame frame;  // the segment's own frame, in which KDL keeps its inertia
-    check(s->position.JntToCart(s->q, frame, static_cast<int>(i) + 1), "forward kinematics");
-    v -= inertia.getMass() * dot(to_kdl(gravity_), frame * inertia.getCOG());
-  }
-  return v;
+  return dynamics_.potential_energy(q, payload);
 }
 
 void UrdfPlant::forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, VecRef qdd) const {
-  const Lease s(*this, payload);
-  s->q.data = q;
-  s->v.data = qd;
-  s->rne(s->with_gravity, s->v, s->zero, s->hv);  // C q̇ + G
-  check(s->mass.JntToMass(s->q, s->h), "mass matrix");
-  s->h.data.diagonal() += armature_;
-  friction(qd, s->f);
-  s->rhs = tau - s->hv - s->f;
-  s->llt.compute(s->h.data);
-  if (s->llt.info() != Eigen::Success) {  // M singular here: the run diverges, not a wrong answer
-    qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
-    return;
-  }
-  s->llt.solveInPlace(s->rhs);
-  qdd = s->rhs;
+  StackVector f(dofs());
+  friction(qd, f);
+  dynamics_.forward_dynamics(q, qd, tau, payload, armature_, f, qdd);
 }
 
 void UrdfPlant::inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd, double payload, VecRef tau) const {
-  const Lease s(*this, payload);
-  s->q.data = q;
-  s->v.data = qd;
-  s->a.data = qdd;
-  s->rne(s->with_gravity, s->v, s->a, s->rhs);
-  friction(qd, s->f);
-  tau = s->rhs + s->f + armature_.cwiseProduct(qdd);
+  dynamics_.inverse_dynamics(q, qd, qdd, payload, true, tau);
+  StackVector f(dofs());
+  friction(qd, f);
+  tau += f + armature_.cwiseProduct(qdd);
 }
 
 PlantType urdf_plant_type() {

@@ -1,14 +1,13 @@
-// A serial arm from a URDF file: M, C, G and the dynamics from Orocos KDL's
-// recursive algorithms on the chain between two links the scenario names.
+// A serial arm from a URDF file: the chain between two links the scenario
+// names, read by urdfdom and kdl_parser, with M, C, G and the dynamics from
+// elbench's own recursive algorithms (model/chain_dynamics).
 #pragma once
 
-#include <kdl/chain.hpp>
 #include <kdl/rigidbodyinertia.hpp>
-#include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
+#include "elbench/model/chain_dynamics.hpp"
 #include "elbench/model/coulomb_friction.hpp"
 #include "elbench/model/plant.hpp"
 #include "elbench/model/urdf_chain.hpp"
@@ -29,21 +28,19 @@ struct UrdfPlantOptions {
 };
 
 /// The payload, a mass m_p (a point, or a body with radii of gyration) on one
-/// link, is added to that link's
-/// inertia (KDL's segment inertia) before an evaluation; M, C, G and V follow.
-/// C(q, v) is the Christoffel matrix, by polarization of the bias term
-/// h(x) = C(q, x) x (zero gravity, q̈ = 0): h is quadratic in x and the
+/// link, is added to that link's inertia in every evaluation; M, C, G and V
+/// follow. C(q, v) is the Christoffel matrix, by polarization of the bias
+/// term h(x) = C(q, x) x (zero gravity, q̈ = 0): h is quadratic in x and the
 /// Christoffel symbols are symmetric in their last two indices, so column j
 /// is C(q, v) e_j = ½ [h(v + e_j) − h(v) − h(e_j)], exact up to rounding.
 /// The armature (motor inertia through the gearbox, which a URDF cannot
 /// carry) adds to M's diagonal: a constant, so C, G and V do not change.
-/// KDL's solvers keep state, so each evaluation borrows a set from a pool
-/// (one per thread at most in use at a time): the plant stays thread-safe.
+/// The dynamics keep their scratch on the stack: the plant is constant and
+/// thread-safe, without locks. Chains of at most ChainDynamics::kMaxJoints.
 class UrdfPlant final : public Plant {
  public:
-  /// Throws ParameterError ("payload_link", "viscous_friction") for a bad option.
+  /// Throws ParameterError ("payload_link", "viscous_friction", "tip") for a bad option.
   UrdfPlant(UrdfChain chain, const UrdfPlantOptions& options);
-  ~UrdfPlant() override;
 
   std::string type() const override { return "urdf"; }
 
@@ -68,24 +65,17 @@ class UrdfPlant final : public Plant {
     return JointRange{chain_.lower, chain_.upper};
   }
 
-  /// The file's limits, per joint: position (rad or m) and effort (N·m or N).
-  /// For reading only: running a KDL solver on this chain would write its
-  /// joints' cached poses while the pool copies it.
+  /// The file's chain and limits, per joint: position (rad or m) and effort (N·m or N).
   const UrdfChain& description() const { return chain_; }
+  /// The compiled chain the dynamics run on.
+  const ChainDynamics& dynamics() const { return dynamics_; }
 
  private:
-  struct Solvers;
-  class Lease;
-
   UrdfChain chain_;
-  std::size_t payload_segment_;          ///< the payload link's segment in the chain
-  KDL::RigidBodyInertia unit_payload_;   ///< 1 kg at the payload point, in that segment's frame
-  Eigen::Vector3d gravity_;
+  ChainDynamics dynamics_;
   Vector friction_;
   CoulombFriction coulomb_;
   Vector armature_;  ///< motor inertia reflected through the gearbox, Jm G² (a URDF has no element for it)
-  mutable std::mutex pool_mutex_;
-  mutable std::vector<std::unique_ptr<Solvers>> pool_;
 };
 
 /// The registry entry "urdf".
