@@ -7,6 +7,7 @@
 #include <new>
 
 #include "elbench/control/controller.hpp"
+#include "elbench/control/controller_types.hpp"
 #include "elbench/metrics/tracking_metrics.hpp"
 #include "elbench/model/plant.hpp"
 #include "elbench/scenario/load_scenario.hpp"
@@ -145,8 +146,8 @@ long allocations_of_chain_run(double duration) {
 
 TEST_CASE("the run-time-sized step loop and the default dynamics allocate nothing", "[sim][allocation]") {
   // 4 joints: the simulator's Eigen::Dynamic path, and a plant that relies
-  // on Plant's default forward dynamics (Cholesky in per-thread scratch).
-  allocations_of_chain_run(0.1);  // sizes this thread's scratch
+  // on Plant's default forward dynamics (Cholesky in scratch on the stack).
+  allocations_of_chain_run(0.1);  // the process's first run builds the scheme registry (a function-local static)
   CHECK(allocations_of_chain_run(6.0) == allocations_of_chain_run(2.0));
 }
 
@@ -222,5 +223,46 @@ TEST_CASE("the metrics allocate nothing per sample once built, bursts and p99 in
       acc.on_sample(s);
     }
     CHECK(allocations - before == 0);
+  }
+}
+
+TEST_CASE("every registered law and its plant evaluate without allocating at 2, 3, 6 and 7 joints", "[control][allocation]") {
+  // Direct evaluations at a state inside the bound, the allocation counter
+  // around them: the closed-form two- and three-link arms, the PUMA 560
+  // (6) and the synthetic 7-joint arm from URDF files (the own kernel),
+  // every law through its Eigen::Dynamic path at 6 and 7 joints, the
+  // model-based ones calling their model's M, C, G and inverse dynamics.
+  const std::string src = ELBENCH_SOURCE_DIR;
+  for (const auto& [file, n] : std::vector<std::pair<std::string, int>>{{src + "/configs/pick_place.yaml", 2},
+                                                                      {src + "/configs/three_link_pick_place.yaml", 3},
+                                                                      {src + "/configs/puma560_pick_place.yaml", 6},
+                                                                      {src + "/test/data/synthetic_7dof.yaml", 7}}) {
+    for (const auto& type : control::controller_types().entries()) {
+      DYNAMIC_SECTION(type.name << " at " << n << " joints") {
+        const auto s = scenario::load_scenario(file, {"controllers=[{type: " + type.name + "}]"});
+        REQUIRE(s.dofs() == n);
+        const control::Controller& law = *s.controllers.front().law;
+        const model::Plant& plant = *s.plant;
+        // On the reference at t = 3 s, the error a tenth of the bound.
+        Vector q_ref(n), qd_ref(n), qdd_ref(n), b(n), bd(n), bdd(n);
+        s.problem.reference.at(3.0, q_ref, qd_ref, qdd_ref);
+        s.problem.bound.at(3.0, b, bd, bdd);
+        const Vector q = q_ref + 0.1 * b, qd = qd_ref;
+        const control::ControlInput in{3.0, q, qd, q_ref, qd_ref, qdd_ref, b, bd, bdd};
+        const Vector z = law.z0();
+        Vector tau(n), z_rate(law.adaptive_size()), qdd(n), g(n);
+        Matrix m(n, n), c(n, n);
+        const long before = allocations;
+        for (int k = 0; k < 20; ++k) {
+          REQUIRE(law.evaluate(in, z, tau, z_rate) == control::ControlStatus::ok);
+          plant.forward_dynamics(q, qd, tau, 0.5, qdd);
+          plant.inverse_dynamics(q, qd, qdd, 0.5, tau);
+          plant.mass_matrix(q, 0.5, m);
+          plant.coriolis_matrix(q, qd, 0.5, c);
+          plant.gravity(q, 0.5, g);
+        }
+        CHECK(allocations - before == 0);
+      }
+    }
   }
 }

@@ -37,13 +37,13 @@ class Ablf final : public Controller {
   }
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef zh, VecRef tau, VecRef z_rate) const override {
-    const Vec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
-    const Vec<N> ed = sized<N>(in.qd) - sized<N>(in.qd_ref);
+    const LocalVec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
+    const LocalVec<N> ed = sized<N>(in.qd) - sized<N>(in.qd_ref);
     const auto b = sized<N>(in.b);
     if (!inside_bound(e, b)) return ControlStatus::outside_position_bound;
-    const Vec<N> kbar = ((sized<N>(in.bd).array() / b.array()).square() + g_.beta).sqrt().matrix();
-    const Vec<N> z = ed + ((k1_ + kbar).array() * e.array()).matrix();
-    const Vec<N> barrier = (e.array() / (b.array().square() - e.array().square())).matrix();
+    const LocalVec<N> kbar = ((sized<N>(in.bd).array() / b.array()).square() + g_.beta).sqrt().matrix();
+    const LocalVec<N> z = ed + ((k1_ + kbar).array() * e.array()).matrix();
+    const LocalVec<N> barrier = (e.array() / (b.array().square() - e.array().square())).matrix();
     sized<N>(tau) = -(k2_.array() * z.array()).matrix() - barrier - zh[0] * unit_with_boundary_layer(z, g_.boundary_layer);
     z_rate[0] = g_.gamma * z.norm() - g_.sigma * zh[0];
     return ControlStatus::ok;
@@ -51,7 +51,7 @@ class Ablf final : public Controller {
 
  private:
   int n_;
-  Vec<N> k1_, k2_;
+  LocalVec<N> k1_, k2_;
   AblfGains g_;
 };
 

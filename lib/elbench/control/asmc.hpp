@@ -31,8 +31,8 @@ class Asmc final : public Controller {
   std::optional<Infeasibility> check_initial(const ControlInput&) const override { return std::nullopt; }
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate) const override {
-    const Vec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
-    const Vec<N> s = sized<N>(in.qd) - sized<N>(in.qd_ref) + (lambda_.array() * e.array()).matrix();
+    const LocalVec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
+    const LocalVec<N> s = sized<N>(in.qd) - sized<N>(in.qd_ref) + (lambda_.array() * e.array()).matrix();
     sized<N>(tau) = -(k_.array() * s.array()).matrix() - z[0] * unit_with_boundary_layer(s, g_.boundary_layer);
     z_rate[0] = g_.gamma * s.norm() - g_.sigma * z[0];
     return ControlStatus::ok;
@@ -40,7 +40,7 @@ class Asmc final : public Controller {
 
  private:
   int n_;
-  Vec<N> lambda_, k_;
+  LocalVec<N> lambda_, k_;
   AsmcGains g_;
 };
 

@@ -40,22 +40,22 @@ class BlfModel final : public Controller {
   }
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
-    const Vec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
-    const Vec<N> ed = sized<N>(in.qd) - sized<N>(in.qd_ref);
+    const LocalVec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
+    const LocalVec<N> ed = sized<N>(in.qd) - sized<N>(in.qd_ref);
     const auto b = sized<N>(in.b).array();
     if (!inside_bound(e, sized<N>(in.b))) return ControlStatus::outside_position_bound;
     const auto rate = sized<N>(in.bd).array() / b;  // ḃ/b
-    const Vec<N> kbar = (rate.square() + beta_).sqrt().matrix();
+    const LocalVec<N> kbar = (rate.square() + beta_).sqrt().matrix();
     // d/dt (ḃ/b) = (b̈ b − ḃ²)/b², so κ̄̇ = (ḃ/b) d/dt(ḃ/b) / κ̄.
-    const Vec<N> kbar_rate = (rate * (sized<N>(in.bdd).array() * b - sized<N>(in.bd).array().square()) /
+    const LocalVec<N> kbar_rate = (rate * (sized<N>(in.bdd).array() * b - sized<N>(in.bd).array().square()) /
                               b.square() / kbar.array()).matrix();
-    const Vec<N> gain = kappa_ + kbar;
-    const Vec<N> alpha = sized<N>(in.qd_ref) - (gain.array() * e.array()).matrix();
-    const Vec<N> alpha_rate = sized<N>(in.qdd_ref) - (gain.array() * ed.array()).matrix() -
+    const LocalVec<N> gain = kappa_ + kbar;
+    const LocalVec<N> alpha = sized<N>(in.qd_ref) - (gain.array() * e.array()).matrix();
+    const LocalVec<N> alpha_rate = sized<N>(in.qdd_ref) - (gain.array() * ed.array()).matrix() -
                               (kbar_rate.array() * e.array()).matrix();
-    const Vec<N> z2 = sized<N>(in.qd) - alpha;
+    const LocalVec<N> z2 = sized<N>(in.qd) - alpha;
     const double payload = payload_.at(in.t);
-    Mat<N> c(dofs(), dofs());
+    LocalMat<N> c(dofs(), dofs());
     model_->coriolis_matrix(in.q, in.qd, payload, c);
     model_->inverse_dynamics(in.q, in.qd, alpha_rate, payload, tau);
     sized<N>(tau) -= c * z2 + (k2_.array() * z2.array()).matrix() + (e.array() / (b.square() - e.array().square())).matrix();
@@ -63,7 +63,7 @@ class BlfModel final : public Controller {
   }
 
  private:
-  Vec<N> kappa_, k2_;
+  LocalVec<N> kappa_, k2_;
   double beta_;
   std::shared_ptr<const model::Plant> model_;
   PayloadKnowledge payload_;

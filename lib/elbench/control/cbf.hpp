@@ -70,21 +70,21 @@ class Cbf final : public Controller {
   }
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
-    const Vec<N> error = sized<N>(in.q) - sized<N>(in.q_ref), error_rate = sized<N>(in.qd) - sized<N>(in.qd_ref);
+    const LocalVec<N> error = sized<N>(in.q) - sized<N>(in.q_ref), error_rate = sized<N>(in.qd) - sized<N>(in.qd_ref);
     const auto e = error.array(), ed = error_rate.array();
     const auto qdd_ref = sized<N>(in.qdd_ref).array();
     const auto b = sized<N>(in.b).array(), bd = sized<N>(in.bd).array(), bdd = sized<N>(in.bdd).array();
-    const Vec<N> nominal = (qdd_ref - kd_.array() * ed - kp_.array() * e).matrix();
-    const Vec<N> upper = (qdd_ref + bdd + g_.k1 * (bd - ed) + g_.k0 * (b - e)).matrix();
-    const Vec<N> lower = (qdd_ref - bdd - g_.k1 * (bd + ed) - g_.k0 * (b + e)).matrix();
-    const Vec<N> u = nominal.cwiseMax(lower).cwiseMin(upper);
+    const LocalVec<N> nominal = (qdd_ref - kd_.array() * ed - kp_.array() * e).matrix();
+    const LocalVec<N> upper = (qdd_ref + bdd + g_.k1 * (bd - ed) + g_.k0 * (b - e)).matrix();
+    const LocalVec<N> lower = (qdd_ref - bdd - g_.k1 * (bd + ed) - g_.k0 * (b + e)).matrix();
+    const LocalVec<N> u = nominal.cwiseMax(lower).cwiseMin(upper);
     model_->inverse_dynamics(in.q, in.qd, u, payload_.at(in.t), tau);
     return ControlStatus::ok;
   }
 
  private:
   CbfGains g_;
-  Vec<N> kp_, kd_;
+  LocalVec<N> kp_, kd_;
   std::shared_ptr<const model::Plant> model_;
   PayloadKnowledge payload_;
 };

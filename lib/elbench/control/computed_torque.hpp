@@ -24,7 +24,7 @@ class ComputedTorque final : public Controller {
   std::optional<Infeasibility> check_initial(const ControlInput&) const override { return std::nullopt; }
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
-    const Vec<N> v = sized<N>(in.qdd_ref) -
+    const LocalVec<N> v = sized<N>(in.qdd_ref) -
                      (kd_.array() * (sized<N>(in.qd) - sized<N>(in.qd_ref)).array()).matrix() -
                      (kp_.array() * (sized<N>(in.q) - sized<N>(in.q_ref)).array()).matrix();
     model_->inverse_dynamics(in.q, in.qd, v, payload_.at(in.t), tau);
@@ -32,7 +32,7 @@ class ComputedTorque final : public Controller {
   }
 
  private:
-  Vec<N> kp_, kd_;
+  LocalVec<N> kp_, kd_;
   std::shared_ptr<const model::Plant> model_;
   PayloadKnowledge payload_;
 };

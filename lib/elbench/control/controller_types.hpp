@@ -48,8 +48,13 @@ std::shared_ptr<const Controller> make_controller(const std::string& type, const
 
 /// Law<N> with N fixed for the joint counts elbench unrolls (2 and 3),
 /// Law<Eigen::Dynamic> for any other: the fast path stays inside the law.
+/// Throws ParameterError ("type") past kMaxJoints joints.
 template <template <int> class Law, class Gains>
 std::unique_ptr<const Controller> make_sized(const Gains& gains, const ControllerContext& ctx) {
+  if (ctx.dofs > kMaxJoints) {
+    throw ParameterError("type", "a law runs on at most " + std::to_string(kMaxJoints) + " joints, this plant has " +
+                                     std::to_string(ctx.dofs));
+  }
   switch (ctx.dofs) {
     case 2: return std::make_unique<Law<2>>(gains, ctx);
     case 3: return std::make_unique<Law<3>>(gains, ctx);

@@ -37,7 +37,7 @@ class Funnel final : public Controller {
   /// Both funnels at t = 0: |e(0)| < b(0) and |w(0)| < ψ0.
   std::optional<Infeasibility> check_initial(const ControlInput& in0) const override {
     if (auto broken_bound = initial_inside_bound(in0)) return broken_bound;
-    const Vec<N> w = first_funnel(in0).cwiseAbs();
+    const LocalVec<N> w = first_funnel(in0).cwiseAbs();
     for (int i = 0; i < n_; ++i) {
       if (!(w[i] < psi0_[i])) return Infeasibility{i, broken("|w(0)|", w[i], "psi0", psi0_[i], "rad/s", "derivative funnel")};
     }
@@ -46,9 +46,9 @@ class Funnel final : public Controller {
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
     if (!inside_bound(sized<N>(in.q) - sized<N>(in.q_ref), sized<N>(in.b))) return ControlStatus::outside_position_bound;
-    const Vec<N> w = first_funnel(in);
-    const Vec<N> psi = ((psi0_ - psi_inf_).array() * (-lambda_.array() * in.t).exp() + psi_inf_.array()).matrix();
-    const Vec<N> s = (w.array() / psi.array()).matrix();
+    const LocalVec<N> w = first_funnel(in);
+    const LocalVec<N> psi = ((psi0_ - psi_inf_).array() * (-lambda_.array() * in.t).exp() + psi_inf_.array()).matrix();
+    const LocalVec<N> s = (w.array() / psi.array()).matrix();
     if ((s.array().abs() >= 1.0).any()) return ControlStatus::outside_derivative_funnel;
     sized<N>(tau) = -(gain_.array() * w.array() / (1.0 - s.array().square())).matrix();
     return ControlStatus::ok;
@@ -56,14 +56,14 @@ class Funnel final : public Controller {
 
  private:
   /// w = ė + e/(1 − r²), r = e/b (inside the bound).
-  static Vec<N> first_funnel(const ControlInput& in) {
-    const Vec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
+  static LocalVec<N> first_funnel(const ControlInput& in) {
+    const LocalVec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
     const auto r = e.array() / sized<N>(in.b).array();
     return sized<N>(in.qd) - sized<N>(in.qd_ref) + (e.array() / (1.0 - r.square())).matrix();
   }
 
   int n_;
-  Vec<N> gain_, psi0_, psi_inf_, lambda_;
+  LocalVec<N> gain_, psi0_, psi_inf_, lambda_;
 };
 
 inline FunnelGains::FunnelGains(ParameterReader& g, int n)

@@ -30,7 +30,7 @@ class PdGravity final : public Controller {
   std::optional<Infeasibility> check_initial(const ControlInput&) const override { return std::nullopt; }
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
-    const Vec<N> pd = (kp_.array() * (sized<N>(in.q) - sized<N>(in.q_ref)).array() +
+    const LocalVec<N> pd = (kp_.array() * (sized<N>(in.q) - sized<N>(in.q_ref)).array() +
                        kd_.array() * (sized<N>(in.qd) - sized<N>(in.qd_ref)).array()).matrix();
     model_->gravity(in.q, payload_.at(in.t), tau);
     sized<N>(tau) -= pd;
@@ -38,7 +38,7 @@ class PdGravity final : public Controller {
   }
 
  private:
-  Vec<N> kp_, kd_;
+  LocalVec<N> kp_, kd_;
   std::shared_ptr<const model::Plant> model_;
   PayloadKnowledge payload_;
 };

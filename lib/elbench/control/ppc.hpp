@@ -37,7 +37,7 @@ class Ppc final : public Controller {
   /// Both funnels at t = 0: |e(0)| < b(0) and |q̇(0) − α(0)| < ρv0.
   std::optional<Infeasibility> check_initial(const ControlInput& in0) const override {
     if (auto broken_bound = initial_inside_bound(in0)) return broken_bound;
-    const Vec<N> gap = (sized<N>(in0.qd) - virtual_velocity(in0)).cwiseAbs();
+    const LocalVec<N> gap = (sized<N>(in0.qd) - virtual_velocity(in0)).cwiseAbs();
     for (int i = 0; i < n_; ++i) {
       if (!(gap[i] < rho_v0_[i])) {
         return Infeasibility{i, broken("|q̇(0) − α(0)|", gap[i], "rho_v0", rho_v0_[i], "rad/s", "velocity funnel")};
@@ -48,8 +48,8 @@ class Ppc final : public Controller {
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
     if (!inside_bound(sized<N>(in.q) - sized<N>(in.q_ref), sized<N>(in.b))) return ControlStatus::outside_position_bound;
-    const Vec<N> rho_v = ((rho_v0_ - rho_vinf_).array() * (-l_v_.array() * in.t).exp() + rho_vinf_.array()).matrix();
-    const Vec<N> xi2 = ((sized<N>(in.qd) - virtual_velocity(in)).array() / rho_v.array()).matrix();
+    const LocalVec<N> rho_v = ((rho_v0_ - rho_vinf_).array() * (-l_v_.array() * in.t).exp() + rho_vinf_.array()).matrix();
+    const LocalVec<N> xi2 = ((sized<N>(in.qd) - virtual_velocity(in)).array() / rho_v.array()).matrix();
     if ((xi2.array().abs() >= 1.0).any()) return ControlStatus::outside_velocity_funnel;
     sized<N>(tau) = -(k2_.array() * log_ratio(xi2).array()).matrix();
     return ControlStatus::ok;
@@ -57,16 +57,16 @@ class Ppc final : public Controller {
 
  private:
   /// ln((1 + x)/(1 − x)) = 2 atanh(x), the PPC transformation, for |x| < 1.
-  static Vec<N> log_ratio(const Vec<N>& x) { return (2.0 * x.array().atanh()).matrix(); }
+  static LocalVec<N> log_ratio(const LocalVec<N>& x) { return (2.0 * x.array().atanh()).matrix(); }
 
   /// α = q̇_d − k1 ε1 (ξ1 = e/b inside the bound).
-  Vec<N> virtual_velocity(const ControlInput& in) const {
-    const Vec<N> xi1 = ((sized<N>(in.q) - sized<N>(in.q_ref)).array() / sized<N>(in.b).array()).matrix();
+  LocalVec<N> virtual_velocity(const ControlInput& in) const {
+    const LocalVec<N> xi1 = ((sized<N>(in.q) - sized<N>(in.q_ref)).array() / sized<N>(in.b).array()).matrix();
     return sized<N>(in.qd_ref) - (k1_.array() * log_ratio(xi1).array()).matrix();
   }
 
   int n_;
-  Vec<N> k1_, k2_, rho_v0_, rho_vinf_, l_v_;
+  LocalVec<N> k1_, k2_, rho_v0_, rho_vinf_, l_v_;
 };
 
 inline PpcGains::PpcGains(ParameterReader& g, int n)

@@ -42,12 +42,12 @@ class Proposed final : public Controller {
   }
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate) const override {
-    const Vec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
-    const Vec<N> ed = sized<N>(in.qd) - sized<N>(in.qd_ref);
+    const LocalVec<N> e = sized<N>(in.q) - sized<N>(in.q_ref);
+    const LocalVec<N> ed = sized<N>(in.qd) - sized<N>(in.qd_ref);
     const auto b = sized<N>(in.b);
     if (!inside_bound(e, b)) return ControlStatus::outside_position_bound;
-    const Vec<N> zeta = (b.array().square() - e.array().square()).inverse().matrix();
-    const Vec<N> s = ed + (phi_.array() * zeta.array() * e.array()).matrix();
+    const LocalVec<N> zeta = (b.array().square() - e.array().square()).inverse().matrix();
+    const LocalVec<N> s = ed + (phi_.array() * zeta.array() * e.array()).matrix();
     const double xi = std::sqrt(e.squaredNorm() + ed.squaredNorm());  // ‖ξ‖, ξ = [e; ė]
     const double zn = zeta.maxCoeff();  // spectral norm of diag(ζ), ζ_i > 0
     const std::array<double, kTerms> chi{1.0, xi, zn * xi, zn * zn * xi, zn * zn * xi * xi * xi};
@@ -63,7 +63,7 @@ class Proposed final : public Controller {
 
  private:
   int n_;
-  Vec<N> phi_, lambda_;
+  LocalVec<N> phi_, lambda_;
   double k0_, layer_;
   std::array<double, kTerms> eta_;
 };

@@ -41,7 +41,7 @@ struct ChainBody {
 /// The dynamics of a serial chain of at most kMaxJoints moving bodies.
 class ChainDynamics {
  public:
-  static constexpr int kMaxJoints = 32;
+  static constexpr int kMaxJoints = elbench::kMaxJoints;
 
   /// From KDL's chain (kdl_parser's reading of a URDF): each segment with a
   /// joint starts a body, each fixed segment joins the body before it (or

@@ -62,6 +62,19 @@ using Vec = Eigen::Matrix<double, N, 1>;
 template <int N>
 using Mat = Eigen::Matrix<double, N, N>;
 
+/// The most joints a plant or a law may have: the bound that lets the
+/// scratch of a run-time-sized evaluation live on the stack.
+inline constexpr int kMaxJoints = 32;
+
+/// A law's or a plant's working vector of N entries: fixed-size for a fixed
+/// N; for N = Eigen::Dynamic sized at run time inside room for kMaxJoints
+/// on the stack, so an evaluation at any joint count never allocates.
+template <int N>
+using LocalVec = Eigen::Matrix<double, N, 1, 0, N == Eigen::Dynamic ? kMaxJoints : N, 1>;
+/// The same for an N×N matrix.
+template <int N>
+using LocalMat = Eigen::Matrix<double, N, N, 0, N == Eigen::Dynamic ? kMaxJoints : N, N == Eigen::Dynamic ? kMaxJoints : N>;
+
 /// Measured joint state: angles q (rad) and velocities qd (rad/s), dim n each.
 struct JointState {
   Vector q;

@@ -1,27 +1,22 @@
 #include "elbench/model/plant.hpp"
 
 #include <Eigen/Cholesky>
+#include <stdexcept>
+#include <string>
 
 namespace elbench::model {
 namespace {
 
-/// M, C, G and F at (q, q̇): what the default dynamics combine. One per
-/// thread, sized to the plant last evaluated: plants are shared by the runs
-/// of a study, so the scratch cannot live in the plant, and once sized the
-/// default dynamics allocate nothing. Not re-entrant: a plant's M, C, G or
-/// F must not call the default dynamics.
+/// M, C, G and F at (q, q̇): what the default dynamics combine, on the
+/// stack (room for kMaxJoints): plants are shared by the runs of a study,
+/// so the scratch cannot live in the plant, and a thread_local would be
+/// hidden state of every thread that ever evaluated one.
 struct Terms {
-  Matrix m, c;
-  Vector g, f, rhs;
-  Eigen::LLT<Matrix> llt;
+  LocalMat<Eigen::Dynamic> m, c;
+  LocalVec<Eigen::Dynamic> g, f, rhs;
 
-  void evaluate(const Plant& p, ConstVecRef q, ConstVecRef qd, double payload) {
-    const int n = p.dofs();
-    m.resize(n, n);
-    c.resize(n, n);
-    g.resize(n);
-    f.resize(n);
-    rhs.resize(n);
+  Terms(const Plant& p, ConstVecRef q, ConstVecRef qd, double payload)
+      : m(p.dofs(), p.dofs()), c(p.dofs(), p.dofs()), g(p.dofs()), f(p.dofs()), rhs(p.dofs()) {
     p.mass_matrix(q, payload, m);
     p.coriolis_matrix(q, qd, payload, c);
     p.gravity(q, payload, g);
@@ -29,29 +24,29 @@ struct Terms {
   }
 };
 
-Terms& scratch() {
-  thread_local Terms terms;
-  return terms;
-}
-
 }  // namespace
 
+Plant::Plant(std::vector<std::string> joint_names) : joint_names_(std::move(joint_names)) {
+  if (joint_names_.size() > static_cast<std::size_t>(kMaxJoints)) {
+    throw std::invalid_argument("a plant has at most " + std::to_string(kMaxJoints) + " joints, this one " +
+                                std::to_string(joint_names_.size()));
+  }
+}
+
 // One operation a line below: a product inside a longer expression would be
-// evaluated into a temporary (an allocation at run-time size).
+// evaluated into a temporary.
 
 void Plant::forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, VecRef qdd) const {
-  Terms& t = scratch();
-  t.evaluate(*this, q, qd, payload);
+  Terms t(*this, q, qd, payload);
   t.rhs = tau - t.g - t.f;
   t.rhs.noalias() -= t.c * qd;
-  t.llt.compute(t.m);
-  t.llt.solveInPlace(t.rhs);
+  Eigen::LLT<Eigen::Ref<LocalMat<Eigen::Dynamic>>> llt(t.m);  // in place, in t.m
+  llt.solveInPlace(t.rhs);
   qdd = t.rhs;
 }
 
 void Plant::inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd, double payload, VecRef tau) const {
-  Terms& t = scratch();
-  t.evaluate(*this, q, qd, payload);
+  const Terms t(*this, q, qd, payload);
   tau = t.g + t.f;
   tau.noalias() += t.m * qdd;
   tau.noalias() += t.c * qd;

@@ -21,13 +21,15 @@ struct JointRange {
 
 /// A constant model: validated parameters, joint names, and pure, thread-
 /// safe dynamics (one plant serves every run of a study at once, so a plant
-/// that needs scratch memory keeps it per thread, as the defaults below do). What changes during a run is an explicit argument: the tip
+/// that needs scratch memory keeps it on the stack, as the defaults below
+/// do, at most kMaxJoints joints). What changes during a run is an explicit argument: the tip
 /// payload m_p (kg), which the simulator takes from the run's schedule; the
 /// external disturbance is part of τ. Every output is written into a view
 /// of the right size, so the step loop does not allocate.
 class Plant {
  public:
-  explicit Plant(std::vector<std::string> joint_names) : joint_names_(std::move(joint_names)) {}
+  /// Throws std::invalid_argument past kMaxJoints joints.
+  explicit Plant(std::vector<std::string> joint_names);
   virtual ~Plant() = default;
 
   /// Registry type name, e.g. "two_link".
@@ -49,10 +51,10 @@ class Plant {
   virtual double potential_energy(ConstVecRef q, double payload) const = 0;
 
   /// q̈ = M⁻¹ (τ − C q̇ − G − F) (rad/s²), τ the total joint torque. The
-  /// default solves with M's Cholesky factor in per-thread scratch (no
-  /// allocation once sized); closed forms override it with their own solve.
+  /// default solves with M's Cholesky factor in scratch on the stack (no
+  /// allocation); closed forms override it with their own solve.
   virtual void forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, VecRef qdd) const;
-  /// τ = M q̈ + C q̇ + G + F (N·m). The default uses the same scratch;
+  /// τ = M q̈ + C q̇ + G + F (N·m). The default uses the same kind of scratch;
   /// closed forms and recursive algorithms override it.
   virtual void inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd, double payload, VecRef tau) const;
 

@@ -109,6 +109,11 @@ PlantType urdf_plant_type() {
                 r.choice("allow_inconsistent_inertia", "false", {"false", "true"}, "value") == "true";
             UrdfChain chain = read_urdf_chain(request);
             for (const auto& w : chain.warnings) std::cerr << "warning: " << request.file << ": " << w << "\n";
+            if (chain.joint_names.size() > static_cast<std::size_t>(kMaxJoints)) {
+              throw ParameterError("tip", "the chain to '" + request.tip + "' has " +
+                                              std::to_string(chain.joint_names.size()) + " joints; elbench simulates at most " +
+                                              std::to_string(kMaxJoints));
+            }
             UrdfPlantOptions o;
             o.payload_link = r.text("payload_link", request.tip);
             const auto offset = r.list("payload_offset", {0.0, 0.0, 0.0}, Rule::finite);
