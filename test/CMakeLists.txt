@@ -90,7 +90,7 @@ add_executable(golden_compare golden_compare.cpp)
 target_link_libraries(golden_compare PRIVATE nlohmann_json::nlohmann_json elbench_warnings)
 target_compile_features(golden_compare PRIVATE cxx_std_17)
 foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz pick_place_realistic three_link_pick_place
-                 puma560_pick_place)
+                 puma560_pick_place fr3_pick_place)
   add_test(NAME golden.${scenario}
            COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/${scenario}.yaml
@@ -112,7 +112,7 @@ foreach(integrator cvode_bdf dopri5)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
 # The table does not hang on the plant's formulation either: the paper's arm
-# from models/two_link.urdf (KDL's recursive algorithms) against the golden
+# from models/two_link.urdf (elbench's recursive kernel) against the golden
 # of the closed form, to the golden's own tolerances. A second formulation
 # differs from the first at round-off, and the proposed law's torque peak
 # and total variation are chaotic under round-off (golden_compare.cpp; with

@@ -22,15 +22,17 @@ struct Arm {
   const char* payload_link;
 };
 
-// Every URDF the project ships or tests with, tip "tool" (the PUMA's and
-// the 7-joint arm's last link otherwise).
+// Every URDF the project ships or tests with, tip "tool" (the synthetic
+// 7-joint arm's last link otherwise).
 const Arm kArms[] = {{"models/two_link.urdf", "tool"},
                      {"models/puma560.urdf", "tool"},
                      {"models/puma560.urdf", "link3"},
                      {"test/data/urdf/spatial_3dof.urdf", "tool"},
                      {"test/data/urdf/spatial_3dof.urdf", "link2"},
                      {"test/data/urdf/spatial_prismatic.urdf", "tool"},
-                     {"test/data/urdf/synthetic_7dof.urdf", "link7"}};
+                     {"test/data/urdf/synthetic_7dof.urdf", "link7"},
+                     {"models/fr3.urdf", "tool"},
+                     {"models/fr3.urdf", "link4"}};
 
 model::UrdfChain read(const Arm& arm) {
   model::UrdfChainRequest r;

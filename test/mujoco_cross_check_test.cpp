@@ -1,5 +1,6 @@
-// A second engine: MuJoCo (Debian's 2.2) loads the same URDF files, and its
-// joint-space inertia and bias forces must equal the URDF plant's (KDL).
+// A third engine: MuJoCo (Debian's 2.2) loads the same URDF files, and its
+// joint-space inertia and bias forces must equal the URDF plant's (elbench's
+// own kernel; KDL is the second, in chain_dynamics_test.cpp).
 #include <catch2/catch.hpp>
 
 #include <memory>
@@ -40,8 +41,17 @@ TEST_CASE("MuJoCo's M(q) and bias forces equal the URDF plant's", "[model][urdf]
   // would change the arm. spatial_3dof has an oblique axis and rotated
   // principal axes (products of inertia in the link frames); its prismatic
   // variant a sliding joint.
-  const char* file = GENERATE("models/two_link.urdf", "test/data/urdf/spatial_3dof.urdf",
-                              "test/data/urdf/spatial_prismatic.urdf", "test/data/urdf/synthetic_7dof.urdf");
+  // The FR3's links carry large products of inertia, which MuJoCo's URDF
+  // import diagonalises (principal moments and a quaternion, by its own
+  // Jacobi iteration): that round trip reproduces the file's inertias only
+  // to 1.6e-7 of link 1's and 1.1e-6 of link 7's (measured from the loaded
+  // model's body_inertia and body_iquat), and M to ~3e-8. The kernel
+  // matches KDL on the FR3 to 1e-12 (chain_dynamics_test.cpp).
+  const auto [file, bar] = GENERATE(table<const char*, double>({{"models/two_link.urdf", 1e-9},
+                                                                {"test/data/urdf/spatial_3dof.urdf", 1e-9},
+                                                                {"test/data/urdf/spatial_prismatic.urdf", 1e-9},
+                                                                {"test/data/urdf/synthetic_7dof.urdf", 1e-9},
+                                                                {"models/fr3.urdf", 1e-7}}));
   INFO(file);
   MujocoArm mj(file);
   model::UrdfPlantOptions o;
@@ -70,6 +80,6 @@ TEST_CASE("MuJoCo's M(q) and bias forces equal the URDF plant's", "[model][urdf]
   // Two double-precision recursions over at most seven bodies, from the same
   // file's decimal numbers: agreement to ~1e-14; 1e-9 flags any modelling
   // difference (a dropped inertia product moves M by ≳ 1e-3).
-  CHECK(worst_m < 1e-9);
-  CHECK(worst_bias < 1e-9);
+  CHECK(worst_m < bar);
+  CHECK(worst_bias < bar);
 }

@@ -1,0 +1,149 @@
+<?xml version="1.0"?>
+<!-- Franka Research 3 (FR3) arm, flange only (no hand), as a flat URDF.
+
+     Source: franka_description by Franka Robotics GmbH,
+       https://github.com/frankarobotics/franka_description
+       release 1.0.1, commit 566ba44abc48be2fca16050c406562e22f85793b (2025-07-09).
+     Files the numbers come from (text copied digit for digit):
+       robots/fr3/inertials.yaml    mass, centre of mass (origin xyz/rpy) and inertia about it
+       robots/fr3/kinematics.yaml   joint origins xyz/rpy, joint1..joint7 and the flange joint8
+       robots/fr3/joint_limits.yaml lower/upper (rad), effort (N·m), velocity (rad/s)
+       robots/fr3/dynamics.yaml     damping / friction (the project's Gazebo simulation values)
+       robots/common/franka_arm.xacro, robots/common/utils.xacro  chain structure, axes (all 0 0 1)
+     Licence: Apache License 2.0 (LICENSE and NOTICE of franka_description,
+       "Copyright 2023 Franka Robotics GmbH"). The values in this file come
+       from the franka_description project and are redistributed under that
+       licence, http://www.apache.org/licenses/LICENSE-2.0 ; provided "AS IS",
+       without warranties or conditions of any kind.
+     Changes (a derived work, per Apache-2.0 section 4(b)):
+       - flattened: the structure fr3.urdf.xacro gives with hand:=false and
+         no_prefix:=true, written without xacro, the YAML values inlined as their
+         published text (xacro would reprint them as Python floats, 0.0090 as 0.009);
+       - every <visual> and <collision> (meshes, self-collision capsules),
+         <safety_controller>, ros2_control and Gazebo tags dropped;
+       - <dynamics> keeps only the URDF attributes damping and friction
+         (dynamics.yaml's D, K, mu_coulomb and mu_viscous are not URDF);
+       - upstream link8 (the flange, joint8 at z = 0.107 m, no inertia) is named
+         "tool"; link names have no "fr3_" prefix; "base" and the fixed identity
+         base_joint to link0 are as upstream.
+     Note: in robots/fr3/inertials.yaml link1 has a duplicated "inertia:" key
+     (the first empty); YAML loaders keep the second, the values used here.
+     The inertias there were changed upstream in commit 14c5d63 (2024-06-07,
+     "changed minor principal moment of inertia to satisfy triangle inequality"). -->
+<robot name="fr3">
+  <link name="base"/>
+  <joint name="base_joint" type="fixed">
+    <parent link="base"/><child link="link0"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <link name="link0">
+    <inertial>
+      <origin xyz="-0.0172 0.0004 0.0745" rpy="0 0 0"/>
+      <mass value="2.3966"/>
+      <inertia ixx="0.0090" ixy="0.0000" ixz="0.0020" iyy="0.0115" iyz="0.0000" izz="0.0085"/>
+    </inertial>
+  </link>
+  <joint name="joint1" type="revolute">
+    <parent link="link0"/><child link="link1"/>
+    <origin xyz="0 0 0.333" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-2.7437" upper="2.7437" effort="87.0" velocity="2.62"/>
+    <dynamics damping="0.003" friction="0.2"/>
+  </joint>
+  <link name="link1">
+    <inertial>
+      <origin xyz="0.0000004128 -0.0181251324 -0.0386035970" rpy="0 0 0"/>
+      <mass value="2.9274653454"/>
+      <inertia ixx="0.023927316485107913" ixy="1.3317903455714081e-05" ixz="-0.00011404774918616684" iyy="0.0224821613275756" iyz="-0.0019950320628240115" izz="0.006350098258530016"/>
+    </inertial>
+  </link>
+  <joint name="joint2" type="revolute">
+    <parent link="link1"/><child link="link2"/>
+    <origin xyz="0 0 0" rpy="-1.570796326794897 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1.7837" upper="1.7837" effort="87.0" velocity="2.62"/>
+    <dynamics damping="0.003" friction="0.2"/>
+  </joint>
+  <link name="link2">
+    <inertial>
+      <origin xyz="0.0031828864 -0.0743221644 0.0088146084" rpy="0 0 0"/>
+      <mass value="2.9355370338"/>
+      <inertia ixx="0.041938946257609425" ixy="0.00020257331521090626" ixz="0.004077784227179924" iyy="0.02514514885014724" iyz="-0.0042252158006570156" izz="0.06170214472888839"/>
+    </inertial>
+  </link>
+  <joint name="joint3" type="revolute">
+    <parent link="link2"/><child link="link3"/>
+    <origin xyz="0 -0.316 0" rpy="1.570796326794897 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-2.9007" upper="2.9007" effort="87.0" velocity="2.62"/>
+    <dynamics damping="0.003" friction="0.2"/>
+  </joint>
+  <link name="link3">
+    <inertial>
+      <origin xyz="0.0407015686 -0.0048200565 -0.0289730823" rpy="0 0 0"/>
+      <mass value="2.2449013699"/>
+      <inertia ixx="0.02410142547240885" ixy="0.002404694559042109" ixz="-0.002856269270114313" iyy="0.01974053266708178" iyz="-0.002104212683891874" izz="0.019044494482244823"/>
+    </inertial>
+  </link>
+  <joint name="joint4" type="revolute">
+    <parent link="link3"/><child link="link4"/>
+    <origin xyz="0.0825 0 0" rpy="1.570796326794897 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.0421" upper="-0.1518" effort="87.0" velocity="2.62"/>
+    <dynamics damping="0.003" friction="0.2"/>
+  </joint>
+  <link name="link4">
+    <inertial>
+      <origin xyz="-0.0459100965 0.0630492960 -0.0085187868" rpy="0 0 0"/>
+      <mass value="2.6155955791"/>
+      <inertia ixx="0.03452998321913202" ixy="0.01322552265982813" ixz="0.01015142998484113" iyy="0.028881621933049058" iyz="-0.0009762833870704552" izz="0.04125471171146641"/>
+    </inertial>
+  </link>
+  <joint name="joint5" type="revolute">
+    <parent link="link4"/><child link="link5"/>
+    <origin xyz="-0.0825 0.384 0" rpy="-1.570796326794897 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-2.8065" upper="2.8065" effort="12.0" velocity="5.26"/>
+    <dynamics damping="0.003" friction="0.2"/>
+  </joint>
+  <link name="link5">
+    <inertial>
+      <origin xyz="-0.0016039605 0.0292536262 -0.0972965990" rpy="0 0 0"/>
+      <mass value="2.3271207594"/>
+      <inertia ixx="0.051610278463662895" ixy="-0.005715173387783472" ixz="-0.0035673167625872135" iyy="0.04787729713371481" iyz="0.010673985108535986" izz="0.016423625579357254"/>
+    </inertial>
+  </link>
+  <joint name="joint6" type="revolute">
+    <parent link="link5"/><child link="link6"/>
+    <origin xyz="0 0 0" rpy="1.570796326794897 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="0.5445" upper="4.5169" effort="12.0" velocity="4.18"/>
+    <dynamics damping="0.003" friction="0.2"/>
+  </joint>
+  <link name="link6">
+    <inertial>
+      <origin xyz="0.0597131221 -0.0410294666 -0.0101692726" rpy="0 0 0"/>
+      <mass value="1.8170376524"/>
+      <inertia ixx="0.005412333594383447" ixy="0.006193456360285834" ixz="0.0014219289306117652" iyy="0.014058329545509979" iyz="-0.0013140753741120031" izz="0.016080817924212554"/>
+    </inertial>
+  </link>
+  <joint name="joint7" type="revolute">
+    <parent link="link6"/><child link="link7"/>
+    <origin xyz="0.088 0 0" rpy="1.570796326794897 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.0159" upper="3.0159" effort="12.0" velocity="5.26"/>
+    <dynamics damping="0.003" friction="0.2"/>
+  </joint>
+  <link name="link7">
+    <inertial>
+      <origin xyz="0.0045225817 0.0086261921 -0.0161633251" rpy="0 0 0"/>
+      <mass value="0.6271432862"/>
+      <inertia ixx="0.00021092389150104718" ixy="-2.433299114461931e-05" ixz="4.564480393778983e-05" iyy="0.00017718568002411474" iyz="8.744070223226438e-05" izz="5.993190599659971e-05"/>
+    </inertial>
+  </link>
+  <joint name="joint8" type="fixed">
+    <parent link="link7"/><child link="tool"/>
+    <origin xyz="0 0 0.107" rpy="0 0 0"/>
+  </joint>
+  <link name="tool"/>
+</robot>
