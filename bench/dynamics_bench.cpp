@@ -3,6 +3,9 @@
 // no longer inside the plant: it is timed in the closed-loop benchmarks).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <string>
+
 #include "elbench/model/two_link_arm.hpp"
 #include "elbench/model/urdf_plant.hpp"
 #include <kdl/chainfdsolver_recursive_newton_euler.hpp>
@@ -92,8 +95,56 @@ void chain_part(benchmark::State& state, const char* file, Part part) {
   }
 }
 
+/// A synthetic serial chain of n revolute joints (alternating ±90° twists,
+/// 0.1 m / 0.2 m offsets, 2 kg links with an off-axis centre): how the cost
+/// grows with the joint count, with nothing but n changing.
+KDL::Chain synthetic_chain(int n) {
+  KDL::Chain c;
+  for (int i = 0; i < n; ++i) {
+    const KDL::Frame tip(KDL::Rotation::RotX(i % 2 ? -M_PI / 2 : M_PI / 2), KDL::Vector(0.1, 0.0, 0.2));
+    const KDL::RigidBodyInertia body(2.0, KDL::Vector(0.05, 0.01, 0.1), KDL::RotationalInertia(0.02, 0.025, 0.01));
+    c.addSegment(KDL::Segment("link" + std::to_string(i + 1), KDL::Joint(KDL::Joint::RotZ), tip, body));
+  }
+  return c;
+}
+
+/// Forward dynamics by the own kernel on synthetic_chain(n).
+void kernel_forward_dynamics_n(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const KDL::Chain chain = synthetic_chain(n);
+  const elbench::model::ChainDynamics k(chain, chain.getNrOfSegments() - 1, KDL::RigidBodyInertia(1.0),
+                                        Eigen::Vector3d(0, 0, -9.81));
+  elbench::Vector q = elbench::Vector::LinSpaced(n, 0.3, -1.2), qd = elbench::Vector::LinSpaced(n, 0.5, -0.4);
+  const elbench::Vector tau = elbench::Vector::LinSpaced(n, 3.0, 1.0), zero = elbench::Vector::Zero(n);
+  elbench::Vector qdd(n);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    k.forward_dynamics(q, qd, tau, 0.5, zero, zero, qdd);
+    benchmark::DoNotOptimize(qdd);
+  }
+}
+
+/// KDL's ChainFdSolver_RNE on the same chains: the engine the URDF plant used.
+void kdl_forward_dynamics_n(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const KDL::Chain chain = synthetic_chain(n);
+  KDL::ChainFdSolver_RNE solver(chain, KDL::Vector(0, 0, -9.81));
+  KDL::JntArray q(n), qd(n), tau(n), qdd(n);
+  q.data = elbench::Vector::LinSpaced(n, 0.3, -1.2);
+  qd.data = elbench::Vector::LinSpaced(n, 0.5, -0.4);
+  tau.data = elbench::Vector::LinSpaced(n, 3.0, 1.0);
+  const KDL::Wrenches f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q.data);
+    solver.CartToJnt(q, qd, tau, f_ext, qdd);
+    benchmark::DoNotOptimize(qdd.data);
+  }
+}
+
 }  // namespace
 
+BENCHMARK(kernel_forward_dynamics_n)->DenseRange(2, 12);
+BENCHMARK(kdl_forward_dynamics_n)->DenseRange(2, 12);
 BENCHMARK_CAPTURE(chain_part, mass_matrix_2, "models/two_link.urdf", Part::mass_matrix);
 BENCHMARK_CAPTURE(chain_part, mass_matrix_7, "test/data/urdf/synthetic_7dof.urdf", Part::mass_matrix);
 BENCHMARK_CAPTURE(chain_part, bias_2, "models/two_link.urdf", Part::bias);

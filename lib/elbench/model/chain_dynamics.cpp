@@ -46,22 +46,19 @@ void add(SpatialInertia& to, const SpatialInertia& i, double scale = 1.0) {
   to.rotational += scale * i.rotational;
 }
 
-M3 cross_matrix(const V3& v) {
-  M3 m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
 /// A child's inertia in its parent's frame, the child's frame at rotation R
-/// and origin p there: Ī' = R Ī Rᵀ − [Rh]×[p]× − [p]×[Rh]× − m [p]×[p]×
-/// (the parallel-axis theorem for a reference point moved by −p).
+/// and origin p there: Ī' = R Ī Rᵀ − [h']×[p]× − [p]×[h']× − m [p]×[p]×
+/// with h' = R h (the parallel-axis theorem for a reference point moved by
+/// −p), written with [a]×[b]× = b aᵀ − (a·b) 1 as rank-one terms:
+/// Ī' = R Ī Rᵀ + (2 h'·p + m p·p) 1 − p h'ᵀ − h' pᵀ − m p pᵀ.
 SpatialInertia in_parent(const SpatialInertia& i, const M3& r, const V3& p) {
   SpatialInertia out;
   out.mass = i.mass;
   const V3 h = r * i.first_moment;
   out.first_moment = h + i.mass * p;
-  const M3 px = cross_matrix(p), hx = cross_matrix(h);
-  out.rotational = r * i.rotational * r.transpose() - hx * px - px * hx - i.mass * px * px;
+  out.rotational.noalias() = r * i.rotational * r.transpose();
+  out.rotational.diagonal().array() += 2.0 * h.dot(p) + i.mass * p.squaredNorm();
+  out.rotational.noalias() -= p * h.transpose() + h * p.transpose() + i.mass * p * p.transpose();
   return out;
 }
 
