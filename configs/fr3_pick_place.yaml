@@ -8,7 +8,7 @@
 # which Franka does not publish and a URDF cannot carry, are those of MuJoCo
 # Menagerie's franka_fr3/fr3.xml (google-deepmind/mujoco_menagerie, commit
 # 7618485, Apache-2.0); its dry friction (frictionloss) is left out. Without
-# the armature the wrist is a 5.6e-7 kg·m² rod about joint 7 and every
+# the armature joint 7 turns 1.2e-4 kg·m² (link 7 about its axis) and every
 # law's default gains make the loop stiff beyond any solver's budget.
 # The start is the reference's own (e(0) = 0), inside a bound
 # that shrinks from 10° to 1° per joint. Every controller with its default

@@ -41,9 +41,10 @@ payloads:                      # tip point masses, present on [attach, detach)
 disturbance: {amplitude: [2.0, 2.0], angular_frequency: 0.1, phase_deg: [0, 90]}   # d_i = A_i sin(w t + φ_i): the paper's [A1 sin(w t), A2 cos(w t)]
 bounds: {rho0_deg: [120, 185], rho_ss_deg: [3, 3], omega: [0.1, 0.1]}   # paper eq. 2
 # Between ticks the plant is smooth under the held torque: dopri5, restarted
-# at every tick, takes one step per 1-ms period (7 right-hand sides with
-# FSAL) where rk4 at dt = 1e-4 s took 40; every verdict is the same and
-# every figure agrees with rk4's to 4e-6 relative (bench/README.md).
+# at every tick, takes about one step per 1-ms period (7 right-hand sides)
+# where rk4 at dt = 1e-4 s took 40; every verdict is the same, every figure
+# agrees with rk4's to 4e-6 relative, and a crossing time moved by 3e-4 of
+# itself, towards the accurate one (bench/README.md).
 simulation: {duration: 150, integrator: dopri5, control: sampled, rtol: 1.0e-7, atol: 1.0e-9,
              max_step: 0.01, dt: 1.0e-4, control_rate: 1000, log_rate: 1000}
 metrics: {window: [20, 150]}   # the paper's "after t = 20 s", for every controller

@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <random>
 #include <string>
@@ -32,7 +33,9 @@ const Arm kArms[] = {{"models/two_link.urdf", "tool"},
                      {"test/data/urdf/spatial_prismatic.urdf", "tool"},
                      {"test/data/urdf/synthetic_7dof.urdf", "link7"},
                      {"models/fr3.urdf", "tool"},
-                     {"models/fr3.urdf", "link4"}};
+                     {"models/fr3.urdf", "link4"},
+                     {"test/data/urdf/fixed_between.urdf", "bracket"},
+                     {"test/data/urdf/fixed_between.urdf", "tool"}};
 
 model::UrdfChain read(const Arm& arm) {
   model::UrdfChainRequest r;
@@ -146,6 +149,42 @@ TEST_CASE("the kernel's C makes Ṁ − 2C skew, and its G is the gradient of it
       b[i] -= h;
       const double dv = (kernel.potential_energy(a, mp) - kernel.potential_energy(b, mp)) / (2 * h);
       CHECK(dv == Approx(g[i]).margin(1e-7 * std::max(1.0, g.cwiseAbs().maxCoeff())));
+    }
+  }
+}
+
+TEST_CASE("the kernel's V(q) is KDL's forward kinematics of every mass, base-fixed links and payloads included",
+          "[model][kernel]") {
+  // V = −Σ m g·c over every segment with mass (the old URDF plant's
+  // definition, through KDL's ChainFkSolverPos), with the payload's 1 kg
+  // folded into its segment, on the base plate, on a bracket between two
+  // joints, and on the tool: an absolute check that G = ∂V/∂q cannot make.
+  const Eigen::Vector3d g(0.3, -0.4, -9.81);
+  const KDL::RigidBodyInertia unit(1.0, KDL::Vector(0.02, -0.03, 0.05));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  for (const char* link : {"plate", "bracket", "tool"}) {
+    INFO("payload on " << link);
+    const model::UrdfChain urdf = read({"test/data/urdf/fixed_between.urdf", link});
+    const std::size_t segment = segment_of(urdf.chain, link);
+    const model::ChainDynamics kernel(urdf.chain, segment, unit, g);
+    const double mp = 1.7;
+    KDL::Chain loaded = urdf.chain;
+    loaded.segments[segment].setInertia(loaded.segments[segment].getInertia() + mp * unit);
+    KDL::ChainFkSolverPos_recursive fk(loaded);
+    for (int trial = 0; trial < 10; ++trial) {
+      KDL::JntArray q(kernel.dofs());
+      for (int i = 0; i < kernel.dofs(); ++i) q(i) = angle(rng);
+      double v = 0.0;
+      for (unsigned k = 0; k < loaded.getNrOfSegments(); ++k) {
+        const KDL::RigidBodyInertia& in = loaded.getSegment(k).getInertia();
+        KDL::Frame frame;
+        REQUIRE(fk.JntToCart(q, frame, static_cast<int>(k) + 1) >= 0);
+        const KDL::Vector c = frame * in.getCOG();
+        v -= in.getMass() * (g.x() * c.x() + g.y() * c.y() + g.z() * c.z());
+      }
+      // Sums of ten terms of ~100 J: round-off ~1e-13 J.
+      CHECK(kernel.potential_energy(q.data, mp) == Approx(v).margin(1e-11));
     }
   }
 }

@@ -252,3 +252,27 @@ TEST_CASE("Law<Eigen::Dynamic> gives the fixed-size law's torque", "[control][co
     }
   }
 }
+
+TEST_CASE("past kMaxJoints a law is refused, and so is a plant", "[control][contract]") {
+  // The stack scratch of LocalVec<Eigen::Dynamic> holds 32 joints; 33 must
+  // be a message, not an overflow.
+  ControllerContext ctx;
+  ctx.dofs = elbench::kMaxJoints + 1;
+  try {
+    make_controller("proposed", {}, ctx);
+    FAIL("built a law for 33 joints");
+  } catch (const elbench::ParameterError& e) {
+    CHECK(e.key() == "type");
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("at most 32 joints, this plant has 33"));
+  }
+  struct Wide final : Plant {
+    Wide() : Plant(std::vector<std::string>(elbench::kMaxJoints + 1, "j")) {}
+    std::string type() const override { return "wide"; }
+    void mass_matrix(elbench::ConstVecRef, double, elbench::MatRef) const override {}
+    void coriolis_matrix(elbench::ConstVecRef, elbench::ConstVecRef, double, elbench::MatRef) const override {}
+    void gravity(elbench::ConstVecRef, double, elbench::VecRef) const override {}
+    void friction(elbench::ConstVecRef, elbench::VecRef) const override {}
+    double potential_energy(elbench::ConstVecRef, double) const override { return 0.0; }
+  };
+  CHECK_THROWS_WITH(Wide(), Catch::Matchers::Contains("a plant has at most 32 joints, this one 33"));
+}

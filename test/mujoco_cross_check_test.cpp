@@ -45,8 +45,10 @@ TEST_CASE("MuJoCo's M(q) and bias forces equal the URDF plant's", "[model][urdf]
   // import diagonalises (principal moments and a quaternion, by its own
   // Jacobi iteration): that round trip reproduces the file's inertias only
   // to 1.6e-7 of link 1's and 1.1e-6 of link 7's (measured from the loaded
-  // model's body_inertia and body_iquat), and M to ~3e-8. The kernel
-  // matches KDL on the FR3 to 1e-12 (chain_dynamics_test.cpp).
+  // model's body_inertia and body_iquat): measured, M agrees to 2.7e-8 and
+  // the bias to 3.0e-8 of their sizes (the other arms: 2e-15), so 1e-7
+  // leaves ~3× room. The kernel matches KDL on the FR3 to 1e-12
+  // (chain_dynamics_test.cpp).
   const auto [file, bar] = GENERATE(table<const char*, double>({{"models/two_link.urdf", 1e-9},
                                                                 {"test/data/urdf/spatial_3dof.urdf", 1e-9},
                                                                 {"test/data/urdf/spatial_prismatic.urdf", 1e-9},

@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "elbench/base/units.hpp"
@@ -229,4 +231,34 @@ TEST_CASE("the PUMA 560 from its DH table matches robotics-toolbox's published M
   // values carry six significant digits (≤ 5e-6 kg·m² each).
   CHECK((g - g_published).cwiseAbs().maxCoeff() < 5e-5 + 1e-9);
   CHECK((m - m_published).cwiseAbs().maxCoeff() < 5e-5 + 5e-6);
+}
+
+TEST_CASE("a payload link off the chain is refused at payload_link; a chain past 32 joints at tip", "[model][urdf]") {
+  try {
+    make({{"file", text(data("spatial_3dof.urdf"))}, {"tip", text("tool")}, {"payload_link", text("nowhere")}});
+    FAIL("accepted a payload link that is not in the chain");
+  } catch (const ParameterError& e) {
+    CHECK(e.key() == "payload_link");
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("'nowhere' is not a link of the chain"));
+  }
+  // 33 revolute joints in a row: more than the stack scratch holds.
+  const std::string file = (std::filesystem::temp_directory_path() / "elbench_chain_33.urdf").string();
+  {
+    std::ofstream out(file);
+    out << "<robot name='long'><link name='l0'/>";
+    for (int i = 1; i <= 33; ++i) {
+      out << "<joint name='j" << i << "' type='revolute'><parent link='l" << i - 1 << "'/><child link='l" << i
+          << "'/><origin xyz='0 0 0.1'/><axis xyz='0 1 0'/><limit lower='-3' upper='3' effort='10' velocity='1'/>"
+          << "</joint><link name='l" << i << "'><inertial><mass value='1'/>"
+          << "<inertia ixx='0.01' ixy='0' ixz='0' iyy='0.01' iyz='0' izz='0.01'/></inertial></link>";
+    }
+    out << "</robot>";
+  }
+  try {
+    make({{"file", text(file)}, {"tip", text("l33")}});
+    FAIL("accepted a 33-joint chain");
+  } catch (const ParameterError& e) {
+    CHECK(e.key() == "tip");
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("has 33 joints; elbench simulates at most 32"));
+  }
 }

@@ -251,6 +251,7 @@ double ChainDynamics::potential_energy(ConstVecRef q, double payload) const {
   M3 r = M3::Identity();  // body i's pose in the base frame
   V3 p = V3::Zero();
   double v = base_potential_;
+  if (payload_body_ < 0) v -= payload * gravity_.dot(unit_payload_.first_moment);  // a payload fixed to the base
   for (int i = 0; i < dofs(); ++i) {
     p += r * x.translation[i];
     r = r * x.rotation[i];

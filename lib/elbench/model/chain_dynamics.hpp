@@ -81,8 +81,8 @@ class ChainDynamics {
   SpatialInertia inertia_of(int body, double payload) const;
 
   std::vector<ChainBody> bodies_;
-  int payload_body_ = -1;  ///< the body the payload rides on; −1: the base (it moves nothing)
-  SpatialInertia unit_payload_;  ///< 1 kg of payload in that body's frame
+  int payload_body_ = -1;  ///< the body the payload rides on; −1: the base (it moves nothing, counts in V)
+  SpatialInertia unit_payload_;  ///< 1 kg of payload in that body's frame (the base's for −1)
   Eigen::Vector3d gravity_;
   double base_potential_ = 0.0;  ///< V of the links fixed to the base (J)
 };

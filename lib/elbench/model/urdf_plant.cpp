@@ -27,13 +27,10 @@ KDL::RigidBodyInertia unit_payload(const UrdfPlantOptions& o) {
                                KDL::RotationalInertia(k.x() * k.x(), k.y() * k.y(), k.z() * k.z()));
 }
 
-/// The chain compiled for the dynamics; too long a chain is the tip's fault.
+/// The chain compiled for the dynamics (the factory has refused a chain
+/// longer than the kernel takes, naming the tip).
 ChainDynamics compile(const UrdfChain& chain, const UrdfPlantOptions& o) {
-  try {
-    return ChainDynamics(chain.chain, segment_of(chain.chain, o.payload_link), unit_payload(o), o.gravity);
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError("tip", e.what());
-  }
+  return ChainDynamics(chain.chain, segment_of(chain.chain, o.payload_link), unit_payload(o), o.gravity);
 }
 
 /// A joint-space vector on the stack, for the friction torque.

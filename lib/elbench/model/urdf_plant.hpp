@@ -39,7 +39,7 @@ struct UrdfPlantOptions {
 /// thread-safe, without locks. Chains of at most ChainDynamics::kMaxJoints.
 class UrdfPlant final : public Plant {
  public:
-  /// Throws ParameterError ("payload_link", "viscous_friction", "tip") for a bad option.
+  /// Throws ParameterError ("payload_link", "viscous_friction", "armature") for a bad option.
   UrdfPlant(UrdfChain chain, const UrdfPlantOptions& options);
 
   std::string type() const override { return "urdf"; }
