@@ -15,9 +15,9 @@ namespace {
 using V3 = Eigen::Vector3d;
 using M3 = Eigen::Matrix3d;
 constexpr int kMax = ChainDynamics::kMaxJoints;
-/// n×n on the stack: an evaluation never allocates.
-using StackMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, kMax>;
-using StackVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1>;
+/// n×n and n on the stack: an evaluation never allocates.
+using StackMatrix = LocalMat<Eigen::Dynamic>;
+using StackVector = LocalVec<Eigen::Dynamic>;
 
 V3 v3(const KDL::Vector& v) { return V3(v.x(), v.y(), v.z()); }
 

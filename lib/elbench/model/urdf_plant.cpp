@@ -34,7 +34,7 @@ ChainDynamics compile(const UrdfChain& chain, const UrdfPlantOptions& o) {
 }
 
 /// A joint-space vector on the stack, for the friction torque.
-using StackVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, ChainDynamics::kMaxJoints, 1>;
+using StackVector = LocalVec<Eigen::Dynamic>;
 
 }  // namespace
 
