@@ -272,7 +272,7 @@ void ChainDynamics::forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef 
   StackMatrix m(n, n);
   crba(x, payload, m);
   m.diagonal() += armature;
-  const Eigen::LLT<StackMatrix> llt(m);
+  const Eigen::LLT<Eigen::Ref<StackMatrix>> llt(m);  // in place, in m (as Plant's default does): no second matrix
   if (llt.info() != Eigen::Success) {  // M singular here: the run diverges, not a wrong answer
     qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return;
