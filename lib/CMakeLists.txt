@@ -42,6 +42,9 @@ add_library(elbench_core
   elbench/scenario/yaml_tree_check.cpp
   elbench/scenario/load_scenario.cpp
   elbench/scenario/sweep_plan.cpp
+  elbench/scenario/marked_tree.cpp
+  elbench/scenario/plant_cache.cpp
+  elbench/scenario/scenario_template.cpp
   elbench/stats/intervals.cpp
   elbench/stats/paired.cpp
   elbench/stats/sample_quantile.cpp

@@ -22,6 +22,7 @@ add_executable(elbench_tests
   cross_check_test.cpp
   scenario_test.cpp
   sweep_test.cpp
+  scenario_template_test.cpp
   registry_test.cpp
   realism_test.cpp
   verdict_test.cpp

@@ -10,6 +10,7 @@
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/stats_json.hpp"
 #include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/scenario_template.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/breaking_point.hpp"
 #include "elbench/version.hpp"
@@ -139,10 +140,10 @@ int break_command(const std::vector<std::string>& args) {
   const std::string axis = vm["axis"].as<std::string>();
   std::vector<std::string> sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const std::string text = scenario::read_scenario_file(file);
+  // Parsed once, its plant built once: the search builds a scenario per probe.
+  const scenario::ScenarioTemplate base(text, file, sets);
   const auto scenario_at = [&](double v) {
-    std::vector<std::string> at = sets;
-    at.push_back(axis + "=" + scenario::exact_text(v));
-    return scenario::parse_scenario(text, file, at);
+    return base.variant({{"--set", {axis + "=" + scenario::exact_text(v)}}});
   };
   // Both ends are checked before the work: a key or value the scenario
   // refuses is exit 2 now, not after minutes of runs.

@@ -75,9 +75,24 @@ const model::PlantType& plant_type(const YamlNode& plant) {
   return *t;
 }
 
+/// What a plant's cache key holds: its type and every value, numbers exact.
+std::string plant_key(const std::string& type, const ParameterValues& values) {
+  std::string key = type;
+  char buf[32];
+  for (const auto& [name, v] : values) {
+    key += '\x1e' + name + (v.is_text ? "\x1ft" : "\x1fn");
+    if (v.numbers.empty()) key += v.text;
+    for (const double x : v.numbers) {
+      std::snprintf(buf, sizeof buf, "%.17g,", x);
+      key += buf;
+    }
+  }
+  return key;
+}
+
 /// Builds the plant a `plant:` section describes (the simulated one, or a
-/// model-based controller's own copy).
-std::shared_ptr<const model::Plant> build_plant(const YamlNode& n) {
+/// model-based controller's model), once per distinct section in `plants`.
+std::shared_ptr<const model::Plant> build_plant(const YamlNode& n, PlantCache& plants) {
   const model::PlantType& type = plant_type(n);
   if (const auto d = n.find("disturbance")) {
     d->fail("the disturbance is an input of the run now, not of the plant: move it to a top-level "
@@ -91,18 +106,20 @@ std::shared_ptr<const model::Plant> build_plant(const YamlNode& n) {
     const std::filesystem::path p(file->second.text);
     if (p.is_relative()) file->second.text = (std::filesystem::path(n.source().file).parent_path() / p).string();
   }
-  return with_marks(n, [&] {
-    ParameterReader reader(values);
-    auto plant = type.make(reader);
-    reader.has("model");  // the scenario's own keys, listed with the plant's
-    reader.has("torque_limit");
-    reader.reject_unused();
-    return plant;
+  return plants.get(plant_key(type.name, values), [&] {
+    return with_marks(n, [&] {
+      ParameterReader reader(values);
+      auto plant = type.make(reader);
+      reader.has("model");  // the scenario's own keys, listed with the plant's
+      reader.has("torque_limit");
+      reader.reject_unused();
+      return std::shared_ptr<const model::Plant>(std::move(plant));
+    });
   });
 }
 
-void read_plant(const YamlNode& n, Scenario& s) {
-  s.plant = build_plant(n);
+void read_plant(const YamlNode& n, Scenario& s, PlantCache& plants) {
+  s.plant = build_plant(n, plants);
   s.plant_label = s.plant->type();
   if (const auto v = n.find("variant")) s.plant_label += ", variant " + v->text();
   if (const auto v = n.find("file")) s.plant_label += " " + std::filesystem::path(v->text()).filename().string();
@@ -337,7 +354,7 @@ control::PayloadKnowledge payload_knowledge(const YamlNode& entry, const control
   (v ? *v : entry).fail("must be none, true or a mass in kg, got '" + text + "'");
 }
 
-void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s) {
+void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s, PlantCache& plants) {
   const auto entries = n.elements();
   if (entries.empty()) n.fail("must list at least one controller");
   std::set<std::string> names;
@@ -370,7 +387,7 @@ void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s) {
     ctx.dofs = s.dofs();
     ctx.payload = payload_knowledge(entry, *type, s);
     if (type->uses_model) {
-      ctx.model = build_plant(plant);  // its own model object
+      ctx.model = build_plant(plant, plants);  // the simulated plant's object: a plant is constant
       c.model_payload = control::PayloadKnowledge::name(ctx.payload.kind());
     }
     if (const auto v = entry.find("integrator")) c.integrator = integrator_name(*v);
@@ -493,7 +510,7 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
   return root;
 }
 
-Scenario build_scenario(const YAML::Node& root, const Source& source) {
+Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache& plants) {
   const YamlNode top(root, "", source, root.Mark());
   top.expect_keys({"name", "plant", "initial", "reference", "payloads", "disturbance", "bounds", "simulation",
                    "sensing", "actuation", "metrics", "controllers", "published", "sweep"});
@@ -503,7 +520,7 @@ Scenario build_scenario(const YAML::Node& root, const Source& source) {
   Scenario s;
   s.name = top.find("name") ? top.get("name").text() : default_name(source.file);
   const YamlNode plant = section("plant");
-  read_plant(plant, s);
+  read_plant(plant, s, plants);
   // Per-joint defaults: at rest at zero, no disturbance.
   s.problem.initial = {Vector::Zero(s.dofs()), Vector::Zero(s.dofs())};
   s.problem.reference = sim::ReferenceTrajectory(Vector::Zero(s.dofs()), {});
@@ -518,7 +535,7 @@ Scenario build_scenario(const YAML::Node& root, const Source& source) {
   optional(top, "sensing", [&](const YamlNode& n) { read_sensing(n, s); });
   optional(top, "actuation", [&](const YamlNode& n) { read_actuation(n, s); });
   read_metrics(section("metrics"), s);
-  read_controllers(top.get("controllers"), plant, s);
+  read_controllers(top.get("controllers"), plant, s, plants);
   // rk4 spends 4/dt evaluations per simulated second whatever the loop does:
   // past the budget every such run would end budget_exhausted.
   const bool rk4 = s.simulation.integrator == "rk4" ||
@@ -534,9 +551,11 @@ Scenario build_scenario(const YAML::Node& root, const Source& source) {
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
   YAML::Node root = parse_yaml_document(text, file);
-  Source source{file, {}};
+  Source source;
+  source.file = file;
   apply_overrides(root, overrides, source);
-  return build_scenario(root, source);
+  PlantCache plants;
+  return build_scenario(root, source, plants);
 }
 
 std::string read_scenario_file(const std::string& file) {

@@ -9,8 +9,6 @@
 namespace elbench::scenario {
 namespace {
 
-bool is_index(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
-
 /// What follows a flow collection's closing bracket (`[2,2] junk` → "junk"),
 /// which yaml-cpp drops without a word; "" when nothing does, or the value is
 /// no flow collection (a plain scalar keeps its spaces: `a b` is one value).
@@ -41,16 +39,6 @@ std::string trailing_text(const std::string& value) {
   return "";  // unbalanced: yaml-cpp reports it
 }
 
-/// The name a controller entry answers to: its `name`, else its `type`.
-std::string entry_name(const YAML::Node& entry) {
-  if (!entry.IsMap()) return "";
-  for (const char* key : {"name", "type"}) {
-    const YAML::Node n = entry[key];
-    if (n && n.IsScalar()) return n.Scalar();
-  }
-  return "";
-}
-
 /// The text as one line for messages: a line break would split the message.
 std::string one_line(std::string text) {
   for (std::size_t i = 0; (i = text.find_first_of("\r\n", i)) != std::string::npos;) {
@@ -73,6 +61,17 @@ void collect_nodes(const YAML::Node& node, std::vector<YAML::Node>& out) {
 }
 
 }  // namespace
+
+bool is_index(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
+
+std::string entry_name(const YAML::Node& entry) {
+  if (!entry.IsMap()) return "";
+  for (const char* key : {"name", "type"}) {
+    const YAML::Node n = entry[key];
+    if (n && n.IsScalar()) return n.Scalar();
+  }
+  return "";
+}
 
 void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Source& source,
                      const std::string& origin) {

@@ -9,6 +9,13 @@
 
 namespace elbench::scenario {
 
+/// Whether a key path's part is a list index (digits only).
+bool is_index(const std::string& part);
+
+/// The name a list entry answers to in key paths (`controllers.NAME`): its
+/// `name`, else its `type`; "" for an entry that is no mapping.
+std::string entry_name(const YAML::Node& entry);
+
 /// Applies each "key.path=value" (value in YAML flow syntax) to `root`.
 /// List elements are addressed by index from 0; `controllers.NAME` by an
 /// entry's name (or type, when it has no name). Records each override's

@@ -5,6 +5,7 @@
 #include <string>
 #include <yaml-cpp/yaml.h>
 
+#include "elbench/scenario/plant_cache.hpp"
 #include "elbench/scenario/scenario.hpp"
 #include "elbench/scenario/yaml_node.hpp"
 
@@ -14,7 +15,8 @@ namespace elbench::scenario {
 /// with FILE:LINE:COL for syntax errors, NUL bytes, an empty file).
 YAML::Node parse_yaml_document(const std::string& text, const std::string& file);
 
-/// Validates a (possibly overridden) tree into a Scenario.
-Scenario build_scenario(const YAML::Node& root, const Source& source);
+/// Validates a (possibly overridden) tree into a Scenario; its plants come
+/// from `plants`, so the simulated plant and every law's model are one object.
+Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache& plants);
 
 }  // namespace elbench::scenario

@@ -8,16 +8,9 @@
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_error.hpp"
-#include "elbench/scenario/scenario_tree.hpp"
+#include "elbench/scenario/scenario_template_state.hpp"
 
 namespace elbench::scenario {
-
-struct SweepPlan::Tree {
-  YAML::Node root;  // after the user's --set overrides
-  Source source;
-  std::string text;                    // the file, reparsed per run: YAML::Clone drops the marks
-  std::vector<std::string> overrides;  // the user's --set
-};
 
 namespace {
 
@@ -85,23 +78,19 @@ std::string exact_text(double v) {
   return std::string(buf, end);
 }
 
-SweepPlan::SweepPlan() : tree_(std::make_unique<Tree>()) {}
+SweepPlan::SweepPlan(ScenarioTemplate base) : base_(std::move(base)) {}
 SweepPlan::~SweepPlan() = default;
 SweepPlan::SweepPlan(SweepPlan&&) noexcept = default;
 
 SweepPlan SweepPlan::parse(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
-  SweepPlan plan;
-  plan.tree_->root = parse_yaml_document(text, file);
-  plan.tree_->source.file = file;
-  plan.tree_->text = text;
-  plan.tree_->overrides = overrides;
-  apply_overrides(plan.tree_->root, overrides, plan.tree_->source);
-  const Scenario base = build_scenario(plan.tree_->root, plan.tree_->source);  // the base must be valid
+  SweepPlan plan(ScenarioTemplate(text, file, overrides));
+  const Scenario base = plan.base_.variant();  // the base must be valid
   plan.name_ = base.name;
   plan.dofs_ = base.dofs();
   for (const auto& c : base.controllers) plan.controllers_.push_back(c.name);
 
-  const YamlNode top(plan.tree_->root, "", plan.tree_->source, plan.tree_->root.Mark());
+  const YAML::Node& root = plan.base_.state().tree->root();  // read here, before any thread copies it
+  const YamlNode top(root, "", plan.base_.state().source, root.Mark());
   const auto block = top.find("sweep");
   if (!block || block->is_null()) top.fail("no 'sweep:' block: elbench sweep needs one (see docs/sweeps.md)");
   block->expect_keys({"runs", "seed", "repeat", "draws", "grid"});
@@ -126,7 +115,7 @@ SweepPlan SweepPlan::parse(const std::string& text, const std::string& file, con
   }
   const auto resolve = [&](const YamlNode& key_node, const std::string& pattern) {
     std::string why;
-    auto paths = expand(plan.tree_->root, pattern, why);
+    auto paths = expand(root, pattern, why);
     if (paths.empty()) key_node.fail(why.empty() ? "matches no element (an empty list?)" : why);
     return paths;
   };
@@ -224,19 +213,12 @@ std::vector<std::string> SweepPlan::drawn_values(long run) const {
 }
 
 Scenario SweepPlan::scenario(long run, std::size_t g) const {
-  // A fresh parse per run: every error keeps its FILE:LINE:COL, and runs on
-  // other threads share nothing.
-  YAML::Node root = parse_yaml_document(tree_->text, tree_->source.file);
-  Source source{tree_->source.file, {}};
-  apply_overrides(root, tree_->overrides, source);
   std::vector<std::string> grid_sets, draw_sets;
   const auto values = grid_values(g);
   for (std::size_t a = 0; a < grid_.size(); ++a) grid_sets.push_back(grid_[a].path + "=" + values[a]);
   const auto drawn = drawn_values(run);
   for (std::size_t k = 0; k < draws_.size(); ++k) draw_sets.push_back(draws_[k].path + "=" + drawn[k]);
-  apply_overrides(root, grid_sets, source, "sweep grid");
-  apply_overrides(root, draw_sets, source, "sweep draw");
-  Scenario s = build_scenario(root, source);
+  Scenario s = base_.variant({{"sweep grid", grid_sets}, {"sweep draw", draw_sets}});
   // Run i's sensor noise is its own, the same at every grid point and for
   // every controller: comparisons across σ or delay are paired.
   s.problem.sensing.stream = static_cast<std::uint64_t>(run);

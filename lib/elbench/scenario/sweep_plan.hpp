@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "elbench/scenario/scenario.hpp"
+#include "elbench/scenario/scenario_template.hpp"
 
 namespace elbench::scenario {
 
@@ -33,8 +34,8 @@ struct GridAxis {
 /// five-controller runs take a day on two cores; more is a typo.
 inline constexpr double kMaxUnits = 1e6;
 
-/// The sweep block of a scenario, validated, with the base scenario tree.
-/// Thread-safe: scenario() works on a copy of the tree.
+/// The sweep block of a scenario, validated, with the base scenario: its text
+/// parsed once, its plant built once (ScenarioTemplate). Thread-safe.
 class SweepPlan {
  public:
   /// Reads `text` (the scenario file) with `overrides` applied first, so
@@ -66,9 +67,8 @@ class SweepPlan {
   const std::vector<std::string>& controller_names() const { return controllers_; }
 
  private:
-  SweepPlan();
-  struct Tree;
-  std::unique_ptr<Tree> tree_;
+  explicit SweepPlan(ScenarioTemplate base);
+  ScenarioTemplate base_;
   std::string name_;
   int dofs_ = 0;
   long runs_ = 1;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "elbench/scenario/marked_tree.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 
 namespace elbench::scenario {
@@ -31,7 +32,9 @@ std::string YamlNode::location() const {
   for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {
     if (path_ == o->path || path_.rfind(o->path + ".", 0) == 0) return o->origin + " " + o->text;
   }
-  YAML::Mark m = (node_ && !node_.Mark().is_null()) ? node_.Mark() : fallback_;
+  // A copy's nodes all read line 0, column 0: its marks are the original's.
+  YAML::Mark m = source_->marked ? source_->marked->mark_at(path_)
+                                 : (node_ && !node_.Mark().is_null()) ? node_.Mark() : fallback_;
   if (m.is_null()) m = YAML::Mark();  // line 0, column 0
   std::ostringstream os;
   os << source_->file << ":" << m.line + 1 << ":" << m.column + 1;

@@ -4,12 +4,15 @@
 #pragma once
 
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 #include <yaml-cpp/yaml.h>
 
 namespace elbench::scenario {
+
+class MarkedTree;
 
 /// The file being read and the --set overrides applied to it.
 struct Source {
@@ -21,6 +24,9 @@ struct Source {
     std::vector<YAML::Node> nodes;  ///< the value it put in the tree and every node inside it
   };
   std::vector<Override> overrides;
+  /// Set when the tree is a copy (which has no marks): the tree it was copied
+  /// from, where a node's FILE:LINE:COL is found by its key path.
+  std::shared_ptr<const MarkedTree> marked;
 };
 
 class YamlNode {
