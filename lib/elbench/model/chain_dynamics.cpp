@@ -62,6 +62,24 @@ SpatialInertia in_parent(const SpatialInertia& i, const M3& r, const V3& p) {
   return out;
 }
 
+/// A joint frame's axes in its body's frame: the third column is the joint's
+/// unit axis. Where the axis is one of the frame's own, a cyclic turn of the
+/// axes (x → (y, z, x), y → (z, x, y)), so the shipped arms' poses keep
+/// their zeros; else any right-handed completion.
+M3 joint_axes(const V3& axis) {
+  if (axis == V3::UnitZ()) return M3::Identity();
+  M3 a;
+  a.col(2) = axis;
+  if (axis == V3::UnitX()) a.col(0) = V3::UnitY();
+  else if (axis == V3::UnitY()) a.col(0) = V3::UnitZ();
+  else a.col(0) = axis.unitOrthogonal();
+  a.col(1) = axis.cross(a.col(0));
+  return a;
+}
+
+/// a × e_z = (a_y, −a_x, 0), times `rate`.
+V3 cross_z(const V3& a, double rate) { return V3(rate * a.y(), -rate * a.x(), 0.0); }
+
 }  // namespace
 
 /// Each body's pose in its parent's frame at the evaluated q.
@@ -77,7 +95,11 @@ ChainDynamics::ChainDynamics(const KDL::Chain& chain, std::size_t payload_segmen
     throw std::invalid_argument("the chain has " + std::to_string(chain.getNrOfJoints()) + " joints; at most " +
                                 std::to_string(kMax) + " are supported");
   }
-  // `fixed`: the pose of the segment tip just read in the frame of the body
+  // Read first in each body's segment-tip frame F (KDL's), then moved to its
+  // joint frame J: x_F = axes x_J + origin, the origin on the joint's axis.
+  std::vector<M3> axes;
+  std::vector<V3> origin;
+  // `fixed`: the pose of the segment tip just read in the frame F of the body
   // it is rigidly attached to (or of the base, before the first joint).
   KDL::Frame fixed = KDL::Frame::Identity();
   for (std::size_t k = 0; k < chain.getNrOfSegments(); ++k) {
@@ -93,26 +115,24 @@ ChainDynamics::ChainDynamics(const KDL::Chain& chain, std::size_t payload_segmen
       }
     } else {
       ChainBody b;
-      const KDL::Frame at_zero = fixed * seg.pose(0.0);
+      const KDL::Frame at_zero = fixed * seg.pose(0.0);  // F in the previous body's F, at q = 0
       b.rotation0 = m3(at_zero.M);
       b.translation0 = v3(at_zero.p);
       // KDL's unit twist of the segment, moved to its tip and turned into its
-      // tip's frame (as KDL's own RNEA does): the joint's motion there.
+      // tip's frame (as KDL's own RNEA does): the joint's motion in F.
       const KDL::Twist s = seg.pose(0.0).M.Inverse(seg.twist(0.0, 1.0));
-      b.angular = v3(s.rot);
-      b.linear = v3(s.vel);
+      const V3 angular = v3(s.rot), linear = v3(s.vel);
       b.prismatic = type == KDL::Joint::TransAxis || type == KDL::Joint::TransX || type == KDL::Joint::TransY ||
                     type == KDL::Joint::TransZ;
-      const double length = b.prismatic ? b.linear.norm() : b.angular.norm();
+      const double length = b.prismatic ? linear.norm() : angular.norm();
       if (std::abs(length - 1.0) > 1e-12) {
         throw std::invalid_argument("joint '" + seg.getJoint().getName() + "' moves " + std::to_string(length) +
                                     " per unit of its coordinate, not 1 (a scaled joint)");
       }
-      if (b.prismatic) {
-        b.angular.setZero();
-      } else {
-        b.axis_point = b.angular.cross(b.linear);  // v = p × ω for the axis through p
-      }
+      axes.push_back(joint_axes(b.prismatic ? linear : angular));
+      // A revolute axis through p moves F's origin at v = p × ω: ω × v is
+      // the axis' point nearest that origin.
+      origin.push_back(b.prismatic ? V3::Zero() : V3(angular.cross(linear)));
       b.inertia = from_kdl(seg.getInertia());
       bodies_.push_back(b);
       fixed = KDL::Frame::Identity();
@@ -122,6 +142,20 @@ ChainDynamics::ChainDynamics(const KDL::Chain& chain, std::size_t payload_segmen
       unit_payload_ = from_kdl(fixed * unit_payload);
     }
   }
+  // F_i at q = 0 is (R, t) in F_{i−1}; so J_i is (A_{i−1}ᵀ R A_i,
+  // A_{i−1}ᵀ (t + R o_i − o_{i−1})) in J_{i−1}, with the base's A = 1, o = 0.
+  const auto to_joint_frame = [&](const SpatialInertia& i, std::size_t k) {
+    return in_parent(i, axes[k].transpose(), -axes[k].transpose() * origin[k]);
+  };
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    ChainBody& b = bodies_[i];
+    const M3 up_axes = i ? axes[i - 1] : M3::Identity();
+    const V3 up_origin = i ? origin[i - 1] : V3::Zero();
+    b.translation0 = up_axes.transpose() * (b.translation0 + b.rotation0 * origin[i] - up_origin);
+    b.rotation0 = up_axes.transpose() * b.rotation0 * axes[i];
+    b.inertia = to_joint_frame(b.inertia, i);
+  }
+  if (payload_body_ >= 0) unit_payload_ = to_joint_frame(unit_payload_, static_cast<std::size_t>(payload_body_));
 }
 
 SpatialInertia ChainDynamics::inertia_of(int body, double payload) const {
@@ -135,12 +169,13 @@ void ChainDynamics::poses(ConstVecRef q, Poses& x) const {
     const ChainBody& b = bodies_[static_cast<std::size_t>(i)];
     if (b.prismatic) {
       x.rotation[i] = b.rotation0;
-      x.translation[i] = b.translation0 + b.rotation0 * (b.linear * q[i]);
-    } else {
-      // A rotation by q about the axis through axis_point, after the pose at 0.
-      const M3 turn = Eigen::AngleAxisd(q[i], b.angular).toRotationMatrix();
-      x.rotation[i] = b.rotation0 * turn;
-      x.translation[i] = b.translation0 + b.rotation0 * (b.axis_point - turn * b.axis_point);
+      x.translation[i] = b.translation0 + q[i] * b.rotation0.col(2);
+    } else {  // rotation0 · Rz(q): columns 0 and 1 turn, column 2 stays
+      const double c = std::cos(q[i]), s = std::sin(q[i]);
+      x.rotation[i].col(0) = c * b.rotation0.col(0) + s * b.rotation0.col(1);
+      x.rotation[i].col(1) = c * b.rotation0.col(1) - s * b.rotation0.col(0);
+      x.rotation[i].col(2) = b.rotation0.col(2);
+      x.translation[i] = b.translation0;
     }
   }
 }
@@ -149,7 +184,8 @@ void ChainDynamics::rnea(const Poses& x, const double* qd, const double* qdd, do
                          double* tau) const {
   const int n = dofs();
   // Per body, in its own frame: angular and linear velocity and (spatial)
-  // acceleration, then the moment and force its parent exerts on it.
+  // acceleration, then the moment and force its parent exerts on it. With
+  // S = e_z, S q̇ and the velocity-product terms w × S q̇, v × S q̇ are sparse.
   std::array<V3, kMax> w, v, dw, dv, moment, force;
   V3 wp = V3::Zero(), vp = V3::Zero(), dwp = V3::Zero();
   V3 dvp = with_gravity ? V3(-gravity_) : V3::Zero();  // the base accelerating up against gravity
@@ -158,11 +194,20 @@ void ChainDynamics::rnea(const Poses& x, const double* qd, const double* qdd, do
     const M3& r = x.rotation[i];
     const V3& p = x.translation[i];
     const double rate = qd ? qd[i] : 0.0, acc = qdd ? qdd[i] : 0.0;
-    const V3 sw = b.angular * rate, sv = b.linear * rate;
-    w[i] = r.transpose() * wp + sw;
-    v[i] = r.transpose() * (vp + wp.cross(p)) + sv;
-    dw[i] = r.transpose() * dwp + b.angular * acc + w[i].cross(sw);
-    dv[i] = r.transpose() * (dvp + dwp.cross(p)) + b.linear * acc + w[i].cross(sv) + v[i].cross(sw);
+    w[i].noalias() = r.transpose() * wp;
+    v[i].noalias() = r.transpose() * (vp + wp.cross(p));
+    dw[i].noalias() = r.transpose() * dwp;
+    dv[i].noalias() = r.transpose() * (dvp + dwp.cross(p));
+    if (b.prismatic) {  // S = [0; e_z]: w × S q̇
+      dv[i] += cross_z(w[i], rate);
+      dv[i].z() += acc;
+      v[i].z() += rate;
+    } else {  // S = [e_z; 0]: w × S q̇ (S q̇ × S q̇ = 0) and v × S q̇
+      dw[i] += cross_z(w[i], rate);
+      dw[i].z() += acc;
+      dv[i] += cross_z(v[i], rate);
+      w[i].z() += rate;
+    }
     const SpatialInertia in = inertia_of(i, payload);
     const V3 lv = in.rotational * w[i] + in.first_moment.cross(v[i]);  // I v: angular, then linear
     const V3 pv = in.mass * v[i] - in.first_moment.cross(w[i]);
@@ -171,8 +216,7 @@ void ChainDynamics::rnea(const Poses& x, const double* qd, const double* qdd, do
     wp = w[i], vp = v[i], dwp = dw[i], dvp = dv[i];
   }
   for (int i = n - 1; i >= 0; --i) {
-    const ChainBody& b = bodies_[static_cast<std::size_t>(i)];
-    tau[i] = b.angular.dot(moment[i]) + b.linear.dot(force[i]);
+    tau[i] = bodies_[static_cast<std::size_t>(i)].prismatic ? force[i].z() : moment[i].z();  // Sᵀ f
     if (i == 0) break;
     const V3 f = x.rotation[i] * force[i];
     force[i - 1] += f;
@@ -196,16 +240,21 @@ void ChainDynamics::crba(const Poses& x, double payload, MatRef m) const {
     mass[i - 1] += up.mass, first[i - 1] += up.first_moment, rotational[i - 1] += up.rotational;
   }
   for (int i = 0; i < n; ++i) {
-    const ChainBody& b = bodies_[static_cast<std::size_t>(i)];
-    // F = I^c S: the force that moves body i's composite at unit rate.
-    V3 fn = rotational[i] * b.angular + first[i].cross(b.linear);
-    V3 ff = mass[i] * b.linear - first[i].cross(b.angular);
-    m(i, i) = b.angular.dot(fn) + b.linear.dot(ff);
+    // F = I^c S, the force that moves body i's composite at unit rate:
+    // S = [e_z; 0] gives [Ī e_z; −h × e_z], S = [0; e_z] gives [h × e_z; m e_z].
+    V3 fn, ff;
+    if (bodies_[static_cast<std::size_t>(i)].prismatic) {
+      fn = cross_z(first[i], 1.0);
+      ff = V3(0.0, 0.0, mass[i]);
+    } else {
+      fn = rotational[i].col(2);
+      ff = -cross_z(first[i], 1.0);
+    }
+    m(i, i) = bodies_[static_cast<std::size_t>(i)].prismatic ? ff.z() : fn.z();
     for (int j = i; j > 0; --j) {
       ff = x.rotation[j] * ff;
       fn = x.rotation[j] * fn + x.translation[j].cross(ff);
-      const ChainBody& a = bodies_[static_cast<std::size_t>(j - 1)];
-      m(i, j - 1) = m(j - 1, i) = a.angular.dot(fn) + a.linear.dot(ff);
+      m(i, j - 1) = m(j - 1, i) = bodies_[static_cast<std::size_t>(j - 1)].prismatic ? ff.z() : fn.z();
     }
   }
 }

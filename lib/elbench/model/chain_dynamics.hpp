@@ -25,17 +25,19 @@ struct SpatialInertia {
 };
 
 /// One moving body: the joint that moves it and everything rigidly attached
-/// beyond that joint up to the next one (fixed URDF joints folded in).
+/// beyond that joint up to the next one (fixed URDF joints folded in). Its
+/// frame is the joint's (as Featherstone's joint models have it): the joint moves along
+/// or about its z axis through its origin, so S = e_z (angular for a
+/// revolute joint, linear for a prismatic one) and a pose costs one planar
+/// rotation, not a rotation about a general axis.
 struct ChainBody {
-  /// Its frame's pose in the previous body's (the base's for the first) at q = 0.
+  /// Its frame's pose in the previous body's (the base's for the first) at
+  /// q = 0; at q it is rotation0 · Rz(q) with the same translation
+  /// (revolute), or rotation0 with translation0 + q · rotation0 e_z (prismatic).
   Eigen::Matrix3d rotation0 = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation0 = Eigen::Vector3d::Zero();
-  /// The joint's motion per unit rate in this body's frame, S = [ω; v]:
-  /// revolute, a unit axis ω through `axis_point`; prismatic, ω = 0, v the direction.
-  Eigen::Vector3d angular = Eigen::Vector3d::Zero(), linear = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();  ///< the point of the axis nearest the origin
   bool prismatic = false;
-  SpatialInertia inertia;  ///< its links' inertia without a payload
+  SpatialInertia inertia;  ///< its links' inertia without a payload, in its frame
 };
 
 /// The dynamics of a serial chain of at most kMaxJoints moving bodies.
