@@ -276,3 +276,43 @@ TEST_CASE("past kMaxJoints a law is refused, and so is a plant", "[control][cont
   };
   CHECK_THROWS_WITH(Wide(), Catch::Matchers::Contains("a plant has at most 32 joints, this one 33"));
 }
+
+TEST_CASE("every law's tunable gains are keys it reads, over a range it accepts", "[control][contract][tune]") {
+  const auto cases = plants();
+  const PlantCase& pc = cases.front();
+  const int n = pc.plant->dofs();
+  std::mt19937 rng{7};
+  // A quarter of the way to the bound: inside every law's domain (funnels too).
+  const ControlData in = toward_reference(toward_reference(sample_input(rng, bound_for(n), n)));
+  for (const ControllerType& entry : controller_types().entries()) {
+    DYNAMIC_SECTION(entry.name) {
+      REQUIRE(!entry.tunable.empty());  // every law of the library is tuned with the same budget
+      for (const TunableGain& gain : entry.tunable) {
+        CAPTURE(gain.key);
+        CHECK(gain.low < gain.high);
+        if (gain.log) CHECK(gain.low > 0.0);
+        const auto at = [&](double v) {
+          elbench::ParameterValue value;
+          value.numbers.assign(gain.per_joint ? static_cast<std::size_t>(n) : 1u, v);
+          const auto c = make_controller(entry.name, {{gain.key, value}}, context_for(entry, pc.plant));
+          const ControlResult r = elbench::test::evaluate(*c, in, c->z0());
+          Vector out(r.tau.size() + r.z_rate.size());
+          out << r.tau, r.z_rate;  // an adaptation rate moves ż, not τ
+          return out;
+        };
+        // Both ends build (a key the law does not read would be refused),
+        // and the gain moves τ or ż: it is not read and ignored.
+        CHECK(at(gain.low) != at(gain.high));
+        // The declared default is the law's own: setting it changes nothing.
+        CHECK(gain.low <= gain.default_value);
+        CHECK(gain.default_value <= gain.high);
+        const auto c = make_controller(entry.name, {}, context_for(entry, pc.plant));
+        const ControlResult unset = elbench::test::evaluate(*c, in, c->z0());
+        REQUIRE(unset.tau.allFinite());  // else the comparisons above prove nothing
+        Vector as_default(unset.tau.size() + unset.z_rate.size());
+        as_default << unset.tau, unset.z_rate;
+        CHECK(at(gain.default_value) == as_default);
+      }
+    }
+  }
+}

@@ -67,7 +67,8 @@ inline AblfGains::AblfGains(ParameterReader& g, int n)
 /// The registry entry "ablf".
 inline ControllerType ablf_type() {
   return {"ablf", "adaptive time-varying BLF, ABLF-type after Liu et al. 2020", false, PayloadKnowledge::Kind::none,
-          [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Ablf>(AblfGains(g, ctx.dofs), ctx); }};
+          [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Ablf>(AblfGains(g, ctx.dofs), ctx); },
+          {{"k1", 1.2, 0.1, 20, true, true}, {"k2", 4, 0.4, 40, true, true}, {"gamma", 5, 0.5, 50, true, false}}};
 }
 
 }  // namespace elbench::control

@@ -55,7 +55,8 @@ inline AsmcGains::AsmcGains(ParameterReader& g, int n)
 /// The registry entry "asmc".
 inline ControllerType asmc_type() {
   return {"asmc", "adaptive sliding mode, ASMC-type after Shao et al. 2021", false, PayloadKnowledge::Kind::none,
-          [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Asmc>(AsmcGains(g, ctx.dofs), ctx); }};
+          [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Asmc>(AsmcGains(g, ctx.dofs), ctx); },
+          {{"lambda", 1.2, 0.1, 20, true, true}, {"K", 4, 0.4, 40, true, true}, {"gamma", 5, 0.5, 50, true, false}}};
 }
 
 }  // namespace elbench::control

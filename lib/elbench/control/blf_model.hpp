@@ -79,7 +79,8 @@ inline ControllerType blf_model_type() {
   return {"blf_model", "model-based time-varying log-BLF backstepping after Tee, Ren & Ge 2011", true,
           PayloadKnowledge::Kind::none, [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<BlfModel>(BlfModelGains(g, ctx.dofs), ctx);
-          }};
+          },
+          {{"kappa", 1.2, 0.1, 20, true, true}, {"K2", 20, 2, 200, true, true}}};
 }
 
 }  // namespace elbench::control

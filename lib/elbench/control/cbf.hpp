@@ -104,7 +104,8 @@ inline CbfGains::CbfGains(ParameterReader& g, int n)
 inline ControllerType cbf_type() {
   return {"cbf", "exponential-CBF safety filter on computed torque after Ames et al. 2017", true,
           PayloadKnowledge::Kind::none,
-          [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Cbf>(CbfGains(g, ctx.dofs), ctx); }};
+          [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Cbf>(CbfGains(g, ctx.dofs), ctx); },
+          {{"Kp", 100, 10, 1000, true, true}, {"Kd", 20, 2, 200, true, true}}};
 }
 
 }  // namespace elbench::control

@@ -42,7 +42,8 @@ inline ControllerType computed_torque_type() {
   return {"computed_torque", "reference: computed torque by its model's inverse dynamics", true, PayloadKnowledge::Kind::exact,
           [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<ComputedTorque>(PdGains(g, ctx.dofs), ctx);
-          }};
+          },
+          {{"Kp", 100, 10, 1000, true, true}, {"Kd", 20, 2, 200, true, true}}};
 }
 
 }  // namespace elbench::control

@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "elbench/base/registry.hpp"
 #include "elbench/control/controller.hpp"
@@ -21,6 +22,17 @@ struct ControllerContext {
   PayloadKnowledge payload = PayloadKnowledge::none();  ///< what that model assumes
 };
 
+/// A gain `elbench tune` may change: its key (as in the scenario), the range
+/// searched (in the gain's unit) and its scale. A per-joint gain is tuned as
+/// one value that every joint takes, so a law's search stays 2–3 dimensional.
+struct TunableGain {
+  std::string key;
+  double default_value = 0.0;  ///< the law's own default, where a search starts
+  double low = 0.0, high = 0.0;
+  bool log = true;         ///< searched on a log scale (a gain's size matters by ratio), else linear
+  bool per_joint = false;  ///< a list of n values in the scenario, set alike
+};
+
 /// A registered kind of controller: `controllers: [{type: NAME, ...}]`.
 struct ControllerType {
   std::string name;
@@ -34,6 +46,9 @@ struct ControllerType {
   /// Reads and validates the gains (throws ParameterError naming the key)
   /// and builds the law for ctx.dofs joints.
   std::function<std::unique_ptr<const Controller>(ParameterReader& gains, const ControllerContext& ctx)> make;
+  /// The gains `elbench tune` searches, each range around the default the
+  /// law's spec gives; empty: the law is run as given, untuned.
+  std::vector<TunableGain> tunable = {};
 };
 
 /// Every known controller, in the order the paper's study runs them, then

@@ -77,7 +77,8 @@ inline ControllerType funnel_type() {
   return {"funnel", "funnel control, relative degree two, per joint (elbench's extension of Berger et al. 2018)", false,
           PayloadKnowledge::Kind::none, [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<Funnel>(FunnelGains(g, ctx.dofs), ctx);
-          }};
+          },
+          {{"gain", 1, 0.1, 10, true, true}, {"lambda", 1, 0.1, 10, true, true}}};
 }
 
 }  // namespace elbench::control

@@ -49,7 +49,8 @@ inline PdGains::PdGains(ParameterReader& g, int n)
 /// The registry entry "pd_gravity" (by default its model knows no payload).
 inline ControllerType pd_gravity_type() {
   return {"pd_gravity", "reference: PD plus its model's gravity", true, PayloadKnowledge::Kind::none,
-          [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<PdGravity>(PdGains(g, ctx.dofs), ctx); }};
+          [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<PdGravity>(PdGains(g, ctx.dofs), ctx); },
+          {{"Kp", 100, 10, 1000, true, true}, {"Kd", 20, 2, 200, true, true}}};
 }
 
 }  // namespace elbench::control

@@ -82,7 +82,8 @@ inline ControllerType proposed_type() {
   return {"proposed", "the seed paper's adaptive BLF law, eqs. (3)-(12)", false, PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<Proposed>(ProposedGains(g, ctx.dofs), ctx);
-          }};
+          },
+          {{"Phi", 1.2, 0.1, 20, true, true}, {"Lambda", 4, 0.5, 50, true, true}, {"eta", 0.1, 0.01, 1, true, false}}};
 }
 
 }  // namespace elbench::control
