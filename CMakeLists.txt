@@ -20,6 +20,8 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 # CVODE for the stiff integrator cvode_bdf (Debian libsundials-dev).
 find_package(SUNDIALS 6.4 REQUIRED)
+# NLopt's derivative-free optimizers for elbench tune (Debian libnlopt-cxx-dev).
+find_package(NLopt 2.7 REQUIRED)
 # SLEEF's vectorised sincos for the two-link arm (Debian libsleef-dev; no CMake package).
 find_path(SLEEF_INCLUDE_DIR sleef.h PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE} REQUIRED)
 find_library(SLEEF_LIBRARY sleef REQUIRED)

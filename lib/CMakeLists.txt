@@ -45,10 +45,15 @@ add_library(elbench_core
   elbench/scenario/marked_tree.cpp
   elbench/scenario/plant_cache.cpp
   elbench/scenario/scenario_template.cpp
+  elbench/scenario/tune_plan.cpp
+  elbench/tune/search.cpp
+  elbench/tune/tune_study.cpp
+  elbench/tune/tune_output.cpp
   elbench/stats/intervals.cpp
   elbench/stats/paired.cpp
   elbench/stats/sample_quantile.cpp
   elbench/stats/upper_quantile.cpp
+  elbench/stats/cvar.cpp
   elbench/stats/wilcoxon.cpp
   elbench/study/run_study.cpp
   elbench/study/ensemble.cpp
@@ -79,7 +84,7 @@ target_link_libraries(elbench_core
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto $<BUILD_INTERFACE:elbench_warnings>
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared ${SLEEF_LIBRARY} ${KDL_PARSER_LIBRARY} ${URDFDOM_MODEL_LIBRARY}
-          ${CONSOLE_BRIDGE_LIBRARY})
+          ${CONSOLE_BRIDGE_LIBRARY} NLopt::nlopt)
 target_include_directories(elbench_core PRIVATE ${SLEEF_INCLUDE_DIR} ${URDFDOM_INCLUDE_DIR})
 target_include_directories(elbench_core PUBLIC ${KDL_INCLUDE_DIR})  # urdf_plant.hpp names KDL::Chain
 

@@ -23,6 +23,7 @@ add_executable(elbench_tests
   scenario_test.cpp
   sweep_test.cpp
   scenario_template_test.cpp
+  tune_test.cpp
   registry_test.cpp
   realism_test.cpp
   verdict_test.cpp
@@ -230,6 +231,23 @@ foreach(bad IN LISTS bad_sweeps)
   expect_exit(bad_sweep.${stem} 2 "^${regex}" $<TARGET_FILE:elbench> sweep ${bad} --out ${CMAKE_CURRENT_BINARY_DIR}/bad_sweep_out)
   set_tests_properties(bad_sweep.${stem} PROPERTIES WORKING_DIRECTORY ${data}/bad_sweep)
 endforeach()
+add_test(NAME tune.identical_across_threads_and_resumed
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/tune_small.yaml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${data}/check_tune.cmake)
+file(GLOB bad_tunes CONFIGURE_DEPENDS RELATIVE ${data}/bad_tune ${data}/bad_tune/*.yaml)
+foreach(bad IN LISTS bad_tunes)
+  file(STRINGS ${data}/bad_tune/${bad} first LIMIT_COUNT 1)
+  string(REGEX REPLACE "^# expect: " "" regex "${first}")
+  get_filename_component(stem ${bad} NAME_WE)
+  expect_exit(bad_tune.${stem} 2 "^${regex}" $<TARGET_FILE:elbench> tune ${bad} --budget 4 --out ${CMAKE_CURRENT_BINARY_DIR}/bad_tune_out)
+  set_tests_properties(bad_tune.${stem} PROPERTIES WORKING_DIRECTORY ${data}/bad_tune)
+endforeach()
+expect_exit(bad_tune.no_budget 2 "tune needs --budget N" $<TARGET_FILE:elbench> tune ${data}/tune_small.yaml)
+expect_exit(bad_tune.unknown_law 2 "--controllers: unknown controller 'nope'"
+            $<TARGET_FILE:elbench> tune ${data}/tune_small.yaml --budget 8 --controllers nope)
+add_test(NAME cli.tune_lists_the_gains COMMAND elbench tune --list)
+set_tests_properties(cli.tune_lists_the_gains PROPERTIES PASS_REGULAR_EXPRESSION
+  "asmc\n    lambda +default 1.2 +range \\[0.1, 20\\], log, per joint")
 expect_exit(bad_sweep.shard_count_overflow 2 "--shard: expected K/N with 0 <= K < N <= 1000000"
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 5/9223372036854775807)
 expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N <= 1000000, got .3/3."

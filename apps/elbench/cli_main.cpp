@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     if (!args.empty() && args[0] == "sweep") return sweep_command({args.begin() + 1, args.end()});
     if (!args.empty() && args[0] == "merge") return merge_command({args.begin() + 1, args.end()});
     if (!args.empty() && args[0] == "break") return break_command({args.begin() + 1, args.end()});
+    if (!args.empty() && args[0] == "tune") return tune_command({args.begin() + 1, args.end()});
     po::options_description global("Options");
     global.add_options()("help,h", "print this help and exit")("version", "print the version and exit");
     po::variables_map vm;
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
     if (vm.count("help")) {
       std::cout << "elbench — benchmark controllers of Euler–Lagrange systems\n\n"
                 << kUsage << "\n" << global << "\n" << run_options() << "\n" << sweep_options() << "\n"
-                << break_options();
+                << break_options() << "\n" << tune_options();
       return 0;
     }
     if (vm.count("version")) {

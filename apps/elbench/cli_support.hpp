@@ -19,6 +19,8 @@ inline constexpr const char* kUsage =
     "       elbench merge DIR... [--out DIR]\n"
     "       elbench break SCENARIO.yaml --axis KEY --from A --to B [--log] [--steps K] [--replicas R] [--share S]\n"
     "                                   [--perturbation-deg D] [--controllers ...] [--set ...] [--json FILE]\n"
+    "       elbench tune SCENARIO.yaml --budget N [--out DIR] [--controllers ...] [--threads N] [--seed S]\n"
+    "                                  [--set ...] | elbench tune --list\n"
     "       elbench --help | --version\n";
 
 /// Bad command-line usage: exit code 2.
@@ -60,8 +62,10 @@ int run_command(const std::vector<std::string>& args);
 int sweep_command(const std::vector<std::string>& args);
 int merge_command(const std::vector<std::string>& args);
 int break_command(const std::vector<std::string>& args);
+int tune_command(const std::vector<std::string>& args);
 po::options_description run_options();
 po::options_description sweep_options();
 po::options_description break_options();
+po::options_description tune_options();
 
 }  // namespace elbench::cli

@@ -513,7 +513,7 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
 Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache& plants) {
   const YamlNode top(root, "", source, root.Mark());
   top.expect_keys({"name", "plant", "initial", "reference", "payloads", "disturbance", "bounds", "simulation",
-                   "sensing", "actuation", "metrics", "controllers", "published", "sweep"});
+                   "sensing", "actuation", "metrics", "controllers", "published", "sweep", "tune"});
   const auto section = [&](const char* key) {
     return top.find(key).value_or(YamlNode(YAML::Node(YAML::NodeType::Map), key, source, root.Mark()));
   };

@@ -212,13 +212,14 @@ std::vector<std::string> SweepPlan::drawn_values(long run) const {
   return out;
 }
 
-Scenario SweepPlan::scenario(long run, std::size_t g) const {
+Scenario SweepPlan::scenario(long run, std::size_t g, const std::vector<std::string>& extra,
+                             const std::string& extra_origin) const {
   std::vector<std::string> grid_sets, draw_sets;
   const auto values = grid_values(g);
   for (std::size_t a = 0; a < grid_.size(); ++a) grid_sets.push_back(grid_[a].path + "=" + values[a]);
   const auto drawn = drawn_values(run);
   for (std::size_t k = 0; k < draws_.size(); ++k) draw_sets.push_back(draws_[k].path + "=" + drawn[k]);
-  Scenario s = base_.variant({{"sweep grid", grid_sets}, {"sweep draw", draw_sets}});
+  Scenario s = base_.variant({{"sweep grid", grid_sets}, {"sweep draw", draw_sets}, {extra_origin, extra}});
   // Run i's sensor noise is its own, the same at every grid point and for
   // every controller: comparisons across σ or delay are paired.
   s.problem.sensing.stream = static_cast<std::uint64_t>(run);

@@ -62,7 +62,10 @@ class SweepPlan {
   std::vector<std::string> drawn_values(long run) const;
   /// The scenario of run i at grid point g. Throws ScenarioError when the
   /// drawn scenario is invalid (the sweep records that and goes on).
-  Scenario scenario(long run, std::size_t g) const;
+  /// `extra` ("key.path=value", said to come from `extra_origin`) is applied
+  /// after the draws: a tuner's gains.
+  Scenario scenario(long run, std::size_t g, const std::vector<std::string>& extra = {},
+                    const std::string& extra_origin = "tune") const;
   /// The controller names of the base scenario, in order.
   const std::vector<std::string>& controller_names() const { return controllers_; }
 

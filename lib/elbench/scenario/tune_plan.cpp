@@ -1,0 +1,89 @@
+#include "elbench/scenario/tune_plan.hpp"
+
+#include <cmath>
+
+#include "elbench/scenario/node_rules.hpp"
+#include "elbench/scenario/scenario_template_state.hpp"
+
+namespace elbench::scenario {
+namespace {
+
+/// A whole number of draws, 1 to 10000.
+long draw_count(const YamlNode& n) {
+  const double r = n.number();
+  if (r < 1 || r > 10000 || r != std::floor(r)) n.fail("must be a whole number from 1 to 10000, got " + describe(r));
+  return static_cast<long>(r);
+}
+
+/// A seed, as sweep.seed takes it.
+std::uint64_t seed_of(const YamlNode& n) {
+  const double s = n.number();
+  if (s < 0 || s > 9007199254740992.0 || s != std::floor(s)) n.fail("must be a whole number >= 0, got " + describe(s));
+  return static_cast<std::uint64_t>(s);
+}
+
+struct DrawSet {
+  long runs;
+  std::uint64_t seed;
+};
+
+DrawSet draw_set(const std::optional<YamlNode>& n, DrawSet fallback) {
+  if (!n) return fallback;
+  n->expect_keys({"runs", "seed"});
+  if (const auto r = n->find("runs")) fallback.runs = draw_count(*r);
+  if (const auto s = n->find("seed")) fallback.seed = seed_of(*s);
+  return fallback;
+}
+
+}  // namespace
+
+TunePlan TunePlan::parse(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  const ScenarioTemplate base(text, file, overrides);
+  const Scenario scenario = base.variant();  // the base must be valid
+  const YAML::Node& root = base.state().tree->root();
+  const YamlNode top(root, "", base.state().source, root.Mark());
+  const auto block = top.find("tune");
+  if (!block || block->is_null()) top.fail("no 'tune:' block: elbench tune needs one (see docs/fairness.md)");
+  block->expect_keys({"train", "test", "cvar", "torque_p99"});
+  const auto sweep = top.find("sweep");
+  if (!sweep || sweep->is_null() || !sweep->find("draws")) {
+    block->fail("tuning draws its training and test scenarios from the 'sweep:' block's draws: it has none");
+  }
+  if (sweep->find("grid")) sweep->get("grid").fail("a tuned scenario has no grid: tune at one grid point (--set)");
+  if (const auto r = sweep->find("repeat"); r && r->number() != 1.0) {
+    r->fail("tuning draws runs, not replicas: leave repeat at 1");
+  }
+  const DrawSet train = draw_set(block->find("train"), {8, 1});
+  const DrawSet test = draw_set(block->find("test"), {32, 2});
+  if (train.seed == test.seed) {
+    (block->find("test") ? block->get("test") : *block)
+        .fail("the test draws' seed must differ from the training draws' (" + std::to_string(train.seed) +
+              "): gains are scored on draws they were not chosen on");
+  }
+  const auto plan_for = [&](const DrawSet& d) {
+    std::vector<std::string> sets = overrides;
+    sets.push_back("sweep.runs=" + std::to_string(d.runs));
+    sets.push_back("sweep.seed=" + std::to_string(d.seed));
+    return SweepPlan::parse(text, file, sets);
+  };
+  TunePlan plan(plan_for(train), plan_for(test));
+  if (const auto c = block->find("cvar")) {
+    const double a = c->number();
+    if (!(a >= 0.0 && a < 1.0)) c->fail("must be from 0 (the mean) to below 1, got " + describe(a));
+    plan.cvar_level_ = a;
+  }
+  plan.torque_p99_ = scenario.problem.torque_limit;
+  if (const auto t = block->find("torque_p99")) {
+    if (t->is_null() || (!t->is_sequence() && !t->finite_number() && t->text() == "none")) {
+      plan.torque_p99_.reset();
+    } else if (!t->is_sequence() && !t->finite_number() && t->text() == "effort") {
+      plan.torque_p99_ = scenario.plant->effort_limits();
+      if (!plan.torque_p99_) t->fail("the plant's description gives no effort limit for every joint");
+    } else {
+      plan.torque_p99_ = per_joint(*t, scenario.dofs(), 1.0, positive, true);
+    }
+  }
+  return plan;
+}
+
+}  // namespace elbench::scenario

@@ -1,0 +1,38 @@
+// What `elbench tune` reads from a scenario: its `tune:` block (how many
+// training and test draws, from which seeds; the CVaR level; the torque
+// budget) and the draws of its `sweep:` block, which both sets come from.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "elbench/scenario/sweep_plan.hpp"
+
+namespace elbench::scenario {
+
+class TunePlan {
+ public:
+  /// Reads `text` (the file) with `overrides` applied first. Throws
+  /// ScenarioError (FILE:LINE:COL) for a bad `tune:` or `sweep:` block.
+  static TunePlan parse(const std::string& text, const std::string& file, const std::vector<std::string>& overrides);
+
+  /// The draws gains are chosen on, and the draws they are scored on: the
+  /// sweep's draws from two different seeds.
+  const SweepPlan& train() const { return train_; }
+  const SweepPlan& test() const { return test_; }
+  /// α of the objective CVaR_α over the training draws (tune.cvar, default 0.9).
+  double cvar_level() const { return cvar_level_; }
+  /// The 99th percentile of |τ_i| each joint must stay under (N·m), or none
+  /// (tune.torque_p99: a number, a list, `effort`, `none`; default the
+  /// scenario's torque_limit when it has one).
+  const std::optional<Vector>& torque_p99() const { return torque_p99_; }
+
+ private:
+  TunePlan(SweepPlan train, SweepPlan test) : train_(std::move(train)), test_(std::move(test)) {}
+  SweepPlan train_, test_;
+  double cvar_level_ = 0.9;
+  std::optional<Vector> torque_p99_;
+};
+
+}  // namespace elbench::scenario

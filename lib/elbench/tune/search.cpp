@@ -1,0 +1,123 @@
+#include "elbench/tune/search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <nlopt.hpp>
+
+namespace elbench::tune {
+namespace {
+
+/// What NLopt's callback needs: the user's cost, the evaluations so far,
+/// the budget, and the first exception (NLopt's C++ wrapper would swallow it).
+struct Stage {
+  const std::function<double(const std::vector<double>&)>* cost;
+  std::vector<Evaluation>* evaluations;
+  long budget;
+  std::string name;
+  nlopt::opt* optimizer = nullptr;
+  std::exception_ptr error;
+};
+
+double call(unsigned n, const double* x, double*, void* data) {
+  auto& stage = *static_cast<Stage*>(data);
+  if (static_cast<long>(stage.evaluations->size()) >= stage.budget) {
+    stage.optimizer->force_stop();
+    return HUGE_VAL;
+  }
+  Evaluation e{std::vector<double>(x, x + n), 0.0, stage.name};
+  // A point asked for again (CRS2 takes the start into its population)
+  // costs what it cost: no simulation, and no share of the budget.
+  for (const Evaluation& seen : *stage.evaluations) {
+    if (seen.unit == e.unit) return seen.cost;
+  }
+  try {
+    e.cost = (*stage.cost)(e.unit);
+  } catch (...) {
+    stage.error = std::current_exception();
+    stage.optimizer->force_stop();
+    return HUGE_VAL;
+  }
+  stage.evaluations->push_back(e);
+  return e.cost;
+}
+
+/// Runs `algorithm` from x for at most `evaluations` more evaluations.
+void run_stage(nlopt::algorithm algorithm, const std::string& name, std::vector<double> x, long evaluations,
+               const std::function<double(const std::vector<double>&)>& cost, std::vector<Evaluation>& out) {
+  const auto d = static_cast<unsigned>(x.size());
+  nlopt::opt opt(algorithm, d);
+  Stage stage{&cost, &out, static_cast<long>(out.size()) + evaluations, name, &opt, nullptr};
+  opt.set_lower_bounds(std::vector<double>(d, 0.0));
+  opt.set_upper_bounds(std::vector<double>(d, 1.0));
+  opt.set_min_objective(call, &stage);
+  opt.set_maxeval(static_cast<int>(evaluations));
+  opt.set_xtol_abs(1e-6);  // a millionth of a range (a decade for log gains): no finer
+  if (algorithm == nlopt::GN_CRS2_LM) {
+    // NLopt's default population, 10 (d + 1), would spend a small budget on
+    // the first population alone; 4 (d + 1) leaves it room to contract.
+    opt.set_population(std::clamp<unsigned>(4 * (d + 1), d + 2, static_cast<unsigned>(evaluations)));
+  } else {
+    opt.set_initial_step(std::vector<double>(d, 0.1));
+  }
+  double f = 0.0;
+  try {
+    opt.optimize(x, f);
+  } catch (const nlopt::forced_stop&) {  // the budget, or the cost's exception
+  } catch (const nlopt::roundoff_limited&) {  // converged as far as doubles go: keep what it found
+  }
+  if (stage.error) std::rethrow_exception(stage.error);
+}
+
+}  // namespace
+
+std::vector<double> to_gains(const std::vector<control::TunableGain>& space, const std::vector<double>& unit) {
+  std::vector<double> g(space.size());
+  for (std::size_t i = 0; i < space.size(); ++i) {
+    const auto& s = space[i];
+    g[i] = s.log ? std::exp(std::log(s.low) + unit[i] * (std::log(s.high) - std::log(s.low)))
+                 : s.low + unit[i] * (s.high - s.low);
+  }
+  return g;
+}
+
+std::vector<double> to_unit(const std::vector<control::TunableGain>& space, const std::vector<double>& gains) {
+  std::vector<double> u(space.size());
+  for (std::size_t i = 0; i < space.size(); ++i) {
+    const auto& s = space[i];
+    u[i] = s.log ? (std::log(gains[i]) - std::log(s.low)) / (std::log(s.high) - std::log(s.low))
+                 : (gains[i] - s.low) / (s.high - s.low);
+    u[i] = std::clamp(u[i], 0.0, 1.0);
+  }
+  return u;
+}
+
+std::size_t best_of(const std::vector<Evaluation>& evaluations) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < evaluations.size(); ++i) {
+    if (evaluations[i].cost < evaluations[best].cost) best = i;
+  }
+  return best;
+}
+
+std::vector<Evaluation> search(const std::vector<double>& start, long budget, std::uint64_t seed,
+                               const std::function<double(const std::vector<double>&)>& cost) {
+  std::vector<Evaluation> out;
+  out.push_back({start, cost(start), "start"});
+  const long left = budget - 1;
+  const long global = static_cast<long>(std::floor(kGlobalShare * static_cast<double>(left)));
+  const long d = static_cast<long>(start.size());
+  // NLopt's generator is process-wide: seeded here, just before the stage
+  // that draws, so its points depend on the seed alone.
+  nlopt::srand(static_cast<unsigned long>(seed));
+  if (global >= d + 2) run_stage(nlopt::GN_CRS2_LM, "global", start, global, cost, out);
+  const long local = budget - static_cast<long>(out.size());
+  // BOBYQA needs d + 2 interpolation points before its first step, and two
+  // dimensions (Powell's method); one gain gets COBYLA's linear model.
+  if (local >= d + 2) {
+    run_stage(d >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, "local", out[best_of(out)].unit, local, cost, out);
+  }
+  return out;
+}
+
+}  // namespace elbench::tune

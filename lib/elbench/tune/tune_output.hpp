@@ -1,0 +1,37 @@
+// What `elbench tune` leaves behind: the table of default against tuned
+// gains on the test draws, summary.json, and the tuned gains as --set lines.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "elbench/tune/tune_study.hpp"
+
+namespace elbench::tune {
+
+/// What a reader needs to know of the tune beside its results.
+struct TuneInfo {
+  std::string scenario;  ///< its name
+  std::string command;   ///< the command line that made it
+  long budget = 0;       ///< simulations per law
+  long train_draws = 0, test_draws = 0;
+  std::uint64_t train_seed = 0, test_seed = 0, seed = 0;
+  double cvar_level = 0.9;
+  bool torque_budget = false;
+};
+
+/// One row per law: gains default → tuned, the training objective, and on
+/// the test draws the feasible share and the median worst-joint RMS e with
+/// its 95 % bootstrap interval, for the default and the tuned gains.
+void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings);
+
+/// summary.json's text: the info, and per law its gains, objective and test scores.
+std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>& tunings);
+
+/// The tuned gains as "controllers.LAW.KEY=VALUE" lines, one per gain, after
+/// a comment naming the command: `elbench run X.yaml $(grep -v '^#' FILE | sed 's/^/--set /')`
+/// runs the scenario with them (comment lines start with '#').
+std::string tuned_sets_text(const TuneInfo& info, const std::vector<LawTuning>& tunings, int dofs);
+
+}  // namespace elbench::tune

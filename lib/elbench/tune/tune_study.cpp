@@ -1,0 +1,191 @@
+#include "elbench/tune/tune_study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "elbench/base/parallel_for.hpp"
+#include "elbench/base/units.hpp"
+#include "elbench/io/atomic_output.hpp"
+#include "elbench/scenario/scenario_error.hpp"
+#include "elbench/stats/cvar.hpp"
+#include "elbench/study/run_study.hpp"
+
+namespace elbench::tune {
+namespace {
+
+constexpr double kInfeasiblePenalty = 1e6;
+
+/// The journal of one law: a fingerprint line, a header, one row per evaluation.
+std::string journal_text(const std::string& fingerprint, const std::vector<control::TunableGain>& space,
+                         const std::vector<double>& start_gains, const std::vector<Evaluation>& evaluations) {
+  std::ostringstream out;
+  out << "# elbench tune journal " << fingerprint << "\n" << "evaluation,stage,cost";
+  for (const auto& g : space) out << ",unit_" << g.key;
+  for (const auto& g : space) out << "," << g.key;
+  out << "\n";
+  for (std::size_t i = 0; i < evaluations.size(); ++i) {
+    const Evaluation& e = evaluations[i];
+    out << i << "," << e.stage << "," << scenario::exact_text(e.cost);
+    for (const double u : e.unit) out << "," << scenario::exact_text(u);
+    for (const double g : i == 0 ? start_gains : to_gains(space, e.unit)) out << "," << scenario::exact_text(g);
+    out << "\n";
+  }
+  return out.str();
+}
+
+/// The evaluations of a journal written by the same tune; empty when there
+/// is none. Throws std::runtime_error for one of another tune.
+std::vector<Evaluation> read_journal(const std::filesystem::path& path, const std::string& fingerprint,
+                                     std::size_t dimensions) {
+  std::ifstream in(path);
+  if (!in) return {};
+  std::string line;
+  std::getline(in, line);
+  if (line != "# elbench tune journal " + fingerprint) {
+    throw std::runtime_error(path.string() + ": a journal of another tune (scenario, --set, --budget or --seed "
+                             "differ); remove it or choose another --out");
+  }
+  std::getline(in, line);  // the header
+  std::vector<Evaluation> out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
+    if (f.size() != 3 + 2 * dimensions) throw std::runtime_error(path.string() + ": a malformed row: " + line);
+    Evaluation e;
+    e.stage = f[1];
+    e.cost = std::stod(f[2]);  // "inf" reads back
+    for (std::size_t k = 0; k < dimensions; ++k) e.unit.push_back(std::stod(f[3 + k]));
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace
+
+double objective(const DrawScores& scores, double alpha) { return stats::cvar(scores.objective_terms, alpha); }
+
+std::vector<std::string> gain_sets(const std::string& law, const std::vector<control::TunableGain>& space,
+                                   const std::vector<double>& gains, int dofs) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < space.size(); ++i) {
+    std::string value = scenario::exact_text(gains[i]);
+    if (space[i].per_joint) {
+      std::string list = "[";
+      for (int j = 0; j < dofs; ++j) list += (j ? "," : "") + value;  // no space: one shell word
+      value = list + "]";
+    }
+    out.push_back("controllers." + law + "." + space[i].key + "=" + value);
+  }
+  return out;
+}
+
+DrawScores score(const scenario::TunePlan& plan, const scenario::SweepPlan& draws, const std::string& law,
+                 const std::vector<std::string>& sets, unsigned threads) {
+  const auto n = static_cast<std::size_t>(draws.runs());
+  DrawScores out;
+  out.costs.assign(n, std::numeric_limits<double>::infinity());
+  out.objective_terms.assign(n, 2.0 * kInfeasiblePenalty);
+  parallel_for(n, thread_count(threads, n), [&](std::size_t i) {
+    scenario::Scenario s;
+    try {
+      s = draws.scenario(static_cast<long>(i), 0, sets);
+    } catch (const scenario::ScenarioError&) {
+      return;  // a refused draw: infeasible for every gain alike
+    }
+    const auto spec = study::select_controllers(s, {law}).front();
+    const study::ControllerRun run = study::run_controller(s, spec);
+    const sim::RunResult& r = run.result;
+    double excess = 0.0;  // how far from feasible, in [0, 1]
+    if (!r.completed() || !r.constraint.kept) {
+      const double held = r.constraint.kept ? r.end.t : std::min(r.constraint.violated_at, r.end.t);
+      excess = std::clamp(1.0 - held / s.simulation.duration, 0.0, 1.0);
+      if (excess == 0.0) excess = 1e-9;  // left at the very end: infeasible still
+    } else if (!run.metrics.available(metrics::rms_e)) {
+      excess = 1.0;
+    } else if (const auto& limit = plan.torque_p99()) {
+      const double ratio = (run.metrics[metrics::p99_tau].array() / limit->array()).maxCoeff();
+      if (ratio > 1.0) excess = std::min(1.0, ratio - 1.0);
+    }
+    if (excess > 0.0) {
+      out.objective_terms[i] = kInfeasiblePenalty * (1.0 + excess);
+      return;
+    }
+    out.costs[i] = out.objective_terms[i] = run.metrics[metrics::rms_e].maxCoeff() * kDegPerRad;
+  });
+  out.infeasible = std::count_if(out.costs.begin(), out.costs.end(), [](double c) { return !std::isfinite(c); });
+  return out;
+}
+
+long evaluations_for(long budget, long training_draws) { return std::max(1L, budget / training_draws); }
+
+std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& options) {
+  const scenario::Scenario base = plan.train().scenario(0, 0);
+  std::vector<std::string> laws = options.only;
+  if (laws.empty()) {
+    for (const auto& c : base.controllers) {
+      if (!control::controller_types().find(c.type)->tunable.empty()) laws.push_back(c.name);
+    }
+  }
+  const long evaluations = evaluations_for(options.budget, plan.train().runs());
+  std::vector<LawTuning> out;
+  for (const std::string& law : laws) {
+    const auto spec = study::select_controllers(base, {law}).front();
+    LawTuning t;
+    t.law = law;
+    t.type = spec.type;
+    t.space = control::controller_types().find(spec.type)->tunable;
+    if (t.space.empty()) throw std::invalid_argument("'" + law + "' (" + spec.type + ") declares no tunable gains");
+    for (const auto& g : t.space) t.default_gains.push_back(g.default_value);
+
+    const std::filesystem::path journal =
+        options.journal_dir.empty() ? "" : std::filesystem::path(options.journal_dir) / ("evaluations-" + law + ".csv");
+    const std::vector<Evaluation> replay =
+        journal.empty() ? std::vector<Evaluation>{} : read_journal(journal, options.fingerprint, t.space.size());
+    std::vector<Evaluation> done;  // this law's evaluations so far, journalled as each finishes
+    const auto cost = [&](const std::vector<double>& unit) {
+      const std::size_t k = done.size();
+      Evaluation e{unit, 0.0, ""};
+      if (k < replay.size()) {
+        if (replay[k].unit != unit) {
+          throw std::runtime_error(journal.string() + ": evaluation " + std::to_string(k) +
+                                   " is not the one this tune asks for; remove the journal or choose another --out");
+        }
+        e.cost = replay[k].cost;
+        ++t.replayed;
+      } else {
+        // The start is the law's own default, exactly (not its round trip through the cube).
+        const auto gains = k == 0 ? t.default_gains : to_gains(t.space, unit);
+        const auto sets = gain_sets(law, t.space, gains, base.dofs());
+        e.cost = objective(score(plan, plan.train(), law, sets, options.threads), plan.cvar_level());
+      }
+      done.push_back(e);
+      if (!journal.empty() && k >= replay.size()) {
+        io::write_file_atomically(journal, journal_text(options.fingerprint, t.space, t.default_gains, done));
+      }
+      if (options.progress) options.progress(law, static_cast<long>(done.size()), evaluations);
+      return e.cost;
+    };
+    t.evaluations = search(to_unit(t.space, t.default_gains), evaluations, options.seed, cost);
+    // The stages' names, which only search() knows, into the journal's rows.
+    if (!journal.empty()) {
+      io::write_file_atomically(journal, journal_text(options.fingerprint, t.space, t.default_gains, t.evaluations));
+    }
+    t.simulations = static_cast<long>(t.evaluations.size()) * plan.train().runs();
+    const Evaluation& best = t.evaluations[best_of(t.evaluations)];
+    t.tuned_gains = to_gains(t.space, best.unit);
+    t.train_default = t.evaluations.front().cost;
+    t.train_tuned = best.cost;
+    t.test_default = score(plan, plan.test(), law, gain_sets(law, t.space, t.default_gains, base.dofs()), options.threads);
+    t.test_tuned = score(plan, plan.test(), law, gain_sets(law, t.space, t.tuned_gains, base.dofs()), options.threads);
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace elbench::tune

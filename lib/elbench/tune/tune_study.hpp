@@ -1,0 +1,77 @@
+// `elbench tune`: every law of a scenario tuned with the same budget of
+// closed-loop simulations on training draws, then scored with its default
+// and its tuned gains on test draws it never saw.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "elbench/scenario/tune_plan.hpp"
+#include "elbench/tune/search.hpp"
+
+namespace elbench::tune {
+
+/// One gain vector's runs over a set of draws.
+struct DrawScores {
+  /// Per draw: its worst joint's RMS tracking error over the metrics window
+  /// (deg); +inf where the run is infeasible: the true arm left its bound,
+  /// the run ended before its end (any reason), a joint's 99th-percentile
+  /// |τ| passed the torque budget, or the drawn scenario was refused.
+  std::vector<double> costs;
+  /// Per draw, what the objective takes: the cost where feasible, else
+  /// 1e6 (1 + s), s ∈ [0, 1] how far from feasible: the share of the run
+  /// after the bound was left or the run stopped, or the torque budget's
+  /// relative excess (capped at 1); 2e6 for a refused draw. Every
+  /// infeasible draw outweighs every feasible one (errors are below 360°),
+  /// and among infeasible gains the search still sees which are nearer.
+  std::vector<double> objective_terms;
+  long infeasible = 0;
+};
+
+/// Constraint first: CVaR_α of the draws' objective terms.
+double objective(const DrawScores& scores, double alpha);
+
+/// "controllers.LAW.KEY=VALUE" for each gain (a per-joint gain as n equal values).
+std::vector<std::string> gain_sets(const std::string& law, const std::vector<control::TunableGain>& space,
+                                   const std::vector<double>& gains, int dofs);
+
+/// Runs `law` with `sets` on every draw of `draws`, on `threads` threads
+/// (the result does not depend on their number).
+DrawScores score(const scenario::TunePlan& plan, const scenario::SweepPlan& draws, const std::string& law,
+                 const std::vector<std::string>& sets, unsigned threads);
+
+struct LawTuning {
+  std::string law, type;
+  std::vector<control::TunableGain> space;
+  std::vector<double> default_gains, tuned_gains;
+  std::vector<Evaluation> evaluations;  ///< in the order they were made (the best-cost curve)
+  long simulations = 0;                 ///< training runs spent: evaluations × training draws
+  long replayed = 0;                    ///< evaluations read back from a journal instead of run
+  double train_default = 0.0, train_tuned = 0.0;  ///< the objective on the training draws
+  DrawScores test_default, test_tuned;
+};
+
+struct TuneOptions {
+  long budget = 0;                 ///< closed-loop simulations per law (each evaluation costs one per training draw)
+  unsigned threads = 0;            ///< 0: one per core
+  std::uint64_t seed = 1;          ///< the global stage's seed
+  std::vector<std::string> only;   ///< laws to tune; empty: every law with tunable gains
+  /// Where each law's evaluations are journalled as they finish
+  /// (DIR/evaluations-LAW.csv, each write atomic), and replayed from on a
+  /// rerun; "" journals nothing.
+  std::string journal_dir;
+  std::string fingerprint;  ///< identifies the tune (scenario, overrides, budget, seed): a journal of another is refused
+  std::function<void(const std::string& law, long done, long total)> progress;  ///< after each evaluation
+};
+
+/// Evaluations a budget buys: ⌊budget / training draws⌋ (at least 1).
+long evaluations_for(long budget, long training_draws);
+
+/// Tunes every chosen law in scenario order. Throws std::invalid_argument
+/// for an unknown or untunable law, std::runtime_error for a journal that
+/// belongs to another tune.
+std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& options);
+
+}  // namespace elbench::tune

@@ -1,0 +1,172 @@
+// elbench tune: CVaR against its integral definition, the search on
+// functions whose minimum is known, a one-gain law whose best gain is found
+// independently by bisection, determinism across threads, and resuming from
+// a journal.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <unistd.h>
+
+#include "elbench/control/pd_gravity.hpp"
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/stats/cvar.hpp"
+#include "elbench/study/run_study.hpp"
+#include "elbench/tune/tune_study.hpp"
+
+using namespace elbench;
+
+namespace {
+
+const std::string kSmall = std::string(ELBENCH_SOURCE_DIR) + "/test/data/tune_small.yaml";
+
+/// CVaR_α as (1/(1 − α)) ∫_α^1 F⁻¹(u) du, F⁻¹ the sample's step quantile
+/// function, by the midpoint rule on a fine grid: the definition, computed
+/// without the estimator's sorting and weighting.
+double cvar_by_integral(std::vector<double> x, double alpha) {
+  std::sort(x.begin(), x.end());
+  const int steps = 200000;
+  double sum = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const double u = alpha + (1.0 - alpha) * (k + 0.5) / steps;
+    const auto i = static_cast<std::size_t>(std::ceil(u * static_cast<double>(x.size()))) - 1;
+    sum += x[std::min(i, x.size() - 1)];
+  }
+  return sum / steps;
+}
+
+/// pd_gravity with its proportional gain the only one tuned.
+control::ControllerType one_gain_type() {
+  control::ControllerType t = control::pd_gravity_type();
+  t.name = "one_gain_pd";
+  t.tunable = {{"Kp", 100, 10, 1000, true, true}};
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("CVaR is the mean of the worst share, fractional weights included", "[tune][stats]") {
+  CHECK(stats::cvar({1, 2, 3, 4}, 0.0) == Approx(2.5));         // the mean
+  CHECK(stats::cvar({4, 1, 3, 2}, 0.5) == Approx(3.5));         // the worst two
+  CHECK(stats::cvar({1, 2, 3, 4}, 0.6) == Approx(5.8 / 1.6));   // 4 whole, 3 at weight 0.6
+  CHECK(stats::cvar({1, 2, 3, 4}, 0.99) == Approx(4.0));
+  CHECK(std::isinf(stats::cvar({1, std::numeric_limits<double>::infinity()}, 0.9)));
+  std::mt19937 rng{42};
+  std::lognormal_distribution<double> d(0.0, 1.0);
+  for (const int n : {1, 7, 40}) {
+    std::vector<double> x(static_cast<std::size_t>(n));
+    for (double& v : x) v = d(rng);
+    for (const double alpha : {0.0, 0.5, 0.9, 0.95}) {
+      // The integral's midpoint rule errs by at most one step's share of the range.
+      CHECK(stats::cvar(x, alpha) == Approx(cvar_by_integral(x, alpha)).epsilon(1e-4));
+    }
+  }
+}
+
+TEST_CASE("the search finds a known minimum, the same one for a seed", "[tune]") {
+  const auto bowl = [](const std::vector<double>& u) {
+    return (u[0] - 0.3) * (u[0] - 0.3) + 4 * (u[1] - 0.7) * (u[1] - 0.7) + (u[2] - 0.55) * (u[2] - 0.55) + 1.0;
+  };
+  const auto a = tune::search({0.5, 0.5, 0.5}, 80, 7, bowl);
+  CHECK(a.size() <= 80);
+  const auto& best = a[tune::best_of(a)];
+  CHECK(best.unit[0] == Approx(0.3).margin(1e-3));
+  CHECK(best.unit[1] == Approx(0.7).margin(1e-3));
+  CHECK(best.unit[2] == Approx(0.55).margin(1e-3));
+  CHECK(a.front().stage == "start");
+  CHECK(a.back().stage == "local");
+  const auto b = tune::search({0.5, 0.5, 0.5}, 80, 7, bowl);
+  REQUIRE(b.size() == a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(b[i].unit == a[i].unit);  // every point, bit for bit
+  CHECK(tune::search({0.5, 0.5, 0.5}, 80, 8, bowl)[1].unit != a[1].unit);  // another seed, another search
+  // One dimension (COBYLA for the local stage), a minimum at the edge.
+  const auto line = tune::search({0.5}, 30, 1, [](const std::vector<double>& u) { return 2.0 - u[0]; });
+  CHECK(line[tune::best_of(line)].unit[0] == Approx(1.0).margin(1e-3));
+}
+
+TEST_CASE("a one-gain law's best gain, found by bisection, is what tune finds", "[tune]") {
+  static const bool registered = [] {
+    control::controller_types().add(one_gain_type());
+    return true;
+  }();
+  (void)registered;
+  // Every draw alike (a payload of 1 kg): the objective is the one run's
+  // worst-joint RMS e, which falls as Kp grows while joint 1's p99 |τ|
+  // rises; with a budget of 47 N·m the best Kp is where p99 reaches it.
+  const std::vector<std::string> sets{"controllers=[{type: one_gain_pd}]", "sweep.draws={payloads.0.mass: {uniform: [1, 1]}}",
+                                      "tune={train: {runs: 2, seed: 1}, test: {runs: 2, seed: 2}, torque_p99: [47, 100]}"};
+  const std::string text = scenario::read_scenario_file(kSmall);
+  const auto p99_at = [&](double kp) {
+    const std::string k = scenario::exact_text(kp);
+    const auto s = scenario::parse_scenario(text, kSmall,
+                                            {"controllers=[{type: one_gain_pd}]", "payloads.0.mass=1",
+                                             "controllers.one_gain_pd.Kp=[" + k + "," + k + "]"});
+    const auto run = study::run_controller(s, s.controllers.front());
+    REQUIRE(run.result.constraint.kept);  // feasible on the whole bracket below
+    return run.metrics[metrics::p99_tau][0];
+  };
+  double lo = 200, hi = 400;  // p99 45.6 and 48.9 N·m
+  REQUIRE(p99_at(lo) < 47.0);
+  REQUIRE(p99_at(hi) > 47.0);
+  for (int i = 0; i < 40; ++i) ((p99_at(0.5 * (lo + hi)) < 47.0) ? lo : hi) = 0.5 * (lo + hi);
+  const auto plan = scenario::TunePlan::parse(text, kSmall, sets);
+  tune::TuneOptions o;
+  o.budget = 2 * 40;  // 40 evaluations of 2 draws
+  const auto t = tune::tune(plan, o);
+  REQUIRE(t.size() == 1);
+  // Feasible, and below the boundary by no more than the search resolves
+  // against a cliff: 2 % of Kp (0.4 % of the log range).
+  CHECK(t[0].tuned_gains[0] <= lo * (1 + 1e-9));
+  CHECK(t[0].tuned_gains[0] >= 0.98 * lo);
+  CHECK(t[0].test_tuned.infeasible == 0);
+}
+
+TEST_CASE("a tune is the same on one thread and two, and resumes from its journal", "[tune]") {
+  const std::string text = scenario::read_scenario_file(kSmall);
+  const auto plan = scenario::TunePlan::parse(text, kSmall, {});
+  const auto dir = std::filesystem::temp_directory_path() / ("elbench_tune_test_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  tune::TuneOptions o;
+  o.budget = 4 * 12;
+  o.only = {"asmc"};
+  o.fingerprint = "test";
+  o.threads = 1;
+  const auto one = tune::tune(plan, o);
+  o.threads = 2;
+  o.journal_dir = dir.string();
+  const auto two = tune::tune(plan, o);
+  REQUIRE(one[0].evaluations.size() == two[0].evaluations.size());
+  for (std::size_t i = 0; i < one[0].evaluations.size(); ++i) {
+    CHECK(one[0].evaluations[i].unit == two[0].evaluations[i].unit);
+    CHECK(one[0].evaluations[i].cost == two[0].evaluations[i].cost);
+  }
+  CHECK(one[0].tuned_gains == two[0].tuned_gains);
+
+  // A kill after five evaluations leaves five rows (each write is whole);
+  // the rerun replays them and goes on to what the whole tune found.
+  const auto journal = dir / "evaluations-asmc.csv";
+  std::ifstream in(journal);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  REQUIRE(lines.size() == 2 + one[0].evaluations.size());
+  {
+    std::ofstream out(journal);
+    for (std::size_t i = 0; i < 2 + 5; ++i) out << lines[i] << "\n";
+  }
+  const auto resumed = tune::tune(plan, o);
+  CHECK(resumed[0].replayed == 5);
+  REQUIRE(resumed[0].evaluations.size() == one[0].evaluations.size());
+  for (std::size_t i = 0; i < one[0].evaluations.size(); ++i) {
+    CHECK(resumed[0].evaluations[i].unit == one[0].evaluations[i].unit);
+    CHECK(resumed[0].evaluations[i].cost == one[0].evaluations[i].cost);
+  }
+  CHECK(resumed[0].tuned_gains == one[0].tuned_gains);
+  // A journal of another tune is refused, not replayed.
+  o.fingerprint = "another";
+  CHECK_THROWS_WITH(tune::tune(plan, o), Catch::Contains("a journal of another tune"));
+  std::filesystem::remove_all(dir);
+}
