@@ -52,7 +52,7 @@ controllers:                   # run in this order
   - {type: ppc, k1: [1, 1], k2: [100, 100], rho_v0: [20, 20], rho_vinf: [1, 1], l_v: [0.5, 0.5]}
   - {type: funnel, gain: [1, 1], psi0: [100, 100], psi_inf: [1, 1], lambda: [1, 1]}
   - {type: blf_model, kappa: [1.2, 1.2], K2: [20, 20], beta: 1.0e-3}
-  - {type: cbf, k1: 20, k0: 100, Kp: [100, 100], Kd: [20, 20]}
+  - {type: cbf, k1: 20, k0: 100, Kp: [25, 25], Kd: [10, 10]}   # a nominal slower than the barrier: the filter acts
 sweep:
   runs: 200
   seed: 20231

@@ -4,6 +4,8 @@
 // `violated` run, and the CBF's safety property.
 #include <catch2/catch.hpp>
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <memory>
 #include <string>
@@ -146,6 +148,7 @@ TEST_CASE("cbf at a hand-checked state: clipped and not", "[control][baselines]"
     INFO("Kp = " << k.kp);
     ParameterValues gains;
     gains["Kp"] = numbers({k.kp, k.kp});
+    gains["Kd"] = numbers({20.0, 20.0});  // the hand figures' (the shipped default is 10)
     const auto c = make_controller("cbf", gains, with_model());
     const auto out = test::evaluate(*c, in, Vector(0));
     REQUIRE(out.status == ControlStatus::ok);
@@ -158,12 +161,74 @@ TEST_CASE("cbf at a hand-checked state: clipped and not", "[control][baselines]"
   }
 }
 
-TEST_CASE("cbf with the defaults' gains is computed torque: the filter never acts", "[control][baselines]") {
+TEST_CASE("cbf_issf at the hand-checked state: the margin ‖(M̂⁻¹)ᵢ‖²/ε narrows [l, r]", "[control][baselines]") {
+  // The hand state's r = (38.006, 72.01), l = (−60.006, −24.01) (above);
+  // Kp = 1000 clips u_nom = (−101, 204) to (l1 + δ1, r2 − δ2), δ from the
+  // arm's own M (0.5 kg), inverted here.
+  const TwoLinkArm arm;
+  const ControlData in = hand_state();
+  const Eigen::Matrix2d m = test::mass_matrix(arm, in.q, kPayload);
+  const Eigen::Matrix2d inverse = m.inverse();
+  for (const double epsilon : {1.0, 2.0}) {
+    INFO("epsilon = " << epsilon);
+    const V2 margin(inverse.row(0).squaredNorm() / epsilon, inverse.row(1).squaredNorm() / epsilon);
+    ParameterValues gains;
+    gains["Kp"] = numbers({1000.0, 1000.0});
+    gains["Kd"] = numbers({20.0, 20.0});
+    gains["epsilon"] = numbers({epsilon});
+    const auto c = make_controller("cbf_issf", gains, with_model());
+    const auto out = test::evaluate(*c, in, Vector(0));
+    const V2 u(-60.006 + margin[0], 72.01 - margin[1]);
+    // Room left on both joints at these ε (the clip, not the fallback below).
+    REQUIRE(-60.006 + margin[0] < 38.006 - margin[0]);
+    REQUIRE(-24.01 + margin[1] < 72.01 - margin[1]);
+    const Vector expected = m * u + test::coriolis_matrix(arm, in.q, in.qd, kPayload) * in.qd +
+                            test::gravity(arm, in.q, kPayload) + test::friction(arm, in.qd);
+    CHECK((out.tau - expected).cwiseAbs().maxCoeff() < 1e-10);
+  }
+  // Margins past the room (l > r): u is the middle, q̈_d − k1 ė − k0 e, the
+  // barrier's own PD: computed torque with Kp = k0 and Kd = k1.
+  ParameterValues tiny;
+  tiny["epsilon"] = numbers({1e-9});
+  const ParameterValues barrier_pd = {{"Kp", {{100, 100}, "", false}}, {"Kd", {{20, 20}, "", false}}};
+  const auto squeezed = make_controller("cbf_issf", tiny, with_model());
+  const auto pd = make_controller("computed_torque", barrier_pd, with_model());
+  const Vector a = test::evaluate(*squeezed, in, Vector(0)).tau, b = test::evaluate(*pd, in, Vector(0)).tau;
+  CHECK((a - b).cwiseAbs().maxCoeff() < 1e-9);
+}
+
+TEST_CASE("cbf_issf: an unmodelled torque moves the kept set less than without the margin", "[sim][baselines]") {
+  // Kolathaya & Ames 2019: with the margin the set kept under a bounded d is
+  // enlarged by γ(‖d‖∞), γ shrinking with ε. Exact model (payload known), the
+  // scenario's 2 N·m disturbance unmodelled, a weak nominal that leans on the
+  // filter. Measured: max |e|/b (1.38, 2.20) without the margin, (1.19, 1.24)
+  // at ε = 1 and (1.04, 1.24) at ε = 0.3.
+  const std::vector<std::string> sets = {
+      "controllers.cbf.model_payload=true", "controllers.cbf.Kp=[0.01,0.01]", "controllers.cbf.Kd=[0.1,0.1]",
+      "controllers.9={type: cbf_issf, name: issf_1, epsilon: 1, Kp: [0.01, 0.01], Kd: [0.1, 0.1], model_payload: true}",
+      "controllers.10={type: cbf_issf, name: issf_03, epsilon: 0.3, Kp: [0.01, 0.01], Kd: [0.1, 0.1], model_payload: true}"};
+  const auto s = scenario::load_scenario(scenario_path("pick_place.yaml"), sets);
+  const auto ratio = [&](const char* name) {
+    const auto run = study::run_controller(s, study::select_controllers(s, {name}).front());
+    REQUIRE(run.result.completed());
+    return Vector(run.metrics[metrics::max_bound_ratio]);
+  };
+  const Vector plain = ratio("cbf"), one = ratio("issf_1"), third = ratio("issf_03");
+  for (int j = 0; j < 2; ++j) CHECK(one[j] < plain[j]);
+  CHECK(third[0] < one[0]);
+  // Joint 2's peak falls where the margins leave no room at either ε, so
+  // both take the middle of [l, r] there: equal to the solver's tolerance.
+  CHECK(third[1] <= one[1] * (1 + 1e-6));
+}
+
+TEST_CASE("cbf with Kp = k0 and Kd = k1 is computed torque: the filter never acts", "[control][baselines]") {
   // With Kp = k0 and Kd = k1 the nominal gives ë + k1 ė + k0 e = 0, so
   // ḧ± + k1 ḣ± + k0 h± = b̈ + k1 ḃ + k0 b > 0: u_nom is always inside
   // [l, r] (for eq. 2's bound, b̈ + 20 ḃ + 100 b = A e^−ωt (ω² − 20ω + 100) + 100 ρss > 0).
-  const auto cbf = make_controller("cbf", {}, with_model());
-  const auto ct = make_controller("computed_torque", {}, with_model());
+  // Those were the spec's first defaults; the shipped ones differ (below).
+  const ParameterValues same = {{"Kp", {{100, 100}, "", false}}, {"Kd", {{20, 20}, "", false}}};
+  const auto cbf = make_controller("cbf", same, with_model());
+  const auto ct = make_controller("computed_torque", same, with_model());
   std::mt19937 rng{7};
   const control::ErrorBound bound{V2(2.09, 3.23), V2(0.052, 0.052), V2(0.1, 0.1)};
   for (int k = 0; k < 200; ++k) {
@@ -179,6 +244,57 @@ TEST_CASE("cbf with the defaults' gains is computed torque: the filter never act
     // The same inverse dynamics of the same u, up to the clip's exact no-op.
     CHECK(test::evaluate(*cbf, in, Vector(0)).tau == test::evaluate(*ct, in, Vector(0)).tau);
   }
+}
+
+TEST_CASE("cbf's shipped defaults: the filter acts, where and as often as the clip says", "[control][baselines]") {
+  // Kp 25, Kd 10: the nominal is slower than the barrier, so near the bound
+  // it asks for more than the barrier allows and the clip binds. Counted on
+  // seeded in-bound states: τ differs from the nominal's computed torque
+  // exactly where u_nom, computed here from its formula, is outside [l, r].
+  const auto cbf = make_controller("cbf", {}, with_model());
+  const ParameterValues nominal_gains = {{"Kp", {{25, 25}, "", false}}, {"Kd", {{10, 10}, "", false}}};
+  const auto nominal = make_controller("computed_torque", nominal_gains, with_model());
+  std::mt19937 rng{11};
+  const control::ErrorBound bound{V2(2.09, 3.23), V2(0.052, 0.052), V2(0.1, 0.1)};
+  int clipped = 0;
+  const int samples = 2000;
+  for (int k = 0; k < samples; ++k) {
+    ControlData in;
+    in.t = std::uniform_real_distribution<double>(0, 150)(rng);
+    in.b = in.bd = in.bdd = Vector(2);
+    bound.at(in.t, in.b, in.bd, in.bdd);
+    in.q_ref = test::uniform(rng, 2, -M_PI, M_PI);
+    in.qd_ref = test::uniform(rng, 2, -2, 2);
+    in.qdd_ref = test::uniform(rng, 2, -5, 5);
+    in.q = in.q_ref + (test::uniform(rng, 2, -0.99, 0.99).array() * in.b.array()).matrix();
+    in.qd = in.qd_ref + test::uniform(rng, 2, -0.5, 0.5);
+    bool outside = false;
+    for (int i = 0; i < 2; ++i) {
+      const double e = in.q[i] - in.q_ref[i], ed = in.qd[i] - in.qd_ref[i];
+      const double u = in.qdd_ref[i] - 10 * ed - 25 * e;
+      const double r = in.qdd_ref[i] + in.bdd[i] + 20 * (in.bd[i] - ed) + 100 * (in.b[i] - e);
+      const double l = in.qdd_ref[i] - in.bdd[i] - 20 * (in.bd[i] + ed) - 100 * (in.b[i] + e);
+      outside = outside || u > r || u < l;
+    }
+    const bool differs = test::evaluate(*cbf, in, Vector(0)).tau != test::evaluate(*nominal, in, Vector(0)).tau;
+    CHECK(differs == outside);
+    clipped += outside;
+  }
+  // Near the bound the clip binds: a sizeable share of states inside it.
+  CHECK(clipped > samples / 10);
+  CHECK(clipped < samples);
+}
+
+TEST_CASE("cbf's shipped filter acts on pick_place: it is not its nominal alone", "[sim][baselines]") {
+  // The nominal alone: computed torque with cbf's nominal gains and its
+  // payload-free model. Were the filter idle, the two runs would be equal.
+  const auto s = scenario::load_scenario(scenario_path("pick_place.yaml"),
+                                         {"controllers.computed_torque.Kp=[25,25]", "controllers.computed_torque.Kd=[10,10]",
+                                          "controllers.computed_torque.model_payload=none"});
+  const auto cbf = study::run_controller(s, study::select_controllers(s, {"cbf"}).front());
+  const auto alone = study::run_controller(s, study::select_controllers(s, {"computed_torque"}).front());
+  // Measured: RMS e (5.6°, 10.1°) filtered against (13.3°, 17.2°) alone.
+  for (int j = 0; j < 2; ++j) CHECK(cbf.metrics[metrics::rms_e][j] < 0.7 * alone.metrics[metrics::rms_e][j]);
 }
 
 TEST_CASE("the baselines leave their domain by the constraint they name", "[control][baselines]") {

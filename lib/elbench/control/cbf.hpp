@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <Eigen/Cholesky>
 #include <cstdio>
 
 #include "elbench/control/controller_types.hpp"
@@ -15,10 +16,20 @@ namespace elbench::control {
 
 /// Gains, validated once: k1 (1/s), k0 (1/s²) with real poles
 /// (k1² ≥ 4 k0, which the exponential CBF needs); Kp, Kd per joint (> 0).
+/// The defaults make the nominal a critically damped PD at 5 rad/s, half the
+/// barrier's double pole at 10 rad/s (s² + 20 s + 100): with Kp = k0 and
+/// Kd = k1 the nominal's error dynamics would be the barrier's own, the clip
+/// would never bind, and the law would be computed torque.
+/// cbf_issf's default ε ((N·m)⁻² s⁻²), chosen on pick_place (docs/baselines.md).
+inline constexpr double kIssfEpsilon = 1.0;
+
 struct CbfGains {
-  CbfGains(ParameterReader& g, int n);
+  /// `robust`: also ε of the input-to-state safe margin (cbf_issf), > 0.
+  CbfGains(ParameterReader& g, int n, bool robust = false);
   double k1, k0;
   Vector kp, kd;
+  /// ε ((N·m)⁻² s⁻²) of cbf_issf's margin ‖(M̂⁻¹)ᵢ‖²/ε; 0 for cbf (no margin).
+  double epsilon = 0.0;
   /// The larger root p of s² + k1 s + k0: the guarantee needs
   /// ḣ(0) + p h(0) ≥ 0 for each barrier (the weaker of the two factorings).
   double pole() const { return 0.5 * (k1 + std::sqrt(k1 * k1 - 4.0 * k0)); }
@@ -30,12 +41,22 @@ struct CbfGains {
 ///   r = q̈_d + b̈ + k1 (ḃ − ė) + k0 (b − e),  l = q̈_d − b̈ − k1 (ḃ + ė) − k0 (b + e),
 /// u = min(max(u_nom, l), r); τ = M̂ u + Ĉ q̇ + Ĝ + F̂ (its model's inverse
 /// dynamics). Defined everywhere: it has no domain to leave.
+///
+/// cbf_issf (ε > 0): the input-to-state safe CBF of Kolathaya & Ames, IEEE
+/// L-CSS 3(1), 2019: the barrier condition is asked with the margin
+/// ‖L_g hᵢ‖²/ε, L_g hᵢ = −(M̂⁻¹)ᵢ the torque's gain on joint i's barrier
+/// acceleration, so r shrinks and l grows by δᵢ = ‖(M̂⁻¹)ᵢ‖²/ε. An unmodelled
+/// torque d then moves the kept set by at most γ(‖d‖∞), γ shrinking with ε
+/// (their Theorem 1): robustness bought with a tighter, more active filter.
+/// Where the margins leave no room (l > r), u is the middle of the two,
+/// q̈_d − k1 ė − k0 e: the barrier's own PD. (cbf without margins keeps the
+/// clip's order there, as it always has: its precondition makes l ≤ r at t = 0.)
 template <int N>
 class Cbf final : public Controller {
  public:
   Cbf(const CbfGains& g, const ControllerContext& ctx) : g_(g), kp_(g.kp), kd_(g.kd), model_(ctx.model), payload_(ctx.payload) {}
 
-  std::string type() const override { return "cbf"; }
+  std::string type() const override { return g_.epsilon > 0.0 ? "cbf_issf" : "cbf"; }
   int dofs() const override { return model_->dofs(); }
   int adaptive_size() const override { return 0; }
   Vector z0() const override { return Vector(0); }
@@ -75,10 +96,22 @@ class Cbf final : public Controller {
     const auto qdd_ref = sized<N>(in.qdd_ref).array();
     const auto b = sized<N>(in.b).array(), bd = sized<N>(in.bd).array(), bdd = sized<N>(in.bdd).array();
     const LocalVec<N> nominal = (qdd_ref - kd_.array() * ed - kp_.array() * e).matrix();
-    const LocalVec<N> upper = (qdd_ref + bdd + g_.k1 * (bd - ed) + g_.k0 * (b - e)).matrix();
-    const LocalVec<N> lower = (qdd_ref - bdd - g_.k1 * (bd + ed) - g_.k0 * (b + e)).matrix();
-    const LocalVec<N> u = nominal.cwiseMax(lower).cwiseMin(upper);
-    model_->inverse_dynamics(in.q, in.qd, u, payload_.at(in.t), tau);
+    LocalVec<N> upper = (qdd_ref + bdd + g_.k1 * (bd - ed) + g_.k0 * (b - e)).matrix();
+    LocalVec<N> lower = (qdd_ref - bdd - g_.k1 * (bd + ed) - g_.k0 * (b + e)).matrix();
+    const double payload = payload_.at(in.t);
+    if (g_.epsilon > 0.0) {
+      LocalMat<N> m(dofs(), dofs());
+      model_->mass_matrix(in.q, payload, m);
+      const LocalMat<N> inverse = m.llt().solve(LocalMat<N>::Identity(dofs(), dofs()));
+      const LocalVec<N> margin = inverse.rowwise().squaredNorm() / g_.epsilon;
+      upper -= margin;
+      lower += margin;
+    }
+    LocalVec<N> u = nominal.cwiseMax(lower).cwiseMin(upper);
+    for (int i = 0; i < dofs() && g_.epsilon > 0.0; ++i) {
+      if (lower[i] > upper[i]) u[i] = 0.5 * (lower[i] + upper[i]);  // margins past the room
+    }
+    model_->inverse_dynamics(in.q, in.qd, u, payload, tau);
     return ControlStatus::ok;
   }
 
@@ -89,15 +122,27 @@ class Cbf final : public Controller {
   PayloadKnowledge payload_;
 };
 
-inline CbfGains::CbfGains(ParameterReader& g, int n)
+inline CbfGains::CbfGains(ParameterReader& g, int n, bool robust)
     : k1(g.scalar("k1", 20.0, Rule::positive)),
       k0(g.scalar("k0", 100.0, Rule::positive)),
-      kp(g.per_joint("Kp", n, 100.0, Rule::positive)),
-      kd(g.per_joint("Kd", n, 20.0, Rule::positive)) {
+      kp(g.per_joint("Kp", n, 25.0, Rule::positive)),
+      kd(g.per_joint("Kd", n, 10.0, Rule::positive)),
+      epsilon(robust ? g.scalar("epsilon", kIssfEpsilon, Rule::positive) : 0.0) {
   if (k1 * k1 < 4.0 * k0) {
     throw ParameterError("k0", "must be at most k1²/4 = " + describe(k1 * k1 / 4.0) + " (the exponential CBF needs real " +
                                    "poles, Nguyen & Sreenath 2016), got " + describe(k0));
   }
+}
+
+/// The registry entry "cbf_issf": cbf with the input-to-state safe margin.
+inline ControllerType cbf_issf_type() {
+  return {"cbf_issf", "input-to-state safe CBF filter (Kolathaya & Ames 2019) on computed torque", true,
+          PayloadKnowledge::Kind::none,
+          [](ParameterReader& g, const ControllerContext& ctx) {
+            return make_sized<Cbf>(CbfGains(g, ctx.dofs, true), ctx);
+          },
+          {{"Kp", 25, 2.5, 250, true, true}, {"Kd", 10, 1, 100, true, true},
+           {"epsilon", kIssfEpsilon, kIssfEpsilon / 100, kIssfEpsilon * 100, true, false}}};
 }
 
 /// The registry entry "cbf" (by default its model knows no payload).
@@ -105,7 +150,7 @@ inline ControllerType cbf_type() {
   return {"cbf", "exponential-CBF safety filter on computed torque after Ames et al. 2017", true,
           PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Cbf>(CbfGains(g, ctx.dofs), ctx); },
-          {{"Kp", 100, 10, 1000, true, true}, {"Kd", 20, 2, 200, true, true}}};
+          {{"Kp", 25, 2.5, 250, true, true}, {"Kd", 10, 1, 100, true, true}}};
 }
 
 }  // namespace elbench::control

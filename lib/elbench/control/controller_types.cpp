@@ -25,6 +25,7 @@ Registry<ControllerType>& controller_types() {
     r.add(funnel_type());
     r.add(blf_model_type());
     r.add(cbf_type());
+    r.add(cbf_issf_type());
     return r;
   }();
   return types;
