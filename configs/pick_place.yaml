@@ -60,3 +60,18 @@ published:
     asmc: {rms_e_deg: [19.450, 9.316], rms_ed_deg: [2.217, 2.172], peak_e_deg: [36.279, 19.313], peak_ed_deg: [11.166, 7.422]}
     proposed: {rms_e_deg: [0.182, 0.114], rms_ed_deg: [0.093, 0.070], peak_e_deg: [0.445, 0.285], peak_ed_deg: [2.884, 2.123]}
   improvement_pct: [92.07, 92.18, 79.91, 80.72]
+# What elbench tune draws its training and test scenarios from (docs/tuning.md):
+# the payloads' masses around the paper's 0.5/1.0/1.5 kg and the disturbance's
+# amplitude around its 2 N·m. elbench run ignores both blocks; elbench sweep
+# runs the draws.
+sweep:
+  runs: 100
+  seed: 20232
+  draws:
+    payloads.*.mass: {uniform: [0.25, 2.0]}
+    disturbance.amplitude.*: {uniform: [0, 3]}
+tune:
+  train: {runs: 8, seed: 1}
+  test: {runs: 32, seed: 2}
+  cvar: 0.9
+  torque_p99: [40, 30]   # N·m: the realistic scenario's actuators (configs/pick_place_realistic.yaml)
