@@ -65,6 +65,22 @@ ControllerContext with_model() {
 
 constexpr double kPayload = 0.5;  // kg, what with_model() assumes
 
+/// A seeded state strictly inside eq. 2's bound for the two-link arm, with
+/// velocity errors up to `rate_spread` rad/s.
+ControlData in_bound_state(std::mt19937& rng, double rate_spread) {
+  const control::ErrorBound bound{V2(2.09, 3.23), V2(0.052, 0.052), V2(0.1, 0.1)};
+  ControlData in;
+  in.t = std::uniform_real_distribution<double>(0, 150)(rng);
+  in.b = in.bd = in.bdd = Vector(2);
+  bound.at(in.t, in.b, in.bd, in.bdd);
+  in.q_ref = test::uniform(rng, 2, -M_PI, M_PI);
+  in.qd_ref = test::uniform(rng, 2, -2, 2);
+  in.qdd_ref = test::uniform(rng, 2, -5, 5);
+  in.q = in.q_ref + (test::uniform(rng, 2, -0.99, 0.99).array() * in.b.array()).matrix();
+  in.qd = in.qd_ref + test::uniform(rng, 2, -rate_spread, rate_spread);
+  return in;
+}
+
 control::ControlStatus status_at(const control::Controller& c, const ControlData& in) {
   return test::evaluate(c, in, Vector(0)).status;
 }
@@ -230,17 +246,8 @@ TEST_CASE("cbf with Kp = k0 and Kd = k1 is computed torque: the filter never act
   const auto cbf = make_controller("cbf", same, with_model());
   const auto ct = make_controller("computed_torque", same, with_model());
   std::mt19937 rng{7};
-  const control::ErrorBound bound{V2(2.09, 3.23), V2(0.052, 0.052), V2(0.1, 0.1)};
   for (int k = 0; k < 200; ++k) {
-    ControlData in;
-    in.t = std::uniform_real_distribution<double>(0, 150)(rng);
-    in.b = in.bd = in.bdd = Vector(2);
-    bound.at(in.t, in.b, in.bd, in.bdd);
-    in.q_ref = test::uniform(rng, 2, -M_PI, M_PI);
-    in.qd_ref = test::uniform(rng, 2, -2, 2);
-    in.qdd_ref = test::uniform(rng, 2, -5, 5);
-    in.q = in.q_ref + (test::uniform(rng, 2, -0.99, 0.99).array() * in.b.array()).matrix();
-    in.qd = in.qd_ref + test::uniform(rng, 2, -3, 3);
+    const ControlData in = in_bound_state(rng, 3.0);
     // The same inverse dynamics of the same u, up to the clip's exact no-op.
     CHECK(test::evaluate(*cbf, in, Vector(0)).tau == test::evaluate(*ct, in, Vector(0)).tau);
   }
@@ -255,19 +262,10 @@ TEST_CASE("cbf's shipped defaults: the filter acts, where and as often as the cl
   const ParameterValues nominal_gains = {{"Kp", {{25, 25}, "", false}}, {"Kd", {{10, 10}, "", false}}};
   const auto nominal = make_controller("computed_torque", nominal_gains, with_model());
   std::mt19937 rng{11};
-  const control::ErrorBound bound{V2(2.09, 3.23), V2(0.052, 0.052), V2(0.1, 0.1)};
   int clipped = 0;
   const int samples = 2000;
   for (int k = 0; k < samples; ++k) {
-    ControlData in;
-    in.t = std::uniform_real_distribution<double>(0, 150)(rng);
-    in.b = in.bd = in.bdd = Vector(2);
-    bound.at(in.t, in.b, in.bd, in.bdd);
-    in.q_ref = test::uniform(rng, 2, -M_PI, M_PI);
-    in.qd_ref = test::uniform(rng, 2, -2, 2);
-    in.qdd_ref = test::uniform(rng, 2, -5, 5);
-    in.q = in.q_ref + (test::uniform(rng, 2, -0.99, 0.99).array() * in.b.array()).matrix();
-    in.qd = in.qd_ref + test::uniform(rng, 2, -0.5, 0.5);
+    const ControlData in = in_bound_state(rng, 0.5);
     bool outside = false;
     for (int i = 0; i < 2; ++i) {
       const double e = in.q[i] - in.q_ref[i], ed = in.qd[i] - in.qd_ref[i];

@@ -106,9 +106,7 @@ po::options_description break_options() {
 
 int break_command(const std::vector<std::string>& args) {
   const po::options_description opts = break_options();
-  po::options_description hidden;
-  hidden.add_options()("scenario", po::value<std::string>());
-  const po::variables_map vm = parse_command(args, opts, hidden, "scenario", 1);
+  const po::variables_map vm = parse_scenario_command(args, opts);
   load_plugin_options(vm);
   if (vm.count("help")) {
     std::cout << kUsage << "\n" << opts;

@@ -50,4 +50,10 @@ void load_plugin_options(const po::variables_map& vm) {
   if (vm.count("plugin")) load_plugins(vm["plugin"].as<std::vector<std::string>>());
 }
 
+po::variables_map parse_scenario_command(const std::vector<std::string>& args, const po::options_description& visible) {
+  po::options_description hidden;
+  hidden.add_options()("scenario", po::value<std::string>());
+  return parse_command(args, visible, hidden, "scenario", 1);
+}
+
 }  // namespace elbench::cli

@@ -56,6 +56,9 @@ void load_plugin_options(const po::variables_map& vm);
 po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& visible,
                                 const po::options_description& hidden, const char* positional, int count);
 
+/// parse_command for a command whose one positional argument is SCENARIO.yaml.
+po::variables_map parse_scenario_command(const std::vector<std::string>& args, const po::options_description& visible);
+
 /// The commands, each taking the arguments after its name; they return the
 /// exit code and throw UsageError, ScenarioError or std::exception.
 int run_command(const std::vector<std::string>& args);

@@ -70,9 +70,7 @@ po::options_description run_options() {
 
 int run_command(const std::vector<std::string>& args) {
   const po::options_description opts = run_options();
-  po::options_description hidden;
-  hidden.add_options()("scenario", po::value<std::string>());
-  const po::variables_map vm = parse_command(args, opts, hidden, "scenario", 1);
+  const po::variables_map vm = parse_scenario_command(args, opts);
   load_plugin_options(vm);  // before --help, so it lists the plugins' parts too
   if (vm.count("help")) {
     std::cout << kUsage << "\n" << opts << "\ncontroller types: " << control::controller_types().names()

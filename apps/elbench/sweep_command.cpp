@@ -50,9 +50,7 @@ po::options_description sweep_options() {
 
 int sweep_command(const std::vector<std::string>& args) {
   const po::options_description opts = sweep_options();
-  po::options_description hidden;
-  hidden.add_options()("scenario", po::value<std::string>());
-  const po::variables_map vm = parse_command(args, opts, hidden, "scenario", 1);
+  const po::variables_map vm = parse_scenario_command(args, opts);
   if (vm.count("help")) {
     std::cout << kUsage << "\n" << opts;
     return 0;
