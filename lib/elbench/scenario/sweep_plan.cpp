@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "elbench/model/parameter_error.hpp"
-#include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_template_state.hpp"
 
