@@ -233,7 +233,7 @@ foreach(bad IN LISTS bad_sweeps)
 endforeach()
 add_test(NAME tune.identical_across_threads_and_resumed
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/tune_small.yaml
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${data}/check_tune.cmake)
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DPLUGIN=$<TARGET_FILE:test_plugin> -P ${data}/check_tune.cmake)
 file(GLOB bad_tunes CONFIGURE_DEPENDS RELATIVE ${data}/bad_tune ${data}/bad_tune/*.yaml)
 foreach(bad IN LISTS bad_tunes)
   file(STRINGS ${data}/bad_tune/${bad} first LIMIT_COUNT 1)

@@ -1,8 +1,10 @@
 #include "cli_support.hpp"
 
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
+#include "elbench/io/json_summary.hpp"
 #include "plugins.hpp"
 
 namespace elbench::cli {
@@ -54,6 +56,17 @@ po::variables_map parse_scenario_command(const std::vector<std::string>& args, c
   po::options_description hidden;
   hidden.add_options()("scenario", po::value<std::string>());
   return parse_command(args, visible, hidden, "scenario", 1);
+}
+
+std::string plugin_identity(const po::variables_map& vm) {
+  std::string identity;
+  if (!vm.count("plugin")) return identity;
+  for (const auto& plugin : vm["plugin"].as<std::vector<std::string>>()) {
+    std::ifstream in(plugin, std::ios::binary);  // loaded already: it is there
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    identity += std::string("\0plugin\0", 8) + io::sha256_hex(bytes);
+  }
+  return identity;
 }
 
 }  // namespace elbench::cli

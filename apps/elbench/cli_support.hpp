@@ -56,6 +56,10 @@ void load_plugin_options(const po::variables_map& vm);
 po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& visible,
                                 const po::options_description& hidden, const char* positional, int count);
 
+/// The loaded --plugin files' checksums, for a fingerprint: results made with
+/// other plugin builds are other results ("" without plugins).
+std::string plugin_identity(const po::variables_map& vm);
+
 /// parse_command for a command whose one positional argument is SCENARIO.yaml.
 po::variables_map parse_scenario_command(const std::vector<std::string>& args, const po::options_description& visible);
 

@@ -1,8 +1,6 @@
 // elbench sweep and elbench merge: robustness sweeps, whole or in shards.
 #include <algorithm>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <tuple>
 #include <unistd.h>
 
@@ -83,13 +81,7 @@ int sweep_command(const std::vector<std::string>& args) {
   std::string identity = text;
   for (const auto& s : sets) identity += '\0' + s;
   // Shards computed with other plugin builds are another sweep: never merged or skipped as this one's.
-  if (vm.count("plugin")) {
-    for (const auto& plugin : vm["plugin"].as<std::vector<std::string>>()) {
-      std::ifstream in(plugin, std::ios::binary);  // loaded already: it is there
-      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      identity += std::string("\0plugin\0", 8) + io::sha256_hex(bytes);
-    }
-  }
+  identity += plugin_identity(vm);
   o.fingerprint = io::sha256_hex(identity);
   const sweep::SweepResult r = sweep::run_sweep(plan, o);
   if (r.skipped) {

@@ -84,6 +84,7 @@ int tune_command(const std::vector<std::string>& args) {
   std::string identity = text + std::string("\0budget\0", 8) + std::to_string(budget) + std::string("\0seed\0", 6) +
                          std::to_string(seed);
   for (const auto& s : sets) identity += '\0' + s;
+  identity += plugin_identity(vm);  // a journal made with another plugin build is another tune's
   o.fingerprint = io::sha256_hex(identity);
   const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
   if (live) {

@@ -36,3 +36,17 @@ file(READ ${out}/t1/tuned_sets.txt sets)
 if(NOT sets MATCHES "controllers.asmc.K=\\[[0-9.e+-]+,[0-9.e+-]+\\]")
   message(FATAL_ERROR "tuned_sets.txt has no per-joint gain as one shell word: ${sets}")
 endif()
+
+# A journal made with a plugin loaded is another tune's than one without it.
+if(PLUGIN)
+  execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 8 --controllers asmc --plugin ${PLUGIN}
+                          --out ${out}/plugin --quiet RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "elbench tune --plugin exited ${rc}")
+  endif()
+  execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 8 --controllers asmc --out ${out}/plugin --quiet
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "a journal of another tune")
+    message(FATAL_ERROR "a rerun without the plugin replayed its journal (exit ${rc}: ${err})")
+  endif()
+endif()
