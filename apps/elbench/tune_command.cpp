@@ -78,6 +78,11 @@ int tune_command(const std::vector<std::string>& args) {
     }
   }
   const std::string out_dir = vm.count("out") ? path_option(vm, "out") : "tune-" + plan.train().name();
+  // As sweep does: missing parents are made, then the folder is checked before the work.
+  std::error_code ec;
+  const std::filesystem::path parent = std::filesystem::path(out_dir).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
   io::check_folder_target(out_dir);
   std::filesystem::create_directories(out_dir);
   o.journal_dir = out_dir;

@@ -4,7 +4,6 @@
 # kill leaves, each write being whole) resumes to the same result.
 set(out ${WORK}/tune_check)
 file(REMOVE_RECURSE ${out})
-file(MAKE_DIRECTORY ${out})
 foreach(t 1 2)
   execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 48 --threads ${t} --out ${out}/t${t} --quiet
                   RESULT_VARIABLE rc)
