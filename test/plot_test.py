@@ -133,5 +133,16 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([plot, "--break", os.path.join(sweep, "summary.json"), figs], capture_output=True, text=True)
     check(r.returncode == 2 and "not an elbench break file" in r.stderr, f"--break on a sweep summary: exit 2 ({r.stderr.strip()})")
 
+    # elbench tune's best-cost curve, from a real (tiny) tune's journals.
+    tuned = os.path.join(tmp, "tune")
+    subprocess.run([elbench, "tune", os.path.join(root, "test", "data", "tune_small.yaml"), "--budget", "24",
+                    "--out", tuned, "--quiet"], check=True)
+    curve = os.path.join(tmp, "best_cost.png")
+    r = subprocess.run([os.path.join(root, "scripts", "plot-tune"), tuned, curve], capture_output=True, text=True)
+    check(r.returncode == 0 and os.path.exists(curve) and png_size(curve) == (1000, 600) and os.path.getsize(curve) > 20000,
+          f"plot-tune writes the best-cost curve, 1000x600, > 20 kB ({r.stderr.strip()})")
+    r = subprocess.run([os.path.join(root, "scripts", "plot-tune"), sweep, curve], capture_output=True, text=True)
+    check(r.returncode != 0 and "no evaluations-LAW.csv" in r.stderr, f"plot-tune on a sweep folder refuses ({r.stderr.strip()})")
+
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)
