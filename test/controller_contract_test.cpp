@@ -287,6 +287,7 @@ TEST_CASE("every law's tunable gains are keys it reads, over a range it accepts"
   for (const ControllerType& entry : controller_types().entries()) {
     DYNAMIC_SECTION(entry.name) {
       REQUIRE(!entry.tunable.empty());  // every law of the library is tuned with the same budget
+      CHECK_NOTHROW(check_tunable(entry.name, entry.tunable));  // what a plugin's declaration is held to
       for (const TunableGain& gain : entry.tunable) {
         CAPTURE(gain.key);
         CHECK(gain.low < gain.high);

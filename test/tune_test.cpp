@@ -4,6 +4,7 @@
 // a journal.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -67,10 +68,10 @@ TEST_CASE("CVaR is the mean of the worst share, fractional weights included", "[
 }
 
 TEST_CASE("the search finds a known minimum, the same one for a seed", "[tune]") {
-  const auto bowl = [](const std::vector<double>& u) {
+  const auto bowl = [](const std::vector<double>& u, const std::string&) {
     return (u[0] - 0.3) * (u[0] - 0.3) + 4 * (u[1] - 0.7) * (u[1] - 0.7) + (u[2] - 0.55) * (u[2] - 0.55) + 1.0;
   };
-  const auto a = tune::search({0.5, 0.5, 0.5}, 80, 7, bowl);
+  const auto a = tune::search({0.5, 0.5, 0.5}, 80, 7, tune::GlobalSearch::crs2, bowl);
   CHECK(a.size() <= 80);
   const auto& best = a[tune::best_of(a)];
   CHECK(best.unit[0] == Approx(0.3).margin(1e-3));
@@ -78,13 +79,56 @@ TEST_CASE("the search finds a known minimum, the same one for a seed", "[tune]")
   CHECK(best.unit[2] == Approx(0.55).margin(1e-3));
   CHECK(a.front().stage == "start");
   CHECK(a.back().stage == "local");
-  const auto b = tune::search({0.5, 0.5, 0.5}, 80, 7, bowl);
+  const auto b = tune::search({0.5, 0.5, 0.5}, 80, 7, tune::GlobalSearch::crs2, bowl);
   REQUIRE(b.size() == a.size());
   for (std::size_t i = 0; i < a.size(); ++i) CHECK(b[i].unit == a[i].unit);  // every point, bit for bit
-  CHECK(tune::search({0.5, 0.5, 0.5}, 80, 8, bowl)[1].unit != a[1].unit);  // another seed, another search
+  CHECK(tune::search({0.5, 0.5, 0.5}, 80, 8, tune::GlobalSearch::crs2, bowl)[1].unit != a[1].unit);  // another seed, another search
   // One dimension (COBYLA for the local stage), a minimum at the edge.
-  const auto line = tune::search({0.5}, 30, 1, [](const std::vector<double>& u) { return 2.0 - u[0]; });
+  const auto line = tune::search({0.5}, 30, 1, tune::GlobalSearch::crs2,
+                                 [](const std::vector<double>& u, const std::string&) { return 2.0 - u[0]; });
   CHECK(line[tune::best_of(line)].unit[0] == Approx(1.0).margin(1e-3));
+  // ESCH as the global stage: other points, the same minimum, and each
+  // point's cost told which stage asked (what a journal's rows record).
+  std::vector<std::string> asked;
+  const auto esch = tune::search({0.5, 0.5, 0.5}, 80, 7, tune::GlobalSearch::esch,
+                                 [&](const std::vector<double>& u, const std::string& stage) {
+                                   asked.push_back(stage);
+                                   return bowl(u, stage);
+                                 });
+  CHECK(esch[1].unit != a[1].unit);
+  const auto& e = esch[tune::best_of(esch)];
+  CHECK(e.unit[0] == Approx(0.3).margin(1e-3));
+  CHECK(e.unit[1] == Approx(0.7).margin(1e-3));
+  CHECK(e.unit[2] == Approx(0.55).margin(1e-3));
+  REQUIRE(asked.size() == esch.size());
+  for (std::size_t i = 0; i < esch.size(); ++i) CHECK(asked[i] == esch[i].stage);
+  CHECK(std::count(asked.begin(), asked.end(), "global") > 0);
+}
+
+TEST_CASE("an RMS torque budget makes runs over it infeasible, as the p99 budget does", "[tune]") {
+  const std::string text = scenario::read_scenario_file(kSmall);
+  // Gains stiff enough to keep tune_small's bound on every draw.
+  const std::vector<std::string> stiff{"controllers.pd_gravity.Kp=[1000,1000]", "controllers.pd_gravity.Kd=[100,100]"};
+  const auto scored = [&](const std::string& budget) {
+    const auto plan = scenario::TunePlan::parse(text, kSmall, {"tune.torque_p99=none", "tune.torque_rms=" + budget});
+    return tune::score(plan, plan.train(), "pd_gravity", stiff, 1);
+  };
+  const tune::DrawScores free = scored("none");
+  REQUIRE(free.infeasible == 0);  // else the budgets below prove nothing
+  // The largest RMS |τ| over the draws, from the runs themselves.
+  const auto plan = scenario::TunePlan::parse(text, kSmall, {});
+  double largest = 0.0;
+  for (long i = 0; i < plan.train().runs(); ++i) {
+    const auto s = plan.train().scenario(i, 0, stiff);
+    const auto run = study::run_controller(s, study::select_controllers(s, {"pd_gravity"}).front());
+    largest = std::max(largest, run.metrics[metrics::rms_tau].maxCoeff());
+  }
+  CHECK(scored(scenario::exact_text(1.01 * largest)).infeasible == 0);
+  const tune::DrawScores over = scored(scenario::exact_text(0.99 * largest));
+  CHECK(over.infeasible >= 1);
+  // The draw with the largest RMS |τ| is over by 1/0.99 − 1, and no draw by more.
+  CHECK(*std::max_element(over.objective_terms.begin(), over.objective_terms.end()) ==
+        Approx(1e6 * (1 + 0.01 / 0.99)).epsilon(1e-9));
 }
 
 TEST_CASE("a one-gain law's best gain, found by bisection, is what tune finds", "[tune]") {
@@ -156,6 +200,10 @@ TEST_CASE("a tune is the same on one thread and two, and resumes from its journa
   {
     std::ofstream out(journal);
     for (std::size_t i = 0; i < 2 + 5; ++i) out << lines[i] << "\n";
+  }
+  for (std::size_t i = 2; i < lines.size(); ++i) {  // each row names its stage as it is written
+    CHECK(lines[i].find(i == 2 ? ",start," : ",global,") != std::string::npos);
+    if (i == 2 + 5) break;
   }
   const auto resumed = tune::tune(plan, o);
   CHECK(resumed[0].replayed == 5);

@@ -78,19 +78,10 @@ int tune_command(const std::vector<std::string>& args) {
     }
   }
   const std::string out_dir = vm.count("out") ? path_option(vm, "out") : "tune-" + plan.train().name();
-  // As sweep does: missing parents are made, then the folder is checked before the work.
-  std::error_code ec;
-  const std::filesystem::path parent = std::filesystem::path(out_dir).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
-  io::check_folder_target(out_dir);
-  std::filesystem::create_directories(out_dir);
+  tune::prepare_tune_folder(out_dir);
   o.journal_dir = out_dir;
-  std::string identity = text + std::string("\0budget\0", 8) + std::to_string(budget) + std::string("\0seed\0", 6) +
-                         std::to_string(seed);
-  for (const auto& s : sets) identity += '\0' + s;
-  identity += plugin_identity(vm);  // a journal made with another plugin build is another tune's
-  o.fingerprint = io::sha256_hex(identity);
+  // A journal made with another plugin build is another tune's.
+  o.fingerprint = tune::tune_fingerprint(text, sets, budget, o.seed, plugin_identity(vm));
   const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
   if (live) {
     o.progress = [](const std::string& law, long done, long total) {
@@ -100,21 +91,10 @@ int tune_command(const std::vector<std::string>& args) {
   const auto tunings = tune::tune(plan, o);
   if (live) std::cerr << "\r\033[K";
 
-  tune::TuneInfo info;
-  info.scenario = plan.train().name();
-  info.command = "elbench tune " + file + " --budget " + std::to_string(budget) + " --seed " + std::to_string(seed);
-  for (const auto& s : sets) info.command += " --set '" + s + "'";
-  info.budget = budget;
-  info.train_draws = plan.train().runs();
-  info.test_draws = plan.test().runs();
-  info.train_seed = plan.train().seed();
-  info.test_seed = plan.test().seed();
-  info.seed = o.seed;
-  info.cvar_level = plan.cvar_level();
-  info.torque_budget = plan.torque_p99().has_value();
-  const std::filesystem::path dir(out_dir);
-  io::write_file_atomically(dir / "tuned_sets.txt", tune::tuned_sets_text(info, tunings, plan.train().dofs()));
-  io::write_file_atomically(dir / "summary.json", tune::tune_summary_json(info, tunings));
+  std::string command = "elbench tune " + file + " --budget " + std::to_string(budget) + " --seed " + std::to_string(seed);
+  for (const auto& s : sets) command += " --set '" + s + "'";
+  const tune::TuneInfo info = tune::tune_info(plan, command, budget, o.seed);
+  tune::write_tune_outputs(out_dir, info, tunings, plan.train().dofs());
   if (!vm.count("quiet")) {
     tune::print_tune_table(std::cout, info, tunings);
     std::cout << "wrote " << out_dir << "/tuned_sets.txt, summary.json, evaluations-LAW.csv\n";

@@ -1,6 +1,9 @@
 // The library's own controllers. Adding one: its header in control/, one line here.
 #include "elbench/control/controller_types.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 #include "elbench/control/ablf.hpp"
 #include "elbench/control/asmc.hpp"
 #include "elbench/control/blf_model.hpp"
@@ -39,6 +42,24 @@ std::shared_ptr<const Controller> make_controller(const std::string& type, const
   std::shared_ptr<const Controller> c = t->make(reader, ctx);
   reader.reject_unused();
   return c;
+}
+
+void check_tunable(const std::string& law, const std::vector<TunableGain>& gains) {
+  for (std::size_t i = 0; i < gains.size(); ++i) {
+    const TunableGain& g = gains[i];
+    const std::string at = "'" + law + "' tunable gain '" + g.key + "': ";
+    if (g.key.empty()) throw std::invalid_argument("'" + law + "' tunable gain " + std::to_string(i) + ": no key");
+    for (std::size_t k = 0; k < i; ++k) {
+      if (gains[k].key == g.key) throw std::invalid_argument(at + "declared twice");
+    }
+    if (!(std::isfinite(g.low) && std::isfinite(g.high) && g.low < g.high)) {
+      throw std::invalid_argument(at + "its range must be finite numbers, low < high");
+    }
+    if (g.log && g.low <= 0.0) throw std::invalid_argument(at + "a log-scaled range must be above 0");
+    if (!(g.low <= g.default_value && g.default_value <= g.high)) {
+      throw std::invalid_argument(at + "its default must lie in its range");
+    }
+  }
 }
 
 }  // namespace elbench::control

@@ -55,6 +55,12 @@ struct ControllerType {
 /// whatever code outside the library adds.
 Registry<ControllerType>& controller_types();
 
+/// Throws std::invalid_argument naming `law` and the gain unless every
+/// declaration is sound: a key, once; a finite range low < high, above 0
+/// when log-scaled; the default inside it. The library's are tested; a
+/// plugin's or a Python law's are checked when registered or tuned.
+void check_tunable(const std::string& law, const std::vector<TunableGain>& gains);
+
 /// Builds controller `type` from `gains` (defaults fill the rest). Throws
 /// ParameterError: key "type" for an unknown type (listing the valid ones),
 /// the gain's key for a bad or unknown gain.

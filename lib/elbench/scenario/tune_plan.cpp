@@ -35,6 +35,18 @@ DrawSet draw_set(const std::optional<YamlNode>& n, DrawSet fallback) {
   return fallback;
 }
 
+/// A torque budget: N·m per joint (a number or a list), `effort` (the
+/// plant's limits) or `none`.
+std::optional<Vector> torque_budget(const YamlNode& t, const Scenario& scenario) {
+  if (t.is_null() || (!t.is_sequence() && !t.finite_number() && t.text() == "none")) return std::nullopt;
+  if (!t.is_sequence() && !t.finite_number() && t.text() == "effort") {
+    auto limits = scenario.plant->effort_limits();
+    if (!limits) t.fail("the plant's description gives no effort limit for every joint");
+    return limits;
+  }
+  return per_joint(t, scenario.dofs(), 1.0, positive, true);
+}
+
 }  // namespace
 
 TunePlan TunePlan::parse(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
@@ -44,7 +56,7 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   const YamlNode top(root, "", base.state().source, root.Mark());
   const auto block = top.find("tune");
   if (!block || block->is_null()) top.fail("no 'tune:' block: elbench tune needs one (see docs/fairness.md)");
-  block->expect_keys({"train", "test", "cvar", "torque_p99"});
+  block->expect_keys({"train", "test", "cvar", "torque_p99", "torque_rms", "global"});
   const auto sweep = top.find("sweep");
   if (!sweep || sweep->is_null() || !sweep->find("draws")) {
     block->fail("tuning draws its training and test scenarios from the 'sweep:' block's draws: it has none");
@@ -73,14 +85,16 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
     plan.cvar_level_ = a;
   }
   plan.torque_p99_ = scenario.problem.torque_limit;
-  if (const auto t = block->find("torque_p99")) {
-    if (t->is_null() || (!t->is_sequence() && !t->finite_number() && t->text() == "none")) {
-      plan.torque_p99_.reset();
-    } else if (!t->is_sequence() && !t->finite_number() && t->text() == "effort") {
-      plan.torque_p99_ = scenario.plant->effort_limits();
-      if (!plan.torque_p99_) t->fail("the plant's description gives no effort limit for every joint");
+  if (const auto t = block->find("torque_p99")) plan.torque_p99_ = torque_budget(*t, scenario);
+  if (const auto t = block->find("torque_rms")) plan.torque_rms_ = torque_budget(*t, scenario);
+  if (const auto g = block->find("global")) {
+    const std::string name = g->text();
+    if (name == "crs2") {
+      plan.global_search_ = tune::GlobalSearch::crs2;
+    } else if (name == "esch") {
+      plan.global_search_ = tune::GlobalSearch::esch;
     } else {
-      plan.torque_p99_ = per_joint(*t, scenario.dofs(), 1.0, positive, true);
+      g->fail("must be crs2 or esch, got '" + name + "'");
     }
   }
   return plan;

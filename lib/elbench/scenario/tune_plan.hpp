@@ -1,6 +1,6 @@
 // What `elbench tune` reads from a scenario: its `tune:` block (how many
 // training and test draws, from which seeds; the CVaR level; the torque
-// budget) and the draws of its `sweep:` block, which both sets come from.
+// budgets; the search's global stage) and the draws of its `sweep:` block, which both sets come from.
 #pragma once
 
 #include <optional>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/tune/global_search.hpp"
 
 namespace elbench::scenario {
 
@@ -27,12 +28,19 @@ class TunePlan {
   /// (tune.torque_p99: a number, a list, `effort`, `none`; default the
   /// scenario's torque_limit when it has one).
   const std::optional<Vector>& torque_p99() const { return torque_p99_; }
+  /// The RMS |τ_i| each joint must stay under (N·m), or none (tune.torque_rms,
+  /// the same forms; default none). A p99 budget lets rare bursts through;
+  /// this one counts them by their energy.
+  const std::optional<Vector>& torque_rms() const { return torque_rms_; }
+  /// The search's global stage (tune.global: crs2, the default, or esch).
+  tune::GlobalSearch global_search() const { return global_search_; }
 
  private:
   TunePlan(SweepPlan train, SweepPlan test) : train_(std::move(train)), test_(std::move(test)) {}
   SweepPlan train_, test_;
   double cvar_level_ = 0.9;
-  std::optional<Vector> torque_p99_;
+  std::optional<Vector> torque_p99_, torque_rms_;
+  tune::GlobalSearch global_search_ = tune::GlobalSearch::crs2;
 };
 
 }  // namespace elbench::scenario

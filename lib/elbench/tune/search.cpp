@@ -11,7 +11,7 @@ namespace {
 /// What NLopt's callback needs: the user's cost, the evaluations so far,
 /// the budget, and the first exception (NLopt's C++ wrapper would swallow it).
 struct Stage {
-  const std::function<double(const std::vector<double>&)>* cost;
+  const SearchCost* cost;
   std::vector<Evaluation>* evaluations;
   long budget;
   std::string name;
@@ -32,7 +32,7 @@ double call(unsigned n, const double* x, double*, void* data) {
     if (seen.unit == e.unit) return seen.cost;
   }
   try {
-    e.cost = (*stage.cost)(e.unit);
+    e.cost = (*stage.cost)(e.unit, stage.name);
   } catch (...) {
     stage.error = std::current_exception();
     stage.optimizer->force_stop();
@@ -44,7 +44,7 @@ double call(unsigned n, const double* x, double*, void* data) {
 
 /// Runs `algorithm` from x for at most `evaluations` more evaluations.
 void run_stage(nlopt::algorithm algorithm, const std::string& name, std::vector<double> x, long evaluations,
-               const std::function<double(const std::vector<double>&)>& cost, std::vector<Evaluation>& out) {
+               const SearchCost& cost, std::vector<Evaluation>& out) {
   const auto d = static_cast<unsigned>(x.size());
   nlopt::opt opt(algorithm, d);
   Stage stage{&cost, &out, static_cast<long>(out.size()) + evaluations, name, &opt, nullptr};
@@ -53,9 +53,10 @@ void run_stage(nlopt::algorithm algorithm, const std::string& name, std::vector<
   opt.set_min_objective(call, &stage);
   opt.set_maxeval(static_cast<int>(evaluations));
   opt.set_xtol_abs(1e-6);  // a millionth of a range (a decade for log gains): no finer
-  if (algorithm == nlopt::GN_CRS2_LM) {
-    // NLopt's default population, 10 (d + 1), would spend a small budget on
-    // the first population alone; 4 (d + 1) leaves it room to contract.
+  if (algorithm == nlopt::GN_CRS2_LM || algorithm == nlopt::GN_ESCH) {
+    // NLopt's default population, 10 (d + 1) for CRS2, would spend a small
+    // budget on the first population alone; 4 (d + 1) leaves it room to
+    // contract (ESCH: as many parents, 1.5 times as many offspring).
     opt.set_population(std::clamp<unsigned>(4 * (d + 1), d + 2, static_cast<unsigned>(evaluations)));
   } else {
     opt.set_initial_step(std::vector<double>(d, 0.1));
@@ -100,17 +101,20 @@ std::size_t best_of(const std::vector<Evaluation>& evaluations) {
   return best;
 }
 
-std::vector<Evaluation> search(const std::vector<double>& start, long budget, std::uint64_t seed,
-                               const std::function<double(const std::vector<double>&)>& cost) {
+std::vector<Evaluation> search(const std::vector<double>& start, long budget, std::uint64_t seed, GlobalSearch global,
+                               const SearchCost& cost) {
   std::vector<Evaluation> out;
-  out.push_back({start, cost(start), "start"});
+  out.push_back({start, cost(start, "start"), "start"});
   const long left = budget - 1;
-  const long global = static_cast<long>(std::floor(kGlobalShare * static_cast<double>(left)));
+  const long global_budget = static_cast<long>(std::floor(kGlobalShare * static_cast<double>(left)));
   const long d = static_cast<long>(start.size());
   // NLopt's generator is process-wide: seeded here, just before the stage
   // that draws, so its points depend on the seed alone.
   nlopt::srand(static_cast<unsigned long>(seed));
-  if (global >= d + 2) run_stage(nlopt::GN_CRS2_LM, "global", start, global, cost, out);
+  if (global_budget >= d + 2) {
+    run_stage(global == GlobalSearch::crs2 ? nlopt::GN_CRS2_LM : nlopt::GN_ESCH, "global", start, global_budget,
+              cost, out);
+  }
   const long local = budget - static_cast<long>(out.size());
   // BOBYQA needs d + 2 interpolation points before its first step, and two
   // dimensions (Powell's method); one gain gets COBYLA's linear model.

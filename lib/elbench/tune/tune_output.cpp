@@ -1,10 +1,14 @@
 #include "elbench/tune/tune_output.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
+#include "elbench/io/atomic_output.hpp"
+#include "elbench/io/json_summary.hpp"
 #include "elbench/stats/intervals.hpp"
 
 namespace elbench::tune {
@@ -51,7 +55,54 @@ nlohmann::json scores_json(const DrawScores& s) {
           {"worst_joint_rms_e_deg", costs}};
 }
 
+nlohmann::json budget_json(const std::optional<Vector>& budget) {
+  if (!budget) return nullptr;
+  return std::vector<double>(budget->data(), budget->data() + budget->size());
+}
+
+std::string global_name(GlobalSearch g) { return g == GlobalSearch::crs2 ? "crs2" : "esch"; }
+
 }  // namespace
+
+TuneInfo tune_info(const scenario::TunePlan& plan, const std::string& command, long budget, std::uint64_t seed) {
+  TuneInfo info;
+  info.scenario = plan.train().name();
+  info.command = command;
+  info.budget = budget;
+  info.train_draws = plan.train().runs();
+  info.test_draws = plan.test().runs();
+  info.train_seed = plan.train().seed();
+  info.test_seed = plan.test().seed();
+  info.seed = seed;
+  info.cvar_level = plan.cvar_level();
+  info.torque_p99 = plan.torque_p99();
+  info.torque_rms = plan.torque_rms();
+  info.global_search = plan.global_search();
+  return info;
+}
+
+std::string tune_fingerprint(const std::string& text, const std::vector<std::string>& sets, long budget,
+                             std::uint64_t seed, const std::string& extra) {
+  std::string identity = text + std::string("\0budget\0", 8) + std::to_string(budget) + std::string("\0seed\0", 6) +
+                         std::to_string(seed);
+  for (const auto& s : sets) identity += '\0' + s;
+  return io::sha256_hex(identity + extra);
+}
+
+void prepare_tune_folder(const std::string& dir) {
+  std::error_code ec;
+  const std::filesystem::path parent = std::filesystem::path(dir).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+  io::check_folder_target(dir);
+  std::filesystem::create_directories(dir);
+}
+
+void write_tune_outputs(const std::string& dir, const TuneInfo& info, const std::vector<LawTuning>& tunings, int dofs) {
+  const std::filesystem::path d(dir);
+  io::write_file_atomically(d / "tuned_sets.txt", tuned_sets_text(info, tunings, dofs));
+  io::write_file_atomically(d / "summary.json", tune_summary_json(info, tunings));
+}
 
 void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings) {
   out << info.scenario << ": every law tuned with " << info.budget << " simulations (" << info.train_draws
@@ -59,7 +110,8 @@ void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector
       << " test draws (seed " << info.test_seed << ")\n"
       << "objective: CVaR_" << info.cvar_level
       << " over the draws of the worst joint's RMS e (deg); an infeasible draw (bound left, run stopped"
-      << (info.torque_budget ? ", p99 |tau| over budget" : "") << ") costs 1e6 to 2e6 by how far\n"
+      << (info.torque_p99 ? ", p99 |tau| over budget" : "") << (info.torque_rms ? ", RMS |tau| over budget" : "")
+      << ") costs 1e6 to 2e6 by how far; search: " << global_name(info.global_search) << ", then local\n"
       << "test: feasible draws and the median worst-joint RMS e (deg) [95 % bootstrap]\n\n";
   out << std::left << std::setw(16) << "law" << std::setw(48) << "gains: default -> tuned" << std::setw(24)
       << "train objective" << std::setw(32) << "test, default" << "test, tuned\n";
@@ -98,7 +150,9 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                             {"test", {{"draws", info.test_draws}, {"seed", info.test_seed}}},
                             {"seed", info.seed},
                             {"cvar_level", info.cvar_level},
-                            {"torque_budget", info.torque_budget},
+                            {"torque_p99", budget_json(info.torque_p99)},
+                            {"torque_rms", budget_json(info.torque_rms)},
+                            {"global_search", global_name(info.global_search)},
                             {"laws", laws}};
   return j.dump(2) + "\n";
 }

@@ -2,6 +2,7 @@
 // gains on the test draws, summary.json, and the tuned gains as --set lines.
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -18,8 +19,24 @@ struct TuneInfo {
   long train_draws = 0, test_draws = 0;
   std::uint64_t train_seed = 0, test_seed = 0, seed = 0;
   double cvar_level = 0.9;
-  bool torque_budget = false;
+  std::optional<Vector> torque_p99, torque_rms;  ///< the torque budgets (N·m per joint), where set
+  GlobalSearch global_search = GlobalSearch::crs2;
 };
+
+/// The info of a tune of `plan` made by `command`.
+TuneInfo tune_info(const scenario::TunePlan& plan, const std::string& command, long budget, std::uint64_t seed);
+
+/// What identifies a tune for its journals: the scenario's text, its
+/// overrides, the budget, the seed, and `extra` (the plugins loaded).
+std::string tune_fingerprint(const std::string& text, const std::vector<std::string>& sets, long budget,
+                             std::uint64_t seed, const std::string& extra);
+
+/// Makes DIR (and its missing parents, as a sweep's) before the work;
+/// throws std::runtime_error for a folder elbench may not write into.
+void prepare_tune_folder(const std::string& dir);
+
+/// Writes DIR/tuned_sets.txt and DIR/summary.json, each atomically.
+void write_tune_outputs(const std::string& dir, const TuneInfo& info, const std::vector<LawTuning>& tunings, int dofs);
 
 /// One row per law: gains default → tuned, the training objective, and on
 /// the test draws the feasible share and the median worst-joint RMS e with

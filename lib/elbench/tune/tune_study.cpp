@@ -108,8 +108,15 @@ DrawScores score(const scenario::TunePlan& plan, const scenario::SweepPlan& draw
       if (excess == 0.0) excess = 1e-9;  // left at the very end: infeasible still
     } else if (!run.metrics.available(metrics::rms_e)) {
       excess = 1.0;
-    } else if (const auto& limit = plan.torque_p99()) {
-      const double ratio = (run.metrics[metrics::p99_tau].array() / limit->array()).maxCoeff();
+    } else {
+      // The larger relative excess of the two torque budgets.
+      double ratio = 0.0;
+      if (const auto& limit = plan.torque_p99()) {
+        ratio = (run.metrics[metrics::p99_tau].array() / limit->array()).maxCoeff();
+      }
+      if (const auto& limit = plan.torque_rms()) {
+        ratio = std::max(ratio, (run.metrics[metrics::rms_tau].array() / limit->array()).maxCoeff());
+      }
       if (ratio > 1.0) excess = std::min(1.0, ratio - 1.0);
     }
     if (excess > 0.0) {
@@ -141,6 +148,7 @@ std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& o
     t.type = spec.type;
     t.space = control::controller_types().find(spec.type)->tunable;
     if (t.space.empty()) throw std::invalid_argument("'" + law + "' (" + spec.type + ") declares no tunable gains");
+    control::check_tunable(spec.type, t.space);  // a plugin's declaration is its own
     for (const auto& g : t.space) t.default_gains.push_back(g.default_value);
 
     const std::filesystem::path journal =
@@ -148,9 +156,9 @@ std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& o
     const std::vector<Evaluation> replay =
         journal.empty() ? std::vector<Evaluation>{} : read_journal(journal, options.fingerprint, t.space.size());
     std::vector<Evaluation> done;  // this law's evaluations so far, journalled as each finishes
-    const auto cost = [&](const std::vector<double>& unit) {
+    const auto cost = [&](const std::vector<double>& unit, const std::string& stage) {
       const std::size_t k = done.size();
-      Evaluation e{unit, 0.0, ""};
+      Evaluation e{unit, 0.0, stage};
       if (k < replay.size()) {
         if (replay[k].unit != unit) {
           throw std::runtime_error(journal.string() + ": evaluation " + std::to_string(k) +
@@ -171,11 +179,7 @@ std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& o
       if (options.progress) options.progress(law, static_cast<long>(done.size()), evaluations);
       return e.cost;
     };
-    t.evaluations = search(to_unit(t.space, t.default_gains), evaluations, options.seed, cost);
-    // The stages' names, which only search() knows, into the journal's rows.
-    if (!journal.empty()) {
-      io::write_file_atomically(journal, journal_text(options.fingerprint, t.space, t.default_gains, t.evaluations));
-    }
+    t.evaluations = search(to_unit(t.space, t.default_gains), evaluations, options.seed, plan.global_search(), cost);
     t.simulations = static_cast<long>(t.evaluations.size()) * plan.train().runs();
     const Evaluation& best = t.evaluations[best_of(t.evaluations)];
     t.tuned_gains = to_gains(t.space, best.unit);

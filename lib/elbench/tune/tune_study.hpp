@@ -18,12 +18,12 @@ struct DrawScores {
   /// Per draw: its worst joint's RMS tracking error over the metrics window
   /// (deg); +inf where the run is infeasible: the true arm left its bound,
   /// the run ended before its end (any reason), a joint's 99th-percentile
-  /// |τ| passed the torque budget, or the drawn scenario was refused.
+  /// or RMS |τ| passed its torque budget, or the drawn scenario was refused.
   std::vector<double> costs;
   /// Per draw, what the objective takes: the cost where feasible, else
   /// 1e6 (1 + s), s ∈ [0, 1] how far from feasible: the share of the run
-  /// after the bound was left or the run stopped, or the torque budget's
-  /// relative excess (capped at 1); 2e6 for a refused draw. Every
+  /// after the bound was left or the run stopped, or the torque budgets'
+  /// larger relative excess (capped at 1); 2e6 for a refused draw. Every
   /// infeasible draw outweighs every feasible one (errors are below 360°),
   /// and among infeasible gains the search still sees which are nearer.
   std::vector<double> objective_terms;
