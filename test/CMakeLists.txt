@@ -247,7 +247,7 @@ expect_exit(bad_tune.unknown_law 2 "--controllers: unknown controller 'nope'"
             $<TARGET_FILE:elbench> tune ${data}/tune_small.yaml --budget 8 --controllers nope)
 add_test(NAME cli.tune_lists_the_gains COMMAND elbench tune --list)
 set_tests_properties(cli.tune_lists_the_gains PROPERTIES PASS_REGULAR_EXPRESSION
-  "asmc\n    lambda +default 1.2 +range \\[0.1, 20\\], log, per joint")
+  "asmc\n    lambda +default 1.2 +range \\[0.1, 200\\], log, per joint")
 expect_exit(bad_sweep.shard_count_overflow 2 "--shard: expected K/N with 0 <= K < N <= 1000000"
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 5/9223372036854775807)
 expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N <= 1000000, got .3/3."

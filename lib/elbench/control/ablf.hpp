@@ -68,7 +68,7 @@ inline AblfGains::AblfGains(ParameterReader& g, int n)
 inline ControllerType ablf_type() {
   return {"ablf", "adaptive time-varying BLF, ABLF-type after Liu et al. 2020", false, PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Ablf>(AblfGains(g, ctx.dofs), ctx); },
-          {{"k1", 1.2, 0.1, 20, true, true}, {"k2", 4, 0.4, 40, true, true}, {"gamma", 5, 0.5, 50, true, false}}};
+          {{"k1", 1.2, 0.1, 200, true, true}, {"k2", 4, 0.4, 400, true, true}, {"gamma", 5, 0.5, 500, true, false}}};
 }
 
 }  // namespace elbench::control

@@ -56,7 +56,7 @@ inline AsmcGains::AsmcGains(ParameterReader& g, int n)
 inline ControllerType asmc_type() {
   return {"asmc", "adaptive sliding mode, ASMC-type after Shao et al. 2021", false, PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Asmc>(AsmcGains(g, ctx.dofs), ctx); },
-          {{"lambda", 1.2, 0.1, 20, true, true}, {"K", 4, 0.4, 40, true, true}, {"gamma", 5, 0.5, 50, true, false}}};
+          {{"lambda", 1.2, 0.1, 200, true, true}, {"K", 4, 0.4, 400, true, true}, {"gamma", 5, 0.5, 500, true, false}}};
 }
 
 }  // namespace elbench::control

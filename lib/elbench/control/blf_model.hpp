@@ -80,7 +80,7 @@ inline ControllerType blf_model_type() {
           PayloadKnowledge::Kind::none, [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<BlfModel>(BlfModelGains(g, ctx.dofs), ctx);
           },
-          {{"kappa", 1.2, 0.1, 20, true, true}, {"K2", 20, 2, 200, true, true}}};
+          {{"kappa", 1.2, 0.1, 200, true, true}, {"K2", 20, 2, 2000, true, true}}};
 }
 
 }  // namespace elbench::control

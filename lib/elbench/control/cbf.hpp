@@ -141,7 +141,7 @@ inline ControllerType cbf_issf_type() {
           [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<Cbf>(CbfGains(g, ctx.dofs, true), ctx);
           },
-          {{"Kp", 25, 2.5, 250, true, true}, {"Kd", 10, 1, 100, true, true},
+          {{"Kp", 25, 2.5, 2500, true, true}, {"Kd", 10, 1, 1000, true, true},
            {"epsilon", kIssfEpsilon, kIssfEpsilon / 100, kIssfEpsilon * 100, true, false}}};
 }
 
@@ -150,7 +150,7 @@ inline ControllerType cbf_type() {
   return {"cbf", "exponential-CBF safety filter on computed torque after Ames et al. 2017", true,
           PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Cbf>(CbfGains(g, ctx.dofs), ctx); },
-          {{"Kp", 25, 2.5, 250, true, true}, {"Kd", 10, 1, 100, true, true}}};
+          {{"Kp", 25, 2.5, 2500, true, true}, {"Kd", 10, 1, 1000, true, true}}};
 }
 
 }  // namespace elbench::control

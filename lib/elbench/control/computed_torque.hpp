@@ -43,7 +43,7 @@ inline ControllerType computed_torque_type() {
           [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<ComputedTorque>(PdGains(g, ctx.dofs), ctx);
           },
-          {{"Kp", 100, 10, 1000, true, true}, {"Kd", 20, 2, 200, true, true}}};
+          {{"Kp", 100, 10, 10000, true, true}, {"Kd", 20, 2, 2000, true, true}}};
 }
 
 }  // namespace elbench::control

@@ -78,7 +78,7 @@ inline ControllerType funnel_type() {
           PayloadKnowledge::Kind::none, [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<Funnel>(FunnelGains(g, ctx.dofs), ctx);
           },
-          {{"gain", 1, 0.1, 10, true, true}, {"lambda", 1, 0.1, 10, true, true}}};
+          {{"gain", 1, 0.1, 100, true, true}, {"lambda", 1, 0.1, 100, true, true}}};
 }
 
 }  // namespace elbench::control

@@ -50,7 +50,7 @@ inline PdGains::PdGains(ParameterReader& g, int n)
 inline ControllerType pd_gravity_type() {
   return {"pd_gravity", "reference: PD plus its model's gravity", true, PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<PdGravity>(PdGains(g, ctx.dofs), ctx); },
-          {{"Kp", 100, 10, 1000, true, true}, {"Kd", 20, 2, 200, true, true}}};
+          {{"Kp", 100, 10, 10000, true, true}, {"Kd", 20, 2, 2000, true, true}}};
 }
 
 }  // namespace elbench::control

@@ -81,7 +81,7 @@ inline ControllerType ppc_type() {
   return {"ppc", "prescribed performance, low-complexity form after Bechlioulis & Rovithakis 2014", false,
           PayloadKnowledge::Kind::none,
           [](ParameterReader& g, const ControllerContext& ctx) { return make_sized<Ppc>(PpcGains(g, ctx.dofs), ctx); },
-          {{"k1", 1, 0.1, 10, true, true}, {"k2", 100, 10, 1000, true, true}}};
+          {{"k1", 1, 0.1, 100, true, true}, {"k2", 100, 10, 10000, true, true}}};
 }
 
 }  // namespace elbench::control

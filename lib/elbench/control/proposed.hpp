@@ -83,7 +83,7 @@ inline ControllerType proposed_type() {
           [](ParameterReader& g, const ControllerContext& ctx) {
             return make_sized<Proposed>(ProposedGains(g, ctx.dofs), ctx);
           },
-          {{"Phi", 1.2, 0.1, 20, true, true}, {"Lambda", 4, 0.5, 50, true, true}, {"eta", 0.1, 0.01, 1, true, false}}};
+          {{"Phi", 1.2, 0.1, 200, true, true}, {"Lambda", 4, 0.5, 500, true, true}, {"eta", 0.1, 0.001, 1, true, false}}};
 }
 
 }  // namespace elbench::control
