@@ -7,12 +7,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "elbench/control/controller_types.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/scenario/tune_plan.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/sweep/run_sweep.hpp"
+#include "elbench/tune/tune_output.hpp"
 #include "elbench/version.hpp"
 #include "python_controller.hpp"
 
@@ -59,6 +62,31 @@ std::string sweep_scenario(const std::string& text, const std::string& file, con
   return summary.str();
 }
 
+/// Tunes the laws into out_dir (as `elbench tune`) and returns its summary.json.
+std::string tune_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& sets,
+                          const std::string& out_dir, long budget, const std::vector<std::string>& only,
+                          unsigned threads, long seed) {
+  if (budget < 1 || budget > 10000000) throw py::value_error("budget: must be a whole number from 1 to 10000000");
+  if (seed < 0) throw py::value_error("seed: must be >= 0");
+  py::gil_scoped_release release;
+  const scenario::TunePlan plan = scenario::TunePlan::parse(text, file, sets);
+  tune::TuneOptions o;
+  o.budget = budget;
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.threads = threads;
+  o.only = only;
+  tune::prepare_tune_folder(out_dir);
+  o.journal_dir = out_dir;
+  std::string laws;  // the registered laws' names: a journal of other laws is another tune's
+  for (const auto& t : control::controller_types().entries()) laws += '\0' + t.name;
+  o.fingerprint = tune::tune_fingerprint(text, sets, budget, o.seed, laws);
+  const auto tunings = tune::tune(plan, o);
+  std::string command = "elbench.tune(" + file + ", budget=" + std::to_string(budget) + ", seed=" + std::to_string(seed) + ")";
+  const tune::TuneInfo info = tune::tune_info(plan, command, budget, o.seed);
+  tune::write_tune_outputs(out_dir, info, tunings, plan.train().dofs());
+  return tune::tune_summary_json(info, tunings);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_elbench, m) {
@@ -69,5 +97,6 @@ PYBIND11_MODULE(_elbench, m) {
   m.def("check", &check);
   m.def("run", &run_scenario);
   m.def("sweep", &sweep_scenario);
+  m.def("tune", &tune_scenario);
   m.def("register_controller", &python::register_controller);
 }

@@ -65,9 +65,41 @@ py::object python_value(const ParameterValue& v) {
   return py::cast(v.numbers);
 }
 
+/// One tunable gain from its dict; raises ValueError for a missing or unknown key.
+control::TunableGain tunable_gain(const std::string& law, const py::handle& item) {
+  if (!py::isinstance<py::dict>(item)) throw py::value_error("'" + law + "': each tunable gain is a dict");
+  const auto entry = py::reinterpret_borrow<py::dict>(item);
+  for (const auto& [k, v] : entry) {
+    const std::string key = py::str(k);
+    if (key != "key" && key != "default" && key != "low" && key != "high" && key != "log" && key != "per_joint") {
+      throw py::value_error("'" + law + "' tunable gain: unknown key '" + key +
+                            "'; valid keys: key, default, low, high, log, per_joint");
+    }
+  }
+  for (const char* required : {"key", "default", "low", "high"}) {
+    if (!entry.contains(required)) throw py::value_error("'" + law + "' tunable gain: no '" + required + "'");
+  }
+  control::TunableGain g;
+  g.key = py::str(entry["key"]);
+  g.default_value = entry["default"].cast<double>();
+  g.low = entry["low"].cast<double>();
+  g.high = entry["high"].cast<double>();
+  g.log = entry.contains("log") ? entry["log"].cast<bool>() : true;
+  g.per_joint = entry.contains("per_joint") ? entry["per_joint"].cast<bool>() : false;
+  return g;
+}
+
 }  // namespace
 
-void register_controller(const std::string& name, const std::string& summary, py::object factory) {
+void register_controller(const std::string& name, const std::string& summary, py::object factory,
+                         const py::list& tunable) {
+  std::vector<control::TunableGain> gains;
+  for (const py::handle item : tunable) gains.push_back(tunable_gain(name, item));
+  try {
+    control::check_tunable(name, gains);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
   // The registry is a static: it is destroyed at exit, after the interpreter
   // is finalized, when a reference may no longer be released (a lambda's
   // last one would free it through a dead interpreter). Then it is left.
@@ -93,7 +125,8 @@ void register_controller(const std::string& name, const std::string& summary, py
            // Located like a built-in law's bad gain: at the entry's `type`.
            throw ParameterError("type", "the Python controller '" + name + "' refused its gains: " + e.what());
          }
-       }});
+       },
+       gains});
 }
 
 }  // namespace elbench::python

@@ -13,6 +13,10 @@ namespace elbench::python {
 /// qdd_ref, b)` (numpy arrays of n, rad and s), at every stage; it returns
 /// n torques (N·m). A Python exception in either is an error of the run
 /// (raised again in Python, with the controller named), never a crash.
-void register_controller(const std::string& name, const std::string& summary, pybind11::object factory);
+/// `tunable` lists the gains `elbench tune` may search, each a dict {key,
+/// default, low, high, log (default true), per_joint (default false)};
+/// a bad declaration raises ValueError before the law is registered.
+void register_controller(const std::string& name, const std::string& summary, pybind11::object factory,
+                         const pybind11::list& tunable);
 
 }  // namespace elbench::python

@@ -5,7 +5,8 @@ value raises ValueError with elbench's location; traces are numpy arrays
 that agree with the summary; a PD law written in Python equals the C++
 pd_gravity law on an arm without gravity (where its Ĝ is zero) to
 round-off; a bad gain or a Python exception is an error naming the
-controller; a sweep from Python is byte-identical to `elbench sweep`."""
+controller; a Python law's tunable gains tune as the C++ law it equals; a
+sweep from Python is byte-identical to `elbench sweep`."""
 import json
 import os
 import subprocess
@@ -112,6 +113,32 @@ try:
     check(False, "a Python exception in torque() is an error")
 except RuntimeError as e:
     check("controller 'broken'" in str(e) and "oops" in str(e), f"a Python exception names the controller: {e}")
+
+# A Python law declares its tunable gains as a C++ law does, and tunes alike:
+# python_pd with pd_gravity's declaration, without gravity, is pd_gravity.
+pd_space = [{"key": "Kp", "default": 100, "low": 10, "high": 10000, "per_joint": True},  # `elbench tune --list`
+            {"key": "Kd", "default": 20, "low": 2, "high": 2000, "per_joint": True}]
+elbench.register_controller("python_pd_tunable", PythonPd, "test: a tunable PD", tunable=pd_space)
+tune_small = os.path.join(source, "test", "data", "tune_small.yaml")
+flat_tune = {"plant.gravity": 0, "controllers": [{"type": "pd_gravity"}, {"type": "python_pd_tunable"}]}
+with tempfile.TemporaryDirectory() as d:
+    tuned = elbench.tune(tune_small, os.path.join(d, "t"), 4 * 10, overrides=flat_tune, threads=1)
+    c_law, py_law = tuned["laws"]
+    gap = max(abs(a["tuned"] - b["tuned"]) / a["tuned"] for a, b in zip(c_law["gains"], py_law["gains"]))
+    check(py_law["name"] == "python_pd_tunable" and py_law["evaluations"] == c_law["evaluations"] and gap < 1e-6
+          and any(g["tuned"] != g["default"] for g in py_law["gains"]),
+          f"a Python law tunes as the C++ law it equals ({py_law['evaluations']} evaluations, tuned gains within {gap:.1e})")
+    check(os.path.exists(os.path.join(d, "t", "evaluations-python_pd_tunable.csv")) and
+          os.path.exists(os.path.join(d, "t", "tuned_sets.txt")), "elbench.tune writes the journal and the outputs")
+for bad, why in (({"key": "Kp", "default": 100, "low": 1000, "high": 10}, "low < high"),
+                 ({"key": "Kp", "default": 5, "low": 10, "high": 100}, "its default must lie in its range"),
+                 ({"key": "Kp", "default": 1, "low": 0, "high": 10}, "a log-scaled range must be above 0"),
+                 ({"key": "Kp", "default": 1, "low": 0.1, "high": 10, "scale": "log"}, "unknown key 'scale'")):
+    try:
+        elbench.register_controller("python_pd_bad", PythonPd, tunable=[bad])
+        check(False, f"a bad tunable declaration is refused ({why})")
+    except ValueError as e:
+        check(why in str(e) and "python_pd_bad" in str(e), f"a bad tunable declaration is refused: {e}")
 
 # A sweep from Python writes what `elbench sweep` writes, byte for byte.
 small = os.path.join(source, "test", "data", "sweep_small.yaml")

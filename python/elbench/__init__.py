@@ -1,6 +1,6 @@
 """elbench from Python: load a scenario (a file or a dict), override it, run
-it, get the summary as a dict and the traces as numpy arrays; run sweeps;
-and write a controller in Python that runs in the simulator beside the C++
+it, get the summary as a dict and the traces as numpy arrays; run sweeps
+and tunes; and write a controller in Python that runs in the simulator beside the C++
 laws.
 
     import elbench
@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _elbench
 
-__all__ = ["Scenario", "load", "run", "sweep", "register_controller", "version"]
+__all__ = ["Scenario", "load", "run", "sweep", "tune", "register_controller", "version"]
 version = _elbench.version
 
 
@@ -90,12 +90,35 @@ def sweep(scenario, out_dir, overrides=(), threads=0):
     return json.loads(_elbench.sweep(scenario.text, scenario.file, scenario.overrides, os.fspath(out_dir), threads))
 
 
-def register_controller(name, factory, summary="a controller written in Python"):
+def register_controller(name, factory, summary="a controller written in Python", tunable=()):
     """Adds controller type `name`. A scenario entry {type: name, gains...}
     calls factory(gains: dict, dofs: int) once per run (a class works:
     its __init__ takes them); the object it returns must have
     torque(t, q, qd, q_ref, qd_ref, qdd_ref, b) -> n torques (N·m), all
     arrays of n in rad, rad/s, rad/s² and s. It is model-free and has no
     adaptive state. It runs in the simulator like a C++ law, only slower
-    (docs/api.md gives the measured cost per right-hand-side call)."""
-    _elbench.register_controller(name, summary, factory)
+    (docs/api.md gives the measured cost per right-hand-side call).
+
+    tunable lists the gains `tune` may search, as a C++ law declares its
+    own: dicts {"key": "Kp", "default": 100, "low": 10, "high": 1000,
+    "log": True, "per_joint": True} ("log" defaults to True, "per_joint"
+    to False: a per-joint gain is searched as one value every joint takes,
+    and reaches the factory as a list of n). A bad declaration raises
+    ValueError."""
+    _elbench.register_controller(name, summary, factory, list(tunable))
+
+
+def tune(scenario, out_dir, budget, controllers=(), overrides=(), threads=0, seed=1):
+    """Tunes the scenario's laws as `elbench tune SCENARIO --budget B --out
+    out_dir --seed S` does (its `tune:` and `sweep:` blocks; docs/tuning.md),
+    writes what that writes into out_dir (summary.json, tuned_sets.txt, a
+    journal per law) and returns summary.json as a dict. A rerun into the
+    same out_dir resumes from the journals: after editing a Python law's
+    code, choose another out_dir (its code is not part of the journal's
+    fingerprint, only its name)."""
+    if isinstance(scenario, (str, os.PathLike, dict)):
+        scenario = load(scenario, overrides)
+    elif overrides:
+        scenario = scenario.with_overrides(overrides)
+    return json.loads(_elbench.tune(scenario.text, scenario.file, scenario.overrides, os.fspath(out_dir), budget,
+                                    list(controllers), threads, seed))
