@@ -75,3 +75,4 @@ tune:
   test: {runs: 32, seed: 2}
   cvar: 0.9
   torque_p99: [40, 30]   # N·m: the realistic scenario's actuators (configs/pick_place_realistic.yaml)
+  torque_rms: [20, 15]   # N·m: their continuous rating, taken as half the peak: a budget on bursts' energy

@@ -62,3 +62,13 @@ controllers:                   # run in this order
   - {type: funnel, gain: [1, 1], psi0: [100, 100], psi_inf: [1, 1], lambda: [1, 1]}
   - {type: blf_model, kappa: [1.2, 1.2], K2: [20, 20], beta: 1.0e-3}
   - {type: cbf, k1: 20, k0: 100, Kp: [25, 25], Kd: [10, 10]}   # a nominal slower than the barrier: the filter acts
+sweep:                         # the draws elbench tune chooses and scores gains on, as configs/pick_place.yaml's
+  runs: 100
+  seed: 20232
+  draws:
+    payloads.*.mass: {uniform: [0.25, 2.0]}
+    disturbance.amplitude.*: {uniform: [0, 3]}
+tune:                          # fewer draws than the paper scenario's: a run here costs 7 times as much (rk4 at 10 kHz)
+  train: {runs: 4, seed: 1}
+  test: {runs: 16, seed: 2}
+  torque_rms: [20, 15]         # N·m: half the actuators' limits, their continuous rating (p99: the limits themselves)

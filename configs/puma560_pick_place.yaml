@@ -39,3 +39,13 @@ controllers:
   - {type: funnel}
   - {type: blf_model}
   - {type: cbf}
+sweep:                             # the draws elbench tune chooses and scores gains on (docs/tuning.md)
+  runs: 100
+  seed: 5600
+  draws:
+    payloads.*.mass: {uniform: [0.5, 2.5]}    # up to the rated load
+tune:
+  train: {runs: 8, seed: 1}
+  test: {runs: 32, seed: 2}
+  torque_p99: [16, 75, 25, 1, 1, 1]          # N·m: 1.5x the peaks computed torque needs (10.8, 50.5, 16.3; wrist under 0.5), 1 N·m at least
+  torque_rms: [8, 38, 12, 0.5, 0.5, 0.5]     # N·m: half of those, a continuous rating as in configs/pick_place.yaml

@@ -92,9 +92,8 @@ TEST_CASE("a marked tree finds a node's mark by its key path", "[scenario]") {
 }
 
 TEST_CASE("a sweep reads its URDF once and shares the plant across units", "[scenario][sweep][urdf]") {
-  const std::string text =
-      scenario::read_scenario_file(kPuma) + "\nsweep: {runs: 4, seed: 1, draws: {payloads.*.mass: {uniform: [0.5, 2.5]}}}\n";
-  const auto plan = scenario::SweepPlan::parse(text, kPuma, {});
+  // The PUMA's own sweep block draws its payloads.
+  const auto plan = scenario::SweepPlan::parse(scenario::read_scenario_file(kPuma), kPuma, {"sweep.runs=4"});
   const auto first = plan.scenario(0, 0);
   CHECK(plan.scenario(3, 0).plant == first.plant);  // one object: a URDF plant is constant
   CHECK(plan.scenario(3, 0).problem.payloads[0].mass != first.problem.payloads[0].mass);
