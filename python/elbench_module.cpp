@@ -41,7 +41,7 @@ std::string run_scenario(const std::string& text, const std::string& file, const
   options.csv_dir = csv_dir;
   options.threads = threads;
   const auto runs = study::run_study(s, options);
-  return io::json_summary(s, runs, {io::sha256_hex(text), sets});
+  return io::json_summary(s, runs, {io::sha256_hex(text), sets, text, "elbench.run(" + file + ")"});
 }
 
 /// Runs the sweep into out_dir (as `elbench sweep`) and returns its summary.json.

@@ -140,7 +140,9 @@ int run_command(const std::vector<std::string>& args) {
   }
   const std::optional<io::EnsembleReport> report =
       ensemble ? std::optional<io::EnsembleReport>(io::EnsembleReport{replicas, *ensemble, repeat}) : std::nullopt;
-  const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets}, checking ? &checks : nullptr,
+  std::string command = "elbench run";
+  for (const auto& a : args) command += " " + a;
+  const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets, text, command}, checking ? &checks : nullptr,
                                                report ? &*report : nullptr);
   if (traces) {
     // Beside the traces, so scripts/plot knows outcomes, payloads and the window.

@@ -181,6 +181,14 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
         {"scenario_sha256", provenance.scenario_sha256},
         {"overrides", provenance.overrides}}},
   };
+  if (!provenance.scenario_text.empty()) doc["provenance"]["scenario_text"] = provenance.scenario_text;
+  if (!provenance.command.empty()) doc["provenance"]["command"] = provenance.command;
+  if (s.published) {
+    Json rows = Json::object();
+    for (const auto& r : s.published->rows) rows[r.controller] = r.metrics;
+    doc["published"] = {{"source", s.published->source}, {"note", s.published->note}, {"controllers", rows},
+                        {"improvement_pct", s.published->improvement_pct}};
+  }
   if (checks) doc["cross_check"] = cross_check_json(runs, *checks);
   if (ensemble) doc["ensemble"] = ensemble_json(*ensemble);
   return doc.dump(2) + "\n";

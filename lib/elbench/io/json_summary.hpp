@@ -16,6 +16,8 @@ namespace elbench::io {
 struct Provenance {
   std::string scenario_sha256;         ///< of the scenario file's bytes
   std::vector<std::string> overrides;  ///< the --set options, as typed
+  std::string scenario_text;           ///< the file's text, for a report to show what ran ("" leaves it out)
+  std::string command;                 ///< the command line that ran it ("" leaves it out)
 };
 
 /// An ensemble's replicas and what they say (elbench run --repeat R).
