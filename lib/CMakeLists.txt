@@ -49,6 +49,11 @@ add_library(elbench_core
   elbench/tune/search.cpp
   elbench/tune/tune_study.cpp
   elbench/tune/tune_output.cpp
+  elbench/report/html.cpp
+  elbench/report/svg_chart.cpp
+  elbench/report/report_inputs.cpp
+  elbench/report/report_sections.cpp
+  elbench/report/report.cpp
   elbench/stats/intervals.cpp
   elbench/stats/paired.cpp
   elbench/stats/sample_quantile.cpp

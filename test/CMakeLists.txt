@@ -179,6 +179,23 @@ add_test(NAME golden.compare_refuses_what_it_guards
 # per joint what elbench's bursts metric counts on pick_place (docs/verdicts.md).
 add_test(NAME count_bursts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/count_bursts_test.py
                                    ${PROJECT_SOURCE_DIR}/scripts/count-bursts $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
+# elbench tune on the PUMA: tuned_sets.txt given to a sweep of the test seed scores the test draws as the tune did.
+add_test(NAME tune.puma_tuned_sets_rescored COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tune_puma_test.py
+                                   $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
+# elbench report from a run, two sweeps and a tune: every table and figure, no outside address, the
+# provenance's checksums; with --browser, rendered by headless chromium (skipped without it: scripts/test-browser).
+add_test(NAME report.static COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py
+                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_static)
+add_test(NAME report.browser COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py
+                                     $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser --browser)
+set_tests_properties(report.browser PROPERTIES SKIP_RETURN_CODE 77 LABELS browser)
+expect_exit(bad_report.missing_input 2 "elbench report: /nonexistent/run: no such file or folder"
+            $<TARGET_FILE:elbench> report /nonexistent/run -o ${CMAKE_CURRENT_BINARY_DIR}/bad_report.html)
+expect_exit(bad_report.folder_without_summary 2 "no summary.json: expected a run's trace folder"
+            $<TARGET_FILE:elbench> report ${data}/bad_tune -o ${CMAKE_CURRENT_BINARY_DIR}/bad_report.html)
+expect_exit(bad_report.not_json 2 "bad_cvar.yaml: not JSON .* parse error at line 1, column 1"
+            $<TARGET_FILE:elbench> report ${data}/bad_tune/bad_cvar.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/bad_report.html)
+expect_exit(bad_report.no_output 2 "report needs -o FILE.html" $<TARGET_FILE:elbench> report ${data})
 # scripts/plot on a short run: every figure, its size and pixels; bad CSVs exit 2.
 add_test(NAME plot.figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py
                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,47 @@
+// elbench report: one self-contained HTML page from runs, sweeps and tunes.
+#include <iostream>
+
+#include "cli_support.hpp"
+#include "elbench/io/atomic_output.hpp"
+#include "elbench/report/report.hpp"
+#include "elbench/report/report_inputs.hpp"
+
+namespace elbench::cli {
+
+po::options_description report_options() {
+  po::options_description o("report options");
+  o.add_options()("output,o", po::value<std::string>(), "the HTML file to write (required)")(
+      "title", po::value<std::string>(), "the report's heading (default: its scenarios' names)")(
+      "help,h", "print this help");
+  return o;
+}
+
+int report_command(const std::vector<std::string>& args) {
+  const po::options_description opts = report_options();
+  po::options_description hidden;
+  hidden.add_options()("input", po::value<std::vector<std::string>>());
+  const po::variables_map vm = parse_command(args, opts, hidden, "input", -1);
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts;
+    return 0;
+  }
+  if (!vm.count("input")) throw UsageError("report needs at least one INPUT: a run's JSON or trace folder, a sweep or a tune folder");
+  if (!vm.count("output")) throw UsageError("report needs -o FILE.html");
+  const std::string out = path_option(vm, "output");
+  io::check_file_target(out);  // before the work, not after it
+  std::string command = "elbench report";
+  for (const auto& a : args) command += " " + a;
+  std::string html;
+  try {
+    html = report::make_report(vm["input"].as<std::vector<std::string>>(),
+                               vm.count("title") ? vm["title"].as<std::string>() : "", command);
+  } catch (const report::InputError& e) {
+    std::cerr << "elbench report: " << e.what() << "\n";
+    return 2;
+  }
+  io::write_file_atomically(out, html);
+  std::cout << "wrote " << out << "\n";
+  return 0;
+}
+
+}  // namespace elbench::cli

@@ -1,0 +1,38 @@
+#include "elbench/report/report.hpp"
+
+#include <sstream>
+
+#include "elbench/report/html.hpp"
+#include "elbench/report/report_inputs.hpp"
+#include "elbench/report/report_sections.hpp"
+
+namespace elbench::report {
+
+std::string make_report(const std::vector<std::string>& paths, const std::string& title, const std::string& command) {
+  std::vector<Input> inputs;
+  for (const std::string& p : paths) inputs.push_back(read_input(p));
+  std::vector<ReadFile> files;
+  for (const Input& in : inputs) files.insert(files.end(), in.files.begin(), in.files.end());
+
+  std::ostringstream body, contents;
+  std::string heading = title;
+  contents << "<nav aria-label=\"contents\"><ul>";
+  for (const Input& in : inputs) {
+    const char* kind = in.kind == InputKind::run ? "run" : in.kind == InputKind::sweep ? "sweep" : "tune";
+    const std::string name = in.summary.value("scenario", std::string("?"));
+    if (title.empty() && heading.find(": " + name) == std::string::npos && heading.find(", " + name) == std::string::npos) {
+      heading += (heading.empty() ? "elbench report: " : ", ") + name;
+    }
+    switch (in.kind) {
+      case InputKind::run: body << run_section(in, files); break;
+      case InputKind::sweep: body << sweep_section(in, files); break;
+      case InputKind::tune: body << tune_section(in, files); break;
+    }
+    contents << "<li>" << kind << ": " << escape(name) << " (" << escape(in.path) << ")</li>";
+  }
+  contents << "<li>provenance</li></ul></nav>\n";
+  body << provenance_section(inputs, files, command);
+  return page(heading, contents.str() + body.str());
+}
+
+}  // namespace elbench::report

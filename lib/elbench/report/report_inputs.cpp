@@ -1,0 +1,166 @@
+#include "elbench/report/report_inputs.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "elbench/io/json_summary.hpp"
+
+namespace elbench::report {
+namespace fs = std::filesystem;
+namespace {
+
+/// The cells of one CSV line (elbench writes no quoted cells but its
+/// message column, which may be quoted and hold commas).
+std::vector<std::string> cells_of(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"') {
+      if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else {
+        quoted = !quoted;
+      }
+    } else if (c == ',' && !quoted) {
+      out.emplace_back();
+    } else if (c != '\r') {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+nlohmann::json parse_json(const std::string& text, const std::string& path) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not JSON (" + e.what() + ")");
+  }
+}
+
+bool is_run_summary(const nlohmann::json& j) { return j.is_object() && j.contains("controllers") && j.contains("joints"); }
+bool is_tune_summary(const nlohmann::json& j) { return j.is_object() && j.contains("laws") && j.contains("budget_simulations"); }
+bool is_sweep_summary(const nlohmann::json& j) { return j.is_object() && j.contains("groups") && j.contains("runs"); }
+
+}  // namespace
+
+const std::vector<double>* NumericCsv::find(const std::string& name) const {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return &columns[i];
+  }
+  return nullptr;
+}
+
+int TextCsv::index(const std::string& name) const {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::string read_recorded(const std::string& path, std::vector<ReadFile>& files) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  files.push_back({path, s.size(), io::sha256_hex(s)});
+  return s;
+}
+
+NumericCsv parse_numeric_csv(const std::string& text, const std::string& path) {
+  NumericCsv out;
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path + ": empty, expected a CSV header");
+  out.names = cells_of(line);
+  out.columns.resize(out.names.size());
+  for (long n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const char* p = line.c_str();
+    for (std::size_t k = 0; k < out.names.size(); ++k) {
+      char* end = nullptr;
+      const double v = std::strtod(p, &end);
+      const bool number = end != p;
+      out.columns[k].push_back(number ? v : std::nan(""));
+      p = number ? end : p;
+      while (*p && *p != ',') ++p;  // a cell that is not a number
+      if (k + 1 < out.names.size()) {
+        if (*p != ',') throw InputError(path + ":" + std::to_string(n) + ": expected " + std::to_string(out.names.size()) + " cells");
+        ++p;
+      }
+    }
+    if (*p) throw InputError(path + ":" + std::to_string(n) + ": more cells than the header's " + std::to_string(out.names.size()));
+  }
+  return out;
+}
+
+TextCsv parse_text_csv(const std::string& text, const std::string& path) {
+  TextCsv out;
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path + ": empty, expected a CSV header");
+  out.names = cells_of(line);
+  for (long n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    out.rows.push_back(cells_of(line));
+    if (out.rows.back().size() != out.names.size()) {
+      throw InputError(path + ":" + std::to_string(n) + ": " + std::to_string(out.rows.back().size()) +
+                       " cells, the header has " + std::to_string(out.names.size()));
+    }
+  }
+  return out;
+}
+
+Input read_input(const std::string& path) {
+  Input in;
+  in.path = path;
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) {
+    in.summary = parse_json(read_recorded(path, in.files), path);
+    if (!is_run_summary(in.summary)) {
+      throw InputError(path + ": not a run's JSON summary (elbench run --json FILE); give a sweep's or a tune's "
+                       "folder, not its summary.json");
+    }
+    in.kind = InputKind::run;
+    in.tables.assign(in.summary["controllers"].size(), "");
+    return in;
+  }
+  if (!fs::is_directory(path, ec)) throw InputError(path + ": no such file or folder");
+  const fs::path dir(path);
+  const fs::path summary = dir / "summary.json";
+  if (!fs::is_regular_file(summary, ec)) {
+    throw InputError(path + ": no summary.json: expected a run's trace folder (run --csv DIR), a sweep's or a tune's folder");
+  }
+  in.summary = parse_json(read_recorded(summary.string(), in.files), summary.string());
+  if (is_run_summary(in.summary)) {
+    in.kind = InputKind::run;
+    for (const auto& c : in.summary["controllers"]) {
+      const fs::path trace = dir / (c.value("name", std::string()) + ".csv");
+      in.tables.push_back(fs::is_regular_file(trace, ec) ? trace.string() : "");
+    }
+  } else if (is_tune_summary(in.summary)) {
+    in.kind = InputKind::tune;
+    for (const auto& law : in.summary["laws"]) {
+      const fs::path journal = dir / ("evaluations-" + law.value("name", std::string()) + ".csv");
+      in.tables.push_back(fs::is_regular_file(journal, ec) ? journal.string() : "");
+    }
+  } else if (is_sweep_summary(in.summary)) {
+    in.kind = InputKind::sweep;
+    const fs::path runs = dir / "runs.csv";
+    if (!fs::is_regular_file(runs, ec)) throw InputError(path + ": a sweep folder without runs.csv");
+    in.tables.push_back(runs.string());
+  } else {
+    throw InputError(summary.string() + ": neither a run's, a sweep's nor a tune's summary");
+  }
+  return in;
+}
+
+}  // namespace elbench::report

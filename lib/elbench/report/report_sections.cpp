@@ -1,0 +1,487 @@
+#include "elbench/report/report_sections.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <sys/utsname.h>
+#include <thread>
+#include <unistd.h>
+
+#include "elbench/report/html.hpp"
+#include "elbench/report/svg_chart.hpp"
+#include "elbench/version.hpp"
+
+namespace elbench::report {
+namespace {
+
+using nlohmann::json;
+constexpr std::size_t kBuckets = 600;  // points per curve: twice this, finer than the figure's pixels
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// A number, or one written as text (a sweep's grid values keep their text); NaN otherwise.
+double number(const json& j) {
+  if (j.is_number()) return j.get<double>();
+  if (!j.is_string()) return kNaN;
+  const std::string& text = j.get_ref<const std::string&>();
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' ? v : kNaN;
+}
+std::string str(const json& j) { return j.is_string() ? j.get<std::string>() : j.is_null() ? "" : j.dump(); }
+double at(const json& j, std::size_t i) { return j.is_array() && i < j.size() ? number(j[i]) : kNaN; }
+
+std::string sig(double v, int digits = 3) {
+  if (!std::isfinite(v)) return "—";
+  std::ostringstream s;
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+std::string id_of(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return out;
+}
+
+std::string verdict_text(const json& c) {
+  const json& k = c["constraint"];
+  if (k.is_object() && k.value("kept", false) == false && !k["violated_at"].is_null()) {
+    return "left the bound at " + sig(number(k["violated_at"]), 4) + " s (joint " + str(k["joint"]) + ")";
+  }
+  return "kept the bound";
+}
+
+std::string end_text(const json& c) {
+  const json& e = c["end"];
+  const std::string reason = str(e["reason"]);
+  if (reason == "completed") return "completed";
+  std::string out = reason + " at " + sig(number(e["t"]), 4) + " s";
+  if (!e["detail"].is_null()) out += " (" + str(e["detail"]) + ")";
+  return out;
+}
+
+/// The q-th quantile of the finite values (q in [0, 1]).
+double quantile(std::vector<double> v, double q) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return kNaN;
+  const auto k = static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+/// A metric's columns: (title with its unit, JSON key, digits).
+struct MetricColumn {
+  const char* title;
+  const char* key;
+};
+constexpr MetricColumn kRunMetrics[] = {{"RMS e (deg)", "rms_e_deg"},         {"peak e (deg)", "peak_e_deg"},
+                                        {"RMS ė (deg/s)", "rms_ed_deg"},      {"max |e|/b", "max_bound_ratio"},
+                                        {"time outside (%)", "outside_share"}, {"τ RMS (N·m)", "rms_tau"},
+                                        {"τ p99 (N·m)", "p99_tau"},           {"τ peak (N·m)", "peak_tau"},
+                                        {"τ bursts", "bursts"}};
+
+}  // namespace
+
+std::string run_section(const Input& input, std::vector<ReadFile>& files) {
+  const json& s = input.summary;
+  const json& joints = s["joints"];
+  const std::size_t n = joints.size();
+  std::ostringstream h;
+  const std::string name = str(s["scenario"]);
+  h << "<section id=\"run-" << id_of(name) << "\">\n<h2>Run: " << escape(name) << "</h2>\n<dl>"
+    << "<dt>input</dt><dd>" << escape(input.path) << "</dd><dt>plant</dt><dd>" << escape(str(s["plant"]))
+    << "</dd><dt>joints</dt><dd>";
+  for (std::size_t j = 0; j < n; ++j) h << (j ? ", " : "") << escape(str(joints[j]));
+  h << "</dd><dt>duration</dt><dd>" << sig(number(s["duration_s"]), 6) << " s, metrics over [" << sig(at(s["window_s"], 0), 6)
+    << ", " << sig(at(s["window_s"], 1), 6) << "] s</dd><dt>payloads</dt><dd>";
+  if (s["payloads"].empty()) h << "none";
+  for (const auto& p : s["payloads"]) {
+    h << sig(number(p["mass"])) << " kg on [" << sig(number(p["attach"])) << ", " << sig(number(p["detach"])) << ") s; ";
+  }
+  h << "</dd></dl>\n";
+
+  Table verdicts{"Verdicts: did the true arm keep its bound, and did the run complete (docs/verdicts.md)",
+                 {"controller", "type", "integrator", "constraint", "run", "wall (s)", "rhs evaluations"},
+                 {}};
+  for (const auto& c : s["controllers"]) {
+    verdicts.rows.push_back({text_cell(str(c["name"])), text_cell(str(c["type"])), text_cell(str(c["integrator"])),
+                             text_cell(verdict_text(c)), text_cell(end_text(c)), number_cell(number(c["wall_s"])),
+                             number_cell(c["steps"].is_object() ? number(c["steps"]["rhs_evaluations"]) : kNaN, 6)});
+  }
+  h << table_html(verdicts);
+
+  // Published figures (the paper's table), by controller and metric.
+  const json* published = s.contains("published") && s["published"].is_object() ? &s["published"] : nullptr;
+  Table metrics{"Metrics over the window, one row per controller and joint" +
+                    std::string(published ? "; “published”: the scenario's published figures (" +
+                                                str((*published)["source"]) + ")"
+                                          : ""),
+                {"controller", "joint"},
+                {}};
+  for (const auto& m : kRunMetrics) metrics.headers.push_back(m.title);
+  if (published) metrics.headers.insert(metrics.headers.end(), {"RMS e, published", "peak e, published"});
+  for (const auto& c : s["controllers"]) {
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<Cell> row{text_cell(str(c["name"])), text_cell(str(joints[j]))};
+      for (const auto& m : kRunMetrics) {
+        const double scale = std::string(m.key) == "outside_share" ? 100.0 : 1.0;
+        row.push_back(number_cell(scale * at(c["metrics"][m.key], j), 4));
+      }
+      if (published) {
+        const json& rows = (*published)["controllers"];
+        const json* mine = rows.is_object() && rows.contains(str(c["name"])) ? &rows[str(c["name"])] : nullptr;
+        row.push_back(number_cell(mine && mine->contains("rms_e_deg") ? at((*mine)["rms_e_deg"], j) : kNaN, 4));
+        row.push_back(number_cell(mine && mine->contains("peak_e_deg") ? at((*mine)["peak_e_deg"], j) : kNaN, 4));
+      }
+      metrics.rows.push_back(std::move(row));
+    }
+  }
+  h << table_html(metrics);
+
+  // The traces: one controller's file at a time, thinned as it is read.
+  std::vector<Chart> errors(n), torques(n);
+  std::vector<std::vector<double>> torque_values(n);
+  std::vector<Chart> estimates;
+  bool any_trace = false;
+  for (std::size_t k = 0; k < input.tables.size(); ++k) {
+    if (input.tables[k].empty()) continue;
+    any_trace = true;
+    const std::string law = str(s["controllers"][k]["name"]);
+    const NumericCsv trace = parse_numeric_csv(read_recorded(input.tables[k], files), input.tables[k]);
+    const std::vector<double>* t = trace.find("t");
+    if (!t) throw InputError(input.tables[k] + ": no column t");
+    const int color = static_cast<int>(k);
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::string J = std::to_string(j + 1);
+      if (const auto* e = trace.find("e" + J)) {
+        Line l{law, *t, *e, color};
+        for (double& v : l.y) v = std::abs(v);
+        thin(l.x, l.y, kBuckets);
+        errors[j].lines.push_back(std::move(l));
+      }
+      if (errors[j].lines.size() == 1) {  // the bound, once: the same for every law
+        if (const auto* b = trace.find("b" + J)) {
+          Line l{"bound b" + J, *t, *b, -1, true};
+          thin(l.x, l.y, kBuckets);
+          errors[j].lines.push_back(std::move(l));
+        }
+      }
+      if (const auto* tau = trace.find("tau" + J)) {
+        torque_values[j].insert(torque_values[j].end(), tau->begin(), tau->end());
+        Line l{law, *t, *tau, color};
+        thin(l.x, l.y, kBuckets);
+        torques[j].lines.push_back(std::move(l));
+      }
+    }
+    // Whatever the trace has beyond the state, reference, bound and torque
+    // is the law's adaptive state (docs/cli.md, the trace columns).
+    Chart est;
+    for (std::size_t c = 0; c < trace.names.size(); ++c) {
+      const std::string& col = trace.names[c];
+      bool known = col == "t";
+      for (const char* prefix : {"q_ref", "qd_ref", "q", "qd", "e", "ed", "b", "tau"}) {
+        const std::string p(prefix);
+        if (col.size() > p.size() && col.compare(0, p.size(), p) == 0 &&
+            std::all_of(col.begin() + static_cast<long>(p.size()), col.end(), ::isdigit)) {
+          known = true;
+        }
+      }
+      if (known) continue;
+      Line l{col, *t, trace.columns[c], static_cast<int>(est.lines.size())};
+      thin(l.x, l.y, kBuckets);
+      est.lines.push_back(std::move(l));
+    }
+    if (!est.lines.empty()) {
+      est.title = law + ": adaptive estimates";
+      est.description = "The adaptive state of " + law + " against time: " + std::to_string(est.lines.size()) +
+                        " estimate(s), as the trace logs them.";
+      est.x_label = "t (s)";
+      est.y_label = "estimate";
+      estimates.push_back(std::move(est));
+    }
+  }
+  if (any_trace) {
+    h << "<h3>Tracking errors against their bounds</h3>\n";
+    for (std::size_t j = 0; j < n; ++j) {
+      Chart& c = errors[j];
+      c.title = "|e" + std::to_string(j + 1) + "| (" + str(joints[j]) + ") and its bound, log scale";
+      c.description = "The absolute tracking error of joint " + std::to_string(j + 1) + " of every controller against "
+                      "time, with the time-varying bound dashed; a curve above the dashed one has left the bound.";
+      c.x_label = "t (s)";
+      c.y_label = "|e| (deg)";
+      c.log_y = true;
+      h << figure(c);
+    }
+    h << "<h3>Torques</h3>\n";
+    for (std::size_t j = 0; j < n; ++j) {
+      Chart& c = torques[j];
+      // The central 99 % of every law's samples: a burst of a few samples
+      // would flatten the rest (its value is the table's τ peak).
+      const double lo = quantile(torque_values[j], 0.005), hi = quantile(torque_values[j], 0.995);
+      const double pad = 0.1 * (hi - lo);
+      c.y_min = lo - pad;
+      c.y_max = hi + pad;
+      c.title = "τ" + std::to_string(j + 1) + " (" + str(joints[j]) + "); the axis spans the central 99 % of samples";
+      c.description = "The torque of joint " + std::to_string(j + 1) + " of every controller against time; peaks "
+                      "beyond the axis are drawn at its edge and given in the metrics table.";
+      c.x_label = "t (s)";
+      c.y_label = "τ (N·m)";
+      h << figure(c);
+    }
+    if (!estimates.empty()) {
+      h << "<h3>Adaptive estimates</h3>\n";
+      for (const Chart& c : estimates) h << figure(c);
+    }
+  } else {
+    h << "<p>No traces: give the folder of <code>elbench run --csv DIR</code> for the figures.</p>\n";
+  }
+  h << "</section>\n";
+  return h.str();
+}
+
+std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
+  const json& s = input.summary;
+  std::ostringstream h;
+  const std::string name = str(s["scenario"]);
+  std::vector<std::string> grid;
+  for (const auto& g : s["grid"]) grid.push_back(str(g));
+  std::vector<std::string> draws;
+  for (const auto& d : s["draws"]) draws.push_back(str(d));
+  h << "<section id=\"sweep-" << id_of(name) << "\">\n<h2>Sweep: " << escape(name) << "</h2>\n<dl><dt>input</dt><dd>"
+    << escape(input.path) << "</dd><dt>runs</dt><dd>" << str(s["runs"]) << " per grid point, " << str(s["replicas"])
+    << " replica(s), seed " << str(s["seed"]) << "</dd><dt>grid</dt><dd>";
+  for (std::size_t i = 0; i < grid.size(); ++i) h << (i ? ", " : "") << escape(grid[i]);
+  h << (grid.empty() ? "none" : "") << "</dd><dt>draws</dt><dd>";
+  for (std::size_t i = 0; i < draws.size(); ++i) h << (i ? ", " : "") << escape(draws[i]);
+  h << (draws.empty() ? "none" : "") << "</dd><dt>paired against</dt><dd>" << escape(str(s["reference"])) << "</dd></dl>\n";
+
+  const json& groups = s["groups"];
+  const std::size_t n = groups.empty() ? 0 : groups[0]["rms_e_deg"].size();
+  Table t{"Per controller, grid point and joint: the share of runs that kept the bound and that completed, with their "
+          "95 % intervals; the joint's RMS e over the runs (deg): median [95 % bootstrap interval], "
+          "95th percentile, worst",
+          {"controller"},
+          {}};
+  for (const auto& g : grid) t.headers.push_back(g);
+  t.headers.insert(t.headers.end(), {"joint", "runs", "kept bound", "kept, 95 %", "completed", "RMS e median",
+                                     "median 95 %", "RMS e p95", "RMS e worst", "peak e median"});
+  for (const auto& g : groups) {
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<Cell> row{text_cell(str(g["controller"]))};
+      for (std::size_t i = 0; i < grid.size(); ++i) row.push_back(number_cell(at(g["grid_values"], i), 4));
+      const json& e = g["rms_e_deg"][j];
+      row.push_back(number_cell(static_cast<double>(j + 1)));
+      row.push_back(number_cell(number(g["runs"]), 6));
+      row.push_back(number_cell(number(g["kept_bound_share"])));
+      row.push_back(text_cell("[" + sig(at(g["kept_bound_interval"], 0)) + ", " + sig(at(g["kept_bound_interval"], 1)) + "]"));
+      row.push_back(number_cell(number(g["completed_share"])));
+      row.push_back(number_cell(number(e["median"]), 4));
+      row.push_back(text_cell("[" + sig(at(e["median_interval"], 0), 4) + ", " + sig(at(e["median_interval"], 1), 4) + "]"));
+      row.push_back(number_cell(number(e["p95"]), 4));
+      row.push_back(number_cell(number(e["worst"]), 4));
+      row.push_back(number_cell(number(g["peak_e_deg"][j]["median"]), 4));
+      t.rows.push_back(std::move(row));
+    }
+  }
+  h << table_html(t);
+
+  // The figure: against the one grid variable, medians with their bands;
+  // without a grid, each run against the first drawn value.
+  std::vector<std::string> laws;
+  for (const auto& g : groups) {
+    if (std::find(laws.begin(), laws.end(), str(g["controller"])) == laws.end()) laws.push_back(str(g["controller"]));
+  }
+  const auto color_of = [&](const std::string& law) {
+    return static_cast<int>(std::find(laws.begin(), laws.end(), law) - laws.begin());
+  };
+  if (grid.size() == 1) {
+    for (std::size_t j = 0; j < n; ++j) {
+      Chart c;
+      c.title = "Median RMS e" + std::to_string(j + 1) + " against " + grid[0] + ", with its 95 % interval";
+      c.description = "For each controller, the median over the runs of joint " + std::to_string(j + 1) +
+                      "'s RMS tracking error at each value of " + grid[0] + ", shaded by the median's 95 % bootstrap interval.";
+      c.x_label = grid[0];
+      c.y_label = "RMS e (deg)";
+      c.log_y = true;
+      for (const auto& law : laws) {
+        Line l{law, {}, {}, color_of(law)};
+        Band b{{}, {}, {}, color_of(law)};
+        for (const auto& g : groups) {
+          if (str(g["controller"]) != law) continue;
+          const json& e = g["rms_e_deg"][j];
+          l.x.push_back(at(g["grid_values"], 0));
+          l.y.push_back(number(e["median"]));
+          b.x.push_back(l.x.back());
+          b.lo.push_back(at(e["median_interval"], 0));
+          b.hi.push_back(at(e["median_interval"], 1));
+        }
+        c.lines.push_back(std::move(l));
+        c.bands.push_back(std::move(b));
+      }
+      h << figure(c);
+    }
+  } else if (grid.empty() && !draws.empty()) {
+    const TextCsv runs = parse_text_csv(read_recorded(input.tables[0], files), input.tables[0]);
+    const int x = runs.index(draws[0]), law = runs.index("controller");
+    for (std::size_t j = 0; j < n && x >= 0 && law >= 0; ++j) {
+      const int y = runs.index("rms_e" + std::to_string(j + 1) + "_deg");
+      if (y < 0) continue;
+      Chart c;
+      c.title = "RMS e" + std::to_string(j + 1) + " of each run against " + draws[0];
+      c.description = "One dot per run and controller: joint " + std::to_string(j + 1) +
+                      "'s RMS tracking error against the run's drawn " + draws[0] + ".";
+      c.x_label = draws[0];
+      c.y_label = "RMS e (deg)";
+      c.log_y = true;
+      std::map<std::string, Line> by_law;
+      for (const auto& row : runs.rows) {
+        Line& l = by_law[row[static_cast<std::size_t>(law)]];
+        l.x.push_back(std::strtod(row[static_cast<std::size_t>(x)].c_str(), nullptr));
+        l.y.push_back(std::strtod(row[static_cast<std::size_t>(y)].c_str(), nullptr));
+      }
+      for (const auto& name_of : laws) {
+        Line l = by_law[name_of];
+        l.label = name_of;
+        l.color = color_of(name_of);
+        l.points = true;
+        c.lines.push_back(std::move(l));
+      }
+      h << figure(c);
+    }
+  } else if (grid.size() > 1) {
+    h << "<p>A grid of " << grid.size() << " variables: the table gives every point.</p>\n";
+  }
+  h << "</section>\n";
+  return h.str();
+}
+
+std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
+  const json& s = input.summary;
+  std::ostringstream h;
+  const std::string name = str(s["scenario"]);
+  const auto budget_text = [&](const char* key) {
+    const json& b = s.contains(key) ? s[key] : json();
+    if (!b.is_array()) return std::string("none");
+    std::string out;
+    for (std::size_t i = 0; i < b.size(); ++i) out += (i ? ", " : "") + sig(number(b[i]));
+    return out + " N·m";
+  };
+  h << "<section id=\"tune-" << id_of(name) << "\">\n<h2>Tune: " << escape(name) << "</h2>\n<dl><dt>input</dt><dd>"
+    << escape(input.path) << "</dd><dt>command</dt><dd><code>" << escape(str(s["command"])) << "</code></dd>"
+    << "<dt>budget</dt><dd>" << str(s["budget_simulations"]) << " closed-loop simulations per law</dd>"
+    << "<dt>draws</dt><dd>" << str(s["train"]["draws"]) << " training (seed " << str(s["train"]["seed"]) << "), "
+    << str(s["test"]["draws"]) << " test (seed " << str(s["test"]["seed"]) << ")</dd><dt>objective</dt><dd>CVaR at "
+    << sig(number(s["cvar_level"])) << " of the worst joint's RMS e; infeasible: bound left, run stopped, p99 |τ| over "
+    << budget_text("torque_p99") << ", RMS |τ| over " << budget_text("torque_rms") << "</dd><dt>search</dt><dd>"
+    << escape(s.contains("global_search") ? str(s["global_search"]) : std::string("crs2")) << ", then a local stage</dd></dl>\n";
+  Table t{"Default against tuned gains; test: feasible draws, and the median worst-joint RMS e (deg) over the feasible "
+          "ones with its 95 % bootstrap interval",
+          {"law", "gains: default → tuned", "evaluations", "train objective, default", "train objective, tuned",
+           "test feasible, default", "test median, default", "95 %, default", "test feasible, tuned",
+           "test median, tuned", "95 %, tuned"},
+          {}};
+  for (const auto& law : s["laws"]) {
+    std::string gains;
+    for (const auto& g : law["gains"]) {
+      gains += (gains.empty() ? "" : ", ") + str(g["key"]) + " " + sig(number(g["default"])) + " → " + sig(number(g["tuned"]));
+    }
+    std::vector<Cell> row{text_cell(str(law["name"])), text_cell(gains), number_cell(number(law["evaluations"]), 6),
+                          number_cell(number(law["train_objective"]["default"])),
+                          number_cell(number(law["train_objective"]["tuned"]))};
+    for (const char* which : {"default", "tuned"}) {
+      const json& score = law["test"][which];
+      row.push_back(text_cell(str(score["feasible"]) + "/" + str(score["draws"])));
+      row.push_back(number_cell(number(score["median_rms_e_deg"])));
+      row.push_back(text_cell(score["median_interval_95"].is_array()
+                                  ? "[" + sig(at(score["median_interval_95"], 0)) + ", " + sig(at(score["median_interval_95"], 1)) + "]"
+                                  : "—"));
+    }
+    t.rows.push_back(std::move(row));
+  }
+  h << table_html(t);
+  Chart c;
+  c.title = "Best objective so far against evaluations";
+  c.description = "For each law, the lowest training objective found after each evaluation; values of 1e6 and above "
+                  "are infeasible gains, below them the tail of the error in degrees.";
+  c.x_label = "evaluation";
+  c.y_label = "best objective";
+  c.log_y = true;
+  for (std::size_t k = 0; k < input.tables.size(); ++k) {
+    if (input.tables[k].empty()) continue;
+    std::string text = read_recorded(input.tables[k], files);
+    text.erase(0, text.find('\n') + 1);  // the journal's fingerprint line
+    const TextCsv journal = parse_text_csv(text, input.tables[k]);
+    const int e = journal.index("evaluation"), cost = journal.index("cost");
+    if (e < 0 || cost < 0) throw InputError(input.tables[k] + ": not a tune journal (no evaluation, cost columns)");
+    Line l{str(s["laws"][k]["name"]), {}, {}, static_cast<int>(k)};
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& row : journal.rows) {
+      best = std::min(best, std::strtod(row[static_cast<std::size_t>(cost)].c_str(), nullptr));
+      l.x.push_back(std::strtod(row[static_cast<std::size_t>(e)].c_str(), nullptr));
+      l.y.push_back(best);
+    }
+    c.lines.push_back(std::move(l));
+  }
+  if (!c.lines.empty()) h << figure(c);
+  h << "</section>\n";
+  return h.str();
+}
+
+std::string provenance_section(const std::vector<Input>& inputs, const std::vector<ReadFile>& files,
+                               const std::string& command) {
+  std::ostringstream h;
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  utsname u{};
+  uname(&u);
+  std::string cpu;
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; cpu.empty() && std::getline(info, line);) {
+    if (line.rfind("model name", 0) == 0) cpu = line.substr(line.find(':') + 2);
+  }
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  h << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl><dt>report made by</dt><dd><code>" << escape(command)
+    << "</code></dd><dt>elbench</dt><dd>" << kVersion << ", commit " << kGitCommit << ", " << kCompiler << ", "
+    << kBuildType << "</dd><dt>date</dt><dd>" << date << " (the report's; each input's files are checksummed below)"
+    << "</dd><dt>machine</dt><dd>" << escape(host) << ": " << escape(u.sysname) << " " << escape(u.release) << " "
+    << escape(u.machine) << (cpu.empty() ? "" : ", " + escape(cpu)) << ", " << std::thread::hardware_concurrency()
+    << " hardware threads</dd></dl>\n";
+  for (const Input& in : inputs) {
+    const json& p = in.summary.contains("provenance") ? in.summary["provenance"] : json();
+    h << "<h3>" << escape(in.path) << "</h3>\n<dl>";
+    if (p.is_object()) {
+      for (const char* key : {"version", "git", "compiler", "build_type", "command", "scenario_sha256"}) {
+        if (p.contains(key)) h << "<dt>" << key << "</dt><dd>" << escape(str(p[key])) << "</dd>";
+      }
+      if (p.contains("overrides") && !p["overrides"].empty()) {
+        h << "<dt>overrides</dt><dd>";
+        for (const auto& o : p["overrides"]) h << "<code>--set " << escape(str(o)) << "</code> ";
+        h << "</dd>";
+      }
+    }
+    if (in.summary.contains("command")) h << "<dt>command</dt><dd><code>" << escape(str(in.summary["command"])) << "</code></dd>";
+    h << "</dl>\n";
+    if (p.is_object() && p.contains("scenario_text")) {
+      h << "<details><summary>The scenario as it ran (before its overrides)</summary><pre>" << escape(str(p["scenario_text"]))
+        << "</pre></details>\n";
+    }
+  }
+  Table t{"Every file this report read, with its size and SHA-256", {"file", "bytes", "SHA-256"}, {}};
+  for (const ReadFile& f : files) {
+    t.rows.push_back({text_cell(f.path), number_cell(static_cast<double>(f.bytes), 15), text_cell(f.sha256)});
+  }
+  h << table_html(t) << "</section>\n";
+  return h.str();
+}
+
+}  // namespace elbench::report

@@ -1,0 +1,32 @@
+// The sections of elbench's HTML report, one per input kind, and the
+// provenance that closes it. Each returns HTML (headings from <h2> down).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "elbench/report/report_inputs.hpp"
+
+namespace elbench::report {
+
+/// A run: its verdicts, its metrics one row per controller and joint (the
+/// published figures beside ours where the scenario carries them), and
+/// from its traces the errors against their bounds, the torques and the
+/// adaptive estimates. Trace files read are added to `files`.
+std::string run_section(const Input& input, std::vector<ReadFile>& files);
+
+/// A sweep: its groups' outcome shares and error statistics with their
+/// intervals, and the errors against the grid (or against the first draw).
+std::string sweep_section(const Input& input, std::vector<ReadFile>& files);
+
+/// A tune: default against tuned gains on the test draws, and each law's
+/// best objective against evaluations.
+std::string tune_section(const Input& input, std::vector<ReadFile>& files);
+
+/// Who made what: this report's command, elbench's version and commit, the
+/// date and machine, each input's own provenance and scenario text, and
+/// every file read with its size and SHA-256.
+std::string provenance_section(const std::vector<Input>& inputs, const std::vector<ReadFile>& files,
+                               const std::string& command);
+
+}  // namespace elbench::report

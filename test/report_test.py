@@ -1,0 +1,150 @@
+#!/usr/bin/python3
+"""elbench report as a reader gets it, from a run with traces, a sweep with
+a grid, a sweep of draws and a tune of test/data/tune_small.yaml:
+
+- static (no browser): every table and figure is in the file, each figure
+  titled and described; no address outside the file; a metric cell holds
+  the run's own JSON value; the provenance's checksums are the files'
+  (hashlib, independently of elbench's SHA-256).
+- --browser: Debian's chromium renders it headless: the DOM it builds has
+  every table and figure, the sorting script ran (each header got its
+  aria-sort), no script error is logged (a page with a deliberate error is
+  caught, so the check can fail), and a screenshot is kept.
+Exit 77 (skipped) with --browser and no chromium."""
+import hashlib
+import html.parser
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+elbench, source, work = sys.argv[1], sys.argv[2], sys.argv[3]
+browser = "--browser" in sys.argv
+scenario = os.path.join(source, "test", "data", "tune_small.yaml")
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+class Page(html.parser.HTMLParser):
+    """Tables, figures (with their SVG's title and desc), headers' attributes, addresses."""
+
+    def __init__(self):
+        super().__init__()
+        self.tables, self.figures, self.headers, self.cells, self.links = 0, [], [], [], []
+        self.stack, self.text = [], ""
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        self.stack.append(tag)
+        self.text = ""
+        if tag == "table":
+            self.tables += 1
+        elif tag == "figure":
+            self.figures.append({"title": "", "desc": "", "svg": False})
+        elif tag == "svg" and self.figures:
+            self.figures[-1]["svg"] = True
+        elif tag == "th":
+            self.headers.append(a)
+        elif tag == "td" and "data-v" in a:
+            self.cells.append(a["data-v"])
+        for key in ("href", "src"):
+            if key in a:
+                self.links.append(a[key])
+
+    def handle_data(self, data):
+        self.text += data
+
+    def handle_endtag(self, tag):
+        if tag in ("title", "desc") and self.figures and "svg" in self.stack:
+            self.figures[-1][tag] = self.text.strip()
+        while self.stack and self.stack.pop() != tag:
+            pass
+
+
+def parse(text):
+    p = Page()
+    p.feed(text)
+    return p
+
+
+os.makedirs(work, exist_ok=True)
+d = tempfile.mkdtemp(dir=work)
+try:
+    quiet = ["--quiet"]
+    subprocess.run([elbench, "run", scenario, "--csv", os.path.join(d, "run")] + quiet, check=True)
+    subprocess.run([elbench, "sweep", scenario, "--out", os.path.join(d, "grid"), "--set", "sweep.runs=3",
+                    "--set", "sweep.grid={payloads.0.mass: [0.5, 1.5, 2.5]}", "--set", "sweep.draws={}"] + quiet,
+                   check=True)
+    subprocess.run([elbench, "sweep", scenario, "--out", os.path.join(d, "draws"), "--set", "sweep.runs=6"] + quiet,
+                   check=True)
+    subprocess.run([elbench, "tune", scenario, "--budget", "8", "--out", os.path.join(d, "tune")] + quiet, check=True)
+    report = os.path.join(d, "report.html")
+    inputs = [os.path.join(d, x) for x in ("run", "grid", "draws", "tune")]
+    subprocess.run([elbench, "report"] + inputs + ["-o", report], check=True, stdout=subprocess.DEVNULL)
+    with open(report, encoding="utf-8") as f:
+        text = f.read()
+    page = parse(text)
+    # run: verdicts, metrics; each sweep: its groups; tune: its table; provenance: the files.
+    check(page.tables == 6, f"six tables ({page.tables})")
+    # run: |e| and τ per joint (2 + 2) and one adaptive-estimate figure per adaptive law (asmc);
+    # the grid sweep: one per joint; the draws sweep: one per joint; the tune: one.
+    check(len(page.figures) == 5 + 2 + 2 + 1, f"ten figures ({len(page.figures)})")
+    check(all(f["svg"] and f["title"] and f["desc"] for f in page.figures), "every figure is an SVG with a title and a description")
+    addresses = [a for a in re.findall(r"(?:https?|ftp)://[^\s\"'<>]+", text) if a != "http://www.w3.org/2000/svg"]
+    check(not addresses and not page.links, f"no address outside the file ({addresses[:3]}, {page.links[:3]})")
+
+    import json
+    with open(os.path.join(d, "run", "summary.json")) as f:
+        summary = json.load(f)
+    rms = summary["controllers"][0]["metrics"]["rms_e_deg"][0]
+    check(any(float(v) == rms for v in page.cells), f"the run's RMS e1 of {summary['controllers'][0]['name']} ({rms}) is a cell, exactly")
+
+    listed = dict(re.findall(r"<tr><td>([^<]+)</td><td class=\"n\" data-v=\"[^\"]+\">[^<]+</td><td>([0-9a-f]{64})</td></tr>", text))
+    wanted = [os.path.join(d, "run", "summary.json"), os.path.join(d, "run", "asmc.csv"),
+              os.path.join(d, "grid", "summary.json"), os.path.join(d, "draws", "runs.csv"),
+              os.path.join(d, "tune", "evaluations-asmc.csv")]
+    sums_ok = all(p in listed and listed[p] == hashlib.sha256(open(p, "rb").read()).hexdigest() for p in wanted)
+    check(sums_ok, f"the provenance lists the files read with their SHA-256 ({len(listed)} files)")
+    check("scenario as it ran" in text and "tune_small" in text and "elbench report" in text,
+          "the provenance has the scenario text and the command lines")
+
+    if browser:
+        chromium = shutil.which("chromium")
+        if not chromium:
+            print("skipped: no chromium (scripts/test-browser installs it)")
+            sys.exit(77)
+
+        def render(path, *extra):
+            profile = tempfile.mkdtemp(dir=d)
+            r = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+                                f"--user-data-dir={profile}", "--enable-logging=stderr", "--v=0", *extra,
+                                "file://" + path], capture_output=True, text=True, timeout=120)
+            errors = [line for line in r.stderr.splitlines() if "CONSOLE" in line and ("Uncaught" in line or "Error" in line)]
+            return r, errors
+
+        r, errors = render(report, "--dump-dom")
+        dom = parse(r.stdout)
+        check(r.returncode == 0 and dom.tables == page.tables and len(dom.figures) == len(page.figures),
+              f"chromium's DOM has every table and figure ({dom.tables}, {len(dom.figures)})")
+        check(dom.headers and all(h.get("aria-sort") == "none" for h in dom.headers),
+              f"the sorting script ran: every header has aria-sort ({len(dom.headers)} headers)")
+        check(not errors, f"no script error logged ({errors[:2]})")
+        broken = os.path.join(d, "broken.html")
+        with open(broken, "w", encoding="utf-8") as f:
+            f.write(text.replace("</body>", "<script>throw new Error('a deliberate error')</script></body>"))
+        _, caught = render(broken, "--dump-dom")
+        check(bool(caught), "a page with a script error is caught (the check can fail)")
+        shot = os.path.join(work, "report_screenshot.png")
+        r, _ = render(report, "--window-size=1280,3000", f"--screenshot={shot}")
+        check(r.returncode == 0 and os.path.getsize(shot) > 50000, f"a screenshot is kept: {shot}")
+finally:
+    shutil.rmtree(d, ignore_errors=True) if not os.environ.get("KEEP") else None
+
+sys.exit(1 if failures else 0)
