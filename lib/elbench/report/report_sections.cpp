@@ -22,7 +22,7 @@ namespace elbench::report {
 namespace {
 
 using nlohmann::json;
-constexpr std::size_t kBuckets = 600;  // points per curve: twice this, finer than the figure's pixels
+constexpr std::size_t kBuckets = 400;  // points per curve: twice this, about the figure's width in pixels
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// A number, or one written as text (a sweep's grid values keep their text); NaN otherwise.

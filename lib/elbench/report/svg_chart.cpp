@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "elbench/report/html.hpp"
@@ -19,11 +20,14 @@ constexpr double kWidth = 720, kHeight = 320, kLeft = 70, kRight = 20, kTop = 12
 
 const char* color(int i) { return i < 0 ? "#333333" : kPalette[i % kPaletteSize]; }
 
+/// A coordinate to a tenth of the frame's unit (about a tenth of a pixel
+/// on a laptop): finer only makes the file larger.
 std::string num(double v) {
-  std::ostringstream s;
-  s.precision(5);
-  s << v;
-  return s.str();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", v);
+  std::string s(text);
+  if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) s.resize(s.size() - 2);
+  return s;
 }
 
 std::string tick_label(double v) {
