@@ -49,6 +49,9 @@ add_library(elbench_core
   elbench/tune/search.cpp
   elbench/tune/tune_study.cpp
   elbench/tune/tune_output.cpp
+  elbench/scenario/suite_plan.cpp
+  elbench/suite/ranking.cpp
+  elbench/suite/run_suite.cpp
   elbench/report/html.cpp
   elbench/report/svg_chart.cpp
   elbench/report/report_inputs.cpp

@@ -24,6 +24,7 @@ add_executable(elbench_tests
   sweep_test.cpp
   scenario_template_test.cpp
   tune_test.cpp
+  suite_test.cpp
   registry_test.cpp
   realism_test.cpp
   verdict_test.cpp
@@ -182,6 +183,11 @@ add_test(NAME count_bursts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/
 # elbench tune on the PUMA: tuned_sets.txt given to a sweep of the test seed scores the test draws as the tune did.
 add_test(NAME tune.puma_tuned_sets_rescored COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tune_puma_test.py
                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
+add_test(NAME suite.cells_cached_and_rerun_by_edit
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DDATA=${data} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${data}/check_suite.cmake)
+expect_exit(bad_suite.unknown_law 2 "suite_bad_law.yaml:2:13: scenarios.0: has no controller 'nope'"
+            $<TARGET_FILE:elbench> suite ${data}/bad_suite/suite_bad_law.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_suite_out)
 # elbench report from a run, two sweeps and a tune: every table and figure, no outside address, the
 # provenance's checksums; with --browser, rendered by headless chromium (skipped without it: scripts/test-browser).
 add_test(NAME report.static COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py

@@ -21,6 +21,7 @@ inline constexpr const char* kUsage =
     "                                   [--perturbation-deg D] [--controllers ...] [--set ...] [--json FILE]\n"
     "       elbench tune SCENARIO.yaml --budget N [--out DIR] [--controllers ...] [--threads N] [--seed S]\n"
     "                                  [--set ...] | elbench tune --list\n"
+    "       elbench suite SUITE.yaml [--out DIR] [--threads N]\n"
     "       elbench report INPUT... -o REPORT.html [--title TEXT]\n"
     "       elbench --help | --version\n";
 
@@ -72,10 +73,12 @@ int merge_command(const std::vector<std::string>& args);
 int break_command(const std::vector<std::string>& args);
 int tune_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
+int suite_command(const std::vector<std::string>& args);
 po::options_description run_options();
 po::options_description sweep_options();
 po::options_description break_options();
 po::options_description tune_options();
 po::options_description report_options();
+po::options_description suite_options();
 
 }  // namespace elbench::cli

@@ -18,8 +18,9 @@ std::string make_report(const std::vector<std::string>& paths, const std::string
   std::string heading = title;
   contents << "<nav aria-label=\"contents\"><ul>";
   for (const Input& in : inputs) {
-    const char* kind = in.kind == InputKind::run ? "run" : in.kind == InputKind::sweep ? "sweep" : "tune";
-    const std::string name = in.summary.value("scenario", std::string("?"));
+    const char* kinds[] = {"run", "sweep", "tune", "suite"};
+    const char* kind = kinds[static_cast<int>(in.kind)];
+    const std::string name = in.summary.value(in.kind == InputKind::suite ? "suite" : "scenario", std::string("?"));
     if (title.empty() && heading.find(": " + name) == std::string::npos && heading.find(", " + name) == std::string::npos) {
       heading += (heading.empty() ? "elbench report: " : ", ") + name;
     }
@@ -27,6 +28,7 @@ std::string make_report(const std::vector<std::string>& paths, const std::string
       case InputKind::run: body << run_section(in, files); break;
       case InputKind::sweep: body << sweep_section(in, files); break;
       case InputKind::tune: body << tune_section(in, files); break;
+      case InputKind::suite: body << suite_section(in); break;
     }
     contents << "<li>" << kind << ": " << escape(name) << " (" << escape(in.path) << ")</li>";
   }

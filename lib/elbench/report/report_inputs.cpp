@@ -45,6 +45,7 @@ nlohmann::json parse_json(const std::string& text, const std::string& path) {
 
 bool is_run_summary(const nlohmann::json& j) { return j.is_object() && j.contains("controllers") && j.contains("joints"); }
 bool is_tune_summary(const nlohmann::json& j) { return j.is_object() && j.contains("laws") && j.contains("budget_simulations"); }
+bool is_suite_summary(const nlohmann::json& j) { return j.is_object() && j.contains("suite") && j.contains("ranking"); }
 bool is_sweep_summary(const nlohmann::json& j) { return j.is_object() && j.contains("groups") && j.contains("runs"); }
 
 }  // namespace
@@ -137,7 +138,7 @@ Input read_input(const std::string& path) {
   const fs::path dir(path);
   const fs::path summary = dir / "summary.json";
   if (!fs::is_regular_file(summary, ec)) {
-    throw InputError(path + ": no summary.json: expected a run's trace folder (run --csv DIR), a sweep's or a tune's folder");
+    throw InputError(path + ": no summary.json: expected a run's trace folder (run --csv DIR), a sweep's, a tune's or a suite's folder");
   }
   in.summary = parse_json(read_recorded(summary.string(), in.files), summary.string());
   if (is_run_summary(in.summary)) {
@@ -152,13 +153,15 @@ Input read_input(const std::string& path) {
       const fs::path journal = dir / ("evaluations-" + law.value("name", std::string()) + ".csv");
       in.tables.push_back(fs::is_regular_file(journal, ec) ? journal.string() : "");
     }
+  } else if (is_suite_summary(in.summary)) {
+    in.kind = InputKind::suite;
   } else if (is_sweep_summary(in.summary)) {
     in.kind = InputKind::sweep;
     const fs::path runs = dir / "runs.csv";
     if (!fs::is_regular_file(runs, ec)) throw InputError(path + ": a sweep folder without runs.csv");
     in.tables.push_back(runs.string());
   } else {
-    throw InputError(summary.string() + ": neither a run's, a sweep's nor a tune's summary");
+    throw InputError(summary.string() + ": not the summary of a run, a sweep, a tune or a suite");
   }
   return in;
 }

@@ -1,6 +1,6 @@
 // What `elbench report` reads: a run (its JSON summary, alone or in the
-// trace folder that `run --csv DIR` writes beside its CSVs), a sweep folder
-// or a tune folder, recognised by what they hold, each file checksummed as
+// trace folder that `run --csv DIR` writes beside its CSVs), a sweep, a
+// tune or a suite folder, recognised by what they hold, each file checksummed as
 // it is read.
 #pragma once
 
@@ -18,7 +18,7 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class InputKind { run, sweep, tune };
+enum class InputKind { run, sweep, tune, suite };
 
 /// A file as read: its path, size and SHA-256, for the report's provenance.
 struct ReadFile {

@@ -435,6 +435,84 @@ std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
   return h.str();
 }
 
+std::string suite_section(const Input& input) {
+  const json& s = input.summary;
+  std::ostringstream h;
+  const std::string name = str(s["suite"]), metric = str(s["metric"]);
+  std::vector<std::string> laws, scenarios;
+  for (const auto& l : s["laws"]) laws.push_back(str(l));
+  for (const auto& f : s["scenarios"]) scenarios.push_back(str(f));
+  h << "<section id=\"suite-" << id_of(name) << "\">\n<h2>Suite: " << escape(name) << "</h2>\n<dl><dt>input</dt><dd>"
+    << escape(input.path) << "</dd><dt>ranked by</dt><dd>the worst joint's " << escape(metric)
+    << " (median over replicas); a law that left its bound or stopped ranks last</dd><dt>cells</dt><dd>"
+    << laws.size() << " laws × " << scenarios.size() << " scenarios × " << str(s["replicas"]) << " replica(s): "
+    << str(s["ran"]) << " run, " << str(s["reused"]) << " reused from the cache</dd></dl>\n";
+  const json& rank = s["ranking"];
+  const json& taus = s["profile"]["tau"];
+  const auto rho_at = [&](std::size_t l, double tau) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < taus.size(); ++i) {
+      if (std::abs(std::log(number(taus[i]) / tau)) < std::abs(std::log(number(taus[best]) / tau))) best = i;
+    }
+    return at(s["profile"]["rho"][l], best);
+  };
+  Table t{"Ranking across scenarios: mean rank with its 95 % interval (bootstrap over scenarios); ρ(τ): the share of "
+          "scenarios where the law is within τ times the best; the mean rank by each metric (how the ranking moves with it)",
+          {"law", "mean rank", "95 %", "ρ(1): best", "ρ(2)", "ρ(10)"},
+          {}};
+  const json& by = s["mean_rank_by_metric"];
+  for (const auto& [key, value] : by.items()) t.headers.push_back("mean rank by " + key);
+  for (std::size_t l = 0; l < laws.size(); ++l) {
+    std::vector<Cell> row{text_cell(laws[l]), number_cell(at(rank["mean_rank"], l)),
+                          text_cell("[" + sig(at(rank["interval_95"][0], l)) + ", " + sig(at(rank["interval_95"][1], l)) + "]"),
+                          number_cell(rho_at(l, 1.0)), number_cell(rho_at(l, 2.0)), number_cell(rho_at(l, 10.0))};
+    for (const auto& [key, value] : by.items()) row.push_back(number_cell(at(value, l)));
+    t.rows.push_back(std::move(row));
+  }
+  h << table_html(t);
+  Chart c;
+  c.title = "Performance profile by " + metric + " (Dolan & Moré 2002)";
+  c.description = "For each law, the share of scenarios (y) where its score is within a factor tau of the best law's, "
+                  "against log10 tau (x); higher and further left is better, and the value at x = 0 is the share it wins.";
+  c.x_label = "log10 τ (score / best score)";
+  c.y_label = "ρ(τ): share of scenarios";
+  for (std::size_t l = 0; l < laws.size(); ++l) {
+    Line line{laws[l], {}, {}, static_cast<int>(l)};
+    for (std::size_t i = 0; i < taus.size(); ++i) {
+      line.x.push_back(std::log10(number(taus[i])));
+      line.y.push_back(at(s["profile"]["rho"][l], i));
+    }
+    c.lines.push_back(std::move(line));
+  }
+  c.y_min = -0.02;
+  c.y_max = 1.02;
+  h << figure(c);
+  Table scores{"Scores by " + metric + ": the worst joint's value, median over replicas; “failed”: the law left its "
+               "bound or stopped in half the replicas or more",
+               {"scenario"},
+               {}};
+  scores.headers.insert(scores.headers.end(), laws.begin(), laws.end());
+  const json& table = s["scores"][metric];
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    std::vector<Cell> row{text_cell(scenarios[k])};
+    for (std::size_t l = 0; l < laws.size(); ++l) {
+      const double v = at(table[k], l);
+      row.push_back(std::isfinite(v) ? number_cell(v, 4) : Cell{"failed", std::numeric_limits<double>::max(), true});
+    }
+    scores.rows.push_back(std::move(row));
+  }
+  h << table_html(scores);
+  Table wins{"Wins: the number of scenarios where the row's law scored strictly below the column's", {"law"}, {}};
+  wins.headers.insert(wins.headers.end(), laws.begin(), laws.end());
+  for (std::size_t a = 0; a < laws.size(); ++a) {
+    std::vector<Cell> row{text_cell(laws[a])};
+    for (std::size_t b = 0; b < laws.size(); ++b) row.push_back(number_cell(number(rank["wins"][a][b]), 6));
+    wins.rows.push_back(std::move(row));
+  }
+  h << table_html(wins) << "</section>\n";
+  return h.str();
+}
+
 std::string provenance_section(const std::vector<Input>& inputs, const std::vector<ReadFile>& files,
                                const std::string& command) {
   std::ostringstream h;

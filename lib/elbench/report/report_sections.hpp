@@ -23,6 +23,11 @@ std::string sweep_section(const Input& input, std::vector<ReadFile>& files);
 /// best objective against evaluations.
 std::string tune_section(const Input& input, std::vector<ReadFile>& files);
 
+/// A suite: the ranking across its scenarios by its metric (mean rank with
+/// its interval, the performance profile), every score, the win matrix,
+/// and the mean ranks by each metric.
+std::string suite_section(const Input& input);
+
 /// Who made what: this report's command, elbench's version and commit, the
 /// date and machine, each input's own provenance and scenario text, and
 /// every file read with its size and SHA-256.

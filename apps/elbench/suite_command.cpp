@@ -1,0 +1,52 @@
+// elbench suite: every law on every scenario of a suite, cells cached, then
+// a ranking across scenarios.
+#include <filesystem>
+#include <iostream>
+
+#include "cli_support.hpp"
+#include "elbench/io/atomic_output.hpp"
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/suite_plan.hpp"
+#include "elbench/suite/run_suite.hpp"
+
+namespace elbench::cli {
+
+po::options_description suite_options() {
+  po::options_description o("suite options");
+  o.add_options()("out", po::value<std::string>(), "output directory (default: suite-NAME); a rerun reuses its cells")(
+      "threads", threads_value(), "worker threads (0: one per core)")(
+      "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)("quiet,q", "print no table")(
+      "help,h", "print this help");
+  return o;
+}
+
+int suite_command(const std::vector<std::string>& args) {
+  const po::options_description opts = suite_options();
+  const po::variables_map vm = parse_scenario_command(args, opts);
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts;
+    return 0;
+  }
+  load_plugin_options(vm);
+  if (!vm.count("scenario")) throw UsageError("suite needs a SUITE.yaml");
+  const std::string file = vm["scenario"].as<std::string>();
+  const scenario::SuitePlan plan = scenario::SuitePlan::parse(scenario::read_scenario_file(file), file);
+  suite::SuiteOptions o;
+  o.out_dir = vm.count("out") ? path_option(vm, "out") : "suite-" + plan.name;
+  o.threads = thread_option(vm);
+  o.extra_identity = plugin_identity(vm);  // a plugin's law is its build's
+  std::error_code ec;
+  const std::filesystem::path parent = std::filesystem::path(o.out_dir).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+  io::check_folder_target(o.out_dir);
+  const suite::SuiteResult result = suite::run_suite(plan, o);
+  io::write_file_atomically(std::filesystem::path(o.out_dir) / "summary.json", suite::suite_summary_json(plan, result));
+  if (!vm.count("quiet")) {
+    suite::print_suite_table(std::cout, plan, result);
+    std::cout << "wrote " << o.out_dir << "/summary.json, cells/\n";
+  }
+  return 0;
+}
+
+}  // namespace elbench::cli

@@ -1,0 +1,126 @@
+#include "elbench/scenario/suite_plan.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/node_rules.hpp"
+#include "elbench/scenario/overrides.hpp"
+#include "elbench/scenario/scenario_error.hpp"
+#include "elbench/scenario/scenario_tree.hpp"
+
+namespace elbench::scenario {
+namespace {
+
+std::string emitted(const YAML::Node& n) {
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  out.SetDoublePrecision(17);
+  out << n;
+  return out.c_str();
+}
+
+}  // namespace
+
+const char* metric_key(SuiteMetric m) {
+  switch (m) {
+    case SuiteMetric::rms_e: return "rms_e_deg";
+    case SuiteMetric::peak_e: return "peak_e_deg";
+    case SuiteMetric::rms_tau: return "rms_tau";
+  }
+  return "rms_e_deg";
+}
+
+SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
+  const YAML::Node root = parse_yaml_document(text, file);
+  const Source source{file, {}, nullptr};
+  const YamlNode top(root, "", source, root.Mark());
+  top.expect_keys({"name", "scenarios", "controllers", "replicas", "perturbation_deg", "metric"});
+  SuitePlan plan;
+  plan.name = top.find("name") ? top.get("name").text() : std::filesystem::path(file).stem().string();
+  const YamlNode list = top.get("scenarios");
+  if (!list.is_sequence() || list.elements().empty()) list.fail("must be a list of one or more scenario files");
+  const std::filesystem::path here = std::filesystem::path(file).parent_path();
+  const YamlNode laws = top.get("controllers");
+  if (!laws.is_sequence() || laws.elements().empty()) laws.fail("must be a list of one or more controller names");
+  for (const YamlNode& l : laws.elements()) {
+    const std::string name = l.text();
+    for (const auto& seen : plan.controllers) {
+      if (seen == name) l.fail("'" + name + "' is listed twice");
+    }
+    plan.controllers.push_back(name);
+  }
+  for (const YamlNode& s : list.elements()) {
+    std::filesystem::path p(s.text());
+    if (p.is_relative()) p = here / p;
+    SuiteScenario entry{p.string(), ""};
+    for (const auto& seen : plan.scenarios) {
+      if (seen.file == entry.file) s.fail("'" + s.text() + "' is listed twice");
+    }
+    try {
+      entry.text = read_scenario_file(entry.file);
+      const Scenario loaded = parse_scenario(entry.text, entry.file);
+      for (const std::string& law : plan.controllers) {
+        bool found = false;
+        for (const auto& c : loaded.controllers) found = found || c.name == law;
+        if (!found) s.fail("has no controller '" + law + "' (the suite runs every listed law on every scenario)");
+      }
+    } catch (const ScenarioError& e) {
+      if (std::string(e.what()).rfind(file + ":", 0) == 0) throw;  // this file's own message
+      s.fail(std::string("cannot be loaded: ") + e.what());
+    }
+    plan.scenarios.push_back(std::move(entry));
+  }
+  if (const auto r = top.find("replicas")) {
+    const double v = r->number();
+    if (v < 1 || v > 1000 || v != std::floor(v)) r->fail("must be a whole number from 1 to 1000, got " + describe(v));
+    plan.replicas = static_cast<int>(v);
+  }
+  if (const auto p = top.find("perturbation_deg")) {
+    const double v = p->number();
+    if (!(v > 0.0 && v <= 1.0)) p->fail("must be > 0 and at most 1 (deg), got " + describe(v));
+    plan.perturbation_deg = v;
+  }
+  if (const auto m = top.find("metric")) {
+    const std::string name = m->text();
+    if (name == "rms_e_deg") {
+      plan.metric = SuiteMetric::rms_e;
+    } else if (name == "peak_e_deg") {
+      plan.metric = SuiteMetric::peak_e;
+    } else if (name == "rms_tau") {
+      plan.metric = SuiteMetric::rms_tau;
+    } else {
+      m->fail("must be rms_e_deg, peak_e_deg or rms_tau, got '" + name + "'");
+    }
+  }
+  return plan;
+}
+
+std::string cell_identity(const std::string& text, const std::string& file, const std::string& name) {
+  YAML::Node root = YAML::Clone(parse_yaml_document(text, file));
+  // By index: a YAML::Node assigned to another writes into the tree.
+  const YAML::Node list = root["controllers"];
+  std::optional<std::size_t> at;
+  for (std::size_t i = 0; list.IsSequence() && i < list.size() && !at; ++i) {
+    if (entry_name(list[i]) == name) at = i;
+  }
+  if (!at) throw ScenarioError(file + ":1:1", "controllers", "has no controller '" + name + "'");
+  const std::string law = emitted(list[*at]);
+  std::string plant_file;
+  if (root["plant"] && root["plant"].IsMap() && root["plant"]["file"]) {
+    std::filesystem::path p(root["plant"]["file"].as<std::string>());
+    if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    plant_file = bytes.str();
+  }
+  for (const char* ignored : {"controllers", "sweep", "tune", "published"}) root.remove(ignored);
+  return emitted(root) + std::string("\0controller\0", 12) + law + std::string("\0plant file\0", 12) + plant_file;
+}
+
+}  // namespace elbench::scenario

@@ -1,0 +1,41 @@
+// A benchmark suite (`elbench suite FILE`): scenarios, the laws to run on
+// each, replicas, and the metric the ranking across scenarios uses.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace elbench::scenario {
+
+/// The metric a suite ranks by: the worst joint's value over the window.
+enum class SuiteMetric { rms_e, peak_e, rms_tau };
+
+/// "rms_e_deg", "peak_e_deg", "rms_tau": the JSON metric each names.
+const char* metric_key(SuiteMetric m);
+
+struct SuiteScenario {
+  std::string file;  ///< as the suite names it, resolved against the suite file's folder
+  std::string text;  ///< the file's text, read once
+};
+
+struct SuitePlan {
+  std::string name;
+  std::vector<SuiteScenario> scenarios;
+  std::vector<std::string> controllers;  ///< by name; each must be in every scenario
+  int replicas = 1;                      ///< runs per cell, q(0) moved as `run --repeat` moves it
+  double perturbation_deg = 1e-6;        ///< the replicas' half-width (deg)
+  SuiteMetric metric = SuiteMetric::rms_e;
+
+  /// Reads the suite file `text` (at `file`); every scenario must load and
+  /// hold every controller. Throws ScenarioError (FILE:LINE:COL, the key).
+  static SuitePlan parse(const std::string& text, const std::string& file);
+};
+
+/// What a cell's result depends on in scenario `text` (at `file`) for
+/// controller `name`: the scenario without its controllers and its
+/// sweep/tune/published blocks (which runs ignore), that controller's entry,
+/// and the bytes of the plant's file if it has one. Editing another law's
+/// gains leaves it as it is. Throws ScenarioError.
+std::string cell_identity(const std::string& text, const std::string& file, const std::string& name);
+
+}  // namespace elbench::scenario

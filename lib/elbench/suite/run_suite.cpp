@@ -1,0 +1,195 @@
+#include "elbench/suite/run_suite.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "elbench/base/parallel_for.hpp"
+#include "elbench/base/units.hpp"
+#include "elbench/io/atomic_output.hpp"
+#include "elbench/io/json_summary.hpp"
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/study/ensemble.hpp"
+#include "elbench/version.hpp"
+
+namespace elbench::suite {
+namespace {
+
+using nlohmann::json;
+constexpr scenario::SuiteMetric kMetrics[] = {scenario::SuiteMetric::rms_e, scenario::SuiteMetric::peak_e,
+                                              scenario::SuiteMetric::rms_tau};
+
+/// What the ranking reads of a cell's JSON summary (fresh or cached alike).
+void read_cell(const std::string& text, CellResult& cell) {
+  const json j = json::parse(text);
+  const json& c = j.at("controllers").at(0);
+  cell.feasible = c.at("constraint").value("kept", false) && c.at("end").value("reason", "") == "completed";
+  for (std::size_t m = 0; m < 3; ++m) {
+    const json& v = c.at("metrics").at(scenario::metric_key(kMetrics[m]));
+    double worst = std::numeric_limits<double>::quiet_NaN();
+    if (v.is_array()) {
+      for (const auto& x : v) {
+        if (x.is_number()) worst = std::isnan(worst) ? x.get<double>() : std::max(worst, x.get<double>());
+      }
+    }
+    cell.worst[m] = worst;
+  }
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+}  // namespace
+
+SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& options) {
+  const std::filesystem::path cells_dir = std::filesystem::path(options.out_dir) / "cells";
+  std::filesystem::create_directories(cells_dir);
+  std::vector<scenario::Scenario> scenarios;
+  for (const auto& s : plan.scenarios) scenarios.push_back(scenario::parse_scenario(s.text, s.file));
+  SuiteResult out;
+  for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
+    for (std::size_t l = 0; l < plan.controllers.size(); ++l) {
+      const std::string identity =
+          scenario::cell_identity(plan.scenarios[s].text, plan.scenarios[s].file, plan.controllers[l]);
+      for (int r = 0; r < plan.replicas; ++r) {
+        CellResult cell;
+        cell.scenario = s;
+        cell.law = l;
+        cell.replica = r;
+        cell.key = io::sha256_hex(identity + std::string("\0replica\0", 9) + std::to_string(r) +
+                                  std::string("\0perturbation\0", 14) + scenario::exact_text(plan.perturbation_deg) +
+                                  std::string("\0elbench\0", 9) + kVersion + " " + kGitCommit + options.extra_identity);
+        out.cells.push_back(cell);
+      }
+    }
+  }
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < out.cells.size(); ++i) {
+    std::ifstream in(cells_dir / (out.cells[i].key + ".json"));
+    if (!in) {
+      pending.push_back(i);
+      continue;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    read_cell(text.str(), out.cells[i]);
+    out.cells[i].reused = true;
+  }
+  parallel_for(pending.size(), thread_count(options.threads, pending.size()), [&](std::size_t k) {
+    CellResult& cell = out.cells[pending[k]];
+    const scenario::SuiteScenario& source = plan.scenarios[cell.scenario];
+    const scenario::Scenario s =
+        study::replica_of(scenarios[cell.scenario], cell.replica, plan.perturbation_deg / kDegPerRad);
+    const auto spec = study::select_controllers(s, {plan.controllers[cell.law]}).front();
+    const study::ControllerRun run = study::run_controller(s, spec);
+    const std::string text =
+        io::json_summary(s, {run}, {io::sha256_hex(source.text), {}, "", "elbench suite, replica " + std::to_string(cell.replica)});
+    io::write_file_atomically(cells_dir / (cell.key + ".json"), text);
+    read_cell(text, cell);
+  });
+  out.ran = static_cast<long>(pending.size());
+  out.reused = static_cast<long>(out.cells.size() - pending.size());
+  return out;
+}
+
+ScoreTable score_table(const scenario::SuitePlan& plan, const SuiteResult& result, scenario::SuiteMetric metric) {
+  const std::size_t m = static_cast<std::size_t>(std::find(std::begin(kMetrics), std::end(kMetrics), metric) - kMetrics);
+  ScoreTable scores(plan.scenarios.size(), std::vector<double>(plan.controllers.size()));
+  for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
+    for (std::size_t l = 0; l < plan.controllers.size(); ++l) {
+      std::vector<double> values;
+      for (const CellResult& c : result.cells) {
+        if (c.scenario != s || c.law != l) continue;
+        values.push_back(c.feasible && std::isfinite(c.worst[m]) ? c.worst[m] : std::numeric_limits<double>::infinity());
+      }
+      scores[s][l] = median(values);  // +inf once half the replicas failed
+    }
+  }
+  return scores;
+}
+
+std::vector<double> profile_taus() {
+  std::vector<double> t;
+  for (int k = 0; k <= 60; ++k) t.push_back(std::pow(10.0, 3.0 * k / 60.0));
+  return t;
+}
+
+std::string suite_summary_json(const scenario::SuitePlan& plan, const SuiteResult& result) {
+  json scenarios = json::array();
+  for (const auto& s : plan.scenarios) scenarios.push_back(s.file);
+  json scores = json::object(), by_metric = json::object();
+  for (const auto metric : kMetrics) {
+    const ScoreTable t = score_table(plan, result, metric);
+    json rows = json::array();
+    for (const auto& row : t) {
+      json r = json::array();
+      for (const double v : row) r.push_back(finite_or_null(v));
+      rows.push_back(r);
+    }
+    scores[scenario::metric_key(metric)] = rows;
+    by_metric[scenario::metric_key(metric)] = rank_laws(t).mean_rank;
+  }
+  const ScoreTable t = score_table(plan, result, plan.metric);
+  const Ranking r = rank_laws(t);
+  const auto taus = profile_taus();
+  json cells = json::array();
+  for (const auto& c : result.cells) {
+    cells.push_back({{"scenario", c.scenario}, {"law", c.law}, {"replica", c.replica}, {"key", c.key},
+                     {"reused", c.reused}, {"feasible", c.feasible}});
+  }
+  const json j = {{"suite", plan.name},
+                  {"metric", scenario::metric_key(plan.metric)},
+                  {"replicas", plan.replicas},
+                  {"scenarios", scenarios},
+                  {"laws", plan.controllers},
+                  {"ran", result.ran},
+                  {"reused", result.reused},
+                  {"scores", scores},
+                  {"ranking", {{"mean_rank", r.mean_rank}, {"interval_95", {r.lo, r.hi}}, {"wins", r.wins}}},
+                  {"profile", {{"tau", taus}, {"rho", performance_profile(t, taus)}}},
+                  {"mean_rank_by_metric", by_metric},
+                  {"cells", cells},
+                  {"provenance", {{"version", kVersion}, {"git", kGitCommit}, {"compiler", kCompiler}, {"build_type", kBuildType}}}};
+  return j.dump(2) + "\n";
+}
+
+void print_suite_table(std::ostream& out, const scenario::SuitePlan& plan, const SuiteResult& result) {
+  const ScoreTable t = score_table(plan, result, plan.metric);
+  const Ranking r = rank_laws(t);
+  const auto rho = performance_profile(t, {1.0, 2.0, 10.0});
+  std::vector<Ranking> by;
+  for (const auto metric : kMetrics) by.push_back(rank_laws(score_table(plan, result, metric)));
+  out << plan.name << ": " << plan.controllers.size() << " laws on " << plan.scenarios.size() << " scenarios, "
+      << plan.replicas << " replica(s); ranked by the worst joint's " << scenario::metric_key(plan.metric)
+      << " (a law that left its bound or stopped ranks last)\n"
+      << "cells: " << result.ran << " run, " << result.reused << " reused\n\n"
+      << std::left << std::setw(18) << "law" << std::setw(22) << "mean rank [95 %]" << std::setw(8) << "best"
+      << std::setw(8) << "rho(2)" << std::setw(9) << "rho(10)" << "mean rank by rms_e / peak_e / rms_tau\n";
+  std::vector<std::size_t> order(plan.controllers.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r.mean_rank[a] < r.mean_rank[b]; });
+  const auto f = [](double v, int d) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(d) << v;
+    return s.str();
+  };
+  for (const std::size_t l : order) {
+    out << std::setw(18) << plan.controllers[l]
+        << std::setw(22) << (f(r.mean_rank[l], 2) + " [" + f(r.lo[l], 2) + ", " + f(r.hi[l], 2) + "]")
+        << std::setw(8) << f(rho[l][0], 2) << std::setw(8) << f(rho[l][1], 2) << std::setw(9) << f(rho[l][2], 2)
+        << f(by[0].mean_rank[l], 2) << " / " << f(by[1].mean_rank[l], 2) << " / " << f(by[2].mean_rank[l], 2) << "\n";
+  }
+}
+
+}  // namespace elbench::suite

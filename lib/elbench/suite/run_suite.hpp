@@ -1,0 +1,56 @@
+// `elbench suite`: every cell (scenario × law × replica) of a suite, each
+// cached under a key of what its result depends on, so a rerun after an
+// edit reruns only the cells the edit touched (benchopt's cache), and a
+// killed suite resumes.
+#pragma once
+
+#include <array>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "elbench/scenario/suite_plan.hpp"
+#include "elbench/suite/ranking.hpp"
+
+namespace elbench::suite {
+
+struct CellResult {
+  std::size_t scenario = 0, law = 0;
+  int replica = 0;
+  std::string key;      ///< SHA-256 of the cell's identity (scenario::cell_identity, replica, elbench build)
+  bool reused = false;  ///< read from DIR/cells/KEY.json, not run
+  bool feasible = false;  ///< the true arm kept its bound and the run completed
+  std::array<double, 3> worst{};  ///< the worst joint's rms_e_deg, peak_e_deg, rms_tau (SuiteMetric order)
+};
+
+struct SuiteOptions {
+  std::string out_dir;  ///< DIR: cells/KEY.json, summary.json
+  unsigned threads = 0;  ///< 0: one per core
+  std::string extra_identity;  ///< what else a cell's result depends on (the plugins loaded)
+};
+
+struct SuiteResult {
+  std::vector<CellResult> cells;  ///< scenario-major, then law, then replica
+  long ran = 0, reused = 0;
+};
+
+/// Runs (or reads back) every cell; each finished cell is written
+/// atomically as it ends. The result does not depend on the thread count.
+SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& options);
+
+/// scores[s][l] by `metric`: the median over replicas of the worst joint's
+/// value; +inf when half the replicas or more failed (constraint first).
+ScoreTable score_table(const scenario::SuitePlan& plan, const SuiteResult& result, scenario::SuiteMetric metric);
+
+/// The ratios a suite's performance profile is drawn at: 1 to 1000, log-spaced.
+std::vector<double> profile_taus();
+
+/// summary.json's text: the suite, every score, the ranking by its metric,
+/// the profile, and the mean ranks by each metric (how the ranking moves with it).
+std::string suite_summary_json(const scenario::SuitePlan& plan, const SuiteResult& result);
+
+/// The ranking as a table: mean rank [95 %], scenarios won outright,
+/// ρ(1), ρ(2), ρ(10), and the mean rank by each metric.
+void print_suite_table(std::ostream& out, const scenario::SuitePlan& plan, const SuiteResult& result);
+
+}  // namespace elbench::suite

@@ -1,0 +1,50 @@
+# elbench suite as a user runs it: every cell runs once; a rerun reuses every
+# cell and ranks alike; editing one law's gain in one scenario reruns that
+# law's cells there and nothing else; editing a block runs ignore reruns
+# nothing; one thread and two rank alike.
+set(src ${WORK}/suite_src)
+set(out ${WORK}/suite_out)
+file(REMOVE_RECURSE ${src} ${out} ${out}1)
+file(MAKE_DIRECTORY ${src})
+foreach(f suite_small.yaml tune_small.yaml sweep_small.yaml)
+  file(COPY ${DATA}/${f} DESTINATION ${src})
+endforeach()
+
+function(suite expected threads dir)
+  execute_process(COMMAND ${ELBENCH} suite ${src}/suite_small.yaml --out ${dir} --threads ${threads}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "elbench suite exited ${rc}: ${stderr}")
+  endif()
+  if(NOT stdout MATCHES "cells: ${expected}\n")
+    message(FATAL_ERROR "expected 'cells: ${expected}', got:\n${stdout}")
+  endif()
+  file(READ ${dir}/summary.json json)
+  string(JSON ranking GET "${json}" ranking)
+  set(ranking "${ranking}" PARENT_SCOPE)
+endfunction()
+
+suite("8 run, 0 reused" 2 ${out})
+set(first "${ranking}")
+suite("0 run, 8 reused" 2 ${out})
+if(NOT ranking STREQUAL first)
+  message(FATAL_ERROR "a rerun from the cache ranks otherwise")
+endif()
+suite("8 run, 0 reused" 1 ${out}1)
+if(NOT ranking STREQUAL first)
+  message(FATAL_ERROR "one thread ranks otherwise than two")
+endif()
+
+# One law's gain in one scenario: its two replicas there rerun.
+file(READ ${src}/tune_small.yaml text)
+string(REPLACE "  - {type: asmc}" "  - {type: asmc, K: [5, 5]}" edited "${text}")
+if(edited STREQUAL text)
+  message(FATAL_ERROR "the edit did not apply")
+endif()
+file(WRITE ${src}/tune_small.yaml "${edited}")
+suite("2 run, 6 reused" 2 ${out})
+
+# A block runs ignore (the tune block's draws): nothing reruns.
+string(REPLACE "train: {runs: 4, seed: 1}" "train: {runs: 5, seed: 1}" again "${edited}")
+file(WRITE ${src}/tune_small.yaml "${again}")
+suite("0 run, 8 reused" 2 ${out})

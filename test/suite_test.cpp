@@ -1,0 +1,75 @@
+// The suite's ranking against values worked by hand, and what a cell's
+// cache key depends on.
+#include <catch2/catch.hpp>
+
+#include <limits>
+
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/suite_plan.hpp"
+#include "elbench/suite/ranking.hpp"
+
+using namespace elbench;
+
+namespace {
+constexpr double kFailed = std::numeric_limits<double>::infinity();
+const std::string kSmall = std::string(ELBENCH_SOURCE_DIR) + "/test/data/tune_small.yaml";
+}  // namespace
+
+TEST_CASE("ranks share tied places and put every failed law last", "[suite]") {
+  const suite::ScoreTable scores{{1, 2, kFailed}, {3, 3, 1}, {kFailed, 5, kFailed}};
+  const auto r = suite::ranks(scores);
+  CHECK(r[0] == std::vector<double>{1, 2, 3});
+  CHECK(r[1] == std::vector<double>{2.5, 2.5, 1});
+  CHECK(r[2] == std::vector<double>{2.5, 1, 2.5});  // two failures tie for places 2 and 3
+  const suite::Ranking k = suite::rank_laws(scores, 500, 3);
+  CHECK(k.mean_rank[0] == Approx(6.0 / 3));
+  CHECK(k.mean_rank[1] == Approx(5.5 / 3));
+  CHECK(k.mean_rank[2] == Approx(6.5 / 3));
+  for (std::size_t l = 0; l < 3; ++l) {
+    // A resampled mean lies between the law's best and worst rank, and the interval holds the estimate.
+    CHECK(k.lo[l] <= k.mean_rank[l]);
+    CHECK(k.hi[l] >= k.mean_rank[l]);
+    CHECK(k.lo[l] >= 1.0);
+    CHECK(k.hi[l] <= 3.0);
+  }
+  // Strict wins: 1 < 2 and 1 < failed in scenario 0; 3 = 3 is no win; failed = failed is none.
+  CHECK(k.wins[0][1] == 1);
+  CHECK(k.wins[1][0] == 1);
+  CHECK(k.wins[0][2] == 1);
+  CHECK(k.wins[2][0] == 1);
+  CHECK(k.wins[1][2] == 2);
+  CHECK(k.wins[2][1] == 1);
+  CHECK(k.wins[0][0] == 0);
+}
+
+TEST_CASE("the performance profile counts scenarios within tau of the best", "[suite]") {
+  const suite::ScoreTable scores{{1, 2, kFailed}, {3, 3, 1}, {kFailed, kFailed, kFailed}};
+  const auto rho = suite::performance_profile(scores, {1, 1.5, 3, 10});
+  // Ratios: law 0: 1, 3; law 1: 2, 3; law 2: failed, 1; the third scenario counts against all.
+  CHECK(rho[0] == std::vector<double>{1.0 / 3, 1.0 / 3, 2.0 / 3, 2.0 / 3});
+  CHECK(rho[1] == std::vector<double>{0, 0, 2.0 / 3, 2.0 / 3});
+  CHECK(rho[2] == std::vector<double>{1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3});
+}
+
+TEST_CASE("a cell's identity is its law's entry and the scenario without the others", "[suite]") {
+  const std::string text = scenario::read_scenario_file(kSmall);
+  const auto id = [&](const std::string& t, const std::string& law) { return scenario::cell_identity(t, kSmall, law); };
+  const std::string asmc = id(text, "asmc"), pd = id(text, "pd_gravity");
+  CHECK(asmc != pd);
+  const auto edit = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const auto at = t.find(from);
+    REQUIRE(at != std::string::npos);
+    return t.replace(at, from.size(), to);
+  };
+  const std::string gain = edit("  - {type: asmc}", "  - {type: asmc, K: [5, 5]}");
+  CHECK(id(gain, "asmc") != asmc);          // its own gain: its cells rerun
+  CHECK(id(gain, "pd_gravity") == pd);      // another law's: not
+  const std::string blocks = edit("train: {runs: 4, seed: 1}", "train: {runs: 5, seed: 1}");
+  CHECK(id(blocks, "asmc") == asmc);        // a block runs ignore
+  const std::string comment = edit("# A tune small enough", "# Another comment; a tune small enough");
+  CHECK(id(comment, "asmc") == asmc);       // comments and layout
+  const std::string plant = edit("simulation: {duration: 2,", "simulation: {duration: 1.5,");
+  CHECK(id(plant, "asmc") != asmc);         // what every law runs on
+  CHECK(id(plant, "pd_gravity") != pd);
+}
