@@ -49,3 +49,5 @@ tune:
   test: {runs: 32, seed: 2}
   torque_p99: [16, 75, 25, 1, 1, 1]          # N·m: 1.5x the peaks computed torque needs (10.8, 50.5, 16.3; wrist under 0.5), 1 N·m at least
   torque_rms: [8, 38, 12, 0.5, 0.5, 0.5]     # N·m: half of those, a continuous rating as in configs/pick_place.yaml
+  work_budget: 5.0e4                         # rhs evaluations per simulated second, 5x what the most costly default law needs (funnel, 9.9e3):
+                                             # gains stiffer than that end budget_exhausted, so no evaluation takes minutes

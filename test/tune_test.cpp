@@ -218,3 +218,14 @@ TEST_CASE("a tune is the same on one thread and two, and resumes from its journa
   CHECK_THROWS_WITH(tune::tune(plan, o), Catch::Contains("a journal of another tune"));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("a tune whose best point is its start reports the default gains exactly", "[tune]") {
+  const std::string text = scenario::read_scenario_file(kSmall);
+  const auto plan = scenario::TunePlan::parse(text, kSmall, {});
+  tune::TuneOptions o;
+  o.budget = plan.train().runs();  // one evaluation: the start alone
+  o.only = {"asmc"};
+  const auto t = tune::tune(plan, o);
+  REQUIRE(t[0].evaluations.size() == 1);
+  CHECK(t[0].tuned_gains == t[0].default_gains);  // not exp(log(x)) of them
+}

@@ -56,7 +56,7 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   const YamlNode top(root, "", base.state().source, root.Mark());
   const auto block = top.find("tune");
   if (!block || block->is_null()) top.fail("no 'tune:' block: elbench tune needs one (see docs/fairness.md)");
-  block->expect_keys({"train", "test", "cvar", "torque_p99", "torque_rms", "global"});
+  block->expect_keys({"train", "test", "cvar", "torque_p99", "torque_rms", "global", "work_budget"});
   const auto sweep = top.find("sweep");
   if (!sweep || sweep->is_null() || !sweep->find("draws")) {
     block->fail("tuning draws its training and test scenarios from the 'sweep:' block's draws: it has none");
@@ -72,8 +72,18 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
         .fail("the test draws' seed must differ from the training draws' (" + std::to_string(train.seed) +
               "): gains are scored on draws they were not chosen on");
   }
+  // A cap on each tuning run's solver work: gains that make the loop so
+  // stiff that a run needs more end it budget_exhausted (infeasible), and an
+  // evaluation cannot take minutes.
+  std::vector<std::string> work;
+  if (const auto w = block->find("work_budget")) {
+    const double v = w->number();
+    if (!(v > 0.0)) w->fail("must be > 0 (right-hand-side evaluations per simulated second), got " + describe(v));
+    work.push_back("simulation.work_budget=" + exact_text(v));
+  }
   const auto plan_for = [&](const DrawSet& d) {
     std::vector<std::string> sets = overrides;
+    sets.insert(sets.end(), work.begin(), work.end());
     sets.push_back("sweep.runs=" + std::to_string(d.runs));
     sets.push_back("sweep.seed=" + std::to_string(d.seed));
     return SweepPlan::parse(text, file, sets);

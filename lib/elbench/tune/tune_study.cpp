@@ -181,8 +181,10 @@ std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& o
     };
     t.evaluations = search(to_unit(t.space, t.default_gains), evaluations, options.seed, plan.global_search(), cost);
     t.simulations = static_cast<long>(t.evaluations.size()) * plan.train().runs();
-    const Evaluation& best = t.evaluations[best_of(t.evaluations)];
-    t.tuned_gains = to_gains(t.space, best.unit);
+    const std::size_t best_index = best_of(t.evaluations);
+    const Evaluation& best = t.evaluations[best_index];
+    // The start is the default exactly, as it was run (not its round trip through the cube).
+    t.tuned_gains = best_index == 0 ? t.default_gains : to_gains(t.space, best.unit);
     t.train_default = t.evaluations.front().cost;
     t.train_tuned = best.cost;
     t.test_default = score(plan, plan.test(), law, gain_sets(law, t.space, t.default_gains, base.dofs()), options.threads);
