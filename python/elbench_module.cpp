@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "elbench/control/controller_types.hpp"
+#include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_error.hpp"
@@ -75,7 +76,7 @@ std::string tune_scenario(const std::string& text, const std::string& file, cons
   o.seed = static_cast<std::uint64_t>(seed);
   o.threads = threads;
   o.only = only;
-  tune::prepare_tune_folder(out_dir);
+  io::make_output_folder(out_dir);  // made before the work, as a sweep's
   o.journal_dir = out_dir;
   std::string laws;  // the registered laws' names: a journal of other laws is another tune's
   for (const auto& t : control::controller_types().entries()) laws += '\0' + t.name;

@@ -4,6 +4,7 @@
 #include <boost/program_options.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace elbench::cli {
@@ -21,7 +22,7 @@ inline constexpr const char* kUsage =
     "                                   [--perturbation-deg D] [--controllers ...] [--set ...] [--json FILE]\n"
     "       elbench tune SCENARIO.yaml --budget N [--out DIR] [--controllers ...] [--threads N] [--seed S]\n"
     "                                  [--set ...] | elbench tune --list\n"
-    "       elbench suite SUITE.yaml [--out DIR] [--threads N]\n"
+    "       elbench suite SUITE.yaml [--out DIR] [--threads N] [--shard K/N]\n"
     "       elbench report INPUT... -o REPORT.html [--title TEXT]\n"
     "       elbench --help | --version\n";
 
@@ -29,6 +30,10 @@ inline constexpr const char* kUsage =
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// Parses --shard's "K/N" with 0 <= K < N <= 1e6 (more shards than that
+/// is a slip, and a huge N would overflow a shard's loop); UsageError else.
+std::pair<long, long> parse_shard(const std::string& text);
 
 /// "a,b,,c" → {a, b, c}.
 std::vector<std::string> split_commas(const std::string& list);

@@ -2,6 +2,7 @@
 // a ranking across scenarios.
 #include <filesystem>
 #include <iostream>
+#include <tuple>
 
 #include "cli_support.hpp"
 #include "elbench/io/atomic_output.hpp"
@@ -15,6 +16,7 @@ po::options_description suite_options() {
   po::options_description o("suite options");
   o.add_options()("out", po::value<std::string>(), "output directory (default: suite-NAME); a rerun reuses its cells")(
       "threads", threads_value(), "worker threads (0: one per core)")(
+      "shard", po::value<std::string>(), "run only shard K of N of the missing cells (K from 0); rank with a plain run")(
       "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)("quiet,q", "print no table")(
       "help,h", "print this help");
   return o;
@@ -35,12 +37,15 @@ int suite_command(const std::vector<std::string>& args) {
   o.out_dir = vm.count("out") ? path_option(vm, "out") : "suite-" + plan.name;
   o.threads = thread_option(vm);
   o.extra_identity = plugin_identity(vm);  // a plugin's law is its build's
-  std::error_code ec;
-  const std::filesystem::path parent = std::filesystem::path(o.out_dir).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
-  io::check_folder_target(o.out_dir);
+  if (vm.count("shard")) std::tie(o.shard, o.shards) = parse_shard(vm["shard"].as<std::string>());
+  io::make_output_folder(o.out_dir);  // before the work
   const suite::SuiteResult result = suite::run_suite(plan, o);
+  if (result.missing > 0) {  // a shard: its cells are written, the ranking waits for the others
+    std::cerr << "elbench: shard " << o.shard << "/" << o.shards << ": " << result.ran << " cells run, "
+              << result.missing << " left to other shards; rank with elbench suite " << file << " --out " << o.out_dir
+              << "\n";
+    return 0;
+  }
   io::write_file_atomically(std::filesystem::path(o.out_dir) / "summary.json", suite::suite_summary_json(plan, result));
   if (!vm.count("quiet")) {
     suite::print_suite_table(std::cout, plan, result);

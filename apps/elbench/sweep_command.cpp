@@ -11,26 +11,6 @@
 #include "elbench/sweep/run_sweep.hpp"
 
 namespace elbench::cli {
-namespace {
-
-/// Parses "K/N" with 0 <= K < N <= 1e6 (more shards than that many runs is
-/// a slip, and a huge N would overflow the shard's run loop).
-std::pair<long, long> parse_shard(const std::string& text) {
-  const auto slash = text.find('/');
-  try {
-    std::size_t used_k = 0, used_n = 0;
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    const long k = std::stol(text.substr(0, slash), &used_k), n = std::stol(text.substr(slash + 1), &used_n);
-    if (used_k != slash || used_n != text.size() - slash - 1 || n < 1 || n > 1000000 || k < 0 || k >= n) {
-      throw std::invalid_argument("range");
-    }
-    return {k, n};
-  } catch (const std::exception&) {
-    throw UsageError("--shard: expected K/N with 0 <= K < N <= 1000000, got '" + text + "'");
-  }
-}
-
-}  // namespace
 
 po::options_description sweep_options() {
   po::options_description o("sweep options");

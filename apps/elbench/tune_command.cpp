@@ -78,7 +78,7 @@ int tune_command(const std::vector<std::string>& args) {
     }
   }
   const std::string out_dir = vm.count("out") ? path_option(vm, "out") : "tune-" + plan.train().name();
-  tune::prepare_tune_folder(out_dir);
+  io::make_output_folder(out_dir);  // made before the work, as a sweep's
   o.journal_dir = out_dir;
   // A journal made with another plugin build is another tune's.
   o.fingerprint = tune::tune_fingerprint(text, sets, budget, o.seed, plugin_identity(vm));

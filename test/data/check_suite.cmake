@@ -1,17 +1,17 @@
 # elbench suite as a user runs it: every cell runs once; a rerun reuses every
-# cell and ranks alike; editing one law's gain in one scenario reruns that
-# law's cells there and nothing else; editing a block runs ignore reruns
-# nothing; one thread and two rank alike.
+# cell and ranks alike; one thread and two, and two shards, rank alike;
+# editing one law's gain in one scenario reruns that law's cells there and
+# nothing else; editing a block runs ignore reruns nothing.
 set(src ${WORK}/suite_src)
 set(out ${WORK}/suite_out)
-file(REMOVE_RECURSE ${src} ${out} ${out}1)
+file(REMOVE_RECURSE ${src} ${out} ${out}1 ${out}2)
 file(MAKE_DIRECTORY ${src})
 foreach(f suite_small.yaml tune_small.yaml sweep_small.yaml)
   file(COPY ${DATA}/${f} DESTINATION ${src})
 endforeach()
 
 function(suite expected threads dir)
-  execute_process(COMMAND ${ELBENCH} suite ${src}/suite_small.yaml --out ${dir} --threads ${threads}
+  execute_process(COMMAND ${ELBENCH} suite ${src}/suite_small.yaml --out ${dir} --threads ${threads} ${ARGN}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "elbench suite exited ${rc}: ${stderr}")
@@ -33,6 +33,18 @@ endif()
 suite("8 run, 0 reused" 1 ${out}1)
 if(NOT ranking STREQUAL first)
   message(FATAL_ERROR "one thread ranks otherwise than two")
+endif()
+
+# Two shards into one folder run four cells each; then a plain run ranks from the cache alike.
+execute_process(COMMAND ${ELBENCH} suite ${src}/suite_small.yaml --out ${out}2 --shard 0/2
+                RESULT_VARIABLE rc ERROR_VARIABLE stderr)
+if(NOT rc EQUAL 0 OR NOT stderr MATCHES "shard 0/2: 4 cells run, 4 left to other shards")
+  message(FATAL_ERROR "shard 0/2 (exit ${rc}): ${stderr}")
+endif()
+suite("4 run, 4 reused" 2 ${out}2 --shard 1/2)
+suite("0 run, 8 reused" 2 ${out}2)
+if(NOT ranking STREQUAL first)
+  message(FATAL_ERROR "the shards rank otherwise than one run")
 endif()
 
 # One law's gain in one scenario: its two replicas there rerun.

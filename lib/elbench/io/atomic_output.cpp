@@ -191,4 +191,13 @@ void StagedFolder::commit() {
   sync(folder_of(target_), O_RDONLY | O_DIRECTORY);
 }
 
+void make_output_folder(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::path parent = path.parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+  check_folder_target(path);
+  std::filesystem::create_directories(path);
+}
+
 }  // namespace elbench::io

@@ -24,6 +24,12 @@ void check_file_target(const std::filesystem::path& path);
 /// something other than a folder.
 void check_folder_target(const std::filesystem::path& path);
 
+/// Makes the output folder `path` (and its missing parents) before the work
+/// of a command that fills it file by file (tune, suite); throws
+/// std::runtime_error when it cannot be made or is not a folder elbench may
+/// write into (check_folder_target).
+void make_output_folder(const std::filesystem::path& path);
+
 /// A folder built beside `target` and swapped in whole by commit(): until
 /// then a reader of `target` sees the old folder (or none), never a mix.
 /// A staged folder that is never committed is removed.

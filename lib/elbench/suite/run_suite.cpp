@@ -78,7 +78,11 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
   for (std::size_t i = 0; i < out.cells.size(); ++i) {
     std::ifstream in(cells_dir / (out.cells[i].key + ".json"));
     if (!in) {
-      pending.push_back(i);
+      if (static_cast<long>(i % static_cast<std::size_t>(options.shards)) == options.shard) {
+        pending.push_back(i);
+      } else {
+        ++out.missing;
+      }
       continue;
     }
     std::ostringstream text;
@@ -99,7 +103,7 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
     read_cell(text, cell);
   });
   out.ran = static_cast<long>(pending.size());
-  out.reused = static_cast<long>(out.cells.size() - pending.size());
+  out.reused = static_cast<long>(out.cells.size() - pending.size()) - out.missing;
   return out;
 }
 

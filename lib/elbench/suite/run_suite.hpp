@@ -27,11 +27,16 @@ struct SuiteOptions {
   std::string out_dir;  ///< DIR: cells/KEY.json, summary.json
   unsigned threads = 0;  ///< 0: one per core
   std::string extra_identity;  ///< what else a cell's result depends on (the plugins loaded)
+  /// Run only the missing cells whose index (scenario-major, then law, then
+  /// replica) is `shard` mod `shards`; the others count as neither run nor
+  /// reused. Shards share DIR/cells, and a plain run after them ranks.
+  long shard = 0, shards = 1;
 };
 
 struct SuiteResult {
   std::vector<CellResult> cells;  ///< scenario-major, then law, then replica
   long ran = 0, reused = 0;
+  long missing = 0;  ///< cells another shard has to run (only with shards > 1)
 };
 
 /// Runs (or reads back) every cell; each finished cell is written

@@ -89,15 +89,6 @@ std::string tune_fingerprint(const std::string& text, const std::vector<std::str
   return io::sha256_hex(identity + extra);
 }
 
-void prepare_tune_folder(const std::string& dir) {
-  std::error_code ec;
-  const std::filesystem::path parent = std::filesystem::path(dir).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
-  io::check_folder_target(dir);
-  std::filesystem::create_directories(dir);
-}
-
 void write_tune_outputs(const std::string& dir, const TuneInfo& info, const std::vector<LawTuning>& tunings, int dofs) {
   const std::filesystem::path d(dir);
   io::write_file_atomically(d / "tuned_sets.txt", tuned_sets_text(info, tunings, dofs));

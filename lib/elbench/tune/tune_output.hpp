@@ -31,10 +31,6 @@ TuneInfo tune_info(const scenario::TunePlan& plan, const std::string& command, l
 std::string tune_fingerprint(const std::string& text, const std::vector<std::string>& sets, long budget,
                              std::uint64_t seed, const std::string& extra);
 
-/// Makes DIR (and its missing parents, as a sweep's) before the work;
-/// throws std::runtime_error for a folder elbench may not write into.
-void prepare_tune_folder(const std::string& dir);
-
 /// Writes DIR/tuned_sets.txt and DIR/summary.json, each atomically.
 void write_tune_outputs(const std::string& dir, const TuneInfo& info, const std::vector<LawTuning>& tunings, int dofs);
 
