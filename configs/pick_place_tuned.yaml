@@ -42,16 +42,16 @@ bounds: {rho0_deg: [120, 185], rho_ss_deg: [3, 3], omega: [0.1, 0.1]}   # paper 
 simulation: {duration: 150, integrator: dopri5, rtol: 1.0e-7, atol: 1.0e-9,
              max_step: 0.01, dt: 1.0e-4, control_rate: 1000, log_rate: 1000}
 metrics: {window: [20, 150]}   # the paper's "after t = 20 s", for every controller
-controllers:                   # tuned by the command above; the rest of the file is pick_place.yaml's
-  - {type: proposed, Phi: [19.999999999999996, 19.999999999999996], Lambda: [49.99999999999997, 49.99999999999997], K0: 0.1, eta: 0.014692349500824566, boundary_layer: 0.05, integrator: cvode_bdf}
-  - {type: ablf, k1: [19.999999999999996, 19.999999999999996], k2: [1.8791491383647843, 1.8791491383647843], beta: 0.001, gamma: 40.10097929707821, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
-  - {type: asmc, lambda: [19.999999999999996, 19.999999999999996], K: [39.99999999999998, 39.99999999999998], gamma: 2.0777961713268644, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
-  - {type: pd_gravity, Kp: [999.9999999999998, 999.9999999999998], Kd: [186.1533262083565, 186.1533262083565]}
-  - {type: computed_torque, Kp: [316.21095744948605, 316.21095744948605], Kd: [19.932327330762195, 19.932327330762195]}
-  - {type: ppc, k1: [1.2549509240627292, 1.2549509240627292], k2: [656.8556053962685, 656.8556053962685], rho_v0: [20, 20], rho_vinf: [1, 1], l_v: [0.5, 0.5]}
-  - {type: funnel, gain: [10.000000000000007, 10.000000000000007], psi0: [100, 100], psi_inf: [1, 1], lambda: [1.0471322726790264, 1.0471322726790264]}
-  - {type: blf_model, kappa: [19.999999999999996, 19.999999999999996], K2: [199.99999999999991, 199.99999999999991], beta: 0.001}
-  - {type: cbf, k1: 20, k0: 100, Kp: [69.63689215509899, 69.63689215509899], Kd: [9.648414199069208, 9.648414199069208]}
+controllers:                   # tuned by the command above; the rest of the file is configs/pick_place.yaml's
+  - {type: proposed, Phi: [0.9954257956083011, 0.9954257956083011], Lambda: [1.377963382013687, 1.377963382013687], K0: 0.1, eta: 0.0018924123965722254, boundary_layer: 0.05, integrator: cvode_bdf}
+  - {type: ablf, k1: [185.71404407877878, 185.71404407877878], k2: [4.364287514682384, 4.364287514682384], beta: 0.001, gamma: 144.75333825873057, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
+  - {type: asmc, lambda: [173.15289313352704, 173.15289313352704], K: [5.004659125873291, 5.004659125873291], gamma: 142.85874897978042, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
+  - {type: pd_gravity, Kp: [2823.779068450615, 2823.779068450615], Kd: [303.61594523701024, 303.61594523701024]}
+  - {type: computed_torque, Kp: [659.6469163790007, 659.6469163790007], Kd: [283.7284837085476, 283.7284837085476]}
+  - {type: ppc, k1: [4.428487398646883, 4.428487398646883], k2: [2789.1459807121914, 2789.1459807121914], rho_v0: [20, 20], rho_vinf: [1, 1], l_v: [0.5, 0.5]}
+  - {type: funnel, gain: [39.73155108044537, 39.73155108044537], psi0: [100, 100], psi_inf: [1, 1], lambda: [11.367330868455557, 11.367330868455557]}
+  - {type: blf_model, kappa: [7.522948682988708, 7.522948682988708], K2: [1260.695205369916, 1260.695205369916], beta: 0.001}
+  - {type: cbf, k1: 20, k0: 100, Kp: [180.73476818407042, 180.73476818407042], Kd: [933.2606438769359, 933.2606438769359]}
 published:
   source: "Table 1 of the seed paper (Simulink; ABLF figures over 20-69 s only)"
   note: "reproduce the paper's ABLF window with --set metrics.window=[20,69]"
@@ -75,3 +75,4 @@ tune:
   test: {runs: 32, seed: 2}
   cvar: 0.9
   torque_p99: [40, 30]   # N·m: the realistic scenario's actuators (configs/pick_place_realistic.yaml)
+  torque_rms: [20, 15]   # N·m: their continuous rating, taken as half the peak: a budget on bursts' energy
