@@ -201,6 +201,11 @@ expect_exit(bad_report.folder_without_summary 2 "no summary.json: expected a run
             $<TARGET_FILE:elbench> report ${data}/bad_tune -o ${CMAKE_CURRENT_BINARY_DIR}/bad_report.html)
 expect_exit(bad_report.not_json 2 "bad_cvar.yaml: not JSON .* parse error at line 1, column 1"
             $<TARGET_FILE:elbench> report ${data}/bad_tune/bad_cvar.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/bad_report.html)
+# A summary with keys missing reads them as absent; one with a value of the wrong kind is refused, never a crash.
+expect_exit(bad_report.partial_run 0 "" $<TARGET_FILE:elbench> report ${data}/bad_report/partial_run.json
+            -o ${CMAKE_CURRENT_BINARY_DIR}/bad_report.html)
+expect_exit(bad_report.wrong_kind 2 "wrong_kind_run.json: not a run summary as elbench writes it .*type_error"
+            $<TARGET_FILE:elbench> report ${data}/bad_report/wrong_kind_run.json -o ${CMAKE_CURRENT_BINARY_DIR}/bad_report.html)
 expect_exit(bad_report.no_output 2 "report needs -o FILE.html" $<TARGET_FILE:elbench> report ${data})
 # scripts/plot on a short run: every figure, its size and pixels; bad CSVs exit 2.
 add_test(NAME plot.figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py

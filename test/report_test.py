@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """elbench report as a reader gets it, from a run with traces, a sweep with
-a grid, a sweep of draws and a tune of test/data/tune_small.yaml, and the
-suite test/data/suite_small.yaml:
+a grid, a sweep of draws, a tune and a run with --repeat 3 of
+test/data/tune_small.yaml, and the suite test/data/suite_small.yaml:
 
 - static (no browser): every table and figure is in the file, each figure
   titled and described; no address outside the file; a metric cell holds
@@ -86,17 +86,20 @@ try:
     subprocess.run([elbench, "sweep", scenario, "--out", os.path.join(d, "draws"), "--set", "sweep.runs=6"] + quiet,
                    check=True)
     subprocess.run([elbench, "tune", scenario, "--budget", "8", "--out", os.path.join(d, "tune")] + quiet, check=True)
+    subprocess.run([elbench, "run", scenario, "--repeat", "3", "--json", os.path.join(d, "ensemble.json")] + quiet,
+                   check=True)
     subprocess.run([elbench, "suite", os.path.join(source, "test", "data", "suite_small.yaml"), "--out",
                     os.path.join(d, "suite")] + quiet, check=True)
     report = os.path.join(d, "report.html")
-    inputs = [os.path.join(d, x) for x in ("run", "grid", "draws", "tune", "suite")]
+    inputs = [os.path.join(d, x) for x in ("run", "grid", "draws", "tune", "suite", "ensemble.json")]
     subprocess.run([elbench, "report"] + inputs + ["-o", report], check=True, stdout=subprocess.DEVNULL)
     with open(report, encoding="utf-8") as f:
         text = f.read()
     page = parse(text)
     # run: verdicts, metrics; each sweep: its groups; tune: its table; suite: ranking, scores, wins;
-    # provenance: the files.
-    check(page.tables == 9, f"nine tables ({page.tables})")
+    # the ensemble run: verdicts, metrics, replicas; provenance: the files.
+    check(page.tables == 12, f"twelve tables ({page.tables})")
+    check("Over 3 replicas" in text, "the ensemble's replicas table")
     # run: |e| and τ per joint (2 + 2) and one adaptive-estimate figure per adaptive law (asmc);
     # the grid sweep: one per joint; the draws sweep: one per joint; the tune: one; the suite: its profile.
     check(len(page.figures) == 5 + 2 + 2 + 1 + 1, f"eleven figures ({len(page.figures)})")

@@ -24,11 +24,15 @@ std::string make_report(const std::vector<std::string>& paths, const std::string
     if (title.empty() && heading.find(": " + name) == std::string::npos && heading.find(", " + name) == std::string::npos) {
       heading += (heading.empty() ? "elbench report: " : ", ") + name;
     }
-    switch (in.kind) {
-      case InputKind::run: body << run_section(in, files); break;
-      case InputKind::sweep: body << sweep_section(in, files); break;
-      case InputKind::tune: body << tune_section(in, files); break;
-      case InputKind::suite: body << suite_section(in); break;
+    try {
+      switch (in.kind) {
+        case InputKind::run: body << run_section(in, files); break;
+        case InputKind::sweep: body << sweep_section(in, files); break;
+        case InputKind::tune: body << tune_section(in, files); break;
+        case InputKind::suite: body << suite_section(in); break;
+      }
+    } catch (const nlohmann::json::exception& e) {  // a value of the wrong kind: edited, or another tool's
+      throw InputError(in.path + ": not a " + kind + " summary as elbench writes it (" + e.what() + ")");
     }
     contents << "<li>" << kind << ": " << escape(name) << " (" << escape(in.path) << ")</li>";
   }

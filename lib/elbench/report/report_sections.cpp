@@ -51,16 +51,16 @@ std::string id_of(const std::string& text) {
   return out;
 }
 
-std::string verdict_text(const json& c) {
-  const json& k = c["constraint"];
+std::string verdict_text(json& c) {
+  json& k = c["constraint"];
   if (k.is_object() && k.value("kept", false) == false && !k["violated_at"].is_null()) {
     return "left the bound at " + sig(number(k["violated_at"]), 4) + " s (joint " + str(k["joint"]) + ")";
   }
   return "kept the bound";
 }
 
-std::string end_text(const json& c) {
-  const json& e = c["end"];
+std::string end_text(json& c) {
+  json& e = c["end"];
   const std::string reason = str(e["reason"]);
   if (reason == "completed") return "completed";
   std::string out = reason + " at " + sig(number(e["t"]), 4) + " s";
@@ -91,8 +91,8 @@ constexpr MetricColumn kRunMetrics[] = {{"RMS e (deg)", "rms_e_deg"},         {"
 }  // namespace
 
 std::string run_section(const Input& input, std::vector<ReadFile>& files) {
-  const json& s = input.summary;
-  const json& joints = s["joints"];
+  json s = input.summary;  // a copy: a key it lacks reads as null (a const json's [] would not)
+  json& joints = s["joints"];
   const std::size_t n = joints.size();
   std::ostringstream h;
   const std::string name = str(s["scenario"]);
@@ -103,7 +103,7 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
   h << "</dd><dt>duration</dt><dd>" << sig(number(s["duration_s"]), 6) << " s, metrics over [" << sig(at(s["window_s"], 0), 6)
     << ", " << sig(at(s["window_s"], 1), 6) << "] s</dd><dt>payloads</dt><dd>";
   if (s["payloads"].empty()) h << "none";
-  for (const auto& p : s["payloads"]) {
+  for (auto& p : s["payloads"]) {
     h << sig(number(p["mass"])) << " kg on [" << sig(number(p["attach"])) << ", " << sig(number(p["detach"])) << ") s; ";
   }
   h << "</dd></dl>\n";
@@ -111,7 +111,7 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
   Table verdicts{"Verdicts: did the true arm keep its bound, and did the run complete (docs/verdicts.md)",
                  {"controller", "type", "integrator", "constraint", "run", "wall (s)", "rhs evaluations"},
                  {}};
-  for (const auto& c : s["controllers"]) {
+  for (auto& c : s["controllers"]) {
     verdicts.rows.push_back({text_cell(str(c["name"])), text_cell(str(c["type"])), text_cell(str(c["integrator"])),
                              text_cell(verdict_text(c)), text_cell(end_text(c)), number_cell(number(c["wall_s"])),
                              number_cell(c["steps"].is_object() ? number(c["steps"]["rhs_evaluations"]) : kNaN, 6)});
@@ -119,25 +119,25 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
   h << table_html(verdicts);
 
   // Published figures (the paper's table), by controller and metric.
-  const json* published = s.contains("published") && s["published"].is_object() ? &s["published"] : nullptr;
+  json* published = s.contains("published") && s["published"].is_object() ? &s["published"] : nullptr;
   Table metrics{"Metrics over the window, one row per controller and joint" +
                     std::string(published ? "; “published”: the scenario's published figures (" +
                                                 str((*published)["source"]) + ")"
                                           : ""),
                 {"controller", "joint"},
                 {}};
-  for (const auto& m : kRunMetrics) metrics.headers.push_back(m.title);
+  for (auto& m : kRunMetrics) metrics.headers.push_back(m.title);
   if (published) metrics.headers.insert(metrics.headers.end(), {"RMS e, published", "peak e, published"});
-  for (const auto& c : s["controllers"]) {
+  for (auto& c : s["controllers"]) {
     for (std::size_t j = 0; j < n; ++j) {
       std::vector<Cell> row{text_cell(str(c["name"])), text_cell(str(joints[j]))};
-      for (const auto& m : kRunMetrics) {
+      for (auto& m : kRunMetrics) {
         const double scale = std::string(m.key) == "outside_share" ? 100.0 : 1.0;
         row.push_back(number_cell(scale * at(c["metrics"][m.key], j), 4));
       }
       if (published) {
-        const json& rows = (*published)["controllers"];
-        const json* mine = rows.is_object() && rows.contains(str(c["name"])) ? &rows[str(c["name"])] : nullptr;
+        json& rows = (*published)["controllers"];
+        json* mine = rows.is_object() && rows.contains(str(c["name"])) ? &rows[str(c["name"])] : nullptr;
         row.push_back(number_cell(mine && mine->contains("rms_e_deg") ? at((*mine)["rms_e_deg"], j) : kNaN, 4));
         row.push_back(number_cell(mine && mine->contains("peak_e_deg") ? at((*mine)["peak_e_deg"], j) : kNaN, 4));
       }
@@ -145,6 +145,32 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
     }
   }
   h << table_html(metrics);
+
+  // Replicas (run --repeat R): each figure's median with its interval.
+  if (s.contains("ensemble") && s["ensemble"].is_object()) {
+    json& e = s["ensemble"];
+    const auto interval = [](json& m) { return "[" + sig(number(m["lo"]), 4) + ", " + sig(number(m["hi"]), 4) + "]"; };
+    Table t{"Over " + str(e["replicas"]) + " replicas (q(0) moved by at most " + sig(number(e["perturbation_deg"])) +
+                " deg): the share that kept the bound and that completed with their " + sig(100 * number(e["level"])) +
+                " % intervals, and each figure's median over replicas with its bootstrap interval",
+            {"controller", "joint", "kept the bound", "interval", "completed", "interval", "RMS e median (deg)",
+             "interval", "peak e median (deg)", "interval", "τ p99 median (N·m)", "interval"},
+            {}};
+    for (auto& c : e["controllers"]) {
+      for (std::size_t j = 0; j < n; ++j) {
+        json& m = c["metrics"];
+        json& rms = m["rms_e_deg"][j];
+        json& peak = m["peak_e_deg"][j];
+        json& p99 = m["p99_tau"][j];
+        t.rows.push_back({text_cell(str(c["name"])), text_cell(str(joints[j])), number_cell(number(c["kept"]["share"])),
+                          text_cell(interval(c["kept"])), number_cell(number(c["completed"]["share"])),
+                          text_cell(interval(c["completed"])), number_cell(number(rms["median"]), 4),
+                          text_cell(interval(rms)), number_cell(number(peak["median"]), 4), text_cell(interval(peak)),
+                          number_cell(number(p99["median"]), 4), text_cell(interval(p99))});
+      }
+    }
+    h << table_html(t);
+  }
 
   // The traces: one controller's file at a time, thinned as it is read.
   std::vector<Chart> errors(n), torques(n);
@@ -248,13 +274,13 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
 }
 
 std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
-  const json& s = input.summary;
+  json s = input.summary;  // a copy: a key it lacks reads as null (a const json's [] would not)
   std::ostringstream h;
   const std::string name = str(s["scenario"]);
   std::vector<std::string> grid;
-  for (const auto& g : s["grid"]) grid.push_back(str(g));
+  for (auto& g : s["grid"]) grid.push_back(str(g));
   std::vector<std::string> draws;
-  for (const auto& d : s["draws"]) draws.push_back(str(d));
+  for (auto& d : s["draws"]) draws.push_back(str(d));
   h << "<section id=\"sweep-" << id_of(name) << "\">\n<h2>Sweep: " << escape(name) << "</h2>\n<dl><dt>input</dt><dd>"
     << escape(input.path) << "</dd><dt>runs</dt><dd>" << str(s["runs"]) << " per grid point, " << str(s["replicas"])
     << " replica(s), seed " << str(s["seed"]) << "</dd><dt>grid</dt><dd>";
@@ -263,21 +289,21 @@ std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
   for (std::size_t i = 0; i < draws.size(); ++i) h << (i ? ", " : "") << escape(draws[i]);
   h << (draws.empty() ? "none" : "") << "</dd><dt>paired against</dt><dd>" << escape(str(s["reference"])) << "</dd></dl>\n";
 
-  const json& groups = s["groups"];
+  json& groups = s["groups"];
   const std::size_t n = groups.empty() ? 0 : groups[0]["rms_e_deg"].size();
   Table t{"Per controller, grid point and joint: the share of runs that kept the bound and that completed, with their "
           "95 % intervals; the joint's RMS e over the runs (deg): median [95 % bootstrap interval], "
           "95th percentile, worst",
           {"controller"},
           {}};
-  for (const auto& g : grid) t.headers.push_back(g);
+  for (auto& g : grid) t.headers.push_back(g);
   t.headers.insert(t.headers.end(), {"joint", "runs", "kept bound", "kept, 95 %", "completed", "RMS e median",
                                      "median 95 %", "RMS e p95", "RMS e worst", "peak e median"});
-  for (const auto& g : groups) {
+  for (auto& g : groups) {
     for (std::size_t j = 0; j < n; ++j) {
       std::vector<Cell> row{text_cell(str(g["controller"]))};
       for (std::size_t i = 0; i < grid.size(); ++i) row.push_back(number_cell(at(g["grid_values"], i), 4));
-      const json& e = g["rms_e_deg"][j];
+      json& e = g["rms_e_deg"][j];
       row.push_back(number_cell(static_cast<double>(j + 1)));
       row.push_back(number_cell(number(g["runs"]), 6));
       row.push_back(number_cell(number(g["kept_bound_share"])));
@@ -296,7 +322,7 @@ std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
   // The figure: against the one grid variable, medians with their bands;
   // without a grid, each run against the first drawn value.
   std::vector<std::string> laws;
-  for (const auto& g : groups) {
+  for (auto& g : groups) {
     if (std::find(laws.begin(), laws.end(), str(g["controller"])) == laws.end()) laws.push_back(str(g["controller"]));
   }
   const auto color_of = [&](const std::string& law) {
@@ -311,12 +337,12 @@ std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
       c.x_label = grid[0];
       c.y_label = "RMS e (deg)";
       c.log_y = true;
-      for (const auto& law : laws) {
+      for (auto& law : laws) {
         Line l{law, {}, {}, color_of(law)};
         Band b{{}, {}, {}, color_of(law)};
-        for (const auto& g : groups) {
+        for (auto& g : groups) {
           if (str(g["controller"]) != law) continue;
-          const json& e = g["rms_e_deg"][j];
+          json& e = g["rms_e_deg"][j];
           l.x.push_back(at(g["grid_values"], 0));
           l.y.push_back(number(e["median"]));
           b.x.push_back(l.x.back());
@@ -342,12 +368,12 @@ std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
       c.y_label = "RMS e (deg)";
       c.log_y = true;
       std::map<std::string, Line> by_law;
-      for (const auto& row : runs.rows) {
+      for (auto& row : runs.rows) {
         Line& l = by_law[row[static_cast<std::size_t>(law)]];
         l.x.push_back(std::strtod(row[static_cast<std::size_t>(x)].c_str(), nullptr));
         l.y.push_back(std::strtod(row[static_cast<std::size_t>(y)].c_str(), nullptr));
       }
-      for (const auto& name_of : laws) {
+      for (auto& name_of : laws) {
         Line l = by_law[name_of];
         l.label = name_of;
         l.color = color_of(name_of);
@@ -364,7 +390,7 @@ std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
 }
 
 std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
-  const json& s = input.summary;
+  json s = input.summary;  // a copy: a key it lacks reads as null (a const json's [] would not)
   std::ostringstream h;
   const std::string name = str(s["scenario"]);
   const auto budget_text = [&](const char* key) {
@@ -388,16 +414,16 @@ std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
            "test feasible, default", "test median, default", "95 %, default", "test feasible, tuned",
            "test median, tuned", "95 %, tuned"},
           {}};
-  for (const auto& law : s["laws"]) {
+  for (auto& law : s["laws"]) {
     std::string gains;
-    for (const auto& g : law["gains"]) {
+    for (auto& g : law["gains"]) {
       gains += (gains.empty() ? "" : ", ") + str(g["key"]) + " " + sig(number(g["default"])) + " → " + sig(number(g["tuned"]));
     }
     std::vector<Cell> row{text_cell(str(law["name"])), text_cell(gains), number_cell(number(law["evaluations"]), 6),
                           number_cell(number(law["train_objective"]["default"])),
                           number_cell(number(law["train_objective"]["tuned"]))};
     for (const char* which : {"default", "tuned"}) {
-      const json& score = law["test"][which];
+      json& score = law["test"][which];
       row.push_back(text_cell(str(score["feasible"]) + "/" + str(score["draws"])));
       row.push_back(number_cell(number(score["median_rms_e_deg"])));
       row.push_back(text_cell(score["median_interval_95"].is_array()
@@ -423,7 +449,7 @@ std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
     if (e < 0 || cost < 0) throw InputError(input.tables[k] + ": not a tune journal (no evaluation, cost columns)");
     Line l{str(s["laws"][k]["name"]), {}, {}, static_cast<int>(k)};
     double best = std::numeric_limits<double>::infinity();
-    for (const auto& row : journal.rows) {
+    for (auto& row : journal.rows) {
       best = std::min(best, std::strtod(row[static_cast<std::size_t>(cost)].c_str(), nullptr));
       l.x.push_back(std::strtod(row[static_cast<std::size_t>(e)].c_str(), nullptr));
       l.y.push_back(best);
@@ -436,19 +462,19 @@ std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
 }
 
 std::string suite_section(const Input& input) {
-  const json& s = input.summary;
+  json s = input.summary;  // a copy: a key it lacks reads as null (a const json's [] would not)
   std::ostringstream h;
   const std::string name = str(s["suite"]), metric = str(s["metric"]);
   std::vector<std::string> laws, scenarios;
-  for (const auto& l : s["laws"]) laws.push_back(str(l));
-  for (const auto& f : s["scenarios"]) scenarios.push_back(str(f));
+  for (auto& l : s["laws"]) laws.push_back(str(l));
+  for (auto& f : s["scenarios"]) scenarios.push_back(str(f));
   h << "<section id=\"suite-" << id_of(name) << "\">\n<h2>Suite: " << escape(name) << "</h2>\n<dl><dt>input</dt><dd>"
     << escape(input.path) << "</dd><dt>ranked by</dt><dd>the worst joint's " << escape(metric)
     << " (median over replicas); a law that left its bound or stopped ranks last</dd><dt>cells</dt><dd>"
     << laws.size() << " laws × " << scenarios.size() << " scenarios × " << str(s["replicas"]) << " replica(s): "
     << str(s["ran"]) << " run, " << str(s["reused"]) << " reused from the cache</dd></dl>\n";
-  const json& rank = s["ranking"];
-  const json& taus = s["profile"]["tau"];
+  json& rank = s["ranking"];
+  json& taus = s["profile"]["tau"];
   const auto rho_at = [&](std::size_t l, double tau) {
     std::size_t best = 0;
     for (std::size_t i = 0; i < taus.size(); ++i) {
@@ -460,13 +486,13 @@ std::string suite_section(const Input& input) {
           "scenarios where the law is within τ times the best; the mean rank by each metric (how the ranking moves with it)",
           {"law", "mean rank", "95 %", "ρ(1): best", "ρ(2)", "ρ(10)"},
           {}};
-  const json& by = s["mean_rank_by_metric"];
-  for (const auto& [key, value] : by.items()) t.headers.push_back("mean rank by " + key);
+  json& by = s["mean_rank_by_metric"];
+  for (auto& [key, value] : by.items()) t.headers.push_back("mean rank by " + key);
   for (std::size_t l = 0; l < laws.size(); ++l) {
     std::vector<Cell> row{text_cell(laws[l]), number_cell(at(rank["mean_rank"], l)),
                           text_cell("[" + sig(at(rank["interval_95"][0], l)) + ", " + sig(at(rank["interval_95"][1], l)) + "]"),
                           number_cell(rho_at(l, 1.0)), number_cell(rho_at(l, 2.0)), number_cell(rho_at(l, 10.0))};
-    for (const auto& [key, value] : by.items()) row.push_back(number_cell(at(value, l)));
+    for (auto& [key, value] : by.items()) row.push_back(number_cell(at(value, l)));
     t.rows.push_back(std::move(row));
   }
   h << table_html(t);
@@ -492,7 +518,7 @@ std::string suite_section(const Input& input) {
                {"scenario"},
                {}};
   scores.headers.insert(scores.headers.end(), laws.begin(), laws.end());
-  const json& table = s["scores"][metric];
+  json& table = s["scores"][metric];
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     std::vector<Cell> row{text_cell(scenarios[k])};
     for (std::size_t l = 0; l < laws.size(); ++l) {
@@ -543,7 +569,7 @@ std::string provenance_section(const std::vector<Input>& inputs, const std::vect
       }
       if (p.contains("overrides") && !p["overrides"].empty()) {
         h << "<dt>overrides</dt><dd>";
-        for (const auto& o : p["overrides"]) h << "<code>--set " << escape(str(o)) << "</code> ";
+        for (auto& o : p["overrides"]) h << "<code>--set " << escape(str(o)) << "</code> ";
         h << "</dd>";
       }
     }
