@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "elbench/base/parallel_for.hpp"
 #include "elbench/base/units.hpp"
@@ -87,7 +88,12 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
     }
     std::ostringstream text;
     text << in.rdbuf();
-    read_cell(text.str(), out.cells[i]);
+    try {
+      read_cell(text.str(), out.cells[i]);
+    } catch (const json::exception& e) {  // written whole, so edited or damaged by hand
+      throw std::runtime_error((cells_dir / (out.cells[i].key + ".json")).string() +
+                               ": a damaged cell (remove it and rerun to run it again): " + e.what());
+    }
     out.cells[i].reused = true;
   }
   parallel_for(pending.size(), thread_count(options.threads, pending.size()), [&](std::size_t k) {
