@@ -61,10 +61,11 @@ string(REPLACE "train: {runs: 4, seed: 1}" "train: {runs: 5, seed: 1}" again "${
 file(WRITE ${src}/tune_small.yaml "${again}")
 suite("0 run, 8 reused" 2 ${out})
 
-# A damaged cell names its file.
-file(GLOB cells ${out}/cells/*.json)
-list(GET cells 0 cell)
-file(WRITE ${cell} "{not json")
+# A damaged cell names its file: one the suite reads now (the folder also
+# keeps the cells of the gains before the edit).
+file(READ ${out}/summary.json json)
+string(JSON key GET "${json}" cells 0 key)
+file(WRITE ${out}/cells/${key}.json "{not json")
 execute_process(COMMAND ${ELBENCH} suite ${src}/suite_small.yaml --out ${out} RESULT_VARIABLE rc ERROR_VARIABLE stderr)
 if(NOT rc EQUAL 1 OR NOT stderr MATCHES "a damaged cell \\(remove it and rerun")
   message(FATAL_ERROR "a damaged cell (exit ${rc}): ${stderr}")
