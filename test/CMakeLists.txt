@@ -280,6 +280,11 @@ expect_exit(bad_sweep.shard_count_overflow 2 "--shard: expected K/N with 0 <= K 
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 5/9223372036854775807)
 expect_exit(bad_sweep.shard_out_of_range 2 "--shard: expected K/N with 0 <= K < N <= 1000000, got .3/3."
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard 3/3)
+expect_exit(bad_sweep.shard_with_space 2 "--shard: expected K/N with 0 <= K < N <= 1000000, got . 0/2."
+            $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --shard " 0/2")
+add_test(NAME sweep.default_folder_stays_in_the_working_folder
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/sweep_small.yaml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${data}/check_default_folder.cmake)
 expect_exit(bad_sweep.against_not_run 2 "--against: 'asmc' is not one of the controllers run"
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --controllers ablf,pd_gravity --against asmc)
 # yaml-cpp 0.7's LoadAll loops forever on this (found by fuzz/scenario_fuzz).

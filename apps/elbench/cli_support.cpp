@@ -74,6 +74,8 @@ std::string plugin_identity(const po::variables_map& vm) {
 std::pair<long, long> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   try {
+    // Digits and one slash, nothing else: std::stol would also take " 0" or "+1".
+    if (text.find_first_not_of("0123456789/") != std::string::npos) throw std::invalid_argument("not digits");
     std::size_t used_k = 0, used_n = 0;
     if (slash == std::string::npos) throw std::invalid_argument("no slash");
     const long k = std::stol(text.substr(0, slash), &used_k), n = std::stol(text.substr(slash + 1), &used_n);
@@ -84,6 +86,14 @@ std::pair<long, long> parse_shard(const std::string& text) {
   } catch (const std::exception&) {
     throw UsageError("--shard: expected K/N with 0 <= K < N <= 1000000, got '" + text + "'");
   }
+}
+
+std::string default_folder(const std::string& prefix, const std::string& name) {
+  std::string safe = name;
+  for (char& ch : safe) {
+    if (ch == '/' || ch == '\\') ch = '_';
+  }
+  return prefix + "-" + safe;
 }
 
 }  // namespace elbench::cli

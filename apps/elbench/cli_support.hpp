@@ -35,6 +35,11 @@ struct UsageError : std::runtime_error {
 /// is a slip, and a huge N would overflow a shard's loop); UsageError else.
 std::pair<long, long> parse_shard(const std::string& text);
 
+/// The folder a command writes when --out is not given: PREFIX-NAME in the
+/// working folder, NAME's path separators made '_' (a
+/// scenario's name must not steer it elsewhere: "../x" would).
+std::string default_folder(const std::string& prefix, const std::string& name);
+
 /// "a,b,,c" → {a, b, c}.
 std::vector<std::string> split_commas(const std::string& list);
 

@@ -34,7 +34,7 @@ int suite_command(const std::vector<std::string>& args) {
   const std::string file = vm["scenario"].as<std::string>();
   const scenario::SuitePlan plan = scenario::SuitePlan::parse(scenario::read_scenario_file(file), file);
   suite::SuiteOptions o;
-  o.out_dir = vm.count("out") ? path_option(vm, "out") : "suite-" + plan.name;
+  o.out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("suite", plan.name);
   o.threads = thread_option(vm);
   o.extra_identity = plugin_identity(vm);  // a plugin's law is its build's
   if (vm.count("shard")) std::tie(o.shard, o.shards) = parse_shard(vm["shard"].as<std::string>());

@@ -40,7 +40,7 @@ int sweep_command(const std::vector<std::string>& args) {
   const std::string text = scenario::read_scenario_file(file);
   const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, file, sets);
   sweep::SweepOptions o;
-  o.out_dir = vm.count("out") ? path_option(vm, "out") : "sweep-" + plan.name();
+  o.out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("sweep", plan.name());
   o.threads = thread_option(vm);
   if (vm.count("controllers")) {
     o.only = controller_list(vm);

@@ -77,7 +77,7 @@ int tune_command(const std::vector<std::string>& args) {
       if (std::find(known.begin(), known.end(), name) == known.end()) throw UsageError("--controllers: unknown controller '" + name + "'");
     }
   }
-  const std::string out_dir = vm.count("out") ? path_option(vm, "out") : "tune-" + plan.train().name();
+  const std::string out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("tune", plan.train().name());
   io::make_output_folder(out_dir);  // made before the work, as a sweep's
   o.journal_dir = out_dir;
   // A journal made with another plugin build is another tune's.
