@@ -1,5 +1,5 @@
 # A scenario's name cannot steer a command's default folder out of the
-# working folder: "sweep-" + "/../../escaped" would be two levels up.
+# working folder: "sweep-" + "/../../escaped" is a/escaped seen from a/b.
 set(dir ${WORK}/default_folder/a/b)
 file(REMOVE_RECURSE ${WORK}/default_folder)
 file(MAKE_DIRECTORY ${dir})
@@ -8,6 +8,8 @@ execute_process(COMMAND ${ELBENCH} sweep ${SCENARIO} --set "name=/../../escaped"
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "elbench sweep exited ${rc}: ${err}")
 endif()
-if(EXISTS ${WORK}/default_folder/escaped OR NOT EXISTS ${dir}/sweep-_.._.._escaped/summary.json)
-  message(FATAL_ERROR "the default folder left the working folder")
+# Every summary.json under default_folder/: only the one in the working folder.
+file(GLOB_RECURSE written ${WORK}/default_folder/*summary.json)
+if(NOT written STREQUAL "${dir}/sweep-_.._.._escaped/summary.json")
+  message(FATAL_ERROR "the default folder left the working folder: ${written}")
 endif()
