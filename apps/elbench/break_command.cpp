@@ -160,8 +160,7 @@ int break_command(const std::vector<std::string>& args) {
   const auto found = study::find_breaking_points(scenario_at, controllers, search, thread_option(vm));
   if (!vm.count("quiet")) print_result(std::cout, s.name, axis, search, found);
   if (!json_path.empty()) {
-    std::string command = "elbench break";
-    for (const auto& a : args) command += " " + a;
+    const std::string command = command_line("break", args);
     io::write_file_atomically(json_path,
                               result_json(s.name, axis, search, found, {io::sha256_hex(text), sets, text, command}).dump(2) + "\n");
   }

@@ -96,4 +96,10 @@ std::string default_folder(const std::string& prefix, const std::string& name) {
   return prefix + "-" + safe;
 }
 
+std::string command_line(const std::string& command, const std::vector<std::string>& args) {
+  std::string line = "elbench " + command;
+  for (const auto& a : args) line += " " + a;
+  return line;
+}
+
 }  // namespace elbench::cli

@@ -40,6 +40,9 @@ std::pair<long, long> parse_shard(const std::string& text);
 /// scenario's name must not steer it elsewhere: "../x" would).
 std::string default_folder(const std::string& prefix, const std::string& name);
 
+/// "elbench COMMAND ARGS...", as typed: what an output records as the command that made it.
+std::string command_line(const std::string& command, const std::vector<std::string>& args);
+
 /// "a,b,,c" → {a, b, c}.
 std::vector<std::string> split_commas(const std::string& list);
 

@@ -29,8 +29,7 @@ int report_command(const std::vector<std::string>& args) {
   if (!vm.count("output")) throw UsageError("report needs -o FILE.html");
   const std::string out = path_option(vm, "output");
   io::check_file_target(out);  // before the work, not after it
-  std::string command = "elbench report";
-  for (const auto& a : args) command += " " + a;
+  const std::string command = command_line("report", args);
   std::string html;
   try {
     html = report::make_report(vm["input"].as<std::vector<std::string>>(),

@@ -140,8 +140,7 @@ int run_command(const std::vector<std::string>& args) {
   }
   const std::optional<io::EnsembleReport> report =
       ensemble ? std::optional<io::EnsembleReport>(io::EnsembleReport{replicas, *ensemble, repeat}) : std::nullopt;
-  std::string command = "elbench run";
-  for (const auto& a : args) command += " " + a;
+  const std::string command = command_line("run", args);
   const std::string summary = io::json_summary(s, runs, {io::sha256_hex(text), sets, text, command}, checking ? &checks : nullptr,
                                                report ? &*report : nullptr);
   if (traces) {
