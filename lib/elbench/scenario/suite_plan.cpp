@@ -57,16 +57,16 @@ SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
   for (const YamlNode& s : list.elements()) {
     std::filesystem::path p(s.text());
     if (p.is_relative()) p = here / p;
-    SuiteScenario entry{p.string(), ""};
+    SuiteScenario entry{p.string(), "", {}};
     for (const auto& seen : plan.scenarios) {
       if (seen.file == entry.file) s.fail("'" + s.text() + "' is listed twice");
     }
     try {
       entry.text = read_scenario_file(entry.file);
-      const Scenario loaded = parse_scenario(entry.text, entry.file);
+      entry.scenario = parse_scenario(entry.text, entry.file);
       for (const std::string& law : plan.controllers) {
         bool found = false;
-        for (const auto& c : loaded.controllers) found = found || c.name == law;
+        for (const auto& c : entry.scenario.controllers) found = found || c.name == law;
         if (!found) s.fail("has no controller '" + law + "' (the suite runs every listed law on every scenario)");
       }
     } catch (const ScenarioError& e) {

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "elbench/scenario/scenario.hpp"
+
 namespace elbench::scenario {
 
 /// The metric a suite ranks by: the worst joint's value over the window.
@@ -14,8 +16,9 @@ enum class SuiteMetric { rms_e, peak_e, rms_tau };
 const char* metric_key(SuiteMetric m);
 
 struct SuiteScenario {
-  std::string file;  ///< as the suite names it, resolved against the suite file's folder
-  std::string text;  ///< the file's text, read once
+  std::string file;   ///< as the suite names it, resolved against the suite file's folder
+  std::string text;   ///< the file's text, read once
+  Scenario scenario;  ///< loaded once, when the suite is checked; its cells run on it
 };
 
 struct SuitePlan {

@@ -14,7 +14,6 @@
 #include "elbench/base/units.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
-#include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
 #include "elbench/version.hpp"
@@ -56,8 +55,6 @@ json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& options) {
   const std::filesystem::path cells_dir = std::filesystem::path(options.out_dir) / "cells";
   std::filesystem::create_directories(cells_dir);
-  std::vector<scenario::Scenario> scenarios;
-  for (const auto& s : plan.scenarios) scenarios.push_back(scenario::parse_scenario(s.text, s.file));
   SuiteResult out;
   for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
     for (std::size_t l = 0; l < plan.controllers.size(); ++l) {
@@ -100,7 +97,7 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
     CellResult& cell = out.cells[pending[k]];
     const scenario::SuiteScenario& source = plan.scenarios[cell.scenario];
     const scenario::Scenario s =
-        study::replica_of(scenarios[cell.scenario], cell.replica, plan.perturbation_deg / kDegPerRad);
+        study::replica_of(source.scenario, cell.replica, plan.perturbation_deg / kDegPerRad);
     const auto spec = study::select_controllers(s, {plan.controllers[cell.law]}).front();
     const study::ControllerRun run = study::run_controller(s, spec);
     const std::string text =
