@@ -15,6 +15,8 @@ add_executable(elbench_tests
   controller_contract_test.cpp
   baselines_test.cpp
   urdf_plant_test.cpp
+  urdf_branches_test.cpp
+  urdf_bounds_test.cpp
   mujoco_cross_check_test.cpp
   sim_test.cpp
   scheme_test.cpp

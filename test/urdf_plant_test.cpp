@@ -59,9 +59,7 @@ TEST_CASE("a URDF chain keeps its actuated joints in order, their limits and dam
   CHECK(d.effort[2] == 20.0);  // a continuous joint may still give an effort limit
   CHECK(plant->effort_limits() == std::optional<Vector>(Vector{{80.0, 60.0, 20.0}}));
   CHECK(d.damping[2] == 0.05);
-  // A chain up to an inner link would drop link 3's mass: refused, not truncated.
-  CHECK_THAT(refusal("spatial_3dof.urdf", "link2").what(),
-             Catch::Matchers::Contains("joint 'oblique' branches off the chain at link 'link2' (the tip) and carries 0.8 kg"));
+  CHECK(d.folded.empty());  // nothing with mass hangs off this chain (the tool frame is massless)
 }
 
 TEST_CASE("a URDF that is not a serial chain, or not physical, is refused naming the joint or link", "[model][urdf]") {
@@ -72,8 +70,6 @@ TEST_CASE("a URDF that is not a serial chain, or not physical, is refused naming
   };
   for (const Case& c : {Case{"bad_floating.urdf", "tip", "joint 'pitch' between base and tip is floating"},
                         Case{"bad_mimic.urdf", "tip", "joint 'oblique' between base and tip mimics 'pitch'"},
-                        Case{"bad_branch.urdf", "tip",
-                             "joint 'camera_mount' branches off the chain at link 'link2' and carries 0.2 kg"},
                         Case{"bad_inertia.urdf", "file", "link 'link2': its principal moments 0.01, 0.01, 0.04 kg·m² "
                                                          "break the triangle inequality"},
                         Case{"bad_two_parents.urdf", "file", "link 'link2' is the child of two joints"},

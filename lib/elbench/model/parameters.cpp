@@ -37,6 +37,21 @@ double ParameterReader::scalar(const std::string& key, double fallback, Rule rul
   return v->numbers[0];
 }
 
+std::map<std::string, double> ParameterReader::scalars_under(const std::string& key, Rule rule) {
+  if (values_.count(key)) {
+    known_.insert(key);
+    throw ParameterError(key, "must be a mapping of names to numbers ({name: value, ...})");
+  }
+  std::map<std::string, double> out;
+  const std::string prefix = key + ".";
+  for (auto it = values_.lower_bound(prefix); it != values_.end() && it->first.compare(0, prefix.size(), prefix) == 0;
+       ++it) {
+    out[it->first.substr(prefix.size())] = 0.0;
+  }
+  for (auto& [name, value] : out) value = scalar(prefix + name, 0.0, rule);
+  return out;
+}
+
 std::vector<double> ParameterReader::scalar_or_list(const std::string& key, int size, double fallback, Rule rule) {
   const ParameterValue* v = numeric(key);
   if (!v) return std::vector<double>(static_cast<std::size_t>(size), fallback);

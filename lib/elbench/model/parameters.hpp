@@ -46,6 +46,9 @@ class ParameterReader {
                      const std::string& what);
   /// A name or path as written (`fallback` when absent); a list is an error.
   std::string text(const std::string& key, const std::string& fallback);
+  /// Every number of a mapping `key` ({NAME: value, ...}, read as the keys
+  /// "key.NAME"), by NAME; empty when absent.
+  std::map<std::string, double> scalars_under(const std::string& key, Rule rule);
   /// Whether the user gave `key` (it then counts as known).
   bool has(const std::string& key);
   /// Every value given, each then counting as known: for a part that

@@ -19,6 +19,8 @@ struct PhysicalRange {
 };
 
 inline constexpr PhysicalRange kLinkMass{1e-3, 1e4, "kg", "a link's mass: a gram to ten tonnes"};
+/// A URDF's links: dummy frames often carry a milligram or so instead of 0.
+inline constexpr PhysicalRange kUrdfLinkMass{1e-6, 1e4, "kg", "a link's mass: a milligram to ten tonnes"};
 inline constexpr PhysicalRange kLinkLength{1e-3, 100, "m", "a link's length: a millimetre to a hundred metres"};
 inline constexpr PhysicalRange kLinkRadius{0, 100, "m", "a link's radius"};
 inline constexpr PhysicalRange kGravity{0, 100, "m/s²", "gravity: none up to ten g"};

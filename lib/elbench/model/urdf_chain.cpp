@@ -1,10 +1,13 @@
 #include "elbench/model/urdf_chain.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <console_bridge/console.h>
-#include <mutex>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <mutex>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 #include <limits>
@@ -12,7 +15,11 @@
 #include <set>
 #include <urdf_parser/urdf_parser.h>
 
+#include "elbench/base/utf8.hpp"
 #include "elbench/model/parameter_error.hpp"
+#include "elbench/model/physical_range.hpp"
+#include "elbench/model/urdf_branches.hpp"
+#include "elbench/model/xml_shape.hpp"
 
 namespace elbench::model {
 namespace {
@@ -21,38 +28,145 @@ using urdf::Joint;
 
 /// Published arm descriptions are kilobytes (a Panda's is ~40 kB).
 constexpr std::uintmax_t kMaxUrdfBytes = std::uintmax_t{64} << 20;
+/// A URDF nests four or five levels (robot, link, inertial, origin; a
+/// Gazebo plugin a few more); TinyXML2 stops at 100 too.
+constexpr std::size_t kMaxUrdfDepth = 100;
+/// Links or joints in one file: a humanoid with hands has about a hundred.
+constexpr std::size_t kMaxUrdfElements = 1000;
 
-/// urdfdom reports why a file does not parse through console_bridge, whose
-/// handler is process-wide: one handler, installed once, keeps each
-/// thread's messages for that thread's error instead of printing them.
+/// A mass no inertia option accepts: negative, not finite, or outside the
+/// range of real links.
+bool mass_refused(double m) {
+  return !(m >= 0.0 && std::isfinite(m)) || (m != 0.0 && !(m >= kUrdfLinkMass.low && m <= kUrdfLinkMass.high));
+}
+
+/// urdfdom and kdl_parser report through console_bridge, whose handler is
+/// process-wide: one handler, installed once, keeps each thread's errors
+/// and warnings for that thread's reading instead of printing them.
 class ParseMessages final : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) buffer() += (buffer().empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      errors() += (errors().empty() ? "" : "; ") + text;
+    } else if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      warnings().push_back(text);
+    }
   }
-  static std::string& buffer() {
+  static std::string& errors() {
     thread_local std::string messages;
     return messages;
   }
-  /// Routes urdfdom's messages here from now on, and clears this thread's.
+  static std::vector<std::string>& warnings() {
+    thread_local std::vector<std::string> messages;
+    return messages;
+  }
+  /// Routes the messages here from now on, and clears this thread's.
   static void start() {
     static ParseMessages handler;
     static std::once_flag installed;
     std::call_once(installed, [] { console_bridge::useOutputHandler(&handler); });
-    buffer().clear();
+    errors().clear();
+    warnings().clear();
   }
 };
 
-/// Whether a link or anything below it has mass or inertia; `mass` sums it (kg).
-bool carries_inertia(const urdf::LinkConstSharedPtr& link, double& mass) {
-  bool carries = false;
-  if (const auto& in = link->inertial) {
-    mass += in->mass;
-    carries = in->mass != 0.0 || in->ixx != 0.0 || in->iyy != 0.0 || in->izz != 0.0 || in->ixy != 0.0 ||
-              in->ixz != 0.0 || in->iyz != 0.0;
+/// The file's text, refused before urdfdom reads it when it is no regular
+/// file (a FIFO or /dev/zero would never end), too large, not UTF-8 (names
+/// end up in JSON), or nested or long enough to exhaust the stack of
+/// urdfdom's recursive parser or of kdl_parser's recursive tree building.
+std::string read_bounded(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw ParameterError("file", "no URDF file '" + file + "'");
+  if (std::filesystem::file_size(file, ec) > kMaxUrdfBytes) {
+    throw ParameterError("file", "'" + file + "' is larger than " + std::to_string(kMaxUrdfBytes >> 20) +
+                                     " MiB: not a robot description");
   }
-  for (const auto& child : link->child_links) carries = carries_inertia(child, mass) || carries;
-  return carries;
+  std::ifstream in(file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) throw ParameterError("file", "cannot read '" + file + "'");
+  if (const auto bad = first_invalid_utf8(text)) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(*bad), '\n');
+    throw ParameterError("file", "'" + file + "' line " + std::to_string(line) +
+                                     ": a byte that is not UTF-8 (names end up in JSON, which needs UTF-8)");
+  }
+  const XmlShape shape = xml_shape(text);
+  if (shape.depth > kMaxUrdfDepth) {
+    throw ParameterError("file", "'" + file + "' nests elements " + std::to_string(shape.depth) +
+                                     " deep; a robot description needs a few levels, elbench reads at most " +
+                                     std::to_string(kMaxUrdfDepth));
+  }
+  for (const char* element : {"link", "joint"}) {
+    const auto count = shape.root_children.count(element) ? shape.root_children.at(element) : 0;
+    if (count > kMaxUrdfElements) {
+      throw ParameterError("file", "'" + file + "' has " + std::to_string(count) + " <" + element +
+                                       "> elements; elbench reads robot descriptions of at most " +
+                                       std::to_string(kMaxUrdfElements));
+    }
+  }
+  return text;
+}
+
+/// urdfdom's links own their children: a long chain of them is destroyed
+/// by recursion and a cycle of them never (LeakSanitizer found it). The
+/// model's maps own every link and joint anyway, so the links let go of
+/// their children first.
+void release_links(urdf::ModelInterface& model) {
+  for (auto& entry : model.links_) {
+    entry.second->child_links.clear();
+    entry.second->child_joints.clear();
+  }
+}
+
+/// Releases the links when the reading ends, however it ends.
+struct ModelGuard {
+  urdf::ModelInterface& model;
+  ~ModelGuard() { release_links(model); }
+};
+
+/// Every link below `top`, found without recursion (top excluded).
+std::vector<urdf::LinkConstSharedPtr> links_below(const urdf::ModelInterface& model, const std::string& top) {
+  std::vector<urdf::LinkConstSharedPtr> found, open{model.getLink(top)};
+  while (!open.empty()) {
+    const auto link = open.back();
+    open.pop_back();
+    for (const auto& child : link->child_links) {
+      found.push_back(child);
+      open.push_back(child);
+    }
+  }
+  return found;
+}
+
+/// A cycle of joints gives each of its links a parent, so urdfdom still
+/// finds one root and accepts the file: its links are the ones the root
+/// does not reach.
+void check_connected(const urdf::ModelInterface& model) {
+  const std::string root = model.getRoot()->name;
+  std::set<std::string> reached{root};
+  for (const auto& link : links_below(model, root)) reached.insert(link->name);
+  for (const auto& [name, link] : model.links_) {
+    if (!reached.count(name)) {
+      throw ParameterError("file", "link '" + name + "' is not below the root link '" + root +
+                                       "': its joints form a cycle, not a tree");
+    }
+  }
+}
+
+/// Limits and dynamics that no joint has: an upper limit below the lower
+/// one, a negative effort limit, negative damping or friction.
+void check_limits(const Joint& j) {
+  const auto refuse = [&](const std::string& why) { throw ParameterError("file", "joint '" + j.name + "': " + why); };
+  if (j.limits && (j.type == Joint::REVOLUTE || j.type == Joint::PRISMATIC) &&
+      !(j.limits->lower <= j.limits->upper)) {
+    refuse("its lower limit " + describe(j.limits->lower) + " is above its upper limit " + describe(j.limits->upper));
+  }
+  if (j.limits && !(j.limits->effort >= 0.0)) refuse("its effort limit " + describe(j.limits->effort) + " is negative");
+  if (j.dynamics && !(j.dynamics->damping >= 0.0 && std::isfinite(j.dynamics->damping))) {
+    refuse("its damping " + describe(j.dynamics->damping) + " is not >= 0 (damping takes energy out; it cannot put it in)");
+  }
+  if (j.dynamics && !(j.dynamics->friction >= 0.0 && std::isfinite(j.dynamics->friction))) {
+    refuse("its friction " + describe(j.dynamics->friction) + " is not >= 0");
+  }
 }
 
 /// urdfdom checks neither that a link has one parent nor that the joints
@@ -63,12 +177,6 @@ void check_one_parent_each(urdf::ModelInterface& model) {
   for (const auto& [name, joint] : model.joints_) {
     const auto [it, fresh] = parent_of.emplace(joint->child_link_name, name);
     if (!fresh) {
-      // urdfdom's links own their children: a cycle of them would outlive the
-      // model (found by LeakSanitizer), so the links let go of them first.
-      for (auto& entry : model.links_) {
-        entry.second->child_links.clear();
-        entry.second->child_joints.clear();
-      }
       throw ParameterError("file", "link '" + joint->child_link_name + "' is the child of two joints ('" + it->second +
                                        "' and '" + name + "'): not a tree");
     }
@@ -102,34 +210,15 @@ void check_joint(const Joint& j) {
   if (j.type != Joint::FIXED && !(a.x * a.x + a.y * a.y + a.z * a.z > 0.0)) refuse("has no axis (xyz=\"0 0 0\")");
 }
 
-/// A branch hanging off the chain carries mass that KDL's chain would drop:
-/// refused, naming the joint where it starts.
-void check_no_massive_branch(const urdf::ModelInterface& model, const std::vector<urdf::JointConstSharedPtr>& path,
-                             const std::string& tip) {
-  std::set<std::string> on_path;
-  for (const auto& j : path) on_path.insert(j->name);
-  std::vector<std::string> links;
-  for (const auto& j : path) links.push_back(j->child_link_name);  // every link below the base, tip last
-  for (const auto& name : links) {
-    const auto link = model.getLink(name);
-    for (std::size_t k = 0; k < link->child_joints.size(); ++k) {
-      const auto& joint = link->child_joints[k];
-      if (on_path.count(joint->name)) continue;
-      double m = 0.0;
-      if (carries_inertia(model.getLink(joint->child_link_name), m)) {
-        throw ParameterError("tip", "joint '" + joint->name + "' branches off the chain at link '" + name + "'" +
-                                        (name == tip ? " (the tip)" : "") + " and carries " + describe(m) +
-                                        " kg (or inertia), which a serial chain from base to tip would drop");
-      }
-    }
-  }
-}
-
 /// Positive mass with a positive-definite inertia whose principal moments
 /// meet the triangle inequality (each at most the sum of the other two), or
 /// a massless frame; returns what is wrong, or "".
 std::string inertia_problem(const urdf::Inertial& in) {
   if (!(in.mass >= 0.0) || !std::isfinite(in.mass)) return "mass " + describe(in.mass) + " kg is not >= 0";
+  if (in.mass != 0.0 && !(in.mass >= kUrdfLinkMass.low && in.mass <= kUrdfLinkMass.high)) {
+    return "mass " + describe(in.mass) + " kg is neither 0 (a frame) nor within [" + describe(kUrdfLinkMass.low) + ", " +
+           describe(kUrdfLinkMass.high) + "] kg (" + kUrdfLinkMass.why + ")";
+  }
   Eigen::Matrix3d i;
   i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   if (!i.allFinite()) return "its inertia is not finite";
@@ -151,45 +240,55 @@ std::string inertia_problem(const urdf::Inertial& in) {
 }  // namespace
 
 UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
-  // urdfdom reads whatever it is given: a FIFO or /dev/zero would never end.
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(r.file, ec)) throw ParameterError("file", "no URDF file '" + r.file + "'");
-  if (std::filesystem::file_size(r.file, ec) > kMaxUrdfBytes) {
-    throw ParameterError("file", "'" + r.file + "' is larger than " + std::to_string(kMaxUrdfBytes >> 20) +
-                                     " MiB: not a robot description");
-  }
+  const std::string text = read_bounded(r.file);
   ParseMessages::start();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(r.file);
-  if (!model) {
-    const std::string why = ParseMessages::buffer();
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
+  // urdfdom logs an error and still returns a model for some bad elements
+  // (an <inertial> it cannot read leaves the link massless): any error refuses.
+  if (!model || !ParseMessages::errors().empty()) {
+    const std::string why = ParseMessages::errors();
+    if (model) release_links(*model);
     throw ParameterError("file", "cannot parse URDF '" + r.file + "'" + (why.empty() ? "" : ": urdfdom says: " + why));
   }
+  const ModelGuard guard{*model};
   check_one_parent_each(*model);
+  check_connected(*model);
   const std::string base = r.base.empty() ? model->getRoot()->name : r.base;
   if (!model->getLink(base)) throw ParameterError("base", "no link '" + base + "' in " + r.file);
   if (r.tip.empty() || !model->getLink(r.tip)) throw ParameterError("tip", "no link '" + r.tip + "' in " + r.file);
   const auto path = path_joints(*model, base, r.tip);
   for (const auto& j : path) check_joint(*j);
-  check_no_massive_branch(*model, path, r.tip);
+  for (const auto& entry : model->joints_) check_limits(*entry.second);
 
   UrdfChain out;
-  for (const auto& j : path) {
-    const auto link = model->getLink(j->child_link_name);
+  for (const auto& link : links_below(*model, base)) {
     if (!link->inertial) continue;
     const std::string problem = inertia_problem(*link->inertial);
     if (problem.empty()) continue;
     const std::string what = "link '" + link->name + "': " + problem;
-    if (!(link->inertial->mass >= 0.0)) throw ParameterError("file", what);  // never accepted
+    if (mass_refused(link->inertial->mass)) throw ParameterError("file", what);  // never accepted
     if (!r.allow_inconsistent_inertia) {
       throw ParameterError("file", what + " (allow_inconsistent_inertia: true accepts it, with a warning)");
     }
     out.warnings.push_back(what);
   }
 
+  // KDL's tree gives its root no inertia, and kdl_parser says so on stderr
+  // past console_bridge (the Panda's and the Jaco's roots have some): the
+  // root never moves, so its inertia is dropped here, silently.
+  model->root_link_->inertial.reset();
   KDL::Tree tree;
   if (!kdl_parser::treeFromUrdfModel(*model, tree)) throw ParameterError("file", "KDL cannot build a tree from " + r.file);
   if (!tree.getChain(base, r.tip, out.chain)) {
     throw ParameterError("tip", "KDL finds no chain from '" + base + "' to '" + r.tip + "'");
+  }
+  out.folded = describe_folding(fold_branches(*model, tree, path, r.locked_joints, out.chain));
+  for (const std::string& w : ParseMessages::warnings()) {
+    // kdl_parser's note that it made a floating or planar joint fixed would
+    // only confuse: on the chain that is refused, off it the fold holds the
+    // joint at its origin and says so.
+    if (w.find("into a fixed joint") != std::string::npos) continue;
+    out.warnings.push_back("urdfdom: " + w);
   }
   std::vector<urdf::JointConstSharedPtr> actuated;
   for (const auto& j : path) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <kdl/chain.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct UrdfChainRequest {
   std::string base;  ///< empty: the URDF's root link
   std::string tip;
   bool allow_inconsistent_inertia = false;
+  /// Where joints off the chain are held (rad or m, by joint name); the
+  /// others at their zero (urdf_branches.hpp).
+  std::map<std::string, double> locked_joints{};
 };
 
 /// The chain between base and tip: KDL's segments (fixed joints folded in as
@@ -29,15 +33,18 @@ struct UrdfChain {
   Vector effort;        ///< effort limits (N·m or N); +inf when the file gives none
   Vector damping;       ///< viscous friction (N·m·s/rad or N·s/m); 0 when none
   std::vector<std::string> warnings;  ///< accepted inconsistencies, one line each
+  std::string folded;  ///< what was folded into the chain and which joints were held, one line; "" when nothing was
 };
 
-/// Reads and checks the chain. Throws ParameterError naming the key
-/// ("file", "base", "tip") with the rule broken: a file urdfdom cannot
-/// parse; a link that does not exist or a tip not below the base; a
-/// floating, planar or mimic joint between them; a branch off the chain
-/// that carries mass (a chain would silently drop it); a link with negative
-/// mass, or mass with an inertia that is not positive definite or breaks
-/// the triangle inequality of its principal moments (unless allowed).
+/// Reads and checks the chain, with every branch off it folded into the
+/// link it hangs from (urdf_branches.hpp). Throws ParameterError naming the
+/// key ("file", "base", "tip", "locked_joints.NAME") with the rule broken:
+/// a file that is not a bounded, UTF-8 URDF urdfdom parses without error;
+/// joints that form a cycle; a link that does not exist or a tip not below
+/// the base; a floating, planar or mimic joint between them; inverted
+/// limits, negative damping; a link whose mass is negative or outside
+/// [1e-6, 1e4] kg, or whose inertia is not positive definite or breaks the
+/// triangle inequality of its principal moments (unless allowed).
 UrdfChain read_urdf_chain(const UrdfChainRequest& request);
 
 }  // namespace elbench::model

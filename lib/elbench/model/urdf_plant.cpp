@@ -1,9 +1,9 @@
 #include "elbench/model/urdf_plant.hpp"
 
 #include <Eigen/Cholesky>
-#include <iostream>
 #include <stdexcept>
 
+#include "elbench/base/say_once.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/physical_range.hpp"
 
@@ -94,7 +94,7 @@ void UrdfPlant::inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd,
 }
 
 PlantType urdf_plant_type() {
-  return {"urdf", "a serial arm from a URDF file (Orocos KDL): file, base, tip, payload_link, payload_offset, payload_gyration, gravity",
+  return {"urdf", "a serial arm from a URDF file (Orocos KDL): file, base, tip, locked_joints, payload_link, payload_offset, payload_gyration, gravity",
           [](ParameterReader& r) -> std::shared_ptr<const Plant> {
             UrdfChainRequest request;
             request.file = r.text("file", "");
@@ -104,8 +104,10 @@ PlantType urdf_plant_type() {
             if (request.tip.empty()) throw ParameterError("tip", "a urdf plant needs the tip link's name");
             request.allow_inconsistent_inertia =
                 r.choice("allow_inconsistent_inertia", "false", {"false", "true"}, "value") == "true";
+            request.locked_joints = r.scalars_under("locked_joints", Rule::finite);
             UrdfChain chain = read_urdf_chain(request);
-            for (const auto& w : chain.warnings) std::cerr << "warning: " << request.file << ": " << w << "\n";
+            for (const auto& w : chain.warnings) say_once("warning: " + request.file + ": " + w);
+            if (!chain.folded.empty()) say_once("note: " + request.file + ": " + chain.folded);
             if (chain.joint_names.size() > static_cast<std::size_t>(kMaxJoints)) {
               throw ParameterError("tip", "the chain to '" + request.tip + "' has " +
                                               std::to_string(chain.joint_names.size()) + " joints; elbench simulates at most " +
@@ -139,7 +141,7 @@ PlantType urdf_plant_type() {
               const std::string idx = "." + std::to_string(i);
               if (r.has("viscous_friction")) {
                 require_physical(o.viscous_friction[i], "viscous_friction" + idx, kViscousFriction);
-              } else if (!(o.viscous_friction[i] <= kViscousFriction.high)) {  // the file's <dynamics damping>
+              } else if (!(o.viscous_friction[i] <= kViscousFriction.high)) {  // the file's <dynamics damping> (>= 0 by read_urdf_chain)
                 throw ParameterError("file", "joint '" + chain.joint_names[static_cast<std::size_t>(i)] + "': damping " +
                                                  describe(o.viscous_friction[i]) + " N·m·s/rad is more than " +
                                                  describe(kViscousFriction.high) + " (" + kViscousFriction.why +
