@@ -77,6 +77,7 @@ add_library(elbench_core
   elbench/io/ensemble_table.cpp
   elbench/io/table.cpp
   elbench/io/atomic_output.cpp
+  elbench/io/progress.cpp
   elbench/io/json_summary.cpp
 )
 add_library(elbench::core ALIAS elbench_core)

@@ -17,6 +17,7 @@ add_executable(elbench_tests
   urdf_plant_test.cpp
   urdf_branches_test.cpp
   urdf_bounds_test.cpp
+  table_test.cpp
   mujoco_cross_check_test.cpp
   sim_test.cpp
   scheme_test.cpp
@@ -163,7 +164,20 @@ add_test(NAME cli.run_prints_three_joint_table COMMAND elbench run ${configs}/th
                                                         --controllers pd_gravity,computed_torque
                                                         --set simulation.duration=22 --set metrics.window=[20,22])
 set_tests_properties(cli.run_prints_three_joint_table PROPERTIES PASS_REGULAR_EXPRESSION
-  "three_link.*RMS error \\(deg\\).*θ1 +θ2 +θ3 +θ̇1 +θ̇2 +θ̇3 .*pd_gravity +kept +completed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*% improvement.*τ1 +τ2 +τ3")
+  "three_link.*RMS error \\(deg\\).*θ1 +θ2 +θ3 +θ̇1 +θ̇2 +θ̇3 .*pd_gravity +kept +completed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*τ1 +τ2 +τ3")
+set_tests_properties(cli.run_prints_three_joint_table PROPERTIES FAIL_REGULAR_EXPRESSION "% improvement")  # no paper figures
+# Progress on stderr: forced live, the count reaches the total; silenced, none.
+add_test(NAME cli.run_shows_progress COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque
+                                              --set simulation.duration=25 --set metrics.window=[20,25] --quiet)
+set_tests_properties(cli.run_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live
+  PASS_REGULAR_EXPRESSION "2/2 runs, [0-9.e+]+ runs/s, [0-9]+ s elapsed, ETA 0 s")
+add_test(NAME cli.no_progress COMMAND elbench sweep ${data}/sweep_small.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/no_progress
+                                       --quiet --no-progress)
+set_tests_properties(cli.no_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live FAIL_REGULAR_EXPRESSION "runs/s")
+add_test(NAME cli.sweep_shows_progress COMMAND elbench sweep ${data}/sweep_small.yaml
+                                                --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_progress --quiet)
+set_tests_properties(cli.sweep_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live
+  PASS_REGULAR_EXPRESSION "runs, [0-9.e+]+ runs/s")
 add_test(NAME cli.run_help COMMAND elbench run --help)
 set_tests_properties(cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controllers.*controller types: proposed, ablf, asmc")
 

@@ -24,6 +24,14 @@ std::vector<std::string> controller_list(const po::variables_map& vm) {
   return names;
 }
 
+io::ProgressStyle progress_option(const po::variables_map& vm) {
+  try {
+    return io::progress_style(vm.count("no-progress") > 0);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
 unsigned thread_option(const po::variables_map& vm) {
   const long n = vm["threads"].as<long>();
   if (n < 0 || n > 1024) throw UsageError("--threads: must be 0 (one per core) to 1024, got " + std::to_string(n));

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "elbench/io/progress.hpp"
+
 namespace elbench::cli {
 
 namespace po = boost::program_options;
@@ -51,6 +53,15 @@ std::vector<std::string> controller_list(const po::variables_map& vm);
 
 /// --threads N, 0 ≤ N ≤ 1024 (0: one per core); UsageError otherwise.
 unsigned thread_option(const po::variables_map& vm);
+
+/// --no-progress's help, the same for every command.
+inline constexpr const char* kNoProgressHelp =
+    "show no progress on stderr (also ELBENCH_PROGRESS=0; ELBENCH_PROGRESS=live|lines chooses the style)";
+
+/// How progress shows on stderr: off with --no-progress, else by
+/// ELBENCH_PROGRESS and whether stderr is a terminal; UsageError for a bad
+/// ELBENCH_PROGRESS.
+io::ProgressStyle progress_option(const po::variables_map& vm);
 
 /// The value of a path option (--json, --csv, --out); UsageError when empty.
 std::string path_option(const po::variables_map& vm, const char* name);

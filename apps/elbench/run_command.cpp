@@ -64,7 +64,7 @@ po::options_description run_options() {
       "perturbation-deg", po::value<double>()->default_value(1e-6),
       "--repeat: half-width (deg) of the uniform move of each q_i(0)")(
       "against", po::value<std::string>(), "--repeat: the law every other is compared with (default: the first)")(
-      "quiet,q", "print no table")("help,h", "print this help");
+      "quiet,q", "print no table")("no-progress", kNoProgressHelp)("help,h", "print this help");
   return o;
 }
 
@@ -127,7 +127,10 @@ int run_command(const std::vector<std::string>& args) {
   const bool json_in_traces = traces && !json_path.empty() &&
                               std::filesystem::absolute(json_path).lexically_normal().parent_path() == trace_dir;
   if (!json_path.empty() && !json_in_traces) io::check_file_target(json_path);
+  io::Progress progress("runs", chosen.size() * static_cast<std::size_t>(repeat.replicas), progress_option(vm), std::cerr);
+  options.on_run_done = [&progress] { progress.step(); };
   const auto replicas = study::run_replicas(s, options, repeat);
+  progress.finish();
   const std::vector<study::ControllerRun>& runs = replicas.front();
   std::vector<study::CrossCheck> checks;
   if (checking) checks = study::cross_check(s, runs, check_integrator, options.threads);

@@ -18,7 +18,7 @@ po::options_description suite_options() {
       "threads", threads_value(), "worker threads (0: one per core)")(
       "shard", po::value<std::string>(), "run only shard K of N of the missing cells (K from 0); rank with a plain run")(
       "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)("quiet,q", "print no table")(
-      "help,h", "print this help");
+      "no-progress", kNoProgressHelp)("help,h", "print this help");
   return o;
 }
 

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <iostream>
 #include <tuple>
-#include <unistd.h>
 
 #include "cli_support.hpp"
 #include "elbench/io/json_summary.hpp"
@@ -21,7 +20,7 @@ po::options_description sweep_options() {
       "set", po::value<std::vector<std::string>>()->composing(), "override a scenario or sweep value, repeatable")(
       "controllers", po::value<std::string>(), "comma-separated controller names")(
       "against", po::value<std::string>(), "the law every other is paired with (default: the first)")(
-      "quiet,q", "print no table")(
+      "quiet,q", "print no table")("no-progress", kNoProgressHelp)(
       "help,h", "print this help");
   return o;
 }
@@ -57,7 +56,7 @@ int sweep_command(const std::vector<std::string>& args) {
     }
   }
   if (vm.count("shard")) std::tie(o.shard, o.shards) = parse_shard(vm["shard"].as<std::string>());
-  o.progress = !vm.count("quiet") && isatty(STDERR_FILENO);
+  o.progress = progress_option(vm);
   std::string identity = text;
   for (const auto& s : sets) identity += '\0' + s;
   // Shards computed with other plugin builds are another sweep: never merged or skipped as this one's.

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <unistd.h>
+#include <memory>
 
 #include "cli_support.hpp"
 #include "elbench/control/controller_types.hpp"
@@ -39,7 +39,8 @@ po::options_description tune_options() {
       "seed", po::value<long>()->default_value(1), "the global search's seed")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a scenario or tune value, repeatable")(
       "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)(
-      "list", "list every law's tunable gains and exit")("quiet,q", "print no table")("help,h", "print this help");
+      "list", "list every law's tunable gains and exit")("quiet,q", "print no table")(
+      "no-progress", kNoProgressHelp)("help,h", "print this help");
   return o;
 }
 
@@ -82,14 +83,20 @@ int tune_command(const std::vector<std::string>& args) {
   o.journal_dir = out_dir;
   // A journal made with another plugin build is another tune's.
   o.fingerprint = tune::tune_fingerprint(text, sets, budget, o.seed, plugin_identity(vm));
-  const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
-  if (live) {
-    o.progress = [](const std::string& law, long done, long total) {
-      std::cerr << "\rtune " << law << ": evaluation " << done << "/" << total << "   " << std::flush;
-    };
-  }
+  // One count per law: its evaluations (a resumed journal's come first, at once).
+  const io::ProgressStyle style = progress_option(vm);
+  std::unique_ptr<io::Progress> progress;
+  std::string tuning;
+  o.progress = [&](const std::string& law, long, long total) {
+    if (law != tuning) {
+      if (progress) progress->finish();
+      progress = std::make_unique<io::Progress>("evaluations of " + law, static_cast<std::size_t>(total), style, std::cerr);
+      tuning = law;
+    }
+    progress->step();
+  };
   const auto tunings = tune::tune(plan, o);
-  if (live) std::cerr << "\r\033[K";
+  if (progress) progress->finish();
 
   std::string command = "elbench tune " + file + " --budget " + std::to_string(budget) + " --seed " + std::to_string(seed);
   for (const auto& s : sets) command += " --set '" + s + "'";

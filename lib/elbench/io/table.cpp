@@ -88,7 +88,7 @@ std::vector<std::string> cells_of(const study::ControllerRun& r, const std::vect
     const double scale = info.unit == metrics::Unit::share ? 100.0 : metrics::file_scale(info.unit);
     const bool marked = check && std::find(check->dependent.begin(), check->dependent.end(), id) != check->dependent.end();
     for (const double v : r.metrics[id]) {
-      out.push_back(r.metrics.available(id) ? fixed(v * scale, info.decimals) + (marked ? "*" : "") : kMissing);
+      out.push_back(r.metrics.available(id) ? figure(v * scale, info.decimals) + (marked ? "*" : "") : kMissing);
     }
   }
   return out;
@@ -124,11 +124,87 @@ bool metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& r
     std::vector<std::string> paper;
     for (const auto id : ids) {
       const auto it = p->metrics.find(metrics::kMetrics[id].json_key);
-      for (int j = 0; j < n; ++j) paper.push_back(it == p->metrics.end() ? kMissing : fixed(it->second[static_cast<std::size_t>(j)]));
+      for (int j = 0; j < n; ++j) paper.push_back(it == p->metrics.end() ? kMissing : figure(it->second[static_cast<std::size_t>(j)]));
     }
     row(out, "  paper", "", "", paper, n);
   }
   return marked;
+}
+
+/// Joints past which the tables turn to one row per controller and joint:
+/// at three, the paper's layout of the second table is 240 columns wide.
+constexpr int kMostJointsAcross = 3;
+
+/// A metric's column in the row-per-joint layout: its title's head over its
+/// unit ("RMS error" over "(deg)"), wide enough for either.
+struct JointRowColumn {
+  std::string head, unit;
+  int width;
+};
+
+JointRowColumn joint_row_column(const metrics::MetricInfo& m) {
+  const std::string title = m.title;
+  const auto open = title.rfind(" (");
+  JointRowColumn c{title.substr(0, open), open == std::string::npos ? "" : title.substr(open + 1), 0};
+  c.width = std::max({kNum + 1, width(c.head) + 2, width(c.unit) + 2});
+  return c;
+}
+
+/// One of the metrics tables with a row per controller and joint (the
+/// joints named as the plant names them), for arms too wide for the
+/// paper's layout; returns whether a cell was marked.
+bool joint_rows_table(std::ostream& out, const std::vector<study::ControllerRun>& runs, int table,
+                      const std::vector<std::string>& joints, const scenario::Scenario* with_published,
+                      const std::vector<study::CrossCheck>* checks) {
+  const auto ids = table_metrics(table);
+  const int n = static_cast<int>(joints.size());
+  int joint_w = width("joint") + 2;
+  for (const auto& j : joints) joint_w = std::max(joint_w, width(j) + 2);
+  std::vector<JointRowColumn> columns;
+  for (const auto id : ids) columns.push_back(joint_row_column(metrics::kMetrics[id]));
+  const auto line = [&](const std::string& name, const std::string& joint, const std::vector<std::string>& cells) {
+    out << pad(name, kName, false) << pad(joint, joint_w, false);
+    for (std::size_t c = 0; c < columns.size(); ++c) out << pad(cells[c], columns[c].width);
+    out << '\n';
+  };
+  std::vector<std::string> heads, units;
+  for (const auto& c : columns) heads.push_back(c.head), units.push_back(c.unit);
+  line("", "", heads);
+  line("controller", "joint", units);
+  bool marked = false;
+  // cells_of lists metric by metric, each over the joints: joint j of metric c is cells[c n + j].
+  const auto joint_cells = [&](const std::vector<std::string>& cells, int j) {
+    std::vector<std::string> row_cells;
+    for (std::size_t c = 0; c < ids.size(); ++c) row_cells.push_back(cells[c * static_cast<std::size_t>(n) + j]);
+    return row_cells;
+  };
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const study::ControllerRun& r = runs[i];
+    const std::vector<std::string> cells = cells_of(r, ids, checks ? &(*checks)[i] : nullptr);
+    for (const auto& c : cells) marked = marked || (!c.empty() && c.back() == '*');
+    const scenario::PublishedRow* p = with_published ? published_row(*with_published, r.name) : nullptr;
+    for (int j = 0; j < n; ++j) {
+      line(j == 0 ? r.name : "", joints[static_cast<std::size_t>(j)], joint_cells(cells, j));
+      if (!p) continue;
+      std::vector<std::string> paper;
+      for (const auto id : ids) {
+        const auto it = p->metrics.find(metrics::kMetrics[id].json_key);
+        paper.push_back(it == p->metrics.end() ? kMissing : figure(it->second[static_cast<std::size_t>(j)]));
+      }
+      line("  paper", "", paper);
+    }
+  }
+  return marked;
+}
+
+/// The verdicts, a row per controller: the row-per-joint tables leave them out.
+void verdicts_table(std::ostream& out, const std::vector<study::ControllerRun>& runs) {
+  out << pad("controller", kName, false) << pad("true constraint", kConstraint, false) << "run's end\n";
+  for (const auto& r : runs) {
+    out << pad(r.name, kName, false) << pad(constraint_text(r.result) + saturation_note(r), kConstraint, false)
+        << end_text(r.result.end) << '\n';
+  }
+  out << '\n';
 }
 
 /// The footnote of a table with marked cells.
@@ -232,15 +308,31 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
   out << describe_setup(s, runs) << "\n";
   if (const std::string conditions = describe_conditions(s.problem); !conditions.empty()) out << conditions << "\n";
   out << "\n";
-  const bool marked = metrics_table(out, runs, 1, n, &s, checks);
-  // The paper's row: RMS columns only, against the better of ablf and asmc.
-  std::vector<std::string> imp;
-  for (const auto& v : study::improvement_pct(runs, n)) imp.push_back(cell(v, 2));
-  row(out, "% improvement", "vs best of ablf/asmc", "", imp, n);
-  if (s.published && s.published->improvement_pct.size() == imp.size()) {
+  const bool across = n <= kMostJointsAcross;
+  if (!across) verdicts_table(out, runs);
+  const auto& joints = s.plant->joint_names();
+  const bool marked = across ? metrics_table(out, runs, 1, n, &s, checks) : joint_rows_table(out, runs, 1, joints, &s, checks);
+  // The paper's row, where the scenario carries the paper's figures: RMS
+  // columns only, against the better of ablf and asmc.
+  if (s.published) {
+    std::vector<std::string> imp;
+    for (const auto& v : study::improvement_pct(runs, n)) imp.push_back(cell(v, 2));
     std::vector<std::string> paper;
-    for (const double v : s.published->improvement_pct) paper.push_back(fixed(v, 2));
-    row(out, "  paper", "", "", paper, n);
+    if (s.published->improvement_pct.size() == imp.size()) {
+      for (const double v : s.published->improvement_pct) paper.push_back(fixed(v, 2));
+    }
+    if (across) {
+      row(out, "% improvement", "vs best of ablf/asmc", "", imp, n);
+      if (!paper.empty()) row(out, "  paper", "", "", paper, n);
+    } else {  // one row per joint: its RMS error and RMS rate error
+      for (int j = 0; j < n; ++j) {
+        out << pad(j == 0 ? "% improvement" : "", kName, false) << pad(joints[static_cast<std::size_t>(j)], 16, false)
+            << pad(imp[static_cast<std::size_t>(j)], kNum) << pad(imp[static_cast<std::size_t>(n + j)], kNum)
+            << (paper.empty() ? "" : "   paper " + paper[static_cast<std::size_t>(j)] + " " +
+                                         paper[static_cast<std::size_t>(n + j)])
+            << '\n';
+      }
+    }
   }
   if (s.published && !s.published->source.empty()) out << "paper: " << s.published->source << "\n";
   if (s.published && !s.published->note.empty()) out << "       " << s.published->note << "\n";
@@ -250,7 +342,8 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
   }
 
   out << '\n';
-  solver_footnote(out, metrics_table(out, runs, 2, n, nullptr, checks));
+  solver_footnote(out, across ? metrics_table(out, runs, 2, n, nullptr, checks)
+                              : joint_rows_table(out, runs, 2, joints, nullptr, checks));
   out << '\n' << pad("controller", kName, false) << pad("integrator", 12, false) << pad("steps accepted", 16)
       << pad("rejected", 12) << pad("rhs evals", 12) << pad("wall (s)", 10) << '\n';
   for (const auto& r : runs) {

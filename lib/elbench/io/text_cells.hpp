@@ -2,6 +2,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace elbench::io {
@@ -22,6 +24,19 @@ inline int width(const std::string& s) {
 inline std::string pad(const std::string& s, int w, bool right = true) {
   const std::string fill(static_cast<std::size_t>(std::max(0, w - width(s))), ' ');
   return right ? fill + s : s + fill;
+}
+
+/// A figure with `decimals` digits after the point (the paper's Table 1
+/// prints three), or, where those would show fewer than two significant
+/// digits (an error of 1e-4° as "0.000"), with three significant ones.
+inline std::string figure(double v, int decimals = 3) {
+  char buf[64];
+  if (v != 0.0 && std::isfinite(v) && std::abs(v) < std::pow(10.0, 1 - decimals)) {
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  }
+  return buf;
 }
 
 }  // namespace elbench::io

@@ -37,6 +37,7 @@ std::vector<std::vector<ControllerRun>> run_replicas(const scenario::Scenario& s
   parallel_for(units, thread_count(options.threads, units), [&](std::size_t u) {
     const std::size_t k = u / chosen.size(), c = u % chosen.size();
     runs[k][c] = run_controller(scenarios[k], chosen[c], k == 0 ? options.csv_dir : "");
+    if (options.on_run_done) options.on_run_done();
   });
   return runs;
 }

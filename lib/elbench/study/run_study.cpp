@@ -83,7 +83,10 @@ std::vector<ControllerRun> run_study(const scenario::Scenario& s, const StudyOpt
   const std::vector<scenario::ControllerSpec> chosen = select_controllers(s, options.only);
   std::vector<ControllerRun> runs(chosen.size());
   parallel_for(chosen.size(), thread_count(options.threads, chosen.size()),
-               [&](std::size_t i) { runs[i] = run_controller(s, chosen[i], options.csv_dir); });
+               [&](std::size_t i) {
+                 runs[i] = run_controller(s, chosen[i], options.csv_dir);
+                 if (options.on_run_done) options.on_run_done();
+               });
   return runs;
 }
 

@@ -2,6 +2,7 @@
 // and metrics.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct StudyOptions {
   std::vector<std::string> only;  ///< controller names to run, in this order; empty: all
   std::string csv_dir;            ///< write DIR/NAME.csv traces when set
   unsigned threads = 0;           ///< 0: one per core, at most one per controller
+  std::function<void()> on_run_done{};  ///< called after each controller's run, from its thread (progress)
 };
 
 /// The controllers `options.only` picks, in its order (throws

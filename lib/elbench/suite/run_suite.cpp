@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -93,6 +94,7 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
     }
     out.cells[i].reused = true;
   }
+  io::Progress progress("cells", pending.size(), options.progress, std::cerr);
   parallel_for(pending.size(), thread_count(options.threads, pending.size()), [&](std::size_t k) {
     CellResult& cell = out.cells[pending[k]];
     const scenario::SuiteScenario& source = plan.scenarios[cell.scenario];
@@ -104,7 +106,9 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
         io::json_summary(s, {run}, {io::sha256_hex(source.text), {}, "", "elbench suite, replica " + std::to_string(cell.replica)});
     io::write_file_atomically(cells_dir / (cell.key + ".json"), text);
     read_cell(text, cell);
+    progress.step();
   });
+  progress.finish();
   out.ran = static_cast<long>(pending.size());
   out.reused = static_cast<long>(out.cells.size() - pending.size()) - out.missing;
   return out;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "elbench/io/progress.hpp"
 #include "elbench/scenario/suite_plan.hpp"
 #include "elbench/suite/ranking.hpp"
 
@@ -31,6 +32,7 @@ struct SuiteOptions {
   /// replica) is `shard` mod `shards`; the others count as neither run nor
   /// reused. Shards share DIR/cells, and a plain run after them ranks.
   long shard = 0, shards = 1;
+  io::ProgressStyle progress = io::ProgressStyle::off;  ///< how progress over the cells to run shows on stderr
 };
 
 struct SuiteResult {

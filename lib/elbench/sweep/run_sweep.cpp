@@ -1,13 +1,12 @@
 #include "elbench/sweep/run_sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <tuple>
@@ -266,24 +265,13 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
     for (long g = 0; g < info.grid_points; ++g) units.emplace_back(i, g);
   }
   std::vector<std::vector<SweepRow>> out(units.size());
-  std::atomic<std::size_t> done{0};
-  std::mutex progress_lock;
-  const auto report = [&] {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double rate = static_cast<double>(done) / std::max(s, 1e-9);
-    std::fprintf(stderr, "\r%zu/%zu runs, %.2f runs/s, ETA %.0f s   ", done.load(), units.size(), rate,
-                 rate > 0 ? static_cast<double>(units.size() - done) / rate : 0.0);
-  };
+  io::Progress progress("runs", units.size(), o.progress, std::cerr);
   const std::size_t n_threads = thread_count(o.threads, units.size());
   parallel_for(units.size(), n_threads, [&](std::size_t u) {
     out[u] = run_unit(plan, info.controllers, units[u].first, units[u].second, info.dofs);
-    ++done;
-    if (o.progress) {
-      std::lock_guard<std::mutex> lock(progress_lock);
-      report();
-    }
+    progress.step();
   });
-  if (o.progress) std::fprintf(stderr, "\n");
+  progress.finish();
   for (auto& rows : out) {
     for (auto& r : rows) result.rows.push_back(std::move(r));
   }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "elbench/io/progress.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/sweep/sweep_summary.hpp"
 
@@ -15,7 +16,7 @@ struct SweepOptions {
   long shard = 0, shards = 1;      ///< run only runs with index % shards == shard
   std::vector<std::string> only;   ///< controller names; empty: all
   std::string against;             ///< the law every other is paired with; empty: the first
-  bool progress = false;           ///< a progress line on stderr
+  io::ProgressStyle progress = io::ProgressStyle::off;  ///< how progress shows on stderr
   std::string fingerprint;         ///< identifies the sweep (scenario bytes + overrides)
 };
 

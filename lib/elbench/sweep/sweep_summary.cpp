@@ -1,5 +1,7 @@
 #include "elbench/sweep/sweep_summary.hpp"
 
+#include "elbench/io/text_cells.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,6 +12,7 @@
 
 #include "elbench/metrics/metric_schema.hpp"
 #include "elbench/io/stats_json.hpp"
+#include "elbench/io/text_cells.hpp"
 #include "elbench/sim/run_result.hpp"
 #include "elbench/stats/intervals.hpp"
 #include "elbench/stats/sample_quantile.hpp"
@@ -244,7 +247,12 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
     }
     return std::string(b);
   };
-  const auto dist = [&](const Distribution& d, double v) { return num(d.n ? v : NAN, 7, 3); };
+  // Three decimals, or three significant digits below 0.01 (io::figure).
+  const auto dist = [](const Distribution& d, double v) {
+    if (!d.n || std::isnan(v)) return std::string("      —");
+    const std::string text = io::figure(v);
+    return std::string(static_cast<std::size_t>(std::max(0, 7 - static_cast<int>(text.size()))), ' ') + text;
+  };
   // "100 [69,100]": a share in percent with its interval, 13 columns.
   const auto percent = [](const stats::Interval& i) {
     char b[48];
@@ -256,7 +264,7 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
   const auto around = [](const Distribution& d) {
     char b[48];
     if (d.n == 0) return std::string("                —");
-    std::snprintf(b, sizeof b, "[%.3f, %.3f]", d.median_lo, d.median_hi);
+    std::snprintf(b, sizeof b, "[%s, %s]", io::figure(d.median_lo).c_str(), io::figure(d.median_hi).c_str());
     return std::string(17 - std::min<std::size_t>(17, std::strlen(b)), ' ') + b;
   };
   for (long g = 0; g < info.grid_points; ++g) {
@@ -272,15 +280,10 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
       for (std::size_t a = 0; a < values.size(); ++a) out << " " << info.grid_paths[a] << "=" << values[a];
       out << "\n";
     }
-    // Joint 1 in full, the others by median and p95: one line per controller.
-    out << "                 done/   kept bound   domain    floor diverged   end at  ------------------ RMS e1 (deg) "
-           "------------------";
-    for (int j = 2; j <= info.dofs; ++j) out << "  -- RMS e" << j << " (deg) --";
-    out << "  - peak e1 (deg) -  peak τ1\n"
-        << "controller        runs  % [95 % CI]   exit %      (%)      (%)  med (s)   median   [95 % CI]           "
-           "p95   worst  CVaR90";
-    for (int j = 2; j <= info.dofs; ++j) out << "   median     p95";
-    out << "   median     p95   median\n";
+    // The verdicts, a line per controller; then the errors, a line per
+    // controller and joint, so every joint is shown in full at any n.
+    out << "                 done/   kept bound   domain    floor diverged   end at\n"
+        << "controller        runs  % [95 % CI]   exit %      (%)      (%)  med (s)\n";
     for (const GroupSummary* group : here) {
       const GroupSummary& s = *group;
       const long valid = s.runs - s.invalid;
@@ -288,28 +291,39 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
       out << buf << percent(s.kept_interval)
           << num(100 * share(s.count(sim::EndReason::law_domain_exit), valid), 9, 1)
           << num(100 * share(s.count(sim::EndReason::step_floor), valid), 9, 1)
-          << num(100 * share(s.count(sim::EndReason::diverged), valid), 9, 1) << num(s.end_t_median, 9, 2) << " "
-          << dist(s.rms[0], s.rms[0].median) << " " << around(s.rms[0]) << " " << dist(s.rms[0], s.rms[0].p95)
-          << " " << dist(s.rms[0], s.rms[0].worst) << " " << dist(s.rms[0], s.rms[0].cvar90);
-      for (int j = 1; j < info.dofs; ++j) out << "  " << dist(s.rms[j], s.rms[j].median) << " " << dist(s.rms[j], s.rms[j].p95);
-      out << "  " << dist(s.peak[0], s.peak[0].median) << " " << dist(s.peak[0], s.peak[0].p95) << "  "
-          << num(s.peak_tau[0].n ? s.peak_tau[0].median : NAN, 7, 1) << "\n";
+          << num(100 * share(s.count(sim::EndReason::diverged), valid), 9, 1) << num(s.end_t_median, 9, 2) << "\n";
     }
-    // Each law against the reference, paired by run, on RMS e1.
+    out << "\n                       ------------------- RMS e (deg) ------------------   - peak e (deg) -  peak τ\n"
+        << "controller       joint   median   [95 % CI]           p95   worst  CVaR90   median     p95  median\n";
+    for (const GroupSummary* group : here) {
+      const GroupSummary& s = *group;
+      for (int j = 0; j < info.dofs; ++j) {
+        const auto& rms = s.rms[static_cast<std::size_t>(j)];
+        const auto& peak = s.peak[static_cast<std::size_t>(j)];
+        const auto& tau = s.peak_tau[static_cast<std::size_t>(j)];
+        std::snprintf(buf, sizeof buf, "%-16s %5d ", j == 0 ? s.controller.c_str() : "", j + 1);
+        out << buf << dist(rms, rms.median) << " " << around(rms) << " " << dist(rms, rms.p95) << " "
+            << dist(rms, rms.worst) << " " << dist(rms, rms.cvar90) << "  " << dist(peak, peak.median) << " "
+            << dist(peak, peak.p95) << " " << num(tau.n ? tau.median : NAN, 7, 1) << "\n";
+      }
+    }
+    // Each law against the reference, paired by run, joint by joint.
     if (info.controllers.size() > 1) {
       out << "against " << info.reference_law()
-          << ", paired by run: RMS e1 (deg) median difference [95 % CI], runs where lower, Wilcoxon p\n";
+          << ", paired by run: RMS e (deg) median difference [95 % CI], runs where lower, Wilcoxon p\n";
     }
     for (const GroupSummary* s : here) {
-      if (s->against.empty()) continue;
-      const stats::PairedComparison& p = s->against.front();
-      if (p.pairs == 0) {
-        std::snprintf(buf, sizeof buf, "  %-16s no run both completed\n", s->controller.c_str());
-      } else {
-        std::snprintf(buf, sizeof buf, "  %-16s %+.4g [%.4g, %.4g]  %ld/%ld  p %.2g\n", s->controller.c_str(),
-                      p.difference.estimate, p.difference.lo, p.difference.hi, p.wins, p.pairs, p.test.p);
+      for (std::size_t j = 0; j < s->against.size(); ++j) {
+        const stats::PairedComparison& p = s->against[j];
+        const char* name = j == 0 ? s->controller.c_str() : "";
+        if (p.pairs == 0) {
+          std::snprintf(buf, sizeof buf, "  %-16s %5zu  no run both completed\n", name, j + 1);
+        } else {
+          std::snprintf(buf, sizeof buf, "  %-16s %5zu  %+.4g [%.4g, %.4g]  %ld/%ld  p %.2g\n", name, j + 1,
+                        p.difference.estimate, p.difference.lo, p.difference.hi, p.wins, p.pairs, p.test.p);
+        }
+        out << buf;
       }
-      out << buf;
     }
     out << "\n";
   }

@@ -9,17 +9,15 @@
 
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
+#include "elbench/io/text_cells.hpp"
 #include "elbench/stats/intervals.hpp"
 
 namespace elbench::tune {
 namespace {
 
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "—";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
+/// Three decimals, or three significant digits below 0.01 (a tuned error
+/// of 1e-4° printed "0.000" before).
+std::string fixed(double v, int digits) { return std::isfinite(v) ? io::figure(v, digits) : "—"; }
 
 /// Three significant digits: gains span decades.
 std::string gain_text(double v) {
