@@ -18,6 +18,7 @@
 #include "elbench/sweep/run_sweep.hpp"
 #include "elbench/tune/tune_output.hpp"
 #include "elbench/version.hpp"
+#include "plant_bindings.hpp"
 #include "python_controller.hpp"
 
 namespace py = pybind11;
@@ -100,4 +101,5 @@ PYBIND11_MODULE(_elbench, m) {
   m.def("sweep", &sweep_scenario);
   m.def("tune", &tune_scenario);
   m.def("register_controller", &python::register_controller);
+  python::bind_plant(m);
 }

@@ -178,6 +178,15 @@ add_test(NAME cli.sweep_shows_progress COMMAND elbench sweep ${data}/sweep_small
                                                 --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_progress --quiet)
 set_tests_properties(cli.sweep_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live
   PASS_REGULAR_EXPRESSION "runs, [0-9.e+]+ runs/s")
+# elbench inspect: the tree, the possible tips, the chain with its folded
+# gripper, M and G at a pose; a file it refuses exits 2 naming the rule.
+add_test(NAME cli.inspect COMMAND elbench inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 10 20 30
+                                  --lock left_finger_joint=0.03)
+set_tests_properties(cli.inspect PROPERTIES PASS_REGULAR_EXPRESSION
+  "9 links, 8 joints \\(1 continuous, 2 fixed, 2 prismatic, 3 revolute\\), 5.2 kg\n  base\n    yaw \\(revolute\\) → link1, 2 kg\n.*possible tips from 'base' \\(moving joints\\): camera \\(3\\), hand \\(3\\).*link1 \\(1\\).*tool \\(3\\)\nchain: 3 moving joints.*pitch +-114.6 +114.6 +60 +0.1\n.*held camera_pan at 0.2 rad.*left_finger_joint at 0.03 m \\(given\\).*at q = \\[10, 20, 30\\] \\(deg, or m\\):\nM\\(q\\) \\(kg·m²\\):\n.*G\\(q\\) \\(N·m\\):")
+expect_exit(bad.inspect_missing_file 2 "^elbench: no.urdf: file: no URDF file 'no.urdf'" $<TARGET_FILE:elbench> inspect no.urdf)
+expect_exit(bad.inspect_pose_size 2 "^elbench: --q-deg: needs 3 values, one per joint, got 2"
+            $<TARGET_FILE:elbench> inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 1 2)
 add_test(NAME cli.run_help COMMAND elbench run --help)
 set_tests_properties(cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controllers.*controller types: proposed, ablf, asmc")
 
@@ -247,6 +256,15 @@ if(ELBENCH_BUILD_PYTHON)
   add_test(NAME python.module
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH= ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_test.py
                    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  # The plant's model from Python (issue 25): M, C, G, dynamics against independent facts.
+  add_test(NAME python.plant
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH= ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_plant_test.py
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  # Every Python block of the README and docs/api.md, run as written from the repository root.
+  add_test(NAME python.readme_blocks
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python ${PYTHON_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/readme_blocks_test.py README.md docs/api.md
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 # Plugins (issue 14): a PD law as a plugin, the same built for another
 # elbench version, and a shared library without the entry point.

@@ -111,7 +111,7 @@ elbench::model::ThreeLinkParameters asymmetric_three_link() {
 }
 
 /// A URDF plant from the repository (`models/` or `test/data/urdf/`).
-std::shared_ptr<const Plant> urdf(const std::string& file, const std::string& tip, bool frictionless,
+std::shared_ptr<const Plant> urdf_arm(const std::string& file, const std::string& tip, bool frictionless,
                                   std::vector<double> coulomb = {}) {
   using elbench::model::UrdfPlant;
   elbench::model::UrdfChain chain = elbench::model::read_urdf_chain({std::string(ELBENCH_SOURCE_DIR) + "/" + file, "", tip});
@@ -149,13 +149,13 @@ std::vector<PlantCase> plant_cases() {
                       frictionless);
        }},
       {"planar_chain n=1", [](bool frictionless) { return chain({0.8}, {0.6}, {0.25}, 0.03, {0.05}, frictionless); }},
-      {"urdf two_link", [](bool frictionless) { return urdf("models/two_link.urdf", "tool", frictionless); }},
+      {"urdf two_link", [](bool frictionless) { return urdf_arm("models/two_link.urdf", "tool", frictionless); }},
       {"urdf spatial_3dof (oblique axis, inertia products)",
-       [](bool frictionless) { return urdf("test/data/urdf/spatial_3dof.urdf", "tool", frictionless, {0.6, 0.4, 0.2}); }},
+       [](bool frictionless) { return urdf_arm("test/data/urdf/spatial_3dof.urdf", "tool", frictionless, {0.6, 0.4, 0.2}); }},
       {"urdf spatial_prismatic (a sliding joint)",
-       [](bool frictionless) { return urdf("test/data/urdf/spatial_prismatic.urdf", "tool", frictionless); }},
+       [](bool frictionless) { return urdf_arm("test/data/urdf/spatial_prismatic.urdf", "tool", frictionless); }},
       {"urdf synthetic_7dof (seven joints)",
-       [](bool frictionless) { return urdf("test/data/urdf/synthetic_7dof.urdf", "tool", frictionless); }},
+       [](bool frictionless) { return urdf_arm("test/data/urdf/synthetic_7dof.urdf", "tool", frictionless); }},
   };
 }
 
@@ -380,7 +380,7 @@ TEST_CASE("the URDF plant of models/two_link.urdf is the two-link closed form", 
   const double payload = GENERATE(0.0, 0.5, 1.5);
   INFO("payload " << payload << " kg");
   const elbench::model::TwoLinkArm arm;
-  const auto from_file = urdf("models/two_link.urdf", "tool", false);
+  const auto from_file = urdf_arm("models/two_link.urdf", "tool", false);
   check_agreement(compare(*from_file, arm, payload));
   const Vector qd = Vector::LinSpaced(2, -1.3, 0.7);
   CHECK(max_abs(elbench::test::friction(*from_file, qd) - elbench::test::friction(arm, qd)) == 0.0);

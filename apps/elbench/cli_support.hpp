@@ -26,6 +26,7 @@ inline constexpr const char* kUsage =
     "                                  [--set ...] | elbench tune --list\n"
     "       elbench suite SUITE.yaml [--out DIR] [--threads N] [--shard K/N]\n"
     "       elbench report INPUT... -o REPORT.html [--title TEXT]\n"
+    "       elbench inspect FILE.urdf [--base LINK] [--tip LINK] [--q-deg Q...] [--lock NAME=VALUE ...]\n"
     "       elbench --help | --version\n";
 
 /// Bad command-line usage: exit code 2.
@@ -98,11 +99,13 @@ int break_command(const std::vector<std::string>& args);
 int tune_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
 int suite_command(const std::vector<std::string>& args);
+int inspect_command(const std::vector<std::string>& args);
 po::options_description run_options();
 po::options_description sweep_options();
 po::options_description break_options();
 po::options_description tune_options();
 po::options_description report_options();
 po::options_description suite_options();
+po::options_description inspect_options();
 
 }  // namespace elbench::cli

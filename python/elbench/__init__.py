@@ -4,7 +4,7 @@ and tunes; and write a controller in Python that runs in the simulator beside th
 laws.
 
     import elbench
-    s = elbench.load("configs/pick_place.yaml", {"simulation.duration": 30})
+    s = elbench.load("configs/pick_place.yaml", {"simulation.duration": 30, "metrics.window": [20, 30]})
     summary, traces = elbench.run(s, controllers=["proposed", "ablf"], traces=True)
     print(summary["controllers"][0]["metrics"]["rms_e_deg"])
     print(traces["proposed"]["e1"][:5])          # deg, at the log rate
@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _elbench
 
-__all__ = ["Scenario", "load", "run", "sweep", "tune", "register_controller", "version"]
+__all__ = ["Scenario", "load", "run", "sweep", "tune", "register_controller", "plant", "Plant", "version"]
 version = _elbench.version
 
 
@@ -40,6 +40,26 @@ class Scenario:
     def with_overrides(self, overrides):
         """The same scenario with more overrides (the later win)."""
         return Scenario(self.text, self.file, self.overrides + _override_texts(overrides))
+
+    def plant(self):
+        """The plant this scenario simulates, as a Plant."""
+        return _elbench.scenario_plant(self.text, self.file, self.overrides)
+
+
+Plant = _elbench.Plant
+
+
+def plant(model="urdf", **params):
+    """A plant's model as a scenario's `plant:` section describes it, e.g.
+    elbench.plant("urdf", file="arm.urdf", tip="tool", locked_joints={"finger": 0.02})
+    or elbench.plant("two_link"). Its methods take numpy arrays in SI units and
+    radians and a payload in kg: mass_matrix(q), coriolis_matrix(q, qd),
+    gravity(q), friction(qd), potential_energy(q), inverse_dynamics(q, qd, qdd),
+    forward_dynamics(q, qd, tau); dofs and joint_names. Bad parameters raise
+    ValueError naming the key."""
+    if "file" in params:
+        params["file"] = os.fspath(params["file"])
+    return _elbench.make_plant(model, params)
 
 
 def load(source, overrides=()):

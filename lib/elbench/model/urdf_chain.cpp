@@ -117,12 +117,6 @@ void release_links(urdf::ModelInterface& model) {
   }
 }
 
-/// Releases the links when the reading ends, however it ends.
-struct ModelGuard {
-  urdf::ModelInterface& model;
-  ~ModelGuard() { release_links(model); }
-};
-
 /// Every link below `top`, found without recursion (top excluded).
 std::vector<urdf::LinkConstSharedPtr> links_below(const urdf::ModelInterface& model, const std::string& top) {
   std::vector<urdf::LinkConstSharedPtr> found, open{model.getLink(top)};
@@ -239,20 +233,31 @@ std::string inertia_problem(const urdf::Inertial& in) {
 
 }  // namespace
 
-UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
-  const std::string text = read_bounded(r.file);
+std::shared_ptr<urdf::ModelInterface> read_urdf_model(const std::string& file) {
+  const std::string text = read_bounded(file);
   ParseMessages::start();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
+  urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(text);
   // urdfdom logs an error and still returns a model for some bad elements
   // (an <inertial> it cannot read leaves the link massless): any error refuses.
-  if (!model || !ParseMessages::errors().empty()) {
+  if (!parsed || !ParseMessages::errors().empty()) {
     const std::string why = ParseMessages::errors();
-    if (model) release_links(*model);
-    throw ParameterError("file", "cannot parse URDF '" + r.file + "'" + (why.empty() ? "" : ": urdfdom says: " + why));
+    if (parsed) release_links(*parsed);
+    throw ParameterError("file", "cannot parse URDF '" + file + "'" + (why.empty() ? "" : ": urdfdom says: " + why));
   }
-  const ModelGuard guard{*model};
+  // Whoever drops the last handle releases the links first, however the reading ends.
+  std::shared_ptr<urdf::ModelInterface> model(parsed.get(), [parsed](urdf::ModelInterface* m) mutable {
+    release_links(*m);
+    parsed.reset();
+  });
   check_one_parent_each(*model);
   check_connected(*model);
+  return model;
+}
+
+std::vector<std::string> parse_warnings() { return ParseMessages::warnings(); }
+
+UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
+  const std::shared_ptr<urdf::ModelInterface> model = read_urdf_model(r.file);
   const std::string base = r.base.empty() ? model->getRoot()->name : r.base;
   if (!model->getLink(base)) throw ParameterError("base", "no link '" + base + "' in " + r.file);
   if (r.tip.empty() || !model->getLink(r.tip)) throw ParameterError("tip", "no link '" + r.tip + "' in " + r.file);
@@ -283,7 +288,7 @@ UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
     throw ParameterError("tip", "KDL finds no chain from '" + base + "' to '" + r.tip + "'");
   }
   out.folded = describe_folding(fold_branches(*model, tree, path, r.locked_joints, out.chain));
-  for (const std::string& w : ParseMessages::warnings()) {
+  for (const std::string& w : parse_warnings()) {
     // kdl_parser's note that it made a floating or planar joint fixed would
     // only confuse: on the chain that is refused, off it the fold holds the
     // joint at its origin and says so.
@@ -303,6 +308,7 @@ UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
   for (Eigen::Index i = 0; i < n; ++i) {
     const Joint& j = *actuated[static_cast<std::size_t>(i)];
     out.joint_names.push_back(j.name);
+    out.prismatic.push_back(j.type == Joint::PRISMATIC);
     if (j.limits) {
       if (j.type != Joint::CONTINUOUS) {
         out.lower[i] = j.limits->lower;

@@ -4,7 +4,9 @@
 
 #include <kdl/chain.hpp>
 #include <map>
+#include <memory>
 #include <string>
+#include <urdf_model/model.h>
 #include <vector>
 
 #include "elbench/model/joint_types.hpp"
@@ -32,9 +34,20 @@ struct UrdfChain {
   Vector lower, upper;  ///< position limits (rad or m); ±inf for continuous joints
   Vector effort;        ///< effort limits (N·m or N); +inf when the file gives none
   Vector damping;       ///< viscous friction (N·m·s/rad or N·s/m); 0 when none
+  std::vector<bool> prismatic;  ///< per joint: moves along its axis (m), not about it (rad)
   std::vector<std::string> warnings;  ///< accepted inconsistencies, one line each
   std::string folded;  ///< what was folded into the chain and which joints were held, one line; "" when nothing was
 };
+
+/// The file as urdfdom reads it, after the checks every use needs: a
+/// regular, bounded, UTF-8 file urdfdom parses without error, whose links
+/// form a tree. The links let go of each other when the last handle goes.
+/// Throws ParameterError("file") naming what is wrong.
+std::shared_ptr<urdf::ModelInterface> read_urdf_model(const std::string& file);
+
+/// urdfdom's and kdl_parser's warnings since this thread's last
+/// read_urdf_model, as they wrote them.
+std::vector<std::string> parse_warnings();
 
 /// Reads and checks the chain, with every branch off it folded into the
 /// link it hangs from (urdf_branches.hpp). Throws ParameterError naming the

@@ -1,0 +1,187 @@
+// elbench inspect: what elbench makes of a URDF file before a scenario
+// uses it: the tree, the links a chain can end at, and with a tip the
+// chain's joints and limits, what is folded into it, and M(q), G(q) at a pose.
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "cli_support.hpp"
+#include "elbench/base/units.hpp"
+#include "elbench/io/text_cells.hpp"
+#include "elbench/model/parameter_error.hpp"
+#include "elbench/model/urdf_plant.hpp"
+
+namespace elbench::cli {
+namespace {
+
+const char* joint_type(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FIXED: return "fixed";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    default: return "unknown";
+  }
+}
+
+double mass_of(const urdf::Link& link) { return link.inertial ? link.inertial->mass : 0.0; }
+
+/// The tree from the root, a link per line, indented by depth, with the
+/// joint that moves it and its mass.
+void print_tree(std::ostream& out, const urdf::ModelInterface& model) {
+  const std::function<void(const urdf::LinkConstSharedPtr&, int)> visit = [&](const urdf::LinkConstSharedPtr& link,
+                                                                             int depth) {
+    out << std::string(static_cast<std::size_t>(2 + 2 * depth), ' ');
+    if (link->parent_joint) out << link->parent_joint->name << " (" << joint_type(link->parent_joint->type) << ") → ";
+    out << link->name;
+    if (mass_of(*link) > 0) out << ", " << describe(mass_of(*link)) << " kg";
+    out << "\n";
+    for (const auto& child : link->child_links) visit(child, depth + 1);
+  };
+  visit(model.getRoot(), 0);
+}
+
+/// The links a chain from `base` can end at, with their moving joint
+/// counts: those read_urdf_chain accepts (it is asked, so the rule is the run's).
+void print_tips(std::ostream& out, const std::string& file, const urdf::ModelInterface& model, const std::string& base) {
+  std::ostringstream tips;
+  int count = 0;
+  for (const auto& [name, link] : model.links_) {
+    if (name == base) continue;
+    try {
+      const auto chain = model::read_urdf_chain({file, base, name});
+      tips << (count++ ? ", " : "") << name << " (" << chain.joint_names.size() << ")";
+    } catch (const ParameterError&) {
+      // not a possible tip: above the base, beside it, or past a joint the chain refuses
+    }
+  }
+  out << "possible tips from '" << base << "' (moving joints): " << (count ? tips.str() : "none") << "\n";
+}
+
+/// A per-joint pose from --q-deg (degrees, or metres for a prismatic joint), or
+/// each joint's zero, or the middle of its limits when zero is outside them.
+Vector pose(const po::variables_map& vm, const model::UrdfChain& chain) {
+  const auto n = static_cast<Eigen::Index>(chain.joint_names.size());
+  Vector q(n);
+  if (vm.count("q-deg")) {
+    const auto given = vm["q-deg"].as<std::vector<double>>();
+    if (given.size() != static_cast<std::size_t>(n)) {
+      throw UsageError("--q-deg: needs " + std::to_string(n) + " values, one per joint, got " + std::to_string(given.size()));
+    }
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double v = given[static_cast<std::size_t>(i)];
+      q[i] = chain.prismatic[static_cast<std::size_t>(i)] ? v : v / kDegPerRad;
+    }
+    return q;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const bool inside = chain.lower[i] <= 0.0 && chain.upper[i] >= 0.0;
+    q[i] = inside ? 0.0 : 0.5 * (chain.lower[i] + chain.upper[i]);
+  }
+  return q;
+}
+
+std::string limit_text(double v, bool prismatic) {
+  if (std::isinf(v)) return "—";
+  std::ostringstream s;
+  s << std::setprecision(4) << (prismatic ? v : v * kDegPerRad);
+  return s.str();
+}
+
+void print_chain(std::ostream& out, const po::variables_map& vm, const model::UrdfChain& chain) {
+  out << "chain: " << chain.joint_names.size() << " moving joints\n"
+      << "  " << std::left << std::setw(24) << "joint" << std::right << std::setw(10) << "lower" << std::setw(10) << "upper"
+      << std::setw(12) << "effort" << std::setw(12) << "damping" << "   (limits in deg, or m for a prismatic joint)\n";
+  for (std::size_t i = 0; i < chain.joint_names.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    const bool prismatic = chain.prismatic[i];
+    out << "  " << io::pad(chain.joint_names[i], 24, false) << io::pad(limit_text(chain.lower[k], prismatic), 10)
+        << io::pad(limit_text(chain.upper[k], prismatic), 10) << io::pad(limit_text(chain.effort[k], true), 12)
+        << io::pad(describe(chain.damping[k]), 12) << "\n";
+  }
+  if (!chain.folded.empty()) out << chain.folded << "\n";
+  for (const auto& w : chain.warnings) out << "warning: " << w << "\n";
+  model::UrdfPlantOptions o;
+  o.payload_link = chain.chain.segments.back().getName();
+  const model::UrdfPlant plant(model::UrdfChain(chain), o);
+  const Vector q = pose(vm, chain);
+  const auto n = plant.dofs();
+  Matrix m(n, n);
+  Vector g(n);
+  plant.mass_matrix(q, 0.0, m);
+  plant.gravity(q, 0.0, g);
+  const Eigen::IOFormat rows(4, 0, "  ", "\n", "  ", "");
+  Vector shown = q;
+  for (Eigen::Index i = 0; i < n; ++i) shown[i] *= chain.prismatic[static_cast<std::size_t>(i)] ? 1.0 : kDegPerRad;
+  out << "at q = [" << shown.transpose().format(Eigen::IOFormat(4, 0, ", ", "", "", "")) << "] (deg, or m):\n"
+      << "M(q) (kg·m²):\n" << m.format(rows) << "\nG(q) (N·m):\n" << g.transpose().format(rows) << "\n";
+}
+
+}  // namespace
+
+po::options_description inspect_options() {
+  po::options_description o("inspect options");
+  o.add_options()("base", po::value<std::string>(), "the chain's base link (default: the file's root)")(
+      "tip", po::value<std::string>(), "the chain's tip link: print its joints, what is folded into it, M(q) and G(q)")(
+      "q-deg", po::value<std::vector<double>>()->multitoken(),
+      "the pose for M(q) and G(q), one value per joint (default: each joint's zero, or its limits' middle)")(
+      "lock", po::value<std::vector<std::string>>()->composing(),
+      "hold a joint off the chain at a position: --lock NAME=VALUE (rad or m), as plant.locked_joints")(
+      "help,h", "print this help");
+  return o;
+}
+
+int inspect_command(const std::vector<std::string>& args) {
+  const po::options_description opts = inspect_options();
+  const po::variables_map vm = parse_scenario_command(args, opts);
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts;
+    return 0;
+  }
+  if (!vm.count("scenario")) throw UsageError("inspect needs a FILE.urdf");
+  const std::string file = vm["scenario"].as<std::string>();
+  model::UrdfChainRequest request{file, vm.count("base") ? vm["base"].as<std::string>() : "",
+                                  vm.count("tip") ? vm["tip"].as<std::string>() : ""};
+  if (vm.count("lock")) {
+    for (const auto& entry : vm["lock"].as<std::vector<std::string>>()) {
+      const auto eq = entry.find('=');
+      std::size_t used = 0;
+      double value = 0.0;
+      try {
+        if (eq == std::string::npos) throw std::invalid_argument("no =");
+        value = std::stod(entry.substr(eq + 1), &used);
+      } catch (const std::exception&) {
+        throw UsageError("--lock: '" + entry + "' is not NAME=VALUE");
+      }
+      if (used != entry.size() - eq - 1 || !std::isfinite(value)) throw UsageError("--lock: '" + entry + "' is not NAME=VALUE");
+      request.locked_joints[entry.substr(0, eq)] = value;
+    }
+  }
+  try {
+    const auto model = model::read_urdf_model(file);
+    std::map<std::string, int> types;
+    double mass = 0.0;
+    for (const auto& [name, joint] : model->joints_) ++types[joint_type(joint->type)];
+    for (const auto& [name, link] : model->links_) mass += mass_of(*link);
+    std::cout << file << ": " << model->links_.size() << " links, " << model->joints_.size() << " joints (";
+    bool first = true;
+    for (const auto& [type, count] : types) std::cout << (first ? "" : ", ") << count << " " << type, first = false;
+    std::cout << "), " << describe(mass) << " kg\n";
+    print_tree(std::cout, *model);
+    const std::string base = request.base.empty() ? model->getRoot()->name : request.base;
+    if (!model->getLink(base)) throw ParameterError("base", "no link '" + base + "' in " + file);
+    print_tips(std::cout, file, *model, base);
+    if (!request.tip.empty()) print_chain(std::cout, vm, model::read_urdf_chain(request));
+  } catch (const ParameterError& e) {  // the file's fault, not the command line's: no usage text
+    std::cerr << "elbench: " << file << ": " << e.key() << ": " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace elbench::cli

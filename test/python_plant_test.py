@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""The plant's model from Python (elbench.plant, Scenario.plant) against
+independent facts: M symmetric positive definite; G the gradient of V by
+central differences; the forward dynamics undoing the inverse; the two-link
+arm's M equal to the paper's closed form worked here; a held finger moving
+M; bad arguments raising ValueError naming the key."""
+import math
+import os
+import sys
+
+import numpy as np
+
+build, source = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.join(build, "python"))
+import elbench  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+arm = elbench.plant("urdf", file=os.path.join(source, "test/data/urdf/gripper_arm.urdf"), tip="tool",
+                    locked_joints={"left_finger_joint": 0.03})
+check(arm.dofs == 3 and arm.joint_names == ["yaw", "pitch", "oblique"], "the gripper arm's three joints, by name")
+rng = np.random.default_rng(42)
+for k in range(5):
+    q, qd, qdd = rng.uniform(-2, 2, 3), rng.uniform(-1, 1, 3), rng.uniform(-3, 3, 3)
+    m = arm.mass_matrix(q, payload=0.5)
+    check(np.allclose(m, m.T, atol=1e-15) and np.linalg.eigvalsh(m).min() > 0, f"M symmetric positive definite ({k})")
+    # Central differences of V with h = 1e-6: error ~ h² V''' ≈ 1e-12, rounding ~ 1e-16 V / h ≈ 1e-10.
+    h = 1e-6
+    grad = [(arm.potential_energy(q + h * e, 0.5) - arm.potential_energy(q - h * e, 0.5)) / (2 * h) for e in np.eye(3)]
+    check(np.allclose(arm.gravity(q, payload=0.5), grad, atol=1e-7), f"G = dV/dq by central differences ({k})")
+    tau = arm.inverse_dynamics(q, qd, qdd, payload=0.5)
+    check(np.allclose(arm.forward_dynamics(q, qd, tau, payload=0.5), qdd, atol=1e-9), f"forward undoes inverse ({k})")
+    c = arm.coriolis_matrix(q, qd, payload=0.5)
+    bias = arm.inverse_dynamics(q, qd, np.zeros(3), payload=0.5) - arm.gravity(q, 0.5) - arm.friction(qd)
+    check(np.allclose(c @ qd, bias, atol=1e-12), f"C q̇ is the bias without G and F ({k})")
+
+closed = elbench.plant("urdf", file=os.path.join(source, "test/data/urdf/gripper_arm.urdf"), tip="tool")
+q = np.array([0.3, -0.7, 1.1])
+moved = np.abs(arm.mass_matrix(q) - closed.mass_matrix(q)).max()
+check(1e-5 < moved < 1e-3, f"fingers held 3 cm open move M by {moved:.2g} kg·m² (two 50 g fingers)")
+
+# The paper's two-link arm (variant consistent; configs/pick_place.yaml: m = 1 kg, l = 1 m,
+# centres at 0.5 m, solid cylinders of radius 0.05 m): M = [[a + 2b cos q2, c + b cos q2],
+# [c + b cos q2, c]] with a = I1 + I2 + m1 r1² + m2 (l1² + r2²), b = m2 l1 r2, c = I2 + m2 r2²,
+# I_i = m_i (3 r² + l_i²) / 12 about the centre.
+s = elbench.load(os.path.join(source, "configs/pick_place.yaml"))
+two = s.plant()
+check(two.joint_names == ["shoulder", "elbow"], "the scenario's plant, joints named")
+m1 = m2 = l1 = 1.0
+r1 = r2 = 0.5
+i1 = i2 = 1.0 * (3 * 0.05 ** 2 + 1.0) / 12
+a, b, c = i1 + i2 + m1 * r1 ** 2 + m2 * (l1 ** 2 + r2 ** 2), m2 * l1 * r2, i2 + m2 * r2 ** 2
+q2 = 0.8
+expected = np.array([[a + 2 * b * math.cos(q2), c + b * math.cos(q2)], [c + b * math.cos(q2), c]])
+got = two.mass_matrix([0.4, q2])
+check(np.allclose(got, expected, rtol=1e-12), f"two-link M is the closed form worked here: {got.tolist()}")
+
+for call, says in [(lambda: arm.gravity([1.0, 2.0]), "q: needs 3 values"),
+                   (lambda: arm.mass_matrix([1.0, float("nan"), 0.0]), "q: must be finite"),
+                   (lambda: elbench.plant("urdf", file="no.urdf", tip="tool"), "file: no URDF file"),
+                   (lambda: elbench.plant("urdf", file=os.path.join(source, "test/data/urdf/gripper_arm.urdf"), tip="tool",
+                                          locked_joints={"pitch": 0.1}), "locked_joints.pitch"),
+                   (lambda: elbench.plant("no_such_model"), "unknown plant model")]:
+    try:
+        call()
+        check(False, f"refused: {says}")
+    except ValueError as e:
+        check(says in str(e), f"ValueError names it: {e}")
+
+if failures:
+    sys.exit(f"{len(failures)} check(s) failed")
