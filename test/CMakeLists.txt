@@ -187,6 +187,10 @@ set_tests_properties(cli.inspect PROPERTIES PASS_REGULAR_EXPRESSION
 expect_exit(bad.inspect_missing_file 2 "^elbench: no.urdf: file: no URDF file 'no.urdf'" $<TARGET_FILE:elbench> inspect no.urdf)
 expect_exit(bad.inspect_pose_size 2 "^elbench: --q-deg: needs 3 values, one per joint, got 2"
             $<TARGET_FILE:elbench> inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 1 2)
+add_test(NAME cli.gains COMMAND elbench gains pd_gravity ppc)
+set_tests_properties(cli.gains PROPERTIES PASS_REGULAR_EXPRESSION
+  "pd_gravity: .*\n  Kp +100 per joint +tune searches \\[10, 10000\\], log\n.*model_payload +none.*ppc: .*rho_v0 +20 per joint\n")
+expect_exit(bad.gains_unknown_type 2 "^elbench: unknown controller type 'pid'" $<TARGET_FILE:elbench> gains pid)
 add_test(NAME cli.run_help COMMAND elbench run --help)
 set_tests_properties(cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controllers.*controller types: proposed, ablf, asmc")
 

@@ -282,3 +282,24 @@ TEST_CASE("gains: defaults, rules and unknown keys", "[control]") {
   CHECK(names.rfind("proposed, ablf, asmc, pd_gravity, computed_torque", 0) == 0);
   CHECK(key_of("lqr", {}) == "type: unknown controller type 'lqr'; valid types: " + names);
 }
+
+TEST_CASE("a single number for a per-joint gain is that number on every joint; the reader records its defaults",
+          "[controller]") {
+  elbench::ParameterReader one({{"Kp", elbench::test::numbers({250.0})}});
+  CHECK(one.per_joint("Kp", 3, 100.0, elbench::Rule::positive) == elbench::Vector::Constant(3, 250.0));
+  elbench::ParameterReader list({{"Kp", elbench::test::numbers({1.0, 2.0, 3.0})}});
+  CHECK(list.per_joint("Kp", 3, 100.0, elbench::Rule::positive) == elbench::Vector{{1.0, 2.0, 3.0}});
+  elbench::ParameterReader wrong({{"Kp", elbench::test::numbers({1.0, 2.0})}});
+  CHECK_THROWS_WITH(wrong.per_joint("Kp", 3, 100.0, elbench::Rule::positive),
+                    "must be a list of 3 numbers or one number, got 2");
+  // What `elbench gains` lists: every key pd_gravity reads, with its default.
+  elbench::ParameterReader none;
+  ControllerContext ctx;
+  ctx.dofs = 2;
+  ctx.model = std::make_shared<elbench::model::TwoLinkArm>();
+  (void)controller_types().find("pd_gravity")->make(none, ctx);
+  REQUIRE(none.asked().size() == 2);
+  CHECK(none.asked()[0].key == "Kp");
+  CHECK(none.asked()[0].fallback == "100 per joint");
+  CHECK(none.asked()[1].key == "Kd");
+}

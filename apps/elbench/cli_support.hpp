@@ -27,6 +27,7 @@ inline constexpr const char* kUsage =
     "       elbench suite SUITE.yaml [--out DIR] [--threads N] [--shard K/N]\n"
     "       elbench report INPUT... -o REPORT.html [--title TEXT]\n"
     "       elbench inspect FILE.urdf [--base LINK] [--tip LINK] [--q-deg Q...] [--lock NAME=VALUE ...]\n"
+    "       elbench gains [TYPE ...] [--dofs N]\n"
     "       elbench --help | --version\n";
 
 /// Bad command-line usage: exit code 2.
@@ -100,6 +101,7 @@ int tune_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
 int suite_command(const std::vector<std::string>& args);
 int inspect_command(const std::vector<std::string>& args);
+int gains_command(const std::vector<std::string>& args);
 po::options_description run_options();
 po::options_description sweep_options();
 po::options_description break_options();
@@ -107,5 +109,6 @@ po::options_description tune_options();
 po::options_description report_options();
 po::options_description suite_options();
 po::options_description inspect_options();
+po::options_description gains_options();
 
 }  // namespace elbench::cli

@@ -28,6 +28,7 @@ const ParameterValue* ParameterReader::numeric(const std::string& key) {
 }
 
 double ParameterReader::scalar(const std::string& key, double fallback, Rule rule) {
+  asked_.push_back({key, describe(fallback)});
   const ParameterValue* v = numeric(key);
   if (!v) return fallback;
   if (v->numbers.size() != 1) {
@@ -42,17 +43,22 @@ std::map<std::string, double> ParameterReader::scalars_under(const std::string& 
     known_.insert(key);
     throw ParameterError(key, "must be a mapping of names to numbers ({name: value, ...})");
   }
+  asked_.push_back({key, "{} (a mapping of names to numbers)"});
   std::map<std::string, double> out;
   const std::string prefix = key + ".";
   for (auto it = values_.lower_bound(prefix); it != values_.end() && it->first.compare(0, prefix.size(), prefix) == 0;
        ++it) {
     out[it->first.substr(prefix.size())] = 0.0;
   }
-  for (auto& [name, value] : out) value = scalar(prefix + name, 0.0, rule);
+  for (auto& [name, value] : out) {
+    value = scalar(prefix + name, 0.0, rule);
+    asked_.pop_back();  // the mapping's entries are the user's, not defaults
+  }
   return out;
 }
 
 std::vector<double> ParameterReader::scalar_or_list(const std::string& key, int size, double fallback, Rule rule) {
+  asked_.push_back({key, describe(fallback) + " per joint"});
   const ParameterValue* v = numeric(key);
   if (!v) return std::vector<double>(static_cast<std::size_t>(size), fallback);
   if (v->numbers.size() == 1) {
@@ -68,6 +74,9 @@ std::vector<double> ParameterReader::scalar_or_list(const std::string& key, int 
 }
 
 std::vector<double> ParameterReader::list(const std::string& key, const std::vector<double>& fallback, Rule rule) {
+  std::string shown;
+  for (const double x : fallback) shown += (shown.empty() ? "[" : ", ") + describe(x);
+  asked_.push_back({key, shown + "]"});
   const ParameterValue* v = numeric(key);
   if (!v) return fallback;
   if (v->numbers.size() != fallback.size()) {
@@ -79,12 +88,15 @@ std::vector<double> ParameterReader::list(const std::string& key, const std::vec
 }
 
 Vector ParameterReader::per_joint(const std::string& key, int size, double fallback, Rule rule) {
-  const std::vector<double> v = list(key, std::vector<double>(static_cast<std::size_t>(size), fallback), rule);
+  const std::vector<double> v = scalar_or_list(key, size, fallback, rule);  // one number: every joint
   return Eigen::Map<const Vector>(v.data(), size);
 }
 
 std::string ParameterReader::choice(const std::string& key, const std::string& fallback,
                                     const std::vector<std::string>& allowed, const std::string& what) {
+  std::string options;
+  for (const auto& a : allowed) options += (options.empty() ? "" : ", ") + a;
+  asked_.push_back({key, fallback + " (one of " + options + ")"});
   known_.insert(key);
   const auto it = values_.find(key);
   if (it == values_.end()) return fallback;
@@ -97,6 +109,7 @@ std::string ParameterReader::choice(const std::string& key, const std::string& f
 }
 
 std::string ParameterReader::text(const std::string& key, const std::string& fallback) {
+  asked_.push_back({key, fallback.empty() ? "none" : fallback});
   known_.insert(key);
   const auto it = values_.find(key);
   if (it == values_.end()) return fallback;

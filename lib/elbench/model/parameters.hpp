@@ -39,7 +39,8 @@ class ParameterReader {
   std::vector<double> scalar_or_list(const std::string& key, int size, double fallback, Rule rule);
   /// A list of exactly `size` numbers (`fallback` when absent).
   std::vector<double> list(const std::string& key, const std::vector<double>& fallback, Rule rule);
-  /// A vector of `size` numbers, one per joint (`fallback` fills each).
+  /// A vector of `size` numbers, one per joint, or one number for every
+  /// joint (`fallback` fills each).
   Vector per_joint(const std::string& key, int size, double fallback, Rule rule);
   /// One of `allowed` names; `what` names the kind in the message ("variant").
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed,
@@ -58,11 +59,20 @@ class ParameterReader {
   /// Throws ParameterError for the first key no read asked for.
   void reject_unused() const;
 
+  /// A key read, and its default as text.
+  struct Asked {
+    std::string key, fallback;
+  };
+  /// Every key the reads asked for, in order, with its default: what a
+  /// part accepts, listed by `elbench gains`.
+  const std::vector<Asked>& asked() const { return asked_; }
+
  private:
   const ParameterValue* numeric(const std::string& key);
 
   ParameterValues values_;
   std::set<std::string> known_;
+  std::vector<Asked> asked_;
 };
 
 }  // namespace elbench
