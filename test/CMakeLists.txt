@@ -75,6 +75,11 @@ set(configs ${PROJECT_SOURCE_DIR}/configs)
 expect_exit(bad.binary_file 2 "binary.bin:1:1: not a text file" $<TARGET_FILE:elbench> run ${data}/binary.bin)
 expect_exit(bad.missing_file 2 "no_such.yaml: cannot open the scenario file" $<TARGET_FILE:elbench> run ${data}/no_such.yaml)
 expect_exit(bad.directory 2 "bad: is a directory" $<TARGET_FILE:elbench> run ${data}/bad)
+# A device or FIFO would be read for ever; a huge file would take ~90x its size in memory.
+expect_exit(bad.scenario_device 2 "/dev/zero: is not a regular file" $<TARGET_FILE:elbench> run /dev/zero)
+add_test(NAME bad.scenario_too_large COMMAND sh -c "head -c 1100000 /dev/zero | tr '\\0' '#' > big.yaml && $<TARGET_FILE:elbench> run big.yaml; test $? -eq 2"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(bad.scenario_too_large PROPERTIES PASS_REGULAR_EXPRESSION "big.yaml: is larger than 1 MiB")
 expect_exit(bad.set_negative_eta 2 "^--set controllers.proposed.eta=-1: controllers.proposed.eta: must be > 0, got -1"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set controllers.proposed.eta=-1)
 expect_exit(bad.set_unknown_path 2 "^--set payloads.7.mass=3: payloads.7.mass: no element '7'"
@@ -284,6 +289,15 @@ add_test(NAME cli.plugins
                  -DSWEEP=${data}/sweep_small.yaml -DGOOD=$<TARGET_FILE:test_plugin>
                  -DWRONG=$<TARGET_FILE:test_plugin_wrong_version> -DNO_ENTRY=$<TARGET_FILE:test_plugin_no_entry>
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plugin_check -P ${data}/check_plugin.cmake)
+# A thread the system cannot start (here each would need a 2 GB stack inside
+# a 3 GB address space) leaves its work to the others: the sweep completes,
+# where std::thread's exception once ended in std::terminate. Not under
+# AddressSanitizer, which needs terabytes of address space.
+if(NOT ELBENCH_SANITIZE)
+  add_test(NAME sweep.threads_that_cannot_start
+           COMMAND sh -c "ulimit -s 2000000 && ulimit -v 3000000 && $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --threads 4 --out threads_that_cannot_start --quiet --no-progress"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
 # Sweeps: thread, shard and GNU-parallel independence; bad sweep blocks exit 2.
 add_test(NAME sweep.identical_across_threads_and_shards
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/sweep_small.yaml

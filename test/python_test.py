@@ -150,4 +150,15 @@ with tempfile.TemporaryDirectory() as d:
                for f in ("runs.csv", "summary.json"))
     check(same and len(result["groups"]) > 0, "a sweep from Python is byte-identical to elbench sweep")
 
+# A law that raises in a sweep loses its rows, not the sweep: they are
+# recorded as invalid, naming it, and the other laws' rows are there.
+with tempfile.TemporaryDirectory() as d:
+    elbench.sweep(small, os.path.join(d, "b"), overrides={"controllers.3": {"type": "broken"}})
+    rows = open(os.path.join(d, "b", "runs.csv")).read().splitlines()
+    broken = [r for r in rows if ",broken,invalid," in r]
+    others = [r for r in rows[1:] if ",broken," not in r and ",completed," in r]
+    check(any("controller 'broken': ZeroDivisionError: oops" in r for r in broken)
+          and len(others) > 0,
+          f"a law's exception in a sweep is its rows ({len(broken)} invalid, naming it), not the sweep's end")
+
 sys.exit(1 if failures else 0)

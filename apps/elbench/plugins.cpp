@@ -1,8 +1,11 @@
 #include "plugins.hpp"
 
 #include <dlfcn.h>
+#include <elf.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "cli_support.hpp"
@@ -10,9 +13,43 @@
 
 namespace elbench::cli {
 
+namespace {
+
+/// What dlopen must not be handed: a FIFO or device (it would block for
+/// ever) or an ELF file shorter than its headers say (dlopen maps it, and
+/// touching the missing pages is SIGBUS); "" when the file may be loaded.
+/// A file that is no ELF at all is left to dlopen, which refuses it.
+std::string unloadable(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return "not a regular file";
+  const auto size = std::filesystem::file_size(file, ec);
+  std::ifstream in(file, std::ios::binary);
+  Elf64_Ehdr h{};
+  if (!in.read(reinterpret_cast<char*>(&h), sizeof h) || std::memcmp(h.e_ident, ELFMAG, SELFMAG) != 0 ||
+      h.e_ident[EI_CLASS] != ELFCLASS64) {
+    return "";
+  }
+  const auto end_of = [](std::uint64_t offset, std::uint64_t count, std::uint64_t entry) { return offset + count * entry; };
+  if (end_of(h.e_phoff, h.e_phnum, h.e_phentsize) > size || end_of(h.e_shoff, h.e_shnum, h.e_shentsize) > size) {
+    return "truncated: its headers reach past its " + std::to_string(size) + " bytes";
+  }
+  for (std::uint16_t i = 0; i < h.e_phnum; ++i) {  // every loaded segment's bytes must be in the file
+    Elf64_Phdr p{};
+    in.seekg(static_cast<std::streamoff>(h.e_phoff + std::uint64_t{i} * h.e_phentsize));
+    if (!in.read(reinterpret_cast<char*>(&p), sizeof p)) return "truncated: a program header cannot be read";
+    if (p.p_type == PT_LOAD && p.p_offset + p.p_filesz > size) {
+      return "truncated: a segment reaches past its " + std::to_string(size) + " bytes";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 void load_plugins(const std::vector<std::string>& files) {
   for (const std::string& file : files) {
     const std::string where = "--plugin " + file + ": ";
+    if (const std::string why = unloadable(file); !why.empty()) throw UsageError(where + "cannot load it: " + why);
     // RTLD_NOW: an undefined symbol is reported here, not as a crash mid-run.
     // The handle is never closed: the registered parts live in it.
     void* handle = ::dlopen(file.find('/') == std::string::npos ? ("./" + file).c_str() : file.c_str(), RTLD_NOW | RTLD_LOCAL);

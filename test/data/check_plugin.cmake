@@ -28,3 +28,11 @@ expect(2 "--plugin ${NO_ENTRY}: not an elbench plugin: it has no entry point 'el
 expect(2 "--plugin ${WORK}/nosuch.so: cannot load it" run ${SCENARIO} --plugin ${WORK}/nosuch.so)
 # Loaded twice, its type name is taken: refused, not a crash.
 expect(2 "its registration failed: 'plugin_pd' is registered already" run ${SCENARIO} --plugin ${GOOD} --plugin ${GOOD})
+# A truncated library is mapped by dlopen and SIGBUS when touched; a FIFO
+# blocks it for ever: both are refused before dlopen sees them.
+file(SIZE ${GOOD} good_size)
+math(EXPR half "${good_size} / 2")
+execute_process(COMMAND head -c ${half} ${GOOD} OUTPUT_FILE ${WORK}/truncated.so)
+expect(2 "--plugin ${WORK}/truncated.so: cannot load it: truncated" run ${SCENARIO} --plugin ${WORK}/truncated.so)
+execute_process(COMMAND mkfifo ${WORK}/fifo.so)
+expect(2 "--plugin ${WORK}/fifo.so: cannot load it: not a regular file" run ${SCENARIO} --plugin ${WORK}/fifo.so)

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstddef>
 #include <exception>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -36,7 +37,16 @@ void parallel_for(std::size_t n, std::size_t threads, Work&& work) {
     }
   };
   std::vector<std::thread> pool;
-  for (std::size_t k = 1; k < threads; ++k) pool.emplace_back(worker);
+  for (std::size_t k = 1; k < threads; ++k) {
+    // A thread the system cannot start (a process or memory limit) leaves
+    // its share to the threads that did start, the caller's at least: the
+    // work is done, more slowly, instead of std::terminate on the way out.
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
   worker();
   for (auto& t : pool) t.join();
   for (const auto& e : errors) {

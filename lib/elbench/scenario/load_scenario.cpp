@@ -561,6 +561,16 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
 std::string read_scenario_file(const std::string& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) throw ScenarioError(file, "", "is a directory, not a scenario file");
+  // A FIFO or a device would be read for ever; a scenario is kilobytes (the
+  // shipped ones are under 6 kB), and yaml-cpp takes ~90 bytes of memory
+  // per byte of text (a 22 MB file took 1.9 GB).
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
+    throw ScenarioError(file, "", "is not a regular file (a FIFO or a device?), not a scenario file");
+  }
+  constexpr std::uintmax_t kMostBytes = std::uintmax_t{1} << 20;
+  if (std::filesystem::is_regular_file(file, ec) && std::filesystem::file_size(file, ec) > kMostBytes) {
+    throw ScenarioError(file, "", "is larger than 1 MiB: a scenario is a few kilobytes of YAML");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ScenarioError(file, "", "cannot open the scenario file (" + std::string(std::strerror(errno)) + ")");
   std::ostringstream text;

@@ -67,6 +67,18 @@ SweepRow row_of(const SweepRow& base, long replica, const study::ControllerRun& 
 
 /// Every replica of every controller of one (run, grid point), replica by
 /// replica, or one `invalid` row each.
+/// A row with no result: its drawn scenario failed validation, or its law raised.
+SweepRow invalid_row(const SweepRow& base, long replica, const std::string& controller, const std::string& why,
+                     int dofs) {
+  SweepRow row = base;
+  row.replica = replica;
+  row.controller = controller;
+  row.end = kInvalid;
+  row.metrics.assign(static_cast<std::size_t>(metrics::kMetricCount * dofs), NAN);
+  row.message = why;
+  return row;
+}
+
 std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vector<std::string>& controllers, long run,
                                long grid, int dofs) {
   SweepRow base;
@@ -84,20 +96,20 @@ std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vecto
     for (long k = 0; k < plan.replicas(); ++k) {
       const scenario::Scenario replica = study::replica_of(s, static_cast<int>(k), study::kDefaultPerturbation);
       for (const auto& spec : study::select_controllers(replica, controllers)) {
-        rows.push_back(row_of(base, k, study::run_controller(replica, spec), dofs));
+        try {
+          rows.push_back(row_of(base, k, study::run_controller(replica, spec), dofs));
+        } catch (const std::exception& e) {
+          // A law that throws (a plugin's or a Python law's bug) loses its
+          // row, not the sweep: recorded as invalid, naming it.
+          const std::string named = "controller '" + spec.name + "'";
+          const std::string what = e.what();
+          rows.push_back(invalid_row(base, k, spec.name, what.rfind(named, 0) == 0 ? what : named + ": " + what, dofs));
+        }
       }
     }
   } catch (const scenario::ScenarioError& e) {
     for (long k = 0; k < plan.replicas(); ++k) {
-      for (const auto& name : controllers) {
-        SweepRow row = base;
-        row.replica = k;
-        row.controller = name;
-        row.end = kInvalid;
-        row.metrics.assign(static_cast<std::size_t>(metrics::kMetricCount * dofs), NAN);
-        row.message = e.what();
-        rows.push_back(std::move(row));
-      }
+      for (const auto& name : controllers) rows.push_back(invalid_row(base, k, name, e.what(), dofs));
     }
   }
   return rows;

@@ -332,7 +332,10 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
     invalid += s.invalid;
     infeasible += s.count(sim::EndReason::infeasible);
   }
-  if (invalid) out << invalid << " row(s) invalid: the drawn scenario failed validation (see runs.csv, column message)\n";
+  if (invalid) {
+    out << invalid << " row(s) invalid: the drawn scenario failed validation, or the law raised an error (see runs.csv, "
+                      "column message)\n";
+  }
   if (infeasible) {
     out << infeasible << " row(s) infeasible: the start broke a law's precondition, not run (see runs.csv, column message)\n";
   }
