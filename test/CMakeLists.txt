@@ -298,6 +298,10 @@ if(NOT ELBENCH_SANITIZE)
            COMMAND sh -c "ulimit -s 2000000 && ulimit -v 3000000 && $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --threads 4 --out threads_that_cannot_start --quiet --no-progress"
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+add_test(NAME sweep.merge_refuses_another_arm
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/sweep_small.yaml
+                 -DARM=${PROJECT_SOURCE_DIR}/models/two_link.urdf -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${data}/check_merge_other_arm.cmake)
 # Sweeps: thread, shard and GNU-parallel independence; bad sweep blocks exit 2.
 add_test(NAME sweep.identical_across_threads_and_shards
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${data}/sweep_small.yaml

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "elbench/io/json_summary.hpp"
+#include "elbench/scenario/load_scenario.hpp"
+#include "elbench/version.hpp"
 #include "plugins.hpp"
 
 namespace elbench::cli {
@@ -73,6 +75,17 @@ std::string plugin_identity(const po::variables_map& vm) {
     std::ifstream in(plugin, std::ios::binary);  // loaded already: it is there
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     identity += std::string("\0plugin\0", 8) + io::sha256_hex(bytes);
+  }
+  return identity;
+}
+
+std::string inputs_identity(const std::string& text, const std::string& file, const std::vector<std::string>& sets) {
+  const scenario::Scenario s = scenario::parse_scenario(text, file, sets);
+  std::string identity = std::string("\0build\0", 7) + kVersion + " " + kGitCommit;
+  if (!s.plant_file.empty()) {
+    std::ifstream in(s.plant_file, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    identity += std::string("\0plant file\0", 12) + io::sha256_hex(bytes);
   }
   return identity;
 }

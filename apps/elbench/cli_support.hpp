@@ -88,6 +88,11 @@ po::variables_map parse_command(const std::vector<std::string>& args, const po::
 /// other plugin builds are other results ("" without plugins).
 std::string plugin_identity(const po::variables_map& vm);
 
+/// What else a sweep's or a tune's results depend on, for its fingerprint:
+/// the plant file's checksum (a merge of two different arms must fail)
+/// and elbench's version and commit (another build is another result).
+std::string inputs_identity(const std::string& text, const std::string& file, const std::vector<std::string>& sets);
+
 /// parse_command for a command whose one positional argument is SCENARIO.yaml.
 po::variables_map parse_scenario_command(const std::vector<std::string>& args, const po::options_description& visible);
 

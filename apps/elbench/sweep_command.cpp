@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "cli_support.hpp"
+#include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
@@ -60,7 +61,7 @@ int sweep_command(const std::vector<std::string>& args) {
   std::string identity = text;
   for (const auto& s : sets) identity += '\0' + s;
   // Shards computed with other plugin builds are another sweep: never merged or skipped as this one's.
-  identity += plugin_identity(vm);
+  identity += plugin_identity(vm) + inputs_identity(text, file, sets);
   o.fingerprint = io::sha256_hex(identity);
   const sweep::SweepResult r = sweep::run_sweep(plan, o);
   if (r.skipped) {
@@ -91,8 +92,11 @@ int merge_command(const std::vector<std::string>& args) {
   sweep::SweepResult r;
   try {
     r = sweep::merge_sweep(dirs, out);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
+  } catch (const io::WriteError&) {
+    throw;  // the merged files could not be written: exit 1, as any output
+  } catch (const std::runtime_error& e) {  // the shards' fault, not the command line's: no usage text
+    std::cerr << "elbench: " << e.what() << "\n";
+    return 2;
   }
   if (!vm.count("quiet")) sweep::print_summary(std::cout, r.info, r.summary);
   return 0;

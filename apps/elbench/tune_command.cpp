@@ -82,7 +82,7 @@ int tune_command(const std::vector<std::string>& args) {
   io::make_output_folder(out_dir);  // made before the work, as a sweep's
   o.journal_dir = out_dir;
   // A journal made with another plugin build is another tune's.
-  o.fingerprint = tune::tune_fingerprint(text, sets, budget, o.seed, plugin_identity(vm));
+  o.fingerprint = tune::tune_fingerprint(text, sets, budget, o.seed, plugin_identity(vm) + inputs_identity(text, file, sets));
   // One count per law: its evaluations (a resumed journal's come first, at once).
   const io::ProgressStyle style = progress_option(vm);
   std::unique_ptr<io::Progress> progress;

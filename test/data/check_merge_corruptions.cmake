@@ -113,3 +113,22 @@ foreach(case "runs;-9223372036854775808;is not a whole number of sensible size"
     message(FATAL_ERROR "a marker with info.${key} = ${value}: exit ${rc}, '${e}'")
   endif()
 endforeach()
+
+# A marker that is not JSON, or JSON without its keys, is named as damaged
+# (it once surfaced as nlohmann's bare message, exit 1); rerunning its
+# shard writes a good one.
+foreach(text "{\"dofs\": 2" "[1, 2]" "{\"info\": 3}")
+  set(dir ${out}/damaged_marker)
+  file(REMOVE_RECURSE ${dir})
+  file(COPY ${out}/good/ DESTINATION ${dir})
+  file(WRITE ${dir}/shard-1-of-3.json "${text}")
+  execute_process(COMMAND ${ELBENCH} merge ${dir} --out ${dir}/merged --quiet RESULT_VARIABLE rc ERROR_VARIABLE e)
+  if(NOT rc EQUAL 2 OR NOT e MATCHES "shard-1-of-3.json: a damaged shard marker \\(remove it and rerun its shard\\)")
+    message(FATAL_ERROR "a marker '${text}': exit ${rc}, '${e}'")
+  endif()
+endforeach()
+execute_process(COMMAND ${ELBENCH} sweep ${SCENARIO} --out ${dir} --shard 1/3 --threads 1 RESULT_VARIABLE rc ERROR_QUIET)
+execute_process(COMMAND ${ELBENCH} merge ${dir} --out ${dir}/merged --quiet RESULT_VARIABLE merged ERROR_VARIABLE e)
+if(NOT rc EQUAL 0 OR NOT merged EQUAL 0)
+  message(FATAL_ERROR "the damaged marker's shard rerun: exit ${rc}, then merge ${merged}: ${e}")
+endif()

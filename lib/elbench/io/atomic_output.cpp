@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 [[noreturn]] void fail(const std::string& what, int error) {
-  throw std::runtime_error(what + ": " + std::strerror(error));
+  throw WriteError(what + ": " + std::strerror(error));
 }
 
 /// The folder a path lives in ("." for a bare file name).
@@ -43,7 +43,7 @@ void sync(const fs::path& path, int flags) {
 
 void check_folder_writable(const fs::path& folder, const fs::path& for_path) {
   std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw std::runtime_error("cannot write " + for_path.string() + ": no folder " + folder.string());
+  if (!fs::is_directory(folder, ec)) throw WriteError("cannot write " + for_path.string() + ": no folder " + folder.string());
   if (::access(folder.c_str(), W_OK | X_OK) != 0) {
     const int error = errno;
     fail("cannot write " + for_path.string(), error);
@@ -123,14 +123,14 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
 
 void check_file_target(const fs::path& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw std::runtime_error("cannot write " + path.string() + ": it is a folder");
+  if (fs::is_directory(path, ec)) throw WriteError("cannot write " + path.string() + ": it is a folder");
   check_folder_writable(folder_of(path), path);
 }
 
 void check_folder_target(const fs::path& path) {
   std::error_code ec;
   if (fs::exists(path, ec) && !fs::is_directory(path, ec)) {
-    throw std::runtime_error("cannot write " + path.string() + ": it exists and is not a folder");
+    throw WriteError("cannot write " + path.string() + ": it exists and is not a folder");
   }
   check_folder_writable(folder_of(path.lexically_normal()), path);
 }
@@ -195,7 +195,7 @@ void make_output_folder(const std::filesystem::path& path) {
   std::error_code ec;
   const std::filesystem::path parent = path.parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+  if (ec) throw WriteError("cannot create " + parent.string() + ": " + ec.message());
   check_folder_target(path);
   std::filesystem::create_directories(path);
 }

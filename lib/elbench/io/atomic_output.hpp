@@ -4,9 +4,16 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace elbench::io {
+
+/// An output that could not be written (the functions below throw it): the
+/// command's own inputs were fine, so the command line exits 1, not 2.
+struct WriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Writes `text` to `path` through a temporary file in the same folder,
 /// fsync'ed, then renamed over `path`. On failure (a full disk, a file-size

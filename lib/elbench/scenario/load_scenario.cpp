@@ -122,7 +122,11 @@ void read_plant(const YamlNode& n, Scenario& s, PlantCache& plants) {
   s.plant = build_plant(n, plants);
   s.plant_label = s.plant->type();
   if (const auto v = n.find("variant")) s.plant_label += ", variant " + v->text();
-  if (const auto v = n.find("file")) s.plant_label += " " + std::filesystem::path(v->text()).filename().string();
+  if (const auto v = n.find("file")) {
+    s.plant_label += " " + std::filesystem::path(v->text()).filename().string();
+    const std::filesystem::path p(v->text());
+    s.plant_file = (p.is_relative() ? std::filesystem::path(n.source().file).parent_path() / p : p).string();
+  }
   if (n.find("coulomb_friction")) s.plant_label += ", Coulomb friction";
   optional(n, "torque_limit", [&](const YamlNode& v) {
     if (v.is_null()) return;

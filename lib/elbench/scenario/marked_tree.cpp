@@ -17,8 +17,8 @@ YAML::Mark deepest_mark(const YAML::Node& node, const std::vector<std::string>& 
       if (kv.first.IsScalar() && kv.first.Scalar() == part) return deepest_mark(kv.second, parts, i + 1);
     }
   } else if (node.IsSequence()) {
-    if (is_index(part) && part.size() <= 9 && std::stoul(part) < node.size()) {
-      return deepest_mark(node[std::stoul(part)], parts, i + 1);
+    if (const auto index = list_index(part); index && *index < node.size()) {
+      return deepest_mark(node[*index], parts, i + 1);
     }
     for (const auto& entry : node) {
       if (entry_name(entry) == part) return deepest_mark(entry, parts, i + 1);

@@ -64,6 +64,11 @@ void collect_nodes(const YAML::Node& node, std::vector<YAML::Node>& out) {
 
 bool is_index(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
 
+std::optional<std::size_t> list_index(const std::string& part) {
+  if (!is_index(part) || part.size() > 9) return std::nullopt;
+  return static_cast<std::size_t>(std::stoul(part));
+}
+
 std::string entry_name(const YAML::Node& entry) {
   if (!entry.IsMap()) return "";
   for (const char* key : {"name", "type"}) {

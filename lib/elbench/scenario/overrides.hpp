@@ -1,6 +1,7 @@
 // `--set key.path=value`: overrides applied to the YAML tree before validation.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 #include <yaml-cpp/yaml.h>
@@ -11,6 +12,10 @@ namespace elbench::scenario {
 
 /// Whether a key path's part is a list index (digits only).
 bool is_index(const std::string& part);
+
+/// `part` as a list index when it is digits only and short enough to be one
+/// (no list has a billion elements; std::stoul would throw past 20 digits).
+std::optional<std::size_t> list_index(const std::string& part);
 
 /// The name a list entry answers to in key paths (`controllers.NAME`): its
 /// `name`, else its `type`; "" for an entry that is no mapping.

@@ -44,6 +44,7 @@ struct Published {
 struct Scenario {
   std::string name;
   std::shared_ptr<const model::Plant> plant;  ///< the simulated plant
+  std::string plant_file;                     ///< the plant's description file (a URDF), resolved; "" for a closed form
   std::string plant_label;                    ///< e.g. "two_link, variant consistent", for reports
   sim::Problem problem;  ///< initial state, reference, bound, payloads, disturbance, torque limit
   sim::SimulationOptions simulation;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "elbench/model/parameter_error.hpp"
+#include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_template_state.hpp"
 
@@ -30,9 +31,8 @@ std::vector<std::string> expand(const YAML::Node& root, const std::string& patte
         for (std::size_t k = 0; k < node.size(); ++k) next.emplace_back(node[k], prefix + std::to_string(k));
       } else if (node.IsMap() && node[part]) {
         next.emplace_back(node[part], prefix + part);
-      } else if (node.IsSequence() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos &&
-                 std::stoul(part) < node.size()) {
-        next.emplace_back(node[std::stoul(part)], prefix + part);
+      } else if (const auto index = list_index(part); node.IsSequence() && index && *index < node.size()) {
+        next.emplace_back(node[*index], prefix + part);
       } else {
         why = "path does not exist in the scenario (no '" + prefix + part + "')";
         return {};

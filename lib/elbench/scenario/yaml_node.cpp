@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "elbench/scenario/marked_tree.hpp"
+#include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 
 namespace elbench::scenario {
@@ -142,10 +143,8 @@ YamlNode YamlNode::locate(const std::string& relative) const {
     const auto next = find(part);
     return next ? next->locate(rest) : *this;
   }
-  const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
-  if (is_sequence() && index && std::stoul(part) < node_.size()) {
-    return child(node_[std::stoul(part)], part).locate(rest);
-  }
+  const auto index = list_index(part);
+  if (is_sequence() && index && *index < node_.size()) return child(node_[*index], part).locate(rest);
   return *this;
 }
 

@@ -138,7 +138,7 @@ long whole(const Json& j, const char* key) {
 SweepInfo info_from(const Json& j) {
   SweepInfo i;
   i.scenario = j.at("scenario");
-  i.dofs = static_cast<int>(std::clamp(whole(j, "dofs"), -1L, 1000L));
+  i.dofs = static_cast<int>(std::clamp(whole(j, "dofs"), -1L, 1000L));  // bounded by kMaxJoints below
   i.runs = whole(j, "runs");
   i.replicas = whole(j, "replicas");
   if (!j.at("seed").is_number_unsigned()) throw std::runtime_error("a shard marker's 'seed' is not a whole number >= 0");
@@ -149,7 +149,7 @@ SweepInfo info_from(const Json& j) {
   i.controllers = j.at("controllers").get<std::vector<std::string>>();
   i.reference = j.value("reference", "");
   // A marker is data from disk: its sizes bound what is read and computed.
-  if (i.dofs < 1 || i.dofs > 64 || i.runs < 1 || i.runs > 1000000 || i.replicas < 1 || i.replicas > 1000 ||
+  if (i.dofs < 1 || i.dofs > kMaxJoints || i.runs < 1 || i.runs > 1000000 || i.replicas < 1 || i.replicas > 1000 ||
       i.grid_points < 1 ||
       static_cast<double>(i.grid_points) * static_cast<double>(i.runs) * static_cast<double>(i.replicas) >
           scenario::kMaxUnits ||
@@ -257,15 +257,20 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   const bool sharded = o.shards > 1;
   const fs::path marker = dir / (shard_stem(o.shard, o.shards) + ".json");
   if (sharded && fs::exists(marker)) {
-    const Json m = Json::parse(read_all(marker));
     const fs::path csv = dir / (shard_stem(o.shard, o.shards) + ".csv");
-    // A marker of another sweep is not read further: the shard just runs again.
-    const auto same_sweep = [&] {
-      if (m.value("fingerprint", "") != o.fingerprint) return false;
-      const SweepInfo done = info_from(m.at("info"));
-      return done.controllers == info.controllers && done.reference == info.reference;
+    // A marker of another sweep, or a damaged one, is not read further: the
+    // shard just runs again and writes its own.
+    const auto done_already = [&] {
+      try {
+        const Json m = Json::parse(read_all(marker));
+        if (m.value("fingerprint", "") != o.fingerprint) return false;
+        const SweepInfo done = info_from(m.at("info"));
+        return done.controllers == info.controllers && done.reference == info.reference && matches_marker(csv, m);
+      } catch (const std::exception&) {
+        return false;
+      }
     };
-    if (same_sweep() && matches_marker(csv, m)) {
+    if (done_already()) {
       result.skipped = true;
       return result;
     }
@@ -317,9 +322,18 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
     for (const auto& entry : fs::directory_iterator(d)) {
       const std::string name = entry.path().filename().string();
       if (name.rfind("shard-", 0) != 0 || entry.path().extension() != ".json") continue;
-      const Json m = Json::parse(read_all(entry.path()));
-      const SweepInfo info = info_from(m.at("info"));
-      const long of = whole(m, "shards"), index = whole(m, "shard");
+      Json m;
+      SweepInfo info;
+      long of = 0, index = 0;
+      try {  // a marker is data from disk: whatever is wrong with it, its file is named
+        m = Json::parse(read_all(entry.path()));
+        info = info_from(m.at("info"));
+        of = whole(m, "shards");
+        index = whole(m, "shard");
+      } catch (const std::exception& e) {
+        throw std::runtime_error(entry.path().string() + ": a damaged shard marker (remove it and rerun its shard): " +
+                                 e.what());
+      }
       if (of < 1 || of > 1000000 || index < 0 || index >= of) {
         throw std::runtime_error(entry.path().string() + ": shard " + std::to_string(index) + " of " +
                                  std::to_string(of) + " is impossible");
@@ -331,7 +345,8 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
       } else if (m.value("fingerprint", "") != fingerprint || m.at("shards") != count ||
                  info.controllers != result.info.controllers || info.reference != result.info.reference) {
         throw std::runtime_error(entry.path().string() +
-                                 ": from another sweep (scenario, overrides, controllers, --against or shard count differ)");
+                                 ": from another sweep (scenario, overrides, plant file, elbench build, plugins, "
+                                 "controllers, --against or shard count differ)");
       }
       fs::path csv = entry.path();
       csv.replace_extension(".csv");
