@@ -1,6 +1,7 @@
 // elbench run: one scenario, every controller, the table and its files.
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <iostream>
 #include <memory>
@@ -24,6 +25,9 @@ namespace {
 /// --csv DIR is replaced whole, so DIR may only be new, empty, or an earlier
 /// trace folder: files named *.csv and summary.json, nothing else. A
 /// folder with anything more (notes, plots) or a symbolic link is refused.
+/// The file that says a folder holds traces elbench wrote, and may replace.
+constexpr const char* kTraceMarker = ".elbench-traces";
+
 void check_trace_folder(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -32,10 +36,17 @@ void check_trace_folder(const std::filesystem::path& dir) {
   if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
   if (fs::is_symlink(dir, ec)) throw std::runtime_error("--csv " + dir.string() + ": a symbolic link; name the folder itself");
   io::check_folder_target(dir);
-  if (!fs::exists(dir, ec)) return;
+  if (!fs::exists(dir, ec) || fs::is_empty(dir, ec)) return;
+  // Replaced whole: only a folder an earlier run wrote (it has the marker)
+  // may go, or a user's own CSV files beside our traces would go with it.
+  if (!fs::is_regular_file(dir / kTraceMarker, ec)) {
+    throw std::runtime_error("--csv " + dir.string() + ": the folder was not written by elbench run --csv (no " +
+                             kTraceMarker + "); it would be replaced whole, so name a new or empty folder");
+  }
   for (const auto& entry : fs::directory_iterator(dir)) {
     const fs::path& p = entry.path();
-    const bool trace = entry.is_regular_file() && (p.extension() == ".csv" || p.filename() == "summary.json");
+    const bool trace = entry.is_regular_file() &&
+                       (p.extension() == ".csv" || p.filename() == "summary.json" || p.filename() == kTraceMarker);
     if (!trace) {
       throw std::runtime_error("--csv " + dir.string() + ": the folder holds " + p.filename().string() +
                                ", not only traces; it would be replaced whole, so name a new or empty folder");
@@ -121,6 +132,8 @@ int run_command(const std::vector<std::string>& args) {
     check_trace_folder(trace_dir);
     traces = std::make_unique<io::StagedFolder>(trace_dir);
     options.csv_dir = traces->path().string();
+    std::ofstream(traces->path() / kTraceMarker) << "traces written by elbench run --csv; the next run into this "
+                                                    "folder replaces it whole\n";
   }
   const std::string json_path = vm.count("json") ? path_option(vm, "json") : "";
   // A JSON file inside the trace folder is written once that folder is in place.

@@ -8,6 +8,7 @@ file(MAKE_DIRECTORY ${traces})
 file(WRITE ${json} "{\"earlier\": true}\n")
 file(WRITE ${traces}/summary.json "{\"earlier\": true}\n")
 file(WRITE ${traces}/pd_gravity.csv "t,q1\n0,0\n")
+file(WRITE ${traces}/.elbench-traces "")  # as an earlier run leaves it
 execute_process(COMMAND bash -c "ulimit -f 1 && exec \"$0\" \"$@\"" ${ELBENCH} run ${SCENARIO} --controllers pd_gravity
                         --set simulation.duration=2 --set metrics.window=[0,2] --quiet --json ${json} --csv ${traces}
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -26,7 +27,7 @@ if(NOT left STREQUAL "summary.json;traces")
 endif()
 file(GLOB in_traces RELATIVE ${traces} ${traces}/*)
 list(SORT in_traces)
-if(NOT in_traces STREQUAL "pd_gravity.csv;summary.json")
+if(NOT in_traces STREQUAL ".elbench-traces;pd_gravity.csv;summary.json")
   message(FATAL_ERROR "the earlier trace folder now holds: ${in_traces}")
 endif()
 
@@ -42,7 +43,7 @@ execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers asmc --set simu
                         --set metrics.window=[0,2] --quiet --json ${json} --csv ${traces} RESULT_VARIABLE rc)
 file(GLOB in_traces RELATIVE ${traces} ${traces}/*)
 list(SORT in_traces)
-if(NOT rc EQUAL 0 OR NOT in_traces STREQUAL "asmc.csv;summary.json")
+if(NOT rc EQUAL 0 OR NOT in_traces STREQUAL ".elbench-traces;asmc.csv;summary.json")
   message(FATAL_ERROR "exit ${rc}; the new trace folder holds: ${in_traces}")
 endif()
 if(EXISTS ${WORK}/traces.staging-${host}-999999999 OR NOT EXISTS ${WORK}/traces.staging-${host}-1)
@@ -58,14 +59,24 @@ if(NOT fresh MATCHES "\"scenario\": \"pick_place\"")
 endif()
 
 # A folder with anything but traces in it (notes beside a summary.json) is
-# never replaced: exit 1 before the run, the folder as it was.
+# never replaced: exit 1 before the run, the folder as it was; nor is one
+# of the user's own CSV files, which an earlier run did not write (they
+# were deleted with the folder before the marker).
 file(MAKE_DIRECTORY ${WORK}/notes)
 file(WRITE ${WORK}/notes/notes.txt "mine\n")
 file(WRITE ${WORK}/notes/summary.json "{}\n")
+file(WRITE ${WORK}/notes/.elbench-traces "")
 execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers pd_gravity --quiet --csv ${WORK}/notes
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 1 OR NOT err MATCHES "the folder holds notes.txt, not only traces" OR NOT EXISTS ${WORK}/notes/notes.txt)
   message(FATAL_ERROR "a foreign folder as --csv: exit ${rc}, ${err}")
+endif()
+file(MAKE_DIRECTORY ${WORK}/mine)
+file(WRITE ${WORK}/mine/measured.csv "t,q1\n0,0.1\n")
+execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers pd_gravity --quiet --csv ${WORK}/mine
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "was not written by elbench run --csv" OR NOT EXISTS ${WORK}/mine/measured.csv)
+  message(FATAL_ERROR "a folder of the user's own CSV files as --csv: exit ${rc}, ${err}")
 endif()
 
 # The README's command: the JSON summary inside the trace folder it names.
