@@ -163,6 +163,9 @@ add_test(NAME cli.cross_check_marks_the_table COMMAND elbench run ${configs}/pic
                                                       --set simulation.duration=60 --set metrics.window=[20,60] --cross-check)
 set_tests_properties(cli.cross_check_marks_the_table PROPERTIES PASS_REGULAR_EXPRESSION
   "τ p99.*proposed +kept +completed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+ +[0-9.]+ +[0-9]+ +[0-9]+ +[0-9.]+\\* +[0-9.]+\\*.*\\* moves by more than its tolerance between integrators")
+expect_exit(bad.cross_check_rk4_lag 2 "^elbench: --cross-check=rk4: actuation.time_constant is shorter than rk4's step"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place_realistic.yaml --set simulation.integrator=dopri5
+            --set actuation.time_constant=5e-5 --cross-check=rk4)
 expect_exit(bad.cross_check_unknown_integrator 2 "--cross-check: unknown integrator 'euler'; valid: dopri5, rk4, cvode_bdf"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --cross-check=euler)
 add_test(NAME cli.run_prints_three_joint_table COMMAND elbench run ${configs}/three_link_pick_place.yaml

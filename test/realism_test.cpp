@@ -215,6 +215,16 @@ TEST_CASE("bad sensing and actuation values are refused at their key", "[realism
   refused("sensing={velocity_cutoff_hz: 50}", "sensing.velocity_cutoff_hz: filters the difference estimate");
   refused("actuation.time_constant=1e-6", "actuation.time_constant: must be 0 (no lag) or at least 1e-5 s");
   refused("actuation.time_constant=5e-5", "is shorter than rk4's step simulation.dt = 0.0001 s");
+  // A law's own rk4 counts as much as the scenario's (it slipped past when
+  // the check read simulation.integrator alone).
+  try {
+    scenario::load_scenario(file, {"simulation.integrator=dopri5", "controllers.ablf.integrator=rk4",
+                                   "actuation.time_constant=5e-5"});
+    FAIL("a law's own rk4 with a lag shorter than its step was accepted");
+  } catch (const scenario::ScenarioError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("actuation.time_constant: is shorter than rk4's step"));
+  }
+  CHECK_NOTHROW(scenario::load_scenario(file, {"simulation.integrator=dopri5", "actuation.time_constant=5e-5"}));
   refused("plant.coulomb_width=1e-4", "plant.coulomb_friction.0: with coulomb_width 0.0001 rad/s acts near rest as a viscous",
           "plant.coulomb_friction=[5, 0.3]");
 }

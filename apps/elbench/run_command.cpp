@@ -102,6 +102,9 @@ int run_command(const std::vector<std::string>& args) {
 
   const std::string text = scenario::read_scenario_file(file);
   const scenario::Scenario s = scenario::parse_scenario(text, file, sets);
+  if (const std::string why = scenario::rk4_lag_problem(s, check_integrator); !why.empty()) {
+    throw UsageError("--cross-check=" + check_integrator + ": actuation.time_constant " + why);
+  }
   study::StudyOptions options;
   if (vm.count("controllers")) options.only = controller_list(vm);
   options.threads = thread_option(vm);

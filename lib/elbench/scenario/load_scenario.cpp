@@ -544,6 +544,11 @@ Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache
   // past the budget every such run would end budget_exhausted.
   const bool rk4 = s.simulation.integrator == "rk4" ||
                    std::any_of(s.controllers.begin(), s.controllers.end(), [](const auto& c) { return c.integrator == "rk4"; });
+  // A law's own integrator counts too (a scenario on dopri5 with one law on
+  // rk4 slipped past when the check read simulation.integrator alone).
+  if (const std::string why = rk4_lag_problem(s, rk4 ? "rk4" : ""); !why.empty()) {
+    section("actuation").locate("time_constant").fail(why);
+  }
   if (rk4 && 4.0 / s.simulation.dt > s.simulation.work_budget) {
     section("simulation").locate("dt").fail("rk4 at this step needs " + describe(4.0 / s.simulation.dt) +
                                             " evaluations per simulated second, more than simulation.work_budget (" +
@@ -551,6 +556,15 @@ Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache
   }
   optional(top, "published", [&](const YamlNode& n) { read_published(n, s); });
   return s;
+}
+
+std::string rk4_lag_problem(const Scenario& s, const std::string& integrator) {
+  const double tau = s.problem.actuation.time_constant;
+  // A fixed step longer than ~2.8 T_a makes rk4 unstable on the lag itself:
+  // the run would "diverge" for the integrator's sake.
+  if (integrator != "rk4" || !(tau > 0) || !(tau < s.simulation.dt)) return "";
+  return "is shorter than rk4's step simulation.dt = " + describe(s.simulation.dt) +
+         " s, which cannot integrate it stably: lower the step or use an adaptive scheme";
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {

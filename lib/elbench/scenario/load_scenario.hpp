@@ -17,6 +17,10 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
 /// The bytes of a scenario file (throws ScenarioError when unreadable).
 std::string read_scenario_file(const std::string& file);
 
+/// Why `integrator` cannot run `s` (actuation.time_constant shorter than
+/// rk4's fixed step, which it cannot integrate stably), or "" when it can.
+std::string rk4_lag_problem(const Scenario& s, const std::string& integrator);
+
 /// The same from text already in memory; `file` names it in messages.
 Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& overrides = {});
 

@@ -91,12 +91,8 @@ void read_actuation(const YamlNode& n, Scenario& s) {
     const double tau = nonnegative(v);
     if (tau > 10) v.fail("must be at most 10 s (an actuator, not a thermal process), got " + describe(tau));
     if (tau > 0 && tau < 1e-5) v.fail("must be 0 (no lag) or at least 1e-5 s, got " + describe(tau));
-    // A fixed step longer than ~2.8 T_a makes rk4 unstable on the lag
-    // itself: the run would "diverge" for the integrator's sake.
-    if (tau > 0 && s.simulation.integrator == "rk4" && tau < s.simulation.dt) {
-      v.fail("is shorter than rk4's step simulation.dt = " + describe(s.simulation.dt) +
-             " s, which cannot integrate it stably: lower the step or use an adaptive scheme");
-    }
+    // Against rk4's step: checked once the controllers' own integrators are
+    // known (load_scenario.cpp, rk4_lag_problem).
     o.time_constant = tau;
   });
 }
