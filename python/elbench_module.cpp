@@ -18,6 +18,7 @@
 #include "elbench/sweep/run_sweep.hpp"
 #include "elbench/tune/tune_output.hpp"
 #include "elbench/version.hpp"
+#include "interruptible.hpp"
 #include "plant_bindings.hpp"
 #include "python_controller.hpp"
 
@@ -32,36 +33,50 @@ void check(const std::string& text, const std::string& file, const std::vector<s
   scenario::parse_scenario(text, file, sets);
 }
 
+/// Threads for a run: as asked, but one when a law is written in Python and
+/// none was asked (every call of it takes the GIL: more threads only queue).
+unsigned threads_for(const scenario::Scenario& s, const std::vector<std::string>& only, unsigned threads) {
+  if (threads != 0) return threads;
+  for (const auto& c : study::select_controllers(s, only)) {
+    if (python::is_python_controller(c.type)) return 1;
+  }
+  return 0;
+}
+
 /// Runs the chosen controllers and returns the JSON summary; traces go to
-/// csv_dir (an empty folder) when given.
+/// csv_dir (an empty folder) when given. Ctrl-C stops it (interruptible).
 std::string run_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& sets,
                 const std::vector<std::string>& only, const std::string& csv_dir, unsigned threads) {
-  py::gil_scoped_release release;  // Python controllers take it back per call
-  const scenario::Scenario s = scenario::parse_scenario(text, file, sets);
-  study::StudyOptions options;
-  options.only = only;
-  options.csv_dir = csv_dir;
-  options.threads = threads;
-  const auto runs = study::run_study(s, options);
-  return io::json_summary(s, runs, {io::sha256_hex(text), sets, text, "elbench.run(" + file + ")"});
+  return python::interruptible([&](const std::atomic<bool>* cancel) {
+    const scenario::Scenario s = scenario::parse_scenario(text, file, sets);
+    study::StudyOptions options;
+    options.only = only;
+    options.csv_dir = csv_dir;
+    options.threads = threads_for(s, only, threads);
+    options.cancel = cancel;
+    const auto runs = study::run_study(s, options);
+    return io::json_summary(s, runs, {io::sha256_hex(text), sets, text, "elbench.run(" + file + ")"});
+  });
 }
 
 /// Runs the sweep into out_dir (as `elbench sweep`) and returns its summary.json.
 std::string sweep_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& sets,
                   const std::string& out_dir, unsigned threads) {
-  py::gil_scoped_release release;
-  const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, file, sets);
-  sweep::SweepOptions o;
-  o.out_dir = out_dir;
-  o.threads = threads;
-  std::string identity = text;  // as the CLI: a resumed sweep must be this one
-  for (const auto& s : sets) identity += '\0' + s;
-  o.fingerprint = io::sha256_hex(identity);
-  sweep::run_sweep(plan, o);
-  std::ifstream in(out_dir + "/summary.json");
-  std::stringstream summary;
-  summary << in.rdbuf();
-  return summary.str();
+  return python::interruptible([&](const std::atomic<bool>* cancel) {
+    const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, file, sets);
+    sweep::SweepOptions o;
+    o.out_dir = out_dir;
+    o.threads = threads_for(scenario::parse_scenario(text, file, sets), {}, threads);
+    o.cancel = cancel;
+    std::string identity = text;  // as the CLI: a resumed sweep must be this one
+    for (const auto& s : sets) identity += '\0' + s;
+    o.fingerprint = io::sha256_hex(identity);
+    sweep::run_sweep(plan, o);
+    std::ifstream in(out_dir + "/summary.json");
+    std::stringstream summary;
+    summary << in.rdbuf();
+    return summary.str();
+  });
 }
 
 /// Tunes the laws into out_dir (as `elbench tune`) and returns its summary.json.

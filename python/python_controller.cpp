@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <set>
 #include <stdexcept>
 
 #include "elbench/control/controller_types.hpp"
@@ -12,6 +13,13 @@ namespace py = pybind11;
 
 namespace elbench::python {
 namespace {
+
+/// The controller types registered from Python (from the main thread, before any run).
+std::set<std::string>& python_types() {
+  static std::set<std::string> names;
+  return names;
+}
+
 
 py::array_t<double> array_of(ConstVecRef v) { return py::array_t<double>(v.size(), v.data()); }
 
@@ -93,10 +101,10 @@ control::TunableGain tunable_gain(const std::string& law, const py::handle& item
 
 void register_controller(const std::string& name, const std::string& summary, py::object factory,
                          const py::list& tunable) {
-  std::vector<control::TunableGain> gains;
-  for (const py::handle item : tunable) gains.push_back(tunable_gain(name, item));
+  std::vector<control::TunableGain> declared;
+  for (const py::handle item : tunable) declared.push_back(tunable_gain(name, item));
   try {
-    control::check_tunable(name, gains);
+    control::check_tunable(name, declared);
   } catch (const std::invalid_argument& e) {
     throw py::value_error(e.what());
   }
@@ -112,6 +120,7 @@ void register_controller(const std::string& name, const std::string& summary, py
       delete o;
     }
   });
+  python_types().insert(name);
   control::controller_types().add(
       {name, summary, false, control::PayloadKnowledge::Kind::none,
        [name, shared](ParameterReader& gains, const control::ControllerContext& ctx)
@@ -126,7 +135,9 @@ void register_controller(const std::string& name, const std::string& summary, py
            throw ParameterError("type", "the Python controller '" + name + "' refused its gains: " + e.what());
          }
        },
-       gains});
+       declared});
 }
+
+bool is_python_controller(const std::string& name) { return python_types().count(name) > 0; }
 
 }  // namespace elbench::python

@@ -19,4 +19,7 @@ namespace elbench::python {
 void register_controller(const std::string& name, const std::string& summary, pybind11::object factory,
                          const pybind11::list& tunable);
 
+/// Whether controller type `name` was registered from Python.
+bool is_python_controller(const std::string& name);
+
 }  // namespace elbench::python

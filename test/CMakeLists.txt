@@ -272,6 +272,10 @@ if(ELBENCH_BUILD_PYTHON)
   add_test(NAME python.plant
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH= ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_plant_test.py
                    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  # Ctrl-C stops run and sweep from Python within about a second.
+  add_test(NAME python.interrupt
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH= ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_interrupt_test.py
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   # Every Python block of the README and docs/api.md, run as written from the repository root.
   add_test(NAME python.readme_blocks
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python ${PYTHON_EXECUTABLE}

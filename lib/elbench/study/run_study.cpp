@@ -11,11 +11,15 @@
 namespace elbench::study {
 namespace {
 
-/// Sends each sample to the metrics and, when tracing, to the CSV file.
+/// Sends each sample to the metrics and, when tracing, to the CSV file; stops
+/// the run when asked to (a throw from here unwinds C++ frames only: the
+/// schemes call their sink from their own loop, never from CVODE's callbacks).
 class FanOut final : public sim::SampleObserver {
  public:
-  FanOut(sim::SampleObserver& a, sim::SampleObserver* b) : a_(a), b_(b) {}
+  FanOut(sim::SampleObserver& a, sim::SampleObserver* b, const std::atomic<bool>* cancel)
+      : a_(a), b_(b), cancel_(cancel) {}
   void on_sample(const sim::Sample& s) override {
+    if (cancel_ && cancel_->load(std::memory_order_relaxed)) throw Cancelled();
     a_.on_sample(s);
     if (b_) b_->on_sample(s);
   }
@@ -23,6 +27,7 @@ class FanOut final : public sim::SampleObserver {
  private:
   sim::SampleObserver& a_;
   sim::SampleObserver* b_;
+  const std::atomic<bool>* cancel_;
 };
 
 }  // namespace
@@ -45,7 +50,7 @@ std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenari
 }
 
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
-                             const std::string& csv_dir) {
+                             const std::string& csv_dir, const std::atomic<bool>* cancel) {
   const auto start = std::chrono::steady_clock::now();
   metrics::MetricsPlan plan;
   plan.t0 = s.window_start;
@@ -62,7 +67,7 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   if (!csv_dir.empty()) {
     trace = std::make_unique<metrics::CsvTrace>(csv_dir + "/" + spec.name + ".csv", s.dofs(), spec.law->adaptive_size());
   }
-  FanOut observer(metrics, trace.get());
+  FanOut observer(metrics, trace.get(), cancel);
   ControllerRun run;
   run.name = spec.name;
   run.type = spec.type;
@@ -84,7 +89,7 @@ std::vector<ControllerRun> run_study(const scenario::Scenario& s, const StudyOpt
   std::vector<ControllerRun> runs(chosen.size());
   parallel_for(chosen.size(), thread_count(options.threads, chosen.size()),
                [&](std::size_t i) {
-                 runs[i] = run_controller(s, chosen[i], options.csv_dir);
+                 runs[i] = run_controller(s, chosen[i], options.csv_dir, options.cancel);
                  if (options.on_run_done) options.on_run_done();
                });
   return runs;

@@ -2,7 +2,9 @@
 // and metrics.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,14 @@ struct StudyOptions {
   std::string csv_dir;            ///< write DIR/NAME.csv traces when set
   unsigned threads = 0;           ///< 0: one per core, at most one per controller
   std::function<void()> on_run_done{};  ///< called after each controller's run, from its thread (progress)
+  /// Set from another thread to stop every run at its next logged sample
+  /// (Ctrl-C in Python): they throw Cancelled. Null: never.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// A run stopped because StudyOptions::cancel was set.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("stopped: interrupted") {}
 };
 
 /// The controllers `options.only` picks, in its order (throws
@@ -40,6 +50,6 @@ std::vector<ControllerRun> run_study(const scenario::Scenario& s, const StudyOpt
 
 /// One controller of `s` (the unit of work of run_study).
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
-                             const std::string& csv_dir = "");
+                             const std::string& csv_dir = "", const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace elbench::study

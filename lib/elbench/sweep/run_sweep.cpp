@@ -80,7 +80,7 @@ SweepRow invalid_row(const SweepRow& base, long replica, const std::string& cont
 }
 
 std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vector<std::string>& controllers, long run,
-                               long grid, int dofs) {
+                               long grid, int dofs, const std::atomic<bool>* cancel) {
   SweepRow base;
   base.run = run;
   base.grid = grid;
@@ -97,7 +97,9 @@ std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vecto
       const scenario::Scenario replica = study::replica_of(s, static_cast<int>(k), study::kDefaultPerturbation);
       for (const auto& spec : study::select_controllers(replica, controllers)) {
         try {
-          rows.push_back(row_of(base, k, study::run_controller(replica, spec), dofs));
+          rows.push_back(row_of(base, k, study::run_controller(replica, spec, "", cancel), dofs));
+        } catch (const study::Cancelled&) {
+          throw;  // the whole sweep stops, no row is made of it
         } catch (const std::exception& e) {
           // A law that throws (a plugin's or a Python law's bug) loses its
           // row, not the sweep: recorded as invalid, naming it.
@@ -285,7 +287,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   io::Progress progress("runs", units.size(), o.progress, std::cerr);
   const std::size_t n_threads = thread_count(o.threads, units.size());
   parallel_for(units.size(), n_threads, [&](std::size_t u) {
-    out[u] = run_unit(plan, info.controllers, units[u].first, units[u].second, info.dofs);
+    out[u] = run_unit(plan, info.controllers, units[u].first, units[u].second, info.dofs, o.cancel);
     progress.step();
   });
   progress.finish();

@@ -1,6 +1,7 @@
 // Runs a sweep (all of it, or one shard) in parallel, and merges shards.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct SweepOptions {
   std::vector<std::string> only;   ///< controller names; empty: all
   std::string against;             ///< the law every other is paired with; empty: the first
   io::ProgressStyle progress = io::ProgressStyle::off;  ///< how progress shows on stderr
+  const std::atomic<bool>* cancel = nullptr;  ///< set to stop (study::Cancelled is thrown); null: never
   std::string fingerprint;         ///< identifies the sweep (scenario bytes + overrides)
 };
 
