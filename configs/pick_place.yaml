@@ -47,7 +47,7 @@ controllers:                   # run in this order
   - {type: asmc, lambda: [1.2, 1.2], K: [4, 4], gamma: 5, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
   - {type: pd_gravity, Kp: [100, 100], Kd: [20, 20]}
   - {type: computed_torque, Kp: [100, 100], Kd: [20, 20]}
-  # constraint-control baselines (docs/baselines.md, ../shared/spec/baselines.md)
+  # constraint-control baselines (docs/baselines.md)
   - {type: ppc, k1: [1, 1], k2: [100, 100], rho_v0: [20, 20], rho_vinf: [1, 1], l_v: [0.5, 0.5]}
   - {type: funnel, gain: [1, 1], psi0: [100, 100], psi_inf: [1, 1], lambda: [1, 1]}
   - {type: blf_model, kappa: [1.2, 1.2], K2: [20, 20], beta: 1.0e-3}

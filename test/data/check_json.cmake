@@ -1,4 +1,4 @@
-# The --json summary has the shape shared/spec/cli.md documents.
+# The --json summary has the shape docs/cli.md documents.
 execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --quiet --json ${OUT} --controllers proposed,pd_gravity
                         --set simulation.duration=2 --set metrics.window=[0,2] --cross-check RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

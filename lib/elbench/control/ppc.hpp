@@ -2,7 +2,7 @@
 // Rovithakis, Automatica 50(4), 2014 (approximation-free PPC), in the
 // joint-space robot form of Karayiannidis & Doulgeri, Robotics and
 // Autonomous Systems 60(2), 2012. Model-free. elbench's definition
-// (../shared/spec/baselines.md): the position funnel is the paper's b(t);
+// (docs/baselines.md): the position funnel is the paper's b(t);
 // the velocity funnel ρv(t) and all gains are elbench's choices.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The machine-readable summary of a run (shared/spec/cli.md, --json).
+// The machine-readable summary of a run (docs/cli.md, --json).
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // A planar three-link arm in a vertical plane, in closed form: the two-link
-// arm of shared/spec/model.md with a wrist link added (same link model).
+// arm of docs/model.md with a wrist link added (same link model).
 #pragma once
 
 #include <array>

@@ -1,5 +1,5 @@
 // The planar two-link arm in a vertical plane of the seed paper's Section 5,
-// re-derived from its Lagrangian (docs/model.md, shared/spec/model.md).
+// re-derived from its Lagrangian (docs/model.md).
 #pragma once
 
 #include <array>

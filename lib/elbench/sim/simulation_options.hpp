@@ -1,4 +1,4 @@
-// How a scenario is integrated (shared/spec/scenario.md, "Simulation modes").
+// How a scenario is integrated (docs/scenario.md).
 #pragma once
 
 #include <limits>
