@@ -43,8 +43,8 @@ unsigned threads_for(const scenario::Scenario& s, const std::vector<std::string>
   return 0;
 }
 
-/// Runs the chosen controllers and returns the JSON summary; traces go to
-/// csv_dir (an empty folder) when given. Ctrl-C stops it (interruptible).
+/// Runs the chosen controllers and returns the JSON summary; .npy traces go
+/// to csv_dir (an empty folder) when given. Ctrl-C stops it (interruptible).
 std::string run_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& sets,
                 const std::vector<std::string>& only, const std::string& csv_dir, unsigned threads) {
   return python::interruptible([&](const std::atomic<bool>* cancel) {
@@ -52,6 +52,7 @@ std::string run_scenario(const std::string& text, const std::string& file, const
     study::StudyOptions options;
     options.only = only;
     options.csv_dir = csv_dir;
+    options.trace_format = metrics::TraceFormat::npy;  // exact, and read without parsing
     options.threads = threads_for(s, only, threads);
     options.cancel = cancel;
     const auto runs = study::run_study(s, options);

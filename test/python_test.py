@@ -150,6 +150,23 @@ with tempfile.TemporaryDirectory() as d:
                for f in ("runs.csv", "summary.json"))
     check(same and len(result["groups"]) > 0, "a sweep from Python is byte-identical to elbench sweep")
 
+# --npy writes the CSV's columns as a NumPy structured array: np.load reads
+# it, and every column equals the CSV's to its 9 significant digits.
+with tempfile.TemporaryDirectory() as d:
+    cli = os.path.join(build, "apps", "elbench", "elbench")
+    args = [cli, "run", config, "--controllers", "proposed,ablf", "--set", "simulation.duration=21",
+            "--set", "metrics.window=[20,21]", "--quiet", "--no-progress"]
+    subprocess.run(args + ["--csv", os.path.join(d, "csv")], check=True)
+    subprocess.run(args + ["--npy", os.path.join(d, "npy")], check=True)
+    worst = 0.0
+    for law in ("proposed", "ablf"):
+        npy = np.load(os.path.join(d, "npy", law + ".npy"))
+        csv = np.genfromtxt(os.path.join(d, "csv", law + ".csv"), delimiter=",", names=True)
+        same_columns = npy.dtype.names == csv.dtype.names and npy.shape == csv.shape
+        for name in npy.dtype.names:
+            worst = max(worst, float(np.max(np.abs(npy[name] - csv[name]) / np.maximum(np.abs(csv[name]), 1e-300))))
+    check(same_columns and worst < 1e-8, f"--npy traces equal --csv's to {worst:.1e} (9 significant digits: 5e-9)")
+
 # A law that raises in a sweep loses its rows, not the sweep: they are
 # recorded as invalid, naming it, and the other laws' rows are there.
 with tempfile.TemporaryDirectory() as d:

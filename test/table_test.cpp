@@ -27,7 +27,10 @@ TEST_CASE("a figure keeps three significant digits where three decimals would hi
 TEST_CASE("a 7-joint arm's tables fit 120 columns, a row per controller and joint", "[io][urdf]") {
   const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/test/data/synthetic_7dof.yaml";
   const scenario::Scenario s = scenario::parse_scenario(scenario::read_scenario_file(file), file, {});
-  const auto runs = study::run_study(s, {{"computed_torque"}, "", 1});
+  study::StudyOptions options;
+  options.only = {"computed_torque"};
+  options.threads = 1;
+  const auto runs = study::run_study(s, options);
   std::ostringstream out;
   io::print_table(out, s, runs);
   std::istringstream lines(out.str());

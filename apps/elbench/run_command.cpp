@@ -28,27 +28,28 @@ namespace {
 /// The file that says a folder holds traces elbench wrote, and may replace.
 constexpr const char* kTraceMarker = ".elbench-traces";
 
-void check_trace_folder(const std::filesystem::path& dir) {
+void check_trace_folder(const std::filesystem::path& dir, const std::string& option) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path parent = dir.parent_path();
   if (!parent.empty()) fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
-  if (fs::is_symlink(dir, ec)) throw std::runtime_error("--csv " + dir.string() + ": a symbolic link; name the folder itself");
+  if (fs::is_symlink(dir, ec)) throw std::runtime_error(option + " " + dir.string() + ": a symbolic link; name the folder itself");
   io::check_folder_target(dir);
   if (!fs::exists(dir, ec) || fs::is_empty(dir, ec)) return;
   // Replaced whole: only a folder an earlier run wrote (it has the marker)
   // may go, or a user's own CSV files beside our traces would go with it.
   if (!fs::is_regular_file(dir / kTraceMarker, ec)) {
-    throw std::runtime_error("--csv " + dir.string() + ": the folder was not written by elbench run --csv (no " +
+    throw std::runtime_error(option + " " + dir.string() + ": the folder was not written by elbench run (no " +
                              kTraceMarker + "); it would be replaced whole, so name a new or empty folder");
   }
   for (const auto& entry : fs::directory_iterator(dir)) {
     const fs::path& p = entry.path();
     const bool trace = entry.is_regular_file() &&
-                       (p.extension() == ".csv" || p.filename() == "summary.json" || p.filename() == kTraceMarker);
+                       (p.extension() == ".csv" || p.extension() == ".npy" || p.filename() == "summary.json" ||
+                        p.filename() == kTraceMarker);
     if (!trace) {
-      throw std::runtime_error("--csv " + dir.string() + ": the folder holds " + p.filename().string() +
+      throw std::runtime_error(option + " " + dir.string() + ": the folder holds " + p.filename().string() +
                                ", not only traces; it would be replaced whole, so name a new or empty folder");
     }
   }
@@ -63,6 +64,8 @@ po::options_description run_options() {
       "override a scenario value: --set key.path=value (YAML flow syntax; list indices from 0; "
       "controllers by name), repeatable")("json", po::value<std::string>(), "write the JSON summary to FILE")(
       "csv", po::value<std::string>(), "write DIR/NAME.csv traces at the log rate")(
+      "npy", po::value<std::string>(),
+      "write DIR/NAME.npy traces instead (NumPy structured arrays with the CSV's columns: np.load(f)[\"e1\"])")(
       "threads", threads_value(), "worker threads (0: one per core)")(
       "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)(
       "cross-check", po::value<std::string>()->implicit_value(""),
@@ -127,15 +130,18 @@ int run_command(const std::vector<std::string>& args) {
     throw UsageError("--against: '" + against + "' is not one of the controllers run");
   }
   // Output places are checked before the work, not after it.
-  std::unique_ptr<io::StagedFolder> traces;  // --csv DIR, swapped in whole when complete
+  std::unique_ptr<io::StagedFolder> traces;  // --csv or --npy DIR, swapped in whole when complete
   std::filesystem::path trace_dir;
-  if (vm.count("csv")) {
-    trace_dir = std::filesystem::absolute(path_option(vm, "csv")).lexically_normal();
+  if (vm.count("csv") && vm.count("npy")) throw UsageError("--csv and --npy: one trace format per run");
+  if (vm.count("csv") || vm.count("npy")) {
+    const char* option = vm.count("csv") ? "csv" : "npy";
+    options.trace_format = vm.count("csv") ? metrics::TraceFormat::csv : metrics::TraceFormat::npy;
+    trace_dir = std::filesystem::absolute(path_option(vm, option)).lexically_normal();
     if (trace_dir.filename().empty()) trace_dir = trace_dir.parent_path();  // "out/" is "out"
-    check_trace_folder(trace_dir);
+    check_trace_folder(trace_dir, std::string("--") + option);
     traces = std::make_unique<io::StagedFolder>(trace_dir);
     options.csv_dir = traces->path().string();
-    std::ofstream(traces->path() / kTraceMarker) << "traces written by elbench run --csv; the next run into this "
+    std::ofstream(traces->path() / kTraceMarker) << "traces written by elbench run; the next run into this "
                                                     "folder replaces it whole\n";
   }
   const std::string json_path = vm.count("json") ? path_option(vm, "json") : "";

@@ -74,13 +74,9 @@ def load(source, overrides=()):
 
 
 def _read_trace(path):
-    """A trace CSV as {column: numpy array}; empty arrays for a run that never started."""
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    if data.size == 0:
-        return {name: np.empty(0) for name in header}
-    return {name: data[:, k] for k, name in enumerate(header)}
+    """A .npy trace as {column: numpy array} (empty arrays for a run that never started)."""
+    data = np.load(path)
+    return {name: np.array(data[name]) for name in data.dtype.names}
 
 
 def run(scenario, controllers=(), traces=False, threads=0):
@@ -96,7 +92,7 @@ def run(scenario, controllers=(), traces=False, threads=0):
     with tempfile.TemporaryDirectory() as folder:
         summary = json.loads(
             _elbench.run(scenario.text, scenario.file, scenario.overrides, list(controllers), folder, threads))
-        arrays = {c["name"]: _read_trace(os.path.join(folder, c["name"] + ".csv")) for c in summary["controllers"]}
+        arrays = {c["name"]: _read_trace(os.path.join(folder, c["name"] + ".npy")) for c in summary["controllers"]}
     return summary, arrays
 
 

@@ -75,7 +75,7 @@ file(MAKE_DIRECTORY ${WORK}/mine)
 file(WRITE ${WORK}/mine/measured.csv "t,q1\n0,0.1\n")
 execute_process(COMMAND ${ELBENCH} run ${SCENARIO} --controllers pd_gravity --quiet --csv ${WORK}/mine
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT err MATCHES "was not written by elbench run --csv" OR NOT EXISTS ${WORK}/mine/measured.csv)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "was not written by elbench run \\(no .elbench-traces\\)" OR NOT EXISTS ${WORK}/mine/measured.csv)
   message(FATAL_ERROR "a folder of the user's own CSV files as --csv: exit ${rc}, ${err}")
 endif()
 

@@ -13,12 +13,18 @@ constexpr std::size_t kMaxNumber = 32;  // chars of one number at 9 significant 
 CsvTrace::CsvTrace(const std::string& path, int n, int nz)
     : out_(path), path_(path), line_(static_cast<std::size_t>(1 + 6 * n + nz) * kMaxNumber + 1) {
   if (!out_) throw std::runtime_error("cannot write " + path);
-  out_ << "t";
-  for (const char* column : {"q", "q_ref", "e", "ed", "b", "tau"}) {
-    for (int i = 1; i <= n; ++i) out_ << ',' << column << i;
-  }
-  for (int j = 0; j < nz; ++j) out_ << ",khat" << j;
+  const auto columns = trace_columns(n, nz);
+  for (std::size_t c = 0; c < columns.size(); ++c) out_ << (c ? "," : "") << columns[c];
   out_ << '\n';
+}
+
+std::vector<std::string> trace_columns(int n, int nz) {
+  std::vector<std::string> out{"t"};
+  for (const char* column : {"q", "q_ref", "e", "ed", "b", "tau"}) {
+    for (int i = 1; i <= n; ++i) out.push_back(column + std::to_string(i));
+  }
+  for (int j = 0; j < nz; ++j) out.push_back("khat" + std::to_string(j));
+  return out;
 }
 
 void CsvTrace::put(double v) {

@@ -36,7 +36,8 @@ std::vector<std::vector<ControllerRun>> run_replicas(const scenario::Scenario& s
   const std::size_t units = replicas * chosen.size();
   parallel_for(units, thread_count(options.threads, units), [&](std::size_t u) {
     const std::size_t k = u / chosen.size(), c = u % chosen.size();
-    runs[k][c] = run_controller(scenarios[k], chosen[c], k == 0 ? options.csv_dir : "", options.cancel);
+    runs[k][c] = run_controller(scenarios[k], chosen[c], k == 0 ? options.csv_dir : "", options.cancel,
+                                options.trace_format);
     if (options.on_run_done) options.on_run_done();
   });
   return runs;

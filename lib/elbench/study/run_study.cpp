@@ -50,7 +50,8 @@ std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenari
 }
 
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
-                             const std::string& csv_dir, const std::atomic<bool>* cancel) {
+                             const std::string& csv_dir, const std::atomic<bool>* cancel,
+                             metrics::TraceFormat format) {
   const auto start = std::chrono::steady_clock::now();
   metrics::MetricsPlan plan;
   plan.t0 = s.window_start;
@@ -63,9 +64,9 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
     plan.payload_changes.push_back(p.detach);
   }
   metrics::MetricsAccumulator metrics(s.dofs(), std::move(plan));
-  std::unique_ptr<metrics::CsvTrace> trace;
+  std::unique_ptr<metrics::TraceFile> trace;
   if (!csv_dir.empty()) {
-    trace = std::make_unique<metrics::CsvTrace>(csv_dir + "/" + spec.name + ".csv", s.dofs(), spec.law->adaptive_size());
+    trace = metrics::make_trace(format, csv_dir + "/" + spec.name, s.dofs(), spec.law->adaptive_size());
   }
   FanOut observer(metrics, trace.get(), cancel);
   ControllerRun run;
@@ -89,7 +90,7 @@ std::vector<ControllerRun> run_study(const scenario::Scenario& s, const StudyOpt
   std::vector<ControllerRun> runs(chosen.size());
   parallel_for(chosen.size(), thread_count(options.threads, chosen.size()),
                [&](std::size_t i) {
-                 runs[i] = run_controller(s, chosen[i], options.csv_dir, options.cancel);
+                 runs[i] = run_controller(s, chosen[i], options.csv_dir, options.cancel, options.trace_format);
                  if (options.on_run_done) options.on_run_done();
                });
   return runs;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "elbench/metrics/trace_file.hpp"
 #include "elbench/metrics/tracking_metrics.hpp"
 #include "elbench/scenario/scenario.hpp"
 #include "elbench/sim/run_result.hpp"
@@ -26,12 +27,13 @@ struct ControllerRun {
 
 struct StudyOptions {
   std::vector<std::string> only;  ///< controller names to run, in this order; empty: all
-  std::string csv_dir;            ///< write DIR/NAME.csv traces when set
+  std::string csv_dir;            ///< write DIR/NAME.csv (or .npy) traces when set
   unsigned threads = 0;           ///< 0: one per core, at most one per controller
   std::function<void()> on_run_done{};  ///< called after each controller's run, from its thread (progress)
   /// Set from another thread to stop every run at its next logged sample
   /// (Ctrl-C in Python): they throw Cancelled. Null: never.
   const std::atomic<bool>* cancel = nullptr;
+  metrics::TraceFormat trace_format = metrics::TraceFormat::csv;  ///< the traces' format
 };
 
 /// A run stopped because StudyOptions::cancel was set.
@@ -50,6 +52,7 @@ std::vector<ControllerRun> run_study(const scenario::Scenario& s, const StudyOpt
 
 /// One controller of `s` (the unit of work of run_study).
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
-                             const std::string& csv_dir = "", const std::atomic<bool>* cancel = nullptr);
+                             const std::string& csv_dir = "", const std::atomic<bool>* cancel = nullptr,
+                             metrics::TraceFormat format = metrics::TraceFormat::csv);
 
 }  // namespace elbench::study
