@@ -10,15 +10,9 @@ import subprocess
 import sys
 import time
 
-build, source = sys.argv[1], sys.argv[2]
+from pycheck import build, check, finish, source
+
 env = dict(os.environ, PYTHONPATH=os.path.join(build, "python"))
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 long_run = f"""
@@ -45,4 +39,4 @@ for what, call in [("run", 'elbench.run(s, controllers=["proposed"])'),
     check(child.returncode == 0 and out.strip() == "interrupted" and took < 3.0,
           f"Ctrl-C stops elbench.{what} in {took:.2f} s (exit {child.returncode}, {out.strip()!r} {err.strip()[-200:]!r})")
 
-sys.exit(1 if failures else 0)
+finish()

@@ -6,21 +6,12 @@ arm's M equal to the paper's closed form worked here; a held finger moving
 M; bad arguments raising ValueError naming the key."""
 import math
 import os
-import sys
 
 import numpy as np
 
-build, source = sys.argv[1], sys.argv[2]
-sys.path.insert(0, os.path.join(build, "python"))
+from pycheck import check, finish, source  # noqa: E402  (also puts the module on sys.path)
+
 import elbench  # noqa: E402
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 arm = elbench.plant("urdf", file=os.path.join(source, "test/data/urdf/gripper_arm.urdf"), tip="tool",
@@ -74,5 +65,4 @@ for call, says in [(lambda: arm.gravity([1.0, 2.0]), "q: needs 3 values"),
     except ValueError as e:
         check(says in str(e), f"ValueError names it: {e}")
 
-if failures:
-    sys.exit(f"{len(failures)} check(s) failed")
+finish()

@@ -7,25 +7,15 @@ pd_gravity law on an arm without gravity (where its Ĝ is zero) to
 round-off; a bad gain or a Python exception is an error naming the
 controller; a Python law's tunable gains tune as the C++ law it equals; a
 sweep from Python is byte-identical to `elbench sweep`."""
-import json
 import os
 import subprocess
-import sys
 import tempfile
 
 import numpy as np
 
-build, source = sys.argv[1], sys.argv[2]
-sys.path.insert(0, os.path.join(build, "python"))
+from pycheck import build, check, finish, source  # noqa: E402  (also puts the module on sys.path)
+
 import elbench  # noqa: E402
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 config = os.path.join(source, "configs", "pick_place.yaml")
@@ -178,4 +168,4 @@ with tempfile.TemporaryDirectory() as d:
           and len(others) > 0,
           f"a law's exception in a sweep is its rows ({len(broken)} invalid, naming it), not the sweep's end")
 
-sys.exit(1 if failures else 0)
+finish()
