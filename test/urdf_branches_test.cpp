@@ -66,6 +66,17 @@ model::UrdfChain gripper(std::map<std::string, double> locked) {
   return model::read_urdf_chain(r);
 }
 
+/// gripper_arm.urdf with `from` replaced by `to`, written to a file of this
+/// test process (ctest runs the cases in parallel); its path.
+std::string variant(const std::string& from, const std::string& to) {
+  std::ifstream in(data("gripper_arm.urdf"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find(from), from.size(), to);
+  const auto file = std::filesystem::temp_directory_path() / ("elbench_gripper_" + std::to_string(::getpid()) + ".urdf");
+  std::ofstream(file) << text;
+  return file.string();
+}
+
 /// The ParameterError of reading `file` to the tool with `locked` positions.
 ParameterError refusal(const std::string& file, std::map<std::string, double> locked) {
   model::UrdfChainRequest r{file, "", "tool"};
@@ -142,15 +153,6 @@ TEST_CASE("a position no fold can take is refused at locked_joints.NAME", "[mode
     CHECK_THAT(e.what(), Catch::Matchers::Contains(c.says));
   }
   // A mimic's own limits hold too: a multiplier of 2 takes the right finger past 0.04 m.
-  std::ifstream in(data("gripper_arm.urdf"));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto variant = [&](const std::string& from, const std::string& to) {
-    std::string changed = text;
-    changed.replace(changed.find(from), from.size(), to);
-    const auto file = std::filesystem::temp_directory_path() / ("elbench_gripper_" + std::to_string(::getpid()) + ".urdf");
-    std::ofstream(file) << changed;
-    return file.string();
-  };
   const ParameterError doubled =
       refusal(variant("multiplier=\"1\"", "multiplier=\"2\""), {{"left_finger_joint", 0.03}});
   CHECK(doubled.key() == "locked_joints.right_finger_joint");
@@ -160,4 +162,26 @@ TEST_CASE("a position no fold can take is refused at locked_joints.NAME", "[mode
       refusal(variant("mimic joint=\"left_finger_joint\"", "mimic joint=\"pitch\""), {});
   CHECK(coupled.key() == "locked_joints.right_finger_joint");
   CHECK_THAT(coupled.what(), Catch::Matchers::Contains("off the chain mimics 'pitch' on it"));
+}
+
+TEST_CASE("what does not move with the chain cannot refuse it", "[model][urdf]") {
+  // A massless frame on a joint that mimics an arm joint, with limits that
+  // exclude zero: it moves no mass, so where it would be held is not asked.
+  const std::string frame = variant("</robot>", R"(<joint name="tcp_joint" type="revolute">
+    <parent link="hand"/><child link="tcp"/><axis xyz="0 0 1"/>
+    <limit lower="0.5" upper="1" effort="1" velocity="1"/><mimic joint="pitch"/></joint>
+  <link name="tcp"/></robot>)");
+  CHECK(model::read_urdf_chain({frame, "", "tool"}).joint_names.size() == 3);
+  // A 10 µg tag on the base, and inverted limits on a joint beside the
+  // chain off the base: the base never moves, so neither is this chain's.
+  const std::string base = variant("</robot>", R"(<joint name="tag_joint" type="revolute">
+    <parent link="base"/><child link="tag"/><axis xyz="0 0 1"/>
+    <limit lower="1" upper="-1" effort="1" velocity="1"/></joint>
+  <link name="tag"><inertial><mass value="1e-8"/><inertia ixx="1e-12" ixy="0" ixz="0" iyy="1e-12" iyz="0" izz="1e-12"/></inertial></link></robot>)");
+  CHECK(model::read_urdf_chain({base, "", "tool"}).joint_names.size() == 3);
+  // The same tag on link 3, which moves, is refused.
+  const ParameterError moving = refusal(variant("</robot>", R"(<joint name="tag_joint" type="fixed">
+    <parent link="link3"/><child link="tag"/></joint>
+  <link name="tag"><inertial><mass value="1e-8"/><inertia ixx="1e-12" ixy="0" ixz="0" iyy="1e-12" iyz="0" izz="1e-12"/></inertial></link></robot>)"), {});
+  CHECK_THAT(moving.what(), Catch::Matchers::Contains("link 'tag': mass 1e-08 kg is neither 0"));
 }

@@ -46,18 +46,24 @@ void print_tree(std::ostream& out, const urdf::ModelInterface& model) {
   visit(model.getRoot(), 0);
 }
 
-/// The links a chain from `base` can end at, with their moving joint
-/// counts: those read_urdf_chain accepts (it is asked, so the rule is the run's).
-void print_tips(std::ostream& out, const std::string& file, const urdf::ModelInterface& model, const std::string& base) {
+/// The links a chain from the request's base can end at, with their moving
+/// joint counts: those read_urdf_chain accepts (it is asked, so the rule is
+/// the run's). A refusal of the file itself is the file's, not a tip's:
+/// it is raised, so "none" never hides it.
+void print_tips(std::ostream& out, const model::UrdfChainRequest& request, const urdf::ModelInterface& model,
+                const std::string& base) {
   std::ostringstream tips;
   int count = 0;
   for (const auto& [name, link] : model.links_) {
     if (name == base) continue;
+    model::UrdfChainRequest asked = request;
+    asked.tip = name;
     try {
-      const auto chain = model::read_urdf_chain({file, base, name});
+      const auto chain = model::read_urdf_chain(asked);
       tips << (count++ ? ", " : "") << name << " (" << chain.joint_names.size() << ")";
-    } catch (const ParameterError&) {
-      // not a possible tip: above the base, beside it, or past a joint the chain refuses
+    } catch (const ParameterError& e) {
+      if (e.key() == "file") throw;
+      // else not a possible tip: above the base, beside it, or past a joint a chain cannot have
     }
   }
   out << "possible tips from '" << base << "' (moving joints): " << (count ? tips.str() : "none") << "\n";
@@ -173,9 +179,12 @@ int inspect_command(const std::vector<std::string>& args) {
     for (const auto& [type, count] : types) std::cout << (first ? "" : ", ") << count << " " << type, first = false;
     std::cout << "), " << describe(mass) << " kg\n";
     print_tree(std::cout, *model);
+    for (const auto& [name, value] : request.locked_joints) {
+      if (!model->getJoint(name)) throw ParameterError("locked_joints." + name, "no joint '" + name + "' in the file");
+    }
     const std::string base = request.base.empty() ? model->getRoot()->name : request.base;
     if (!model->getLink(base)) throw ParameterError("base", "no link '" + base + "' in " + file);
-    print_tips(std::cout, file, *model, base);
+    print_tips(std::cout, request, *model, base);
     if (!request.tip.empty()) print_chain(std::cout, vm, model::read_urdf_chain(request));
   } catch (const ParameterError& e) {  // the file's fault, not the command line's: no usage text
     std::cerr << "elbench: " << file << ": " << e.key() << ": " << e.what() << "\n";

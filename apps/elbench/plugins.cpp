@@ -29,15 +29,19 @@ std::string unloadable(const std::string& file) {
       h.e_ident[EI_CLASS] != ELFCLASS64) {
     return "";
   }
-  const auto end_of = [](std::uint64_t offset, std::uint64_t count, std::uint64_t entry) { return offset + count * entry; };
-  if (end_of(h.e_phoff, h.e_phnum, h.e_phentsize) > size || end_of(h.e_shoff, h.e_shnum, h.e_shentsize) > size) {
+  // Whether [offset, offset + count·entry) lies in the file, without the sum
+  // wrapping round (a forged header's offsets are near 2^64).
+  const auto inside = [&](std::uint64_t offset, std::uint64_t count, std::uint64_t entry) {
+    return offset <= size && count * entry <= size - offset;  // count < 2^16, entry < 2^16: no overflow
+  };
+  if (!inside(h.e_phoff, h.e_phnum, h.e_phentsize) || !inside(h.e_shoff, h.e_shnum, h.e_shentsize)) {
     return "truncated: its headers reach past its " + std::to_string(size) + " bytes";
   }
   for (std::uint16_t i = 0; i < h.e_phnum; ++i) {  // every loaded segment's bytes must be in the file
     Elf64_Phdr p{};
     in.seekg(static_cast<std::streamoff>(h.e_phoff + std::uint64_t{i} * h.e_phentsize));
     if (!in.read(reinterpret_cast<char*>(&p), sizeof p)) return "truncated: a program header cannot be read";
-    if (p.p_type == PT_LOAD && p.p_offset + p.p_filesz > size) {
+    if (p.p_type == PT_LOAD && !inside(p.p_offset, 1, p.p_filesz)) {
       return "truncated: a segment reaches past its " + std::to_string(size) + " bytes";
     }
   }

@@ -40,6 +40,9 @@ class Folder {
     for (const auto& child : model_.getLink(joint.child_link_name)->child_joints) {
       body = body + below(*child, branch, locked);
     }
+    // A massless frame (a TCP, a camera's optical frame) moves nothing:
+    // where its joint would be held does not matter, so it is not asked.
+    if (body.getMass() == 0.0 && !positions_.count(joint.name)) return body;
     const LockedJoint held = position_of(joint);
     if (!held.unit.empty() || joint.type == Joint::FLOATING || joint.type == Joint::PLANAR) {
       if (body.getMass() > 0.0) locked.push_back(held);

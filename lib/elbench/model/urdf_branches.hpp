@@ -31,7 +31,7 @@ struct FoldedBranch {
 /// Everything folded, and the joints held to do it.
 struct BranchFolding {
   std::vector<FoldedBranch> branches;  ///< one per chain link that gained mass, base to tip
-  std::vector<LockedJoint> locked;     ///< the branches' moving joints, in file order
+  std::vector<LockedJoint> locked;     ///< the moving joints held under mass, depth first from the base
 };
 
 /// Adds every massive branch below a chain link to that link's segment of

@@ -263,10 +263,18 @@ UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
   if (r.tip.empty() || !model->getLink(r.tip)) throw ParameterError("tip", "no link '" + r.tip + "' in " + r.file);
   const auto path = path_joints(*model, base, r.tip);
   for (const auto& j : path) check_joint(*j);
-  for (const auto& entry : model->joints_) check_limits(*entry.second);
+  // What moves: the first chain link and everything below it, branches
+  // included. Links off the base never move, and a flaw there is not this
+  // chain's to refuse.
+  std::vector<urdf::LinkConstSharedPtr> moving;
+  if (!path.empty()) {
+    moving = links_below(*model, path.front()->child_link_name);
+    moving.push_back(model->getLink(path.front()->child_link_name));
+  }
+  for (const auto& link : moving) check_limits(*link->parent_joint);
 
   UrdfChain out;
-  for (const auto& link : links_below(*model, base)) {
+  for (const auto& link : moving) {
     if (!link->inertial) continue;
     const std::string problem = inertia_problem(*link->inertial);
     if (problem.empty()) continue;

@@ -54,10 +54,11 @@ std::vector<std::string> parse_warnings();
 /// key ("file", "base", "tip", "locked_joints.NAME") with the rule broken:
 /// a file that is not a bounded, UTF-8 URDF urdfdom parses without error;
 /// joints that form a cycle; a link that does not exist or a tip not below
-/// the base; a floating, planar or mimic joint between them; inverted
-/// limits, negative damping; a link whose mass is negative or outside
-/// [1e-6, 1e4] kg, or whose inertia is not positive definite or breaks the
-/// triangle inequality of its principal moments (unless allowed).
+/// the base; a floating, planar or mimic joint between them; and in what
+/// moves (the first chain link and everything below it): inverted limits,
+/// negative damping, a link whose mass is negative or outside [1e-6, 1e4]
+/// kg, or whose inertia is not positive definite or breaks the triangle
+/// inequality of its principal moments (unless allowed).
 UrdfChain read_urdf_chain(const UrdfChainRequest& request);
 
 }  // namespace elbench::model
