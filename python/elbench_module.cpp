@@ -118,4 +118,5 @@ PYBIND11_MODULE(_elbench, m) {
   m.def("tune", &tune_scenario);
   m.def("register_controller", &python::register_controller);
   python::bind_plant(m);
+  python::bind_law_model(m);
 }

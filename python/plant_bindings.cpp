@@ -15,11 +15,6 @@ namespace py = pybind11;
 namespace elbench::python {
 namespace {
 
-/// pybind11 holds a class by a pointer to non-const; every method is const.
-using PlantHandle = std::shared_ptr<model::Plant>;
-
-PlantHandle held(std::shared_ptr<const model::Plant> p) { return std::const_pointer_cast<model::Plant>(std::move(p)); }
-
 /// A vector argument of the plant's size, or ValueError naming it.
 void check_size(const PlantHandle& p, const Vector& v, const char* name) {
   if (v.size() != p->dofs()) {

@@ -8,11 +8,15 @@
 #include <stdexcept>
 
 #include "elbench/control/controller_types.hpp"
+#include "plant_bindings.hpp"
 
 namespace py = pybind11;
 
 namespace elbench::python {
 namespace {
+
+/// Bounds a law's declared z0: beyond it a mistake, not a law.
+constexpr long kMaxAdaptiveState = 100000;
 
 /// The controller types registered from Python (from the main thread, before any run).
 std::set<std::string>& python_types() {
@@ -23,11 +27,46 @@ std::set<std::string>& python_types() {
 
 py::array_t<double> array_of(ConstVecRef v) { return py::array_t<double>(v.size(), v.data()); }
 
+/// What a Python law returns as a vector: `size` finite numbers (a list or
+/// a 1-d array), or a runtime_error naming the law and `what`.
+py::array_t<double, py::array::c_style | py::array::forcecast> vector_of(const py::handle& value, py::ssize_t size,
+                                                                         const std::string& law, const std::string& what) {
+  const auto out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+  if (!out || out.ndim() != 1 || out.shape(0) != size) {
+    throw std::runtime_error("controller '" + law + "': " + what + " must be a list or 1-d array of length " +
+                             std::to_string(size) + ", got " +
+                             (out ? "an array of shape (" + (out.ndim() ? std::to_string(out.shape(0)) : std::string()) +
+                                        (out.ndim() > 1 ? ", ...)" : ")")
+                                  : std::string(py::str(py::type::of(value).attr("__name__")))));
+  }
+  return out;
+}
+
+/// The adaptive state a law declares by its attribute `z0` (none without
+/// one), read once when it is built.
+Vector initial_state(const py::object& law, const std::string& type) {
+  if (!py::hasattr(law, "z0")) return Vector(0);
+  const py::object declared = law.attr("z0");
+  const auto n = py::len(declared);
+  if (n < 1 || n > kMaxAdaptiveState) {
+    throw std::runtime_error("z0 must hold 1 to " + std::to_string(kMaxAdaptiveState) + " numbers, got " +
+                             std::to_string(n));
+  }
+  const auto values = vector_of(declared, static_cast<py::ssize_t>(n), type, "z0");
+  Vector z(n);
+  for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(n); ++i) z[i] = values.at(i);
+  if (!z.allFinite()) throw std::runtime_error("z0 must be finite");
+  return z;
+}
+
 /// The law: a Python object, called under the GIL (the study runs laws on
-/// worker threads with the GIL released).
+/// worker threads with the GIL released). A law with `z0` keeps adaptive
+/// state z that the simulator integrates with the plant's state, as a C++
+/// law's: it is handed z and returns (τ, ż).
 class PythonController final : public control::Controller {
  public:
-  PythonController(std::string type, py::object law, int n) : type_(std::move(type)), law_(std::move(law)), n_(n) {}
+  PythonController(std::string type, py::object law, int n)
+      : type_(std::move(type)), law_(std::move(law)), n_(n), z0_(initial_state(law_, type_)) {}
   ~PythonController() override {
     py::gil_scoped_acquire gil;
     law_ = py::object();
@@ -35,25 +74,30 @@ class PythonController final : public control::Controller {
 
   std::string type() const override { return type_; }
   int dofs() const override { return n_; }
-  int adaptive_size() const override { return 0; }
-  Vector z0() const override { return Vector(0); }
+  int adaptive_size() const override { return static_cast<int>(z0_.size()); }
+  Vector z0() const override { return z0_; }
   std::optional<control::Infeasibility> check_initial(const control::ControlInput&) const override {
     return std::nullopt;
   }
 
-  control::ControlStatus evaluate(const control::ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
+  control::ControlStatus evaluate(const control::ControlInput& in, ConstVecRef z, VecRef tau,
+                                  VecRef z_rate) const override {
     py::gil_scoped_acquire gil;
     try {
-      const py::array_t<double, py::array::c_style | py::array::forcecast> out = law_.attr("torque")(
-          in.t, array_of(in.q), array_of(in.qd), array_of(in.q_ref), array_of(in.qd_ref), array_of(in.qdd_ref),
-          array_of(in.b));
-      if (out.ndim() != 1 || out.shape(0) != n_) {
-        throw std::runtime_error("controller '" + type_ + "': torque() must return " + std::to_string(n_) +
-                                 " torques as one list or 1-d array, got an array of shape (" +
-                                 (out.ndim() ? std::to_string(out.shape(0)) : std::string("")) +
-                                 (out.ndim() > 1 ? ", ..." : "") + ")");
+      const py::object torque = law_.attr("torque");
+      const auto args = py::make_tuple(in.t, array_of(in.q), array_of(in.qd), array_of(in.q_ref), array_of(in.qd_ref),
+                                       array_of(in.qdd_ref), array_of(in.b));
+      if (z0_.size() == 0) {
+        copy(vector_of(torque(*args), n_, type_, "torque()"), tau);
+        return control::ControlStatus::ok;
       }
-      for (int i = 0; i < n_; ++i) tau[i] = out.at(i);
+      const py::object result = torque(*args, array_of(z));
+      if (!py::isinstance<py::tuple>(result) || py::len(result) != 2) {
+        throw std::runtime_error("controller '" + type_ + "': a law with z0 returns (torques, z_rate) from torque()");
+      }
+      const auto pair = py::reinterpret_borrow<py::tuple>(result);
+      copy(vector_of(pair[0], n_, type_, "torque()'s torques"), tau);
+      copy(vector_of(pair[1], z0_.size(), type_, "torque()'s z_rate"), z_rate);
     } catch (const py::error_already_set& e) {  // carried out of the worker thread as a C++ error
       throw std::runtime_error("controller '" + type_ + "': " + e.what());
     }
@@ -61,9 +105,21 @@ class PythonController final : public control::Controller {
   }
 
  private:
+  static void copy(const py::array_t<double, py::array::c_style | py::array::forcecast>& from, VecRef to) {
+    for (Eigen::Index i = 0; i < to.size(); ++i) to[i] = from.at(i);
+  }
+
   std::string type_;
   py::object law_;
   int n_;
+  Vector z0_;
+};
+
+/// What a model-based Python law is handed: its own model of the plant and
+/// what that model assumes of the payload (the scenario's `model_payload`).
+struct LawModel {
+  std::shared_ptr<const model::Plant> plant;
+  control::PayloadKnowledge payload;
 };
 
 /// A gain as Python sees it: a number, a list of numbers, or text.
@@ -100,7 +156,14 @@ control::TunableGain tunable_gain(const std::string& law, const py::handle& item
 }  // namespace
 
 void register_controller(const std::string& name, const std::string& summary, py::object factory,
-                         const py::list& tunable) {
+                         const py::list& tunable, bool uses_model, const std::string& model_payload) {
+  using Knowledge = control::PayloadKnowledge;
+  if (model_payload != Knowledge::name(Knowledge::Kind::none) && model_payload != Knowledge::name(Knowledge::Kind::exact)) {
+    throw py::value_error("'" + name + "': model_payload must be 'none' or 'true' (a scenario entry may give a mass), got '" +
+                          model_payload + "'");
+  }
+  const Knowledge::Kind default_payload =
+      model_payload == Knowledge::name(Knowledge::Kind::exact) ? Knowledge::Kind::exact : Knowledge::Kind::none;
   std::vector<control::TunableGain> declared;
   for (const py::handle item : tunable) declared.push_back(tunable_gain(name, item));
   try {
@@ -122,22 +185,36 @@ void register_controller(const std::string& name, const std::string& summary, py
   });
   python_types().insert(name);
   control::controller_types().add(
-      {name, summary, false, control::PayloadKnowledge::Kind::none,
-       [name, shared](ParameterReader& gains, const control::ControllerContext& ctx)
+      {name, summary, uses_model, default_payload,
+       [name, shared, uses_model](ParameterReader& gains, const control::ControllerContext& ctx)
            -> std::unique_ptr<const control::Controller> {
          py::gil_scoped_acquire gil;
          py::dict values;
          for (const auto& [key, value] : gains.take_all()) values[py::str(key)] = python_value(value);
          try {
-           return std::make_unique<PythonController>(name, (*shared)(values, ctx.dofs), ctx.dofs);
+           py::object law = uses_model ? (*shared)(values, ctx.dofs, LawModel{ctx.model, ctx.payload})
+                                       : (*shared)(values, ctx.dofs);
+           return std::make_unique<PythonController>(name, std::move(law), ctx.dofs);
          } catch (const py::error_already_set& e) {
            // Located like a built-in law's bad gain: at the entry's `type`.
            throw ParameterError("type", "the Python controller '" + name + "' refused its gains: " + e.what());
+         } catch (const std::runtime_error& e) {  // a bad z0
+           throw ParameterError("type", "the Python controller '" + name + "': " + e.what());
          }
        },
        declared});
 }
 
 bool is_python_controller(const std::string& name) { return python_types().count(name) > 0; }
+
+void bind_law_model(py::module_& m) {
+  py::class_<LawModel>(m, "LawModel", "a model-based Python law's model: its plant and its payload assumption")
+      .def_property_readonly("plant", [](const LawModel& l) { return held(l.plant); }, "the Plant (elbench.Plant)")
+      .def("payload", [](const LawModel& l, double t) { return l.payload.at(t); }, py::arg("t"),
+           "the payload mass (kg) the model assumes at time t (s)")
+      .def_property_readonly("payload_kind",
+                             [](const LawModel& l) { return control::PayloadKnowledge::name(l.payload.kind()); },
+                             "none, nominal or true: the scenario's model_payload");
+}
 
 }  // namespace elbench::python

@@ -104,6 +104,80 @@ try:
 except RuntimeError as e:
     check("controller 'broken'" in str(e) and "oops" in str(e), f"a Python exception names the controller: {e}")
 
+
+class PythonAsmc:
+    """asmc in Python, its adaptive gain K̂ the law's state z (z0 = [K0]):
+    s = ė + λe, τ = −K s − K̂ s/max(‖s‖, ϖ), K̂̇ = γ‖s‖ − σK̂."""
+
+    def __init__(self, gains, dofs):
+        self.lam, self.k = np.full(dofs, 1.2), np.full(dofs, 4.0)
+        self.gamma, self.sigma, self.layer = 5.0, 0.1, 0.05
+        self.z0 = [0.1]
+
+    def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref, b, z):
+        s = (qd - qd_ref) + self.lam * (q - q_ref)
+        norm = np.sqrt(s @ s)
+        return -self.k * s - z[0] * s / max(norm, self.layer), [self.gamma * norm - self.sigma * z[0]]
+
+
+class PythonComputedTorque:
+    """computed_torque in Python through its model: τ = M̂(q)(q̈_d − Kd ė − Kp e) + Ĉq̇ + Ĝ + F̂."""
+
+    def __init__(self, gains, dofs, model):
+        self.model = model
+        self.kp, self.kd = 100.0, 20.0
+
+    def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref, b):
+        v = qdd_ref - self.kd * (qd - qd_ref) - self.kp * (q - q_ref)
+        return self.model.plant.inverse_dynamics(q, qd, v, payload=self.model.payload(t))
+
+
+# A law with adaptive state and one with a model, each against the C++ law it
+# restates: the same run to round-off means z was integrated as the C++ law's
+# and the model is the one a C++ law gets, with its payload assumption.
+elbench.register_controller("python_asmc", PythonAsmc, "test: asmc in Python")
+elbench.register_controller("python_ct", PythonComputedTorque, "test: computed torque in Python", uses_model=True,
+                            model_payload="true")
+pairs = {"controllers.9": {"type": "python_asmc"}, "controllers.10": {"type": "python_ct"},
+         "controllers.11": {"type": "computed_torque", "name": "ct_nominal", "model_payload": 0.5},
+         "controllers.12": {"type": "python_ct", "name": "python_ct_nominal", "model_payload": 0.5}}
+laws = {c["name"]: c for c in elbench.run(elbench.load(config, dict(short, **pairs)),
+                                          controllers=["asmc", "python_asmc", "computed_torque", "python_ct",
+                                                       "ct_nominal", "python_ct_nominal"])["controllers"]}
+for cpp, python in (("asmc", "python_asmc"), ("computed_torque", "python_ct"), ("ct_nominal", "python_ct_nominal")):
+    a, b = laws[cpp], laws[python]
+    gap = max(abs(x - y) / max(abs(x), 1e-12) for key in ("rms_e_deg", "peak_e_deg", "rms_tau")
+              for x, y in zip(a["metrics"][key], b["metrics"][key]))
+    check(b["status"] == "ok" and a["steps"]["rhs_evaluations"] == b["steps"]["rhs_evaluations"] and gap < 1e-9,
+          f"{python} equals {cpp} (worst relative difference {gap:.1e}, "
+          f"{b['steps']['rhs_evaluations']} evaluations each)")
+check(laws["computed_torque"]["metrics"]["rms_e_deg"] != laws["ct_nominal"]["metrics"]["rms_e_deg"],
+      "a nominal payload changes what the model-based law does (the model's payload reaches Python)")
+
+
+class WrongRate(PythonAsmc):
+    def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref, b, z):
+        return -q, [0.0, 0.0]
+
+
+class BadZ0(PythonPd):
+    z0 = [1.0, float("nan")]
+
+
+elbench.register_controller("wrong_rate", WrongRate)
+elbench.register_controller("bad_z0", BadZ0)
+for law, why in (("wrong_rate", "torque()'s z_rate must be a list or 1-d array of length 1"), ("bad_z0", "z0 must be finite")):
+    try:
+        elbench.run(elbench.load(config, dict(short, **{"controllers.9": {"type": law}})), controllers=[law])
+        check(False, f"{law} is refused")
+    except (RuntimeError, ValueError) as e:
+        check(why in str(e) and law in str(e), f"{law} is refused, named: {e}")
+try:
+    elbench.register_controller("bad_payload", PythonPd, model_payload="maybe")
+    check(False, "a bad model_payload is refused")
+except ValueError as e:
+    check("model_payload must be 'none' or 'true'" in str(e), f"a bad model_payload is refused: {e}")
+
 # A Python law declares its tunable gains as a C++ law does, and tunes alike:
 # python_pd with pd_gravity's declaration, without gravity, is pd_gravity.
 pd_space = [{"key": "Kp", "default": 100, "low": 10, "high": 10000, "per_joint": True},  # `elbench tune --list`

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _elbench
 
-__all__ = ["Scenario", "load", "run", "sweep", "tune", "register_controller", "plant", "Plant", "version"]
+__all__ = ["Scenario", "load", "run", "sweep", "tune", "register_controller", "plant", "Plant", "LawModel", "version"]
 version = _elbench.version
 
 
@@ -47,6 +47,7 @@ class Scenario:
 
 
 Plant = _elbench.Plant
+LawModel = _elbench.LawModel
 
 
 def plant(model="urdf", **params):
@@ -106,14 +107,28 @@ def sweep(scenario, out_dir, overrides=(), threads=0):
     return json.loads(_elbench.sweep(scenario.text, scenario.file, scenario.overrides, os.fspath(out_dir), threads))
 
 
-def register_controller(name, factory, summary="a controller written in Python", tunable=()):
+def register_controller(name, factory, summary="a controller written in Python", tunable=(), uses_model=False,
+                        model_payload="none"):
     """Adds controller type `name`. A scenario entry {type: name, gains...}
     calls factory(gains: dict, dofs: int) once per run (a class works:
     its __init__ takes them); the object it returns must have
     torque(t, q, qd, q_ref, qd_ref, qdd_ref, b) -> n torques (N·m), all
-    arrays of n in rad, rad/s, rad/s² and s. It is model-free and has no
-    adaptive state. It runs in the simulator like a C++ law, only slower
-    (docs/api.md gives the measured cost per right-hand-side call).
+    arrays of n in rad, rad/s, rad/s² and s. It runs in the simulator like
+    a C++ law, only slower (docs/api.md gives the measured cost per
+    right-hand-side call).
+
+    Adaptive state: a law object with an attribute z0 (m numbers) keeps a
+    state z that the simulator integrates with the arm's, as a C++ law's
+    (its accuracy is the integrator's; the law is called at every stage,
+    so z, not attributes it changes, is where state belongs): torque()
+    then gets z as an eighth argument and returns (torques, z_rate).
+
+    A model: with uses_model=True the factory is called as factory(gains,
+    dofs, model), model a LawModel: model.plant is the Plant (mass_matrix,
+    gravity, inverse_dynamics...) and model.payload(t) the payload mass it
+    assumes at t, which a scenario entry sets by model_payload: none, true
+    or a mass in kg (the default is the model_payload given here, "none" or
+    "true").
 
     tunable lists the gains `tune` may search, as a C++ law declares its
     own: dicts {"key": "Kp", "default": 100, "low": 10, "high": 1000,
@@ -121,7 +136,7 @@ def register_controller(name, factory, summary="a controller written in Python",
     to False: a per-joint gain is searched as one value every joint takes,
     and reaches the factory as a list of n). A bad declaration raises
     ValueError."""
-    _elbench.register_controller(name, summary, factory, list(tunable))
+    _elbench.register_controller(name, summary, factory, list(tunable), bool(uses_model), model_payload)
 
 
 def tune(scenario, out_dir, budget, controllers=(), overrides=(), threads=0, seed=1):
