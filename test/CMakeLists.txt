@@ -283,6 +283,10 @@ if(ELBENCH_BUILD_PYTHON)
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python ${PYTHON_EXECUTABLE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/readme_blocks_test.py README.md docs/api.md
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # pip install from the checkout into a new virtual environment, no network (issue 25).
+  add_test(NAME python.pip_install
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH= ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pip_install_test.py
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 # Plugins (issue 14): a PD law as a plugin, the same built for another
 # elbench version, and a shared library without the entry point.

@@ -1,0 +1,74 @@
+"""pip's way in: `pip install --no-build-isolation .` from the checkout
+builds the Python module with the project's CMake and installs the package
+`elbench` (python/elbench) with it. No network: setuptools and pybind11 are
+Debian's (python3-setuptools, pybind11-dev; scripts/setup installs them),
+which is why the build is not isolated.
+
+CMake's build folder is reused when there is one, so an installed module is
+the one the tests ran: $ELBENCH_BUILD_DIR if set, else build/ when it is
+configured, else build-pip/ (configured here, Release, without the tests).
+The module is built for the interpreter that runs pip; a build folder made
+for another one is refused rather than installed where it cannot load."""
+import glob
+import os
+import re
+import shutil
+import subprocess
+import sys
+import sysconfig
+
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+root = os.path.dirname(os.path.abspath(__file__))
+os.makedirs(os.path.join(root, "build-pip"), exist_ok=True)  # setup.cfg's egg_base: it must exist
+
+
+def version():
+    """The project's version, as CMakeLists.txt gives it (one place to change)."""
+    with open(os.path.join(root, "CMakeLists.txt")) as f:
+        return re.search(r"project\(elbench VERSION ([0-9.]+)", f.read()).group(1)
+
+
+def cmake_build_dir():
+    given = os.environ.get("ELBENCH_BUILD_DIR")
+    if given:
+        return os.path.abspath(given)
+    if os.path.exists(os.path.join(root, "build", "CMakeCache.txt")):
+        return os.path.join(root, "build")
+    return os.path.join(root, "build-pip")
+
+
+class CMakeBuild(build_ext):
+    """Builds the one extension, _elbench, by CMake's target of that name."""
+
+    def build_extension(self, ext):
+        build = cmake_build_dir()
+        if not os.path.exists(os.path.join(build, "CMakeCache.txt")):
+            subprocess.run(["cmake", "-S", root, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DBUILD_TESTING=OFF",
+                            "-DELBENCH_BUILD_PYTHON=ON", f"-DPYTHON_EXECUTABLE={sys.executable}"], check=True)
+        jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", "2")  # a 2-core machine's default; set it for more
+        subprocess.run(["cmake", "--build", build, "--target", "_elbench", "-j", jobs], check=True)
+        suffix = sysconfig.get_config_var("EXT_SUFFIX")
+        built = os.path.join(build, "python", "elbench", "_elbench" + suffix)
+        if not os.path.exists(built):
+            found = [os.path.basename(p) for p in glob.glob(os.path.join(build, "python", "elbench", "_elbench*"))]
+            sys.exit(f"setup.py: {build} built {', '.join(found) or 'no module'}, not _elbench{suffix} for "
+                     f"{sys.executable} (Python {sys.version.split()[0]}); build with -DPYTHON_EXECUTABLE="
+                     f"{sys.executable} or set ELBENCH_BUILD_DIR to a new folder")
+        target = self.get_ext_fullpath(ext.name)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        shutil.copyfile(built, target)
+
+
+setup(
+    name="elbench",
+    version=version(),
+    description="Benchmarks for controllers of Euler-Lagrange systems (robot arms): the Python API",
+    python_requires=">=3.9",
+    install_requires=["numpy"],
+    packages=["elbench"],
+    package_dir={"": "python"},
+    ext_modules=[Extension("elbench._elbench", sources=[])],
+    cmdclass={"build_ext": CMakeBuild},
+)
