@@ -74,6 +74,7 @@ add_library(elbench_core
   elbench/study/cross_check.cpp
   elbench/sweep/run_sweep.cpp
   elbench/sweep/sweep_rows.cpp
+  elbench/sweep/sweep_memory.cpp
   elbench/sweep/sweep_summary.cpp
   elbench/io/ensemble_table.cpp
   elbench/io/table.cpp

@@ -25,6 +25,7 @@ add_executable(elbench_tests
   cross_check_test.cpp
   scenario_test.cpp
   sweep_test.cpp
+  sweep_memory_test.cpp
   scenario_template_test.cpp
   tune_test.cpp
   suite_test.cpp
@@ -186,6 +187,11 @@ add_test(NAME cli.sweep_shows_progress COMMAND elbench sweep ${data}/sweep_small
                                                 --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_progress --quiet)
 set_tests_properties(cli.sweep_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live
   PASS_REGULAR_EXPRESSION "runs, [0-9.e+]+ runs/s")
+# A sweep over the memory bound is refused before it runs (issue 25): 12 000 rows of ~2.4 kB over 10 MB.
+expect_exit(sweep.memory_bound 1 "would hold 12000 rows in memory.*the bound is 0.01 GB"
+            $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --set sweep.runs=2000 --quiet
+            --out ${CMAKE_CURRENT_BINARY_DIR}/memory_bound)
+set_tests_properties(sweep.memory_bound PROPERTIES ENVIRONMENT ELBENCH_SWEEP_MEMORY_GB=0.01)
 # elbench inspect: the tree, the possible tips, the chain with its folded
 # gripper, M and G at a pose; a file it refuses exits 2 naming the rule.
 add_test(NAME cli.inspect COMMAND elbench inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 10 20 30

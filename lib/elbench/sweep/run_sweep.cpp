@@ -1,4 +1,5 @@
 #include "elbench/sweep/run_sweep.hpp"
+#include "elbench/sweep/sweep_memory.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -253,6 +254,8 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   info.controllers = o.only.empty() ? plan.controller_names() : o.only;
   // The first controller is the reference anyway: such a sweep is the one without --against.
   info.reference = o.against == info.controllers.front() ? "" : o.against;
+  // The whole sweep's rows, a shard's too: its merge will hold them all.
+  check_sweep_memory(info);
 
   const fs::path dir(o.out_dir);
   fs::create_directories(dir);
@@ -291,8 +294,12 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
     progress.step();
   });
   progress.finish();
+  std::size_t total = 0;
+  for (const auto& rows : out) total += rows.size();
+  result.rows.reserve(total);
   for (auto& rows : out) {
     for (auto& r : rows) result.rows.push_back(std::move(r));
+    std::vector<SweepRow>().swap(rows);  // its moved-from shells, freed as they go: the peak is one copy
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -359,6 +366,7 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
     }
   }
   if (count < 0) throw std::runtime_error("no complete shard (shard-K-of-N.json) in the given directories");
+  check_sweep_memory(result.info);  // before the shards are read: their rows are held together
   std::sort(shards.begin(), shards.end());
   for (long k = 0; k < count; ++k) {
     const long found = std::count_if(shards.begin(), shards.end(), [&](const auto& s) { return s.first == k; });
