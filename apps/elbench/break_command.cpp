@@ -157,6 +157,7 @@ int break_command(const std::vector<std::string>& args) {
   }
   const std::string json_path = vm.count("json") ? path_option(vm, "json") : "";
   if (!json_path.empty()) io::check_file_target(json_path);
+  if (dry_run()) return dry_run_done("break");
   const auto found = study::find_breaking_points(scenario_at, controllers, search, thread_option(vm));
   if (!vm.count("quiet")) print_result(std::cout, s.name, axis, search, found);
   if (!json_path.empty()) {

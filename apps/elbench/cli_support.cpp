@@ -1,6 +1,8 @@
 #include "cli_support.hpp"
 
+#include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <sstream>
 
@@ -38,6 +40,16 @@ unsigned thread_option(const po::variables_map& vm) {
   const long n = vm["threads"].as<long>();
   if (n < 0 || n > 1024) throw UsageError("--threads: must be 0 (one per core) to 1024, got " + std::to_string(n));
   return static_cast<unsigned>(n);
+}
+
+bool dry_run() {
+  const char* env = std::getenv("ELBENCH_DRY_RUN");
+  return env && *env && std::string(env) != "0";
+}
+
+int dry_run_done(const std::string& command) {
+  std::cerr << "elbench " << command << ": checked (ELBENCH_DRY_RUN is set): nothing run, nothing written\n";
+  return 0;
 }
 
 std::string path_option(const po::variables_map& vm, const char* name) {

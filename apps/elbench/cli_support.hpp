@@ -65,6 +65,15 @@ inline constexpr const char* kNoProgressHelp =
 /// ELBENCH_PROGRESS.
 io::ProgressStyle progress_option(const po::variables_map& vm);
 
+/// Whether ELBENCH_DRY_RUN is set (and not "0"): each command then checks
+/// what it is given (the command line, the scenario with its overrides,
+/// plugins, the places it would write) and stops before the work, saying
+/// so on stderr. A study checked before it is queued; how CI runs every
+/// command the docs show.
+bool dry_run();
+/// Says on stderr that `command` was checked and nothing run; returns 0, its exit status.
+int dry_run_done(const std::string& command);
+
 /// The value of a path option (--json, --csv, --out); UsageError when empty.
 std::string path_option(const po::variables_map& vm, const char* name);
 

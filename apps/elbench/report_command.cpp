@@ -1,4 +1,5 @@
 // elbench report: one self-contained HTML page from runs, sweeps and tunes.
+#include <filesystem>
 #include <iostream>
 
 #include "cli_support.hpp"
@@ -28,7 +29,18 @@ int report_command(const std::vector<std::string>& args) {
   if (!vm.count("input")) throw UsageError("report needs at least one INPUT: a run's JSON or trace folder, a sweep or a tune folder");
   if (!vm.count("output")) throw UsageError("report needs -o FILE.html");
   const std::string out = path_option(vm, "output");
-  io::check_file_target(out);  // before the work, not after it
+  // Before the work, not after it. Its folder is made as an --out folder is.
+  const std::filesystem::path folder = std::filesystem::path(out).parent_path();
+  if (dry_run()) {  // its inputs are other commands' outputs: read when it runs
+    if (folder.empty()) {
+      io::check_file_target(out);
+    } else {
+      io::check_output_folder(folder);
+    }
+    return dry_run_done("report");
+  }
+  if (!folder.empty()) io::make_output_folder(folder);
+  io::check_file_target(out);
   const std::string command = command_line("report", args);
   std::string html;
   try {

@@ -32,6 +32,7 @@ void check_trace_folder(const std::filesystem::path& dir, const std::string& opt
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path parent = dir.parent_path();
+  if (dry_run() && !parent.empty() && !fs::exists(parent, ec)) return io::check_output_folder(parent);  // made by a run
   if (!parent.empty()) fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
   if (fs::is_symlink(dir, ec)) throw std::runtime_error(option + " " + dir.string() + ": a symbolic link; name the folder itself");
@@ -139,16 +140,19 @@ int run_command(const std::vector<std::string>& args) {
     trace_dir = std::filesystem::absolute(path_option(vm, option)).lexically_normal();
     if (trace_dir.filename().empty()) trace_dir = trace_dir.parent_path();  // "out/" is "out"
     check_trace_folder(trace_dir, std::string("--") + option);
-    traces = std::make_unique<io::StagedFolder>(trace_dir);
-    options.csv_dir = traces->path().string();
-    std::ofstream(traces->path() / kTraceMarker) << "traces written by elbench run; the next run into this "
-                                                    "folder replaces it whole\n";
+    if (!dry_run()) {  // a dry run makes nothing
+      traces = std::make_unique<io::StagedFolder>(trace_dir);
+      options.csv_dir = traces->path().string();
+      std::ofstream(traces->path() / kTraceMarker) << "traces written by elbench run; the next run into this "
+                                                      "folder replaces it whole\n";
+    }
   }
   const std::string json_path = vm.count("json") ? path_option(vm, "json") : "";
   // A JSON file inside the trace folder is written once that folder is in place.
-  const bool json_in_traces = traces && !json_path.empty() &&
+  const bool json_in_traces = !trace_dir.empty() && !json_path.empty() &&
                               std::filesystem::absolute(json_path).lexically_normal().parent_path() == trace_dir;
   if (!json_path.empty() && !json_in_traces) io::check_file_target(json_path);
+  if (dry_run()) return dry_run_done("run");
   io::Progress progress("runs", chosen.size() * static_cast<std::size_t>(repeat.replicas), progress_option(vm), std::cerr);
   options.on_run_done = [&progress] { progress.step(); };
   const auto replicas = study::run_replicas(s, options, repeat);

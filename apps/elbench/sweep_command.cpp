@@ -63,6 +63,10 @@ int sweep_command(const std::vector<std::string>& args) {
   // Shards computed with other plugin builds are another sweep: never merged or skipped as this one's.
   identity += plugin_identity(vm) + inputs_identity(text, file, sets);
   o.fingerprint = io::sha256_hex(identity);
+  if (dry_run()) {
+    io::check_output_folder(o.out_dir);
+    return dry_run_done("sweep");
+  }
   const sweep::SweepResult r = sweep::run_sweep(plan, o);
   if (r.skipped) {
     std::cerr << "elbench: shard " << o.shard << "/" << o.shards << " is already complete in " << o.out_dir << "\n";
@@ -89,6 +93,10 @@ int merge_command(const std::vector<std::string>& args) {
   if (!vm.count("dirs")) throw UsageError("merge needs at least one DIR of shards");
   const auto dirs = vm["dirs"].as<std::vector<std::string>>();
   const std::string out = vm.count("out") ? path_option(vm, "out") : dirs.front();
+  if (dry_run()) {
+    io::check_output_folder(out);
+    return dry_run_done("merge");
+  }
   sweep::SweepResult r;
   try {
     r = sweep::merge_sweep(dirs, out);

@@ -79,6 +79,10 @@ int tune_command(const std::vector<std::string>& args) {
     }
   }
   const std::string out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("tune", plan.train().name());
+  if (dry_run()) {
+    io::check_output_folder(out_dir);
+    return dry_run_done("tune");
+  }
   io::make_output_folder(out_dir);  // made before the work, as a sweep's
   o.journal_dir = out_dir;
   // A journal made with another plugin build is another tune's.

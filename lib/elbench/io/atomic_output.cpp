@@ -191,6 +191,18 @@ void StagedFolder::commit() {
   sync(folder_of(target_), O_RDONLY | O_DIRECTORY);
 }
 
+void check_output_folder(const fs::path& path) {
+  std::error_code ec;
+  fs::path existing = fs::absolute(path).lexically_normal();
+  if (existing.filename().empty()) existing = existing.parent_path();  // "out/" is "out"
+  if (fs::exists(existing, ec)) return check_folder_target(path);
+  while (!fs::exists(existing, ec) && existing != existing.parent_path()) existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec)) {
+    throw WriteError("cannot make " + path.string() + ": " + existing.string() + " is not a folder");
+  }
+  check_folder_writable(existing, path);
+}
+
 void make_output_folder(const std::filesystem::path& path) {
   std::error_code ec;
   const std::filesystem::path parent = path.parent_path();

@@ -31,6 +31,12 @@ void check_file_target(const std::filesystem::path& path);
 /// something other than a folder.
 void check_folder_target(const std::filesystem::path& path);
 
+/// Throws std::runtime_error when the folder `path` could not be made with
+/// its missing parents (make_output_folder's and a sweep's way), making
+/// nothing: the nearest folder that exists must be one elbench may write
+/// into, and `path`, where it exists, a folder. A dry run's check.
+void check_output_folder(const std::filesystem::path& path);
+
 /// Makes the output folder `path` (and its missing parents) before the work
 /// of a command that fills it file by file (tune, suite); throws
 /// std::runtime_error when it cannot be made or is not a folder elbench may
