@@ -4,6 +4,7 @@ document's generated part."""
 import json
 import os
 import subprocess
+import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -11,6 +12,16 @@ ELBENCH = os.path.join(ROOT, "build", "apps", "elbench", "elbench")
 SCENARIO = os.path.join(ROOT, "configs", "pick_place.yaml")
 # The paper's three and the two model-based references: Table 1's rows.
 PAPER_STUDY = ["proposed", "ablf", "asmc", "pd_gravity", "computed_torque"]
+# ELBENCH_DRY_RUN set (not "0"): elbench checks each command the script gives
+# it and runs nothing, so there are no outputs to read; the script goes
+# through its commands, reads and writes nothing, and says so at the end.
+DRY_RUN = os.environ.get("ELBENCH_DRY_RUN", "") not in ("", "0")
+
+
+def dry_run_done(script):
+    """Ends a dry run: every command was checked."""
+    print(f"{script}: checked (ELBENCH_DRY_RUN is set): every elbench command accepted, nothing run or written",
+          file=sys.stderr)
 
 
 def build():
@@ -21,12 +32,14 @@ def build():
 
 
 def run(args, csv=None, scenario=SCENARIO):
-    """The JSON summary of `elbench run SCENARIO ARGS` (traces to csv if given)."""
+    """The JSON summary of `elbench run SCENARIO ARGS` (traces to csv if given); None in a dry run."""
     with tempfile.NamedTemporaryFile(suffix=".json") as out:
         cmd = [ELBENCH, "run", scenario, "--quiet", "--json", out.name] + args
         if csv:
             cmd += ["--csv", csv]
         subprocess.run(cmd, check=True)
+        if DRY_RUN:
+            return None
         with open(out.name) as f:
             return json.load(f)
 

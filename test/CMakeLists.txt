@@ -256,6 +256,10 @@ expect_exit(bad_report.no_output 2 "report needs -o FILE.html" $<TARGET_FILE:elb
 add_test(NAME plot.figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py
                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
 
+# Every command the README and docs/ show (issue 25): elbench commands and the
+# regenerating scripts under ELBENCH_DRY_RUN=1, the other scripts named by CI.
+add_test(NAME docs.commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_commands_test.py
+                                    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 # Every shipped sweep runs (shortened: 0.5 s, one run per grid point).
 foreach(sweep sweep_payload sweep_control_rate sweep_noise sweep_delay sweep_torque_limit)
   add_test(NAME sweep.shipped_${sweep}
