@@ -38,6 +38,7 @@ add_library(elbench_core
   elbench/metrics/burst_counter.cpp
   elbench/metrics/tracking_metrics.cpp
   elbench/metrics/csv_trace.cpp
+  elbench/metrics/npy_reader.cpp
   elbench/metrics/npy_trace.cpp
   elbench/scenario/yaml_node.cpp
   elbench/scenario/overrides.cpp

@@ -26,6 +26,7 @@ add_executable(elbench_tests
   scenario_test.cpp
   sweep_test.cpp
   sweep_memory_test.cpp
+  npy_reader_test.cpp
   scenario_template_test.cpp
   tune_test.cpp
   suite_test.cpp

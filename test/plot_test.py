@@ -49,6 +49,27 @@ with tempfile.TemporaryDirectory() as tmp:
     check(r.returncode == 0, f"plot exits 0 ({r.stderr.strip()})")
     check_figures(figs)
 
+    # The same run's traces as .npy (run --npy; python.module checks their columns against the CSV's):
+    # the same figures; an infeasible run's empty .npy is left out as its empty CSV is.
+    npy, figsn = os.path.join(tmp, "npy"), os.path.join(tmp, "figsn")
+    subprocess.run([elbench, "run", os.path.join(root, "configs", "pick_place.yaml"), "--quiet", "--npy", npy,
+                    "--set", "simulation.duration=4", "--set", "metrics.window=[1,4]",
+                    "--set", "payloads.0.attach=1", "--set", "payloads.0.detach=3"], check=True)
+    r = subprocess.run([plot, npy, figsn], capture_output=True, text=True)
+    check(r.returncode == 0, f"plot exits 0 on an --npy folder ({r.stderr.strip()})")
+    check_figures(figsn, svg=False)
+    npyi = os.path.join(tmp, "npyi")
+    subprocess.run([elbench, "run", os.path.join(root, "configs", "pick_place.yaml"), "--quiet", "--npy", npyi,
+                    "--controllers", "funnel,proposed", "--set", "controllers.funnel.psi0=[100,50]",
+                    "--set", "simulation.duration=2", "--set", "metrics.window=[0,2]"], check=True)
+    r = subprocess.run([plot, npyi, os.path.join(tmp, "figsni")], capture_output=True, text=True)
+    check(r.returncode == 0 and "funnel never started (infeasible" in r.stderr,
+          f"an infeasible run's empty .npy is left out ({r.returncode}: {r.stderr.strip()})")
+    with open(os.path.join(npyi, "proposed.npy"), "r+b") as f:
+        f.truncate(200)
+    r = subprocess.run([plot, npyi, os.path.join(tmp, "figsni")], capture_output=True, text=True)
+    check(r.returncode == 2 and "proposed.npy" in r.stderr, f"a damaged .npy: exit 2, named ({r.stderr.strip()[-200:]})")
+
     # Three joints: one row per joint, from the same script.
     csv3, figs3 = os.path.join(tmp, "csv3"), os.path.join(tmp, "figs3")
     subprocess.run([elbench, "run", os.path.join(root, "configs", "three_link_pick_place.yaml"), "--quiet",

@@ -122,6 +122,25 @@ try:
     check("scenario as it ran" in text and "tune_small" in text and "elbench report" in text,
           "the provenance has the scenario text and the command lines")
 
+    # The same run's traces as .npy (run --npy): the same figures, drawn from the exact doubles rather than
+    # the CSV's 9 significant digits, so equal where a figure's coordinates round them (3 significant
+    # digits); a damaged .npy is refused, naming it.
+    subprocess.run([elbench, "run", scenario, "--npy", os.path.join(d, "run_npy")] + quiet, check=True)
+    for name, inp in (("csv", "run"), ("npy", "run_npy")):
+        subprocess.run([elbench, "report", os.path.join(d, inp), "-o", os.path.join(d, name + ".html")], check=True,
+                       stdout=subprocess.DEVNULL)
+    figures = [re.findall(r"<svg.*?</svg>", open(os.path.join(d, name + ".html"), encoding="utf-8").read(), re.S)
+               for name in ("csv", "npy")]
+    check(len(figures[1]) == 5 and figures[0] == figures[1],
+          f"a report from an --npy folder draws the --csv folder's figures ({len(figures[1])} figures)")
+    damaged = os.path.join(d, "run_npy", "asmc.npy")
+    with open(damaged, "r+b") as f:
+        f.truncate(os.path.getsize(damaged) - 8)
+    r = subprocess.run([elbench, "report", os.path.join(d, "run_npy"), "-o", os.path.join(d, "damaged.html")],
+                       capture_output=True, text=True)
+    check(r.returncode == 2 and "asmc.npy: not an elbench .npy trace" in r.stderr,
+          f"a truncated .npy is refused, named: exit {r.returncode}, {r.stderr.strip()}")
+
     if browser:
         chromium = shutil.which("chromium")
         if not chromium:

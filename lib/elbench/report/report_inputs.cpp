@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "elbench/io/json_summary.hpp"
+#include "elbench/metrics/npy_reader.hpp"
 
 namespace elbench::report {
 namespace fs = std::filesystem;
@@ -103,6 +104,17 @@ NumericCsv parse_numeric_csv(const std::string& text, const std::string& path) {
   return out;
 }
 
+NumericCsv read_trace(const std::string& path, std::vector<ReadFile>& files) {
+  const std::string bytes = read_recorded(path, files);
+  if (fs::path(path).extension() != ".npy") return parse_numeric_csv(bytes, path);
+  try {
+    metrics::NpyColumns npy = metrics::read_npy_trace(bytes, path);
+    return {std::move(npy.names), std::move(npy.columns)};
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+}
+
 TextCsv parse_text_csv(const std::string& text, const std::string& path) {
   TextCsv out;
   std::istringstream in(text);
@@ -143,9 +155,10 @@ Input read_input(const std::string& path) {
   in.summary = parse_json(read_recorded(summary.string(), in.files), summary.string());
   if (is_run_summary(in.summary)) {
     in.kind = InputKind::run;
-    for (const auto& c : in.summary["controllers"]) {
-      const fs::path trace = dir / (c.value("name", std::string()) + ".csv");
-      in.tables.push_back(fs::is_regular_file(trace, ec) ? trace.string() : "");
+    for (const auto& c : in.summary["controllers"]) {  // a --csv or an --npy folder
+      const std::string name = c.value("name", std::string());
+      const fs::path csv = dir / (name + ".csv"), npy = dir / (name + ".npy");
+      in.tables.push_back(fs::is_regular_file(csv, ec) ? csv.string() : fs::is_regular_file(npy, ec) ? npy.string() : "");
     }
   } else if (is_tune_summary(in.summary)) {
     in.kind = InputKind::tune;

@@ -48,8 +48,8 @@ struct Input {
   std::string path;        ///< as given
   nlohmann::json summary;  ///< the run's JSON, or the folder's summary.json
   std::vector<ReadFile> files;
-  /// run: per controller of the summary, its trace CSV ("" when the input
-  /// has none); tune: per law, its journal evaluations-LAW.csv.
+  /// run: per controller of the summary, its trace, NAME.csv or NAME.npy
+  /// ("" when the input has none); tune: per law, its journal evaluations-LAW.csv.
   std::vector<std::string> tables;
 };
 
@@ -64,5 +64,9 @@ std::string read_recorded(const std::string& path, std::vector<ReadFile>& files)
 /// InputError naming `path` and the line for a row of another width.
 NumericCsv parse_numeric_csv(const std::string& text, const std::string& path);
 TextCsv parse_text_csv(const std::string& text, const std::string& path);
+
+/// A run's trace, a .csv or a .npy file (metrics/npy_reader), read and
+/// recorded in `files`. Throws InputError.
+NumericCsv read_trace(const std::string& path, std::vector<ReadFile>& files);
 
 }  // namespace elbench::report

@@ -181,7 +181,7 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
     if (input.tables[k].empty()) continue;
     any_trace = true;
     const std::string law = str(s["controllers"][k]["name"]);
-    const NumericCsv trace = parse_numeric_csv(read_recorded(input.tables[k], files), input.tables[k]);
+    const NumericCsv trace = read_trace(input.tables[k], files);
     const std::vector<double>* t = trace.find("t");
     if (!t) throw InputError(input.tables[k] + ": no column t");
     const int color = static_cast<int>(k);
