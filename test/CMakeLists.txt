@@ -188,6 +188,8 @@ add_test(NAME cli.sweep_shows_progress COMMAND elbench sweep ${data}/sweep_small
                                                 --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_progress --quiet)
 set_tests_properties(cli.sweep_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live
   PASS_REGULAR_EXPRESSION "runs, [0-9.e+]+ runs/s")
+# A read-only --out folder is refused before the work, not after it (issue 25).
+add_test(NAME cli.read_only_out COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/read_only_out_test.sh $<TARGET_FILE:elbench> ${data})
 # A sweep over the memory bound is refused before it runs (issue 25): 12 000 rows of ~2.4 kB over 10 MB.
 expect_exit(sweep.memory_bound 1 "would hold 12000 rows in memory.*the bound is 0.01 GB"
             $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --set sweep.runs=2000 --quiet

@@ -195,7 +195,10 @@ void check_output_folder(const fs::path& path) {
   std::error_code ec;
   fs::path existing = fs::absolute(path).lexically_normal();
   if (existing.filename().empty()) existing = existing.parent_path();  // "out/" is "out"
-  if (fs::exists(existing, ec)) return check_folder_target(path);
+  if (fs::exists(existing, ec)) {
+    check_folder_target(path);
+    return check_folder_writable(existing, path);  // it is filled file by file
+  }
   while (!fs::exists(existing, ec) && existing != existing.parent_path()) existing = existing.parent_path();
   if (!fs::is_directory(existing, ec)) {
     throw WriteError("cannot make " + path.string() + ": " + existing.string() + " is not a folder");
@@ -210,6 +213,7 @@ void make_output_folder(const std::filesystem::path& path) {
   if (ec) throw WriteError("cannot create " + parent.string() + ": " + ec.message());
   check_folder_target(path);
   std::filesystem::create_directories(path);
+  check_folder_writable(path, path);  // filled file by file: a read-only folder fails now, not after the work
 }
 
 }  // namespace elbench::io

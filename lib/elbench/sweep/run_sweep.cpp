@@ -258,7 +258,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   check_sweep_memory(info);
 
   const fs::path dir(o.out_dir);
-  fs::create_directories(dir);
+  io::make_output_folder(dir);  // a read-only folder fails now, not after the work
   const bool sharded = o.shards > 1;
   const fs::path marker = dir / (shard_stem(o.shard, o.shards) + ".json");
   if (sharded && fs::exists(marker)) {
@@ -322,6 +322,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
 }
 
 SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  io::check_output_folder(out_dir);  // before the shards are read
   SweepResult result;
   std::vector<std::pair<long, fs::path>> shards;  // (index, csv path)
   std::string fingerprint;
@@ -386,7 +387,7 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
   std::stable_sort(result.rows.begin(), result.rows.end(), [](const SweepRow& a, const SweepRow& b) {
     return std::tie(a.run, a.grid, a.replica) < std::tie(b.run, b.grid, b.replica);
   });
-  fs::create_directories(out_dir);
+  io::make_output_folder(out_dir);
   write_outputs(out_dir, result,
                 {{"merged_shards", count}, {"fingerprint", fingerprint}, {"provenance", provenance()}});
   return result;
