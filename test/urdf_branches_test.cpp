@@ -152,6 +152,16 @@ TEST_CASE("a position no fold can take is refused at locked_joints.NAME", "[mode
     CHECK(e.key() == std::string("locked_joints.") + c.joint);
     CHECK_THAT(e.what(), Catch::Matchers::Contains(c.says));
   }
+  // Above the base nothing moves, so a position there is a mistake, not a fold.
+  model::UrdfChainRequest from_link1{data("gripper_arm.urdf"), "link1", "tool"};
+  from_link1.locked_joints = {{"yaw", 0.1}};
+  try {
+    model::read_urdf_chain(from_link1);
+    FAIL("a position above the base was accepted");
+  } catch (const ParameterError& e) {
+    CHECK(e.key() == "locked_joints.yaw");
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("hangs off no moving link of the chain (it is above the base link"));
+  }
   // A mimic's own limits hold too: a multiplier of 2 takes the right finger past 0.04 m.
   const ParameterError doubled =
       refusal(variant("multiplier=\"1\"", "multiplier=\"2\""), {{"left_finger_joint", 0.03}});

@@ -30,6 +30,7 @@ class Folder {
   /// everything below that) in the frame of `joint`'s parent link; the links
   /// with mass are listed in `branch`, the joints held in `locked`.
   KDL::RigidBodyInertia below(const Joint& joint, FoldedBranch& branch, std::vector<LockedJoint>& locked) {
+    visited_.insert(joint.name);
     const auto element = tree_.getSegment(joint.child_link_name);
     const KDL::Segment& segment = GetTreeElementSegment(element->second);
     KDL::RigidBodyInertia body = segment.getInertia();
@@ -51,6 +52,9 @@ class Folder {
     // ignores the position, which is their origin.
     return segment.pose(held.position) * body;
   }
+
+  /// Whether a walk met `joint`: a position may be given only for such a joint.
+  bool walked(const std::string& joint) const { return visited_.count(joint) > 0; }
 
  private:
   /// Where `joint` is held, and why there (memoized: a mimic's leader may be
@@ -110,6 +114,7 @@ class Folder {
   const std::map<std::string, double>& positions_;
   std::map<std::string, LockedJoint> held_;
   std::set<std::string> resolving_;  ///< mimic joints whose leader is being resolved (a cycle guard)
+  std::set<std::string> visited_;    ///< every joint of every branch walked
 };
 
 /// Each position must name a joint a fold can hold.
@@ -152,6 +157,13 @@ BranchFolding fold_branches(const urdf::ModelInterface& model, const KDL::Tree& 
     if (branch.links.empty()) continue;
     segment.setInertia(segment.getInertia() + added);
     out.branches.push_back(std::move(branch));
+  }
+  for (const auto& [name, value] : positions) {
+    if (!folder.walked(name)) {
+      throw ParameterError("locked_joints." + name, "joint '" + name + "' hangs off no moving link of the chain (it is "
+                                                    "above the base link, or off the base itself): nothing folds it, "
+                                                    "and nothing there moves");
+    }
   }
   return out;
 }
