@@ -2,6 +2,8 @@
 # A read-only --out folder is refused before the work (issue 25, a round-1
 # defect): sweep, tune, suite and merge exit 1 naming the folder itself, not
 # a file they would have written after minutes of runs, and write nothing.
+# And the other way round: a writable folder in a parent the user cannot
+# write (their home in /home, a report into /tmp) is accepted.
 # As root access() grants everything, so the commands run as nobody
 # (setpriv), on copies of elbench and the test data in a fresh /tmp folder
 # (the checkout may sit where nobody cannot read).
@@ -14,6 +16,7 @@ cp -r "$2" "$work/data"
 elbench=$work/elbench data=$work/data
 mkdir "$work/ro"
 chmod -R a+rX "$work"
+chmod 1777 "$work"  # nobody may write beside ro: only the folder itself is read-only
 chmod 555 "$work/ro"
 as_nobody=""
 [ "$(id -u)" = 0 ] && as_nobody="setpriv --reuid=65534 --regid=65534 --clear-groups"
@@ -32,4 +35,14 @@ for cmd in "sweep $data/sweep_small.yaml --out $work/ro" "tune $data/tune_small.
     echo "FAIL: elbench $cmd wrote into the read-only folder: $(ls -A "$work/ro")"
     exit 1
   fi
+done
+mkdir -p "$work/locked/rw"
+chmod 755 "$work/locked"
+chmod 777 "$work/locked/rw"
+for cmd in "tune $data/tune_small.yaml --budget 8 --out $work/locked/rw/tune" "sweep $data/sweep_small.yaml --out $work/locked/rw"; do
+  if ! $as_nobody "$elbench" $cmd --quiet > "$work/out" 2> "$work/err"; then
+    echo "FAIL: elbench $cmd refused a writable folder: $(cat "$work/err")"
+    exit 1
+  fi
+  echo "ok   elbench $cmd: a writable folder in a parent nobody may write is accepted"
 done

@@ -193,27 +193,28 @@ void StagedFolder::commit() {
 
 void check_output_folder(const fs::path& path) {
   std::error_code ec;
-  fs::path existing = fs::absolute(path).lexically_normal();
-  if (existing.filename().empty()) existing = existing.parent_path();  // "out/" is "out"
-  if (fs::exists(existing, ec)) {
-    check_folder_target(path);
-    return check_folder_writable(existing, path);  // it is filled file by file
+  fs::path target = fs::absolute(path).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();  // "out/" is "out"
+  if (fs::exists(target, ec)) {  // filled file by file: the folder itself must take files; its parent need not
+    if (!fs::is_directory(target, ec)) throw WriteError("cannot write " + path.string() + ": it exists and is not a folder");
+    return check_folder_writable(target, path);
   }
+  fs::path existing = target;
   while (!fs::exists(existing, ec) && existing != existing.parent_path()) existing = existing.parent_path();
   if (!fs::is_directory(existing, ec)) {
     throw WriteError("cannot make " + path.string() + ": " + existing.string() + " is not a folder");
   }
-  check_folder_writable(existing, path);
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    const int error = errno;
+    fail("cannot make " + path.string() + " in " + existing.string(), error);
+  }
 }
 
 void make_output_folder(const std::filesystem::path& path) {
+  check_output_folder(path);
   std::error_code ec;
-  const std::filesystem::path parent = path.parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (ec) throw WriteError("cannot create " + parent.string() + ": " + ec.message());
-  check_folder_target(path);
-  std::filesystem::create_directories(path);
-  check_folder_writable(path, path);  // filled file by file: a read-only folder fails now, not after the work
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw WriteError("cannot create " + path.string() + ": " + ec.message());
 }
 
 }  // namespace elbench::io

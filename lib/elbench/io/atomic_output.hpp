@@ -31,16 +31,17 @@ void check_file_target(const std::filesystem::path& path);
 /// something other than a folder.
 void check_folder_target(const std::filesystem::path& path);
 
-/// Throws std::runtime_error when the folder `path` could not be made with
-/// its missing parents (make_output_folder's and a sweep's way), making
-/// nothing: the nearest folder that exists must be one elbench may write
-/// into, and `path`, where it exists, a folder it may write into. A dry run's check.
+/// Throws std::runtime_error, making nothing, when the output folder `path`
+/// could not be filled: where it exists it must be a folder elbench may
+/// write into (its parent need not be); else the nearest folder that exists
+/// above it must be one, to make it and its missing parents in. Before the
+/// work, and a dry run's check.
 void check_output_folder(const std::filesystem::path& path);
 
 /// Makes the output folder `path` (and its missing parents) before the work
-/// of a command that fills it file by file (tune, suite, sweep); throws
-/// std::runtime_error when it cannot be made or is not a folder elbench may
-/// write into (check_folder_target, and the folder itself writable).
+/// of a command that fills it file by file (tune, suite, sweep, report's -o
+/// folder); throws std::runtime_error as check_output_folder does, or when
+/// it cannot be made.
 void make_output_folder(const std::filesystem::path& path);
 
 /// A folder built beside `target` and swapped in whole by commit(): until
