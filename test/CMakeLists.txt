@@ -191,10 +191,12 @@ set_tests_properties(cli.sweep_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PRO
 # A read-only --out folder is refused before the work, not after it (issue 25).
 add_test(NAME cli.read_only_out COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/read_only_out_test.sh $<TARGET_FILE:elbench> ${data})
 # A sweep over the memory bound is refused before it runs (issue 25): 12 000 rows of ~2.4 kB over 10 MB.
-expect_exit(sweep.memory_bound 1 "would hold 12000 rows in memory.*the bound is 0.01 GB"
-            $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --set sweep.runs=2000 --quiet
-            --out ${CMAKE_CURRENT_BINARY_DIR}/memory_bound)
-set_tests_properties(sweep.memory_bound PROPERTIES ENVIRONMENT ELBENCH_SWEEP_MEMORY_GB=0.01)
+# The same under a dry run, which must check what the run would refuse. Neither makes the folder.
+foreach(dry 0 1)
+  add_test(NAME sweep.memory_bound_dry${dry}
+           COMMAND sh -c "rm -rf memory_bound; ELBENCH_SWEEP_MEMORY_GB=0.01 ELBENCH_DRY_RUN=${dry} $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --set sweep.runs=2000 --quiet --out memory_bound 2>err; rc=$?; cat err; test $rc = 1 && grep -q 'would hold 12000 rows in memory.*the bound is 0.01 GB' err && test ! -e memory_bound"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
 # elbench inspect: the tree, the possible tips, the chain with its folded
 # gripper, M and G at a pose; a file it refuses exits 2 naming the rule.
 add_test(NAME cli.inspect COMMAND elbench inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 10 20 30
@@ -263,6 +265,8 @@ add_test(NAME plot.figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/
 # regenerating scripts under ELBENCH_DRY_RUN=1, the other scripts named by CI.
 add_test(NAME docs.commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_commands_test.py
                                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# Its scripts and pip's setup.py each run `cmake --build` on this tree: one at a time.
+set_tests_properties(docs.commands PROPERTIES RESOURCE_LOCK build_tree)
 # Every shipped sweep runs (shortened: 0.5 s, one run per grid point).
 foreach(sweep sweep_payload sweep_control_rate sweep_noise sweep_delay sweep_torque_limit)
   add_test(NAME sweep.shipped_${sweep}
@@ -300,6 +304,7 @@ if(ELBENCH_BUILD_PYTHON)
   add_test(NAME python.pip_install
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH= ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pip_install_test.py
                    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.pip_install PROPERTIES RESOURCE_LOCK build_tree)
 endif()
 # Plugins (issue 14): a PD law as a plugin, the same built for another
 # elbench version, and a shared library without the entry point.

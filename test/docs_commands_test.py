@@ -61,6 +61,15 @@ for folder, names in ((os.path.join(source, "test"), None), (os.path.join(source
                 (".py", ".cmake", ".txt"))) and name != os.path.basename(__file__):
             ci_text += open(p, encoding="utf-8", errors="replace").read()
 
+def git_status():
+    """The checkout as git sees it (None outside a git checkout): a dry run must leave it as it was."""
+    if not os.path.isdir(os.path.join(source, ".git")):
+        return None
+    return subprocess.run(["git", "-C", source, "status", "--porcelain", "--untracked-files=all"],
+                          capture_output=True, text=True).stdout
+
+
+checkout_before = git_status()
 ci_lines = [ln for ln in ci_text.splitlines() if "FATAL_ERROR" not in ln and "message(" not in ln]
 
 # A sandbox with the checkout's layout: what a command writes lands here, not in the checkout.
@@ -123,7 +132,8 @@ for doc in documents():
                 check(False, f"{where}: an unknown program {program!r} (run it in a test, or list it here)")
 left = [n for n in os.listdir(sandbox) if not os.path.islink(os.path.join(sandbox, n))]
 shutil.rmtree(sandbox)
-check(not left, f"a dry run writes nothing (the sandbox gained {left or 'nothing'})")
+check(not left, f"a dry run writes nothing beside the checkout (the sandbox gained {left or 'nothing'})")
+check(git_status() == checkout_before, "a dry run leaves the checkout as git saw it (docs/, configs/, test/ ...)")
 print(f"     {counts['ran']} elbench commands run (dry), {counts['script']} scripts named by CI, "
       f"{counts['dry script']} regenerating scripts run (dry), "
       f"{counts['elsewhere']} run by the tests that build what they need, {counts['reference']} references, "

@@ -32,7 +32,7 @@ int report_command(const std::vector<std::string>& args) {
   // Before the work, not after it. Its folder is made as an --out folder is.
   const std::filesystem::path folder = std::filesystem::path(out).parent_path();
   if (dry_run()) {  // its inputs are other commands' outputs: read when it runs
-    if (folder.empty()) {
+    if (folder.empty() || std::filesystem::is_directory(folder)) {
       io::check_file_target(out);
     } else {
       io::check_output_folder(folder);

@@ -9,6 +9,7 @@
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/sweep/run_sweep.hpp"
+#include "elbench/sweep/sweep_memory.hpp"
 
 namespace elbench::cli {
 
@@ -64,6 +65,7 @@ int sweep_command(const std::vector<std::string>& args) {
   identity += plugin_identity(vm) + inputs_identity(text, file, sets);
   o.fingerprint = io::sha256_hex(identity);
   if (dry_run()) {
+    sweep::check_sweep_memory(sweep::sweep_info(plan, o));
     io::check_output_folder(o.out_dir);
     return dry_run_done("sweep");
   }
@@ -93,7 +95,7 @@ int merge_command(const std::vector<std::string>& args) {
   if (!vm.count("dirs")) throw UsageError("merge needs at least one DIR of shards");
   const auto dirs = vm["dirs"].as<std::vector<std::string>>();
   const std::string out = vm.count("out") ? path_option(vm, "out") : dirs.front();
-  if (dry_run()) {
+  if (dry_run()) {  // its DIRs are other commands' outputs (shards yet to run): read when it runs
     io::check_output_folder(out);
     return dry_run_done("merge");
   }

@@ -239,10 +239,8 @@ void write_outputs(const fs::path& dir, SweepResult& r, Json meta) {
 
 }  // namespace
 
-SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
-  SweepResult result;
-  SweepInfo& info = result.info;
+SweepInfo sweep_info(const scenario::SweepPlan& plan, const SweepOptions& o) {
+  SweepInfo info;
   info.scenario = plan.name();
   info.runs = plan.runs();
   info.replicas = plan.replicas();
@@ -254,6 +252,14 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   info.controllers = o.only.empty() ? plan.controller_names() : o.only;
   // The first controller is the reference anyway: such a sweep is the one without --against.
   info.reference = o.against == info.controllers.front() ? "" : o.against;
+  return info;
+}
+
+SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  SweepResult result;
+  result.info = sweep_info(plan, o);
+  const SweepInfo& info = result.info;
   // The whole sweep's rows, a shard's too: its merge will hold them all.
   check_sweep_memory(info);
 

@@ -30,6 +30,10 @@ struct SweepResult {
   double wall_s = 0.0;
 };
 
+/// What the sweep of `plan` with these options is (its controllers,
+/// reference, counts), as its outputs record it.
+SweepInfo sweep_info(const scenario::SweepPlan& plan, const SweepOptions& options);
+
 /// Runs every (run, grid point) of the plan that belongs to this shard, each
 /// controller in turn, on `threads` threads. With shards == 1 writes
 /// DIR/runs.csv, DIR/summary.json and DIR/meta.json; otherwise
