@@ -39,6 +39,15 @@ def cmake_build_dir():
     return os.path.join(root, "build-pip")
 
 
+def cached(build, key):
+    """A CMakeCache.txt entry's value ("" when absent)."""
+    with open(os.path.join(build, "CMakeCache.txt")) as f:
+        for line in f:
+            if line.startswith(key + ":"):
+                return line.split("=", 1)[1].strip()
+    return ""
+
+
 class CMakeBuild(build_ext):
     """Builds the one extension, _elbench, by CMake's target of that name."""
 
@@ -47,14 +56,18 @@ class CMakeBuild(build_ext):
         if not os.path.exists(os.path.join(build, "CMakeCache.txt")):
             subprocess.run(["cmake", "-S", root, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DBUILD_TESTING=OFF",
                             "-DELBENCH_BUILD_PYTHON=ON", f"-DPYTHON_EXECUTABLE={sys.executable}"], check=True)
+        if cached(build, "ELBENCH_BUILD_PYTHON") in ("OFF", "FALSE", "0"):
+            sys.exit(f"setup.py: {build} is configured without the Python module (ELBENCH_BUILD_PYTHON=OFF, as the "
+                     "sanitizer and fuzz builds are); set ELBENCH_BUILD_DIR to a new folder")
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", "2")  # a 2-core machine's default; set it for more
         subprocess.run(["cmake", "--build", build, "--target", "_elbench", "-j", jobs], check=True)
         suffix = sysconfig.get_config_var("EXT_SUFFIX")
         built = os.path.join(build, "python", "elbench", "_elbench" + suffix)
         if not os.path.exists(built):
             found = [os.path.basename(p) for p in glob.glob(os.path.join(build, "python", "elbench", "_elbench*"))]
-            sys.exit(f"setup.py: {build} built {', '.join(found) or 'no module'}, not _elbench{suffix} for "
-                     f"{sys.executable} (Python {sys.version.split()[0]}); build with -DPYTHON_EXECUTABLE="
+            sys.exit(f"setup.py: {build} is built for {cached(build, 'PYTHON_EXECUTABLE') or 'another Python'} "
+                     f"({', '.join(found) or 'no module'}), not for {sys.executable} (Python "
+                     f"{sys.version.split()[0]}, _elbench{suffix}); build with -DPYTHON_EXECUTABLE="
                      f"{sys.executable} or set ELBENCH_BUILD_DIR to a new folder")
         target = self.get_ext_fullpath(ext.name)
         os.makedirs(os.path.dirname(target), exist_ok=True)

@@ -27,13 +27,13 @@ std::set<std::string>& python_types() {
 
 py::array_t<double> array_of(ConstVecRef v) { return py::array_t<double>(v.size(), v.data()); }
 
-/// What a Python law returns as a vector: `size` finite numbers (a list or
-/// a 1-d array), or a runtime_error naming the law and `what`.
+/// What a Python law returns as a vector: `size` numbers (a list or a 1-d
+/// array), or a runtime_error saying `what` it should have been.
 py::array_t<double, py::array::c_style | py::array::forcecast> vector_of(const py::handle& value, py::ssize_t size,
-                                                                         const std::string& law, const std::string& what) {
+                                                                         const std::string& what) {
   const auto out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
   if (!out || out.ndim() != 1 || out.shape(0) != size) {
-    throw std::runtime_error("controller '" + law + "': " + what + " must be a list or 1-d array of length " +
+    throw std::runtime_error(what + " must be a list or 1-d array of length " +
                              std::to_string(size) + ", got " +
                              (out ? "an array of shape (" + (out.ndim() ? std::to_string(out.shape(0)) : std::string()) +
                                         (out.ndim() > 1 ? ", ...)" : ")")
@@ -44,15 +44,19 @@ py::array_t<double, py::array::c_style | py::array::forcecast> vector_of(const p
 
 /// The adaptive state a law declares by its attribute `z0` (none without
 /// one), read once when it is built.
-Vector initial_state(const py::object& law, const std::string& type) {
+Vector initial_state(const py::object& law) {
   if (!py::hasattr(law, "z0")) return Vector(0);
   const py::object declared = law.attr("z0");
+  if (!py::isinstance<py::sequence>(declared) && !py::isinstance<py::array>(declared)) {
+    throw std::runtime_error("z0 must be a list or 1-d array of numbers, got " +
+                             std::string(py::str(py::type::of(declared).attr("__name__"))));
+  }
   const auto n = py::len(declared);
   if (n < 1 || n > kMaxAdaptiveState) {
     throw std::runtime_error("z0 must hold 1 to " + std::to_string(kMaxAdaptiveState) + " numbers, got " +
                              std::to_string(n));
   }
-  const auto values = vector_of(declared, static_cast<py::ssize_t>(n), type, "z0");
+  const auto values = vector_of(declared, static_cast<py::ssize_t>(n), "z0");
   Vector z(n);
   for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(n); ++i) z[i] = values.at(i);
   if (!z.allFinite()) throw std::runtime_error("z0 must be finite");
@@ -66,7 +70,7 @@ Vector initial_state(const py::object& law, const std::string& type) {
 class PythonController final : public control::Controller {
  public:
   PythonController(std::string type, py::object law, int n)
-      : type_(std::move(type)), law_(std::move(law)), n_(n), z0_(initial_state(law_, type_)) {}
+      : type_(std::move(type)), law_(std::move(law)), n_(n), z0_(initial_state(law_)) {}
   ~PythonController() override {
     py::gil_scoped_acquire gil;
     law_ = py::object();
@@ -88,17 +92,19 @@ class PythonController final : public control::Controller {
       const auto args = py::make_tuple(in.t, array_of(in.q), array_of(in.qd), array_of(in.q_ref), array_of(in.qd_ref),
                                        array_of(in.qdd_ref), array_of(in.b));
       if (z0_.size() == 0) {
-        copy(vector_of(torque(*args), n_, type_, "torque()"), tau);
+        copy(vector_of(torque(*args), n_, "torque()"), tau);
         return control::ControlStatus::ok;
       }
       const py::object result = torque(*args, array_of(z));
       if (!py::isinstance<py::tuple>(result) || py::len(result) != 2) {
-        throw std::runtime_error("controller '" + type_ + "': a law with z0 returns (torques, z_rate) from torque()");
+        throw std::runtime_error("a law with z0 returns (torques, z_rate) from torque()");
       }
       const auto pair = py::reinterpret_borrow<py::tuple>(result);
-      copy(vector_of(pair[0], n_, type_, "torque()'s torques"), tau);
-      copy(vector_of(pair[1], z0_.size(), type_, "torque()'s z_rate"), z_rate);
+      copy(vector_of(pair[0], n_, "torque()'s torques"), tau);
+      copy(vector_of(pair[1], z0_.size(), "torque()'s z_rate"), z_rate);
     } catch (const py::error_already_set& e) {  // carried out of the worker thread as a C++ error
+      throw std::runtime_error("controller '" + type_ + "': " + e.what());
+    } catch (const std::runtime_error& e) {  // a result of the wrong shape
       throw std::runtime_error("controller '" + type_ + "': " + e.what());
     }
     return control::ControlStatus::ok;
@@ -164,6 +170,9 @@ void register_controller(const std::string& name, const std::string& summary, py
   }
   const Knowledge::Kind default_payload =
       model_payload == Knowledge::name(Knowledge::Kind::exact) ? Knowledge::Kind::exact : Knowledge::Kind::none;
+  if (!uses_model && default_payload != Knowledge::Kind::none) {
+    throw py::value_error("'" + name + "': model_payload is what a model assumes; it needs uses_model=True");
+  }
   std::vector<control::TunableGain> declared;
   for (const py::handle item : tunable) declared.push_back(tunable_gain(name, item));
   try {

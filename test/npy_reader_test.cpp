@@ -59,7 +59,13 @@ TEST_CASE("damaged and foreign .npy files are refused, named", "[npy]") {
   refused(good.substr(0, 20), "a header longer than the file");
   std::string v3 = good;
   v3[6] = 3;
-  refused(v3, "format version 3");
+  refused(v3, "format version 3.0");
+  std::string v11 = good;
+  v11[7] = 1;
+  refused(v11, "format version 1.1");
+  std::string v2 = good.substr(0, 11);
+  v2[6] = 2;
+  refused(v2, "a truncated header");
   refused(bytes_of("float32.npy"), "field 't' is not little-endian float64");
   refused(bytes_of("plain_2d.npy"), "expected '['");
   std::string fortran = good;

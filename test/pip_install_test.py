@@ -25,8 +25,9 @@ with tempfile.TemporaryDirectory() as work:
     venv = os.path.join(work, "venv")
     subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", venv], check=True)
     python = os.path.join(venv, "bin", "python")
-    env = dict(os.environ, ELBENCH_BUILD_DIR=build, PYTHONPATH="", PIP_NO_INDEX="1", PIP_FIND_LINKS="")
-    pip = subprocess.run([python, "-m", "pip", "install", "--no-build-isolation", "--no-deps", "--quiet", source],
+    env = dict(os.environ, ELBENCH_BUILD_DIR=build, PYTHONPATH="", PIP_FIND_LINKS="")  # no wheel folder either
+    # The documented command (docs/api.md), quiet; numpy, its one dependency, is the system's.
+    pip = subprocess.run([python, "-m", "pip", "install", "--no-build-isolation", "--no-index", "--quiet", source],
                          env=env, capture_output=True, text=True)
     check(pip.returncode == 0, "pip install --no-build-isolation from the checkout succeeds" +
           ("" if pip.returncode == 0 else ":\n" + pip.stdout[-3000:] + pip.stderr[-3000:]))

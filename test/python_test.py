@@ -164,19 +164,28 @@ class BadZ0(PythonPd):
     z0 = [1.0, float("nan")]
 
 
+class ScalarZ0(PythonPd):
+    z0 = 0.5
+
+
 elbench.register_controller("wrong_rate", WrongRate)
 elbench.register_controller("bad_z0", BadZ0)
-for law, why in (("wrong_rate", "torque()'s z_rate must be a list or 1-d array of length 1"), ("bad_z0", "z0 must be finite")):
+elbench.register_controller("scalar_z0", ScalarZ0)
+for law, why in (("wrong_rate", "controller 'wrong_rate': torque()'s z_rate must be a list or 1-d array of length 1"),
+                 ("bad_z0", "the Python controller 'bad_z0': z0 must be finite"),
+                 ("scalar_z0", "the Python controller 'scalar_z0': z0 must be a list or 1-d array of numbers, got float")):
     try:
         elbench.run(elbench.load(config, dict(short, **{"controllers.9": {"type": law}})), controllers=[law])
         check(False, f"{law} is refused")
     except (RuntimeError, ValueError) as e:
-        check(why in str(e) and law in str(e), f"{law} is refused, named: {e}")
-try:
-    elbench.register_controller("bad_payload", PythonPd, model_payload="maybe")
-    check(False, "a bad model_payload is refused")
-except ValueError as e:
-    check("model_payload must be 'none' or 'true'" in str(e), f"a bad model_payload is refused: {e}")
+        check(why in str(e) and str(e).count(f"'{law}'") == 1, f"{law} is refused, named once: {e}")
+for payload, why in (("maybe", "model_payload must be 'none' or 'true'"), (0.5, "model_payload must be 'none' or 'true'"),
+                     ("true", "needs uses_model=True")):
+    try:
+        elbench.register_controller("bad_payload", PythonPd, model_payload=payload)
+        check(False, f"model_payload={payload!r} without a model is refused")
+    except ValueError as e:
+        check(why in str(e), f"model_payload={payload!r} is refused: {e}")
 
 # A Python law declares its tunable gains as a C++ law does, and tunes alike:
 # python_pd with pd_gravity's declaration, without gravity, is pd_gravity.

@@ -136,6 +136,9 @@ def register_controller(name, factory, summary="a controller written in Python",
     to False: a per-joint gain is searched as one value every joint takes,
     and reaches the factory as a list of n). A bad declaration raises
     ValueError."""
+    if not isinstance(model_payload, str):
+        raise ValueError(f"'{name}': model_payload must be 'none' or 'true' (a scenario entry may give a mass), "
+                         f"got {model_payload!r}")
     _elbench.register_controller(name, summary, factory, list(tunable), bool(uses_model), model_payload)
 
 

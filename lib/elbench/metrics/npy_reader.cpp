@@ -65,16 +65,18 @@ NpyColumns read_npy_trace(const std::string& bytes, const std::string& file) {
   const auto fail = [&](const std::string& what) { refuse(file, what); };
   if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0) fail("no .npy magic");
   const auto byte = [&](std::size_t k) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[k])); };
-  const std::uint32_t major = byte(6);
+  const std::uint32_t major = byte(6), minor = byte(7);
+  if ((major != 1 && major != 2) || minor != 0) {
+    fail("format version " + std::to_string(major) + "." + std::to_string(minor) + "; 1.0 and 2.0 are read");
+  }
   std::size_t header_len = 0, start = 0;
   if (major == 1) {
     header_len = byte(8) | byte(9) << 8;
     start = 10;
-  } else if (major == 2 && bytes.size() >= 12) {
+  } else {
+    if (bytes.size() < 12) fail("a truncated header");
     header_len = byte(8) | byte(9) << 8 | byte(10) << 16 | byte(11) << 24;
     start = 12;
-  } else {
-    fail("format version " + std::to_string(major) + "; 1.0 and 2.0 are read");
   }
   if (bytes.size() < start + header_len) fail("a header longer than the file");
   const std::string dict = bytes.substr(start, header_len);
