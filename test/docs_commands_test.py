@@ -52,9 +52,9 @@ def commands(path):
             yield text.count("\n", 0, m.start()) + 1, span
 
 
+# What CI runs: the tests, their data scripts, .ci/run and the scripts/test* steps.
 ci_text = ""
-for folder, names in ((os.path.join(source, "test"), None), (os.path.join(source, "test", "data"), None),
-                      (os.path.join(source, ".ci"), None), (os.path.join(source, "scripts"), None)):
+for folder in (os.path.join(source, d) for d in ("test", os.path.join("test", "data"), ".ci", "scripts")):
     for name in os.listdir(folder):
         p = os.path.join(folder, name)
         if os.path.isfile(p) and (folder.endswith(".ci") or name.startswith("test") or name.endswith(

@@ -77,9 +77,10 @@ std::string variant(const std::string& from, const std::string& to) {
   return file.string();
 }
 
-/// The ParameterError of reading `file` to the tool with `locked` positions.
-ParameterError refusal(const std::string& file, std::map<std::string, double> locked) {
-  model::UrdfChainRequest r{file, "", "tool"};
+/// The ParameterError of reading `file` from `base` (default the root) to
+/// the tool with `locked` positions.
+ParameterError refusal(const std::string& file, std::map<std::string, double> locked, const std::string& base = "") {
+  model::UrdfChainRequest r{file, base, "tool"};
   r.locked_joints = std::move(locked);
   try {
     model::read_urdf_chain(r);
@@ -153,15 +154,9 @@ TEST_CASE("a position no fold can take is refused at locked_joints.NAME", "[mode
     CHECK_THAT(e.what(), Catch::Matchers::Contains(c.says));
   }
   // Above the base nothing moves, so a position there is a mistake, not a fold.
-  model::UrdfChainRequest from_link1{data("gripper_arm.urdf"), "link1", "tool"};
-  from_link1.locked_joints = {{"yaw", 0.1}};
-  try {
-    model::read_urdf_chain(from_link1);
-    FAIL("a position above the base was accepted");
-  } catch (const ParameterError& e) {
-    CHECK(e.key() == "locked_joints.yaw");
-    CHECK_THAT(e.what(), Catch::Matchers::Contains("hangs off no moving link of the chain (it is above the base link"));
-  }
+  const ParameterError above = refusal(data("gripper_arm.urdf"), {{"yaw", 0.1}}, "link1");
+  CHECK(above.key() == "locked_joints.yaw");
+  CHECK_THAT(above.what(), Catch::Matchers::Contains("hangs off no moving link of the chain (it is above the base link"));
   // A mimic's own limits hold too: a multiplier of 2 takes the right finger past 0.04 m.
   const ParameterError doubled =
       refusal(variant("multiplier=\"1\"", "multiplier=\"2\""), {{"left_finger_joint", 0.03}});
