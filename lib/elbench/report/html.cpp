@@ -1,8 +1,13 @@
 #include "elbench/report/html.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
+#include <openssl/evp.h>
 #include <sstream>
+
+#include "elbench/report/report_inputs.hpp"
 
 namespace elbench::report {
 namespace {
@@ -74,6 +79,26 @@ std::string escape(const std::string& text) {
   return out;
 }
 
+Html& Html::operator<<(const std::string& text) {
+  const std::string safe = escape(text);
+  return append(safe.data(), safe.size());
+}
+
+Html& Html::append(const char* text, std::size_t size) {
+  if (out_.size() + size > kMaxPageBytes) {
+    throw InputError("the report would pass " + std::to_string(kMaxPageBytes >> 20) +
+                     " MiB of HTML (the bound on a page; what it shows comes from this input)");
+  }
+  out_.append(text, size);
+  return *this;
+}
+
+Html& Html::number(double value, bool integral) {
+  char text[32];
+  std::snprintf(text, sizeof text, integral ? "%.0f" : "%g", value);  // %g: what an ostream writes by default
+  return append(text, std::strlen(text));
+}
+
 Cell text_cell(std::string text) { return {std::move(text), 0.0, false}; }
 
 Cell number_cell(double value, int digits) {
@@ -84,37 +109,63 @@ Cell number_cell(double value, int digits) {
   return {s.str(), value, true};
 }
 
-std::string table_html(const Table& t) {
-  std::ostringstream s;
-  s << "<div class=\"scroll\"><table>\n<caption>" << escape(t.caption) << "</caption>\n<thead><tr>";
-  for (const auto& h : t.headers) s << "<th scope=\"col\">" << escape(h) << "</th>";
+Table::Table(std::string caption_text, std::vector<std::string> header_texts, std::vector<std::vector<Cell>> rows)
+    : caption(std::move(caption_text)), headers(std::move(header_texts)) {
+  for (auto& row : rows) add(std::move(row));
+}
+
+void Table::add(std::vector<Cell> row) {
+  cells_ += row.size();
+  if (cells_ > kMaxTableCells) {
+    throw InputError("the table \"" + caption.substr(0, 60) + "…\" would pass " + std::to_string(kMaxTableCells) +
+                     " cells (the bound on one table of a report)");
+  }
+  rows_.push_back(std::move(row));
+}
+
+Markup table_html(const Table& t) {
+  Html s;
+  s << "<div class=\"scroll\"><table>\n<caption>" << t.caption << "</caption>\n<thead><tr>";
+  for (const auto& h : t.headers) s << "<th scope=\"col\">" << h << "</th>";
   s << "</tr></thead>\n<tbody>\n";
-  for (const auto& row : t.rows) {
+  for (const auto& row : t.rows()) {
     s << "<tr>";
     for (const Cell& c : row) {
       if (c.numeric) {
-        std::ostringstream v;
-        v.precision(17);
-        v << c.sort_value;
-        s << "<td class=\"n\" data-v=\"" << v.str() << "\">" << escape(c.text) << "</td>";
+        char v[32];
+        std::snprintf(v, sizeof v, "%.17g", c.sort_value);
+        s << "<td class=\"n\" data-v=\"" << std::string(v) << "\">" << c.text << "</td>";
       } else {
-        s << "<td>" << escape(c.text) << "</td>";
+        s << "<td>" << c.text << "</td>";
       }
     }
     s << "</tr>\n";
   }
   s << "</tbody></table></div>\n";
-  return s.str();
+  return std::move(s).done();
 }
 
-std::string page(const std::string& title, const std::string& body) {
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-         // Nothing from the network, not even by mistake: the page is its own world.
-         "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; "
-         "script-src 'unsafe-inline'; img-src data:\">\n<title>" +
-         escape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<main>\n<h1>" + escape(title) +
-         "</h1>\n" + body + "</main>\n<script>" + kScript + "</script>\n</body>\n</html>\n";
+std::string script_hash_source() {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_Digest(kScript, std::strlen(kScript), digest, &length, EVP_sha256(), nullptr);
+  unsigned char base64[4 * ((EVP_MAX_MD_SIZE + 2) / 3) + 1];
+  EVP_EncodeBlock(base64, digest, static_cast<int>(length));
+  return "'sha256-" + std::string(reinterpret_cast<const char*>(base64)) + "'";
+}
+
+std::string page(const std::string& title, const Markup& body) {
+  Html h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       // Nothing from the network, not even by mistake: the page is its own
+       // world; and no script runs but the one below, by its hash.
+       "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; "
+       "script-src "
+    << Markup{script_hash_source()} << "; img-src data:\">\n<title>" << title << "</title>\n<style>"
+    << Markup{kStyle} << "</style>\n</head>\n<body>\n<main>\n<h1>" << title << "</h1>\n"
+    << body << "</main>\n<script>" << Markup{kScript} << "</script>\n</body>\n</html>\n";
+  return std::move(h).done().html;
 }
 
 }  // namespace elbench::report

@@ -1,7 +1,5 @@
 #include "elbench/report/report.hpp"
 
-#include <sstream>
-
 #include "elbench/report/html.hpp"
 #include "elbench/report/report_inputs.hpp"
 #include "elbench/report/report_sections.hpp"
@@ -14,12 +12,12 @@ std::string make_report(const std::vector<std::string>& paths, const std::string
   std::vector<ReadFile> files;
   for (const Input& in : inputs) files.insert(files.end(), in.files.begin(), in.files.end());
 
-  std::ostringstream body, contents;
+  Html body, contents;
   std::string heading = title;
   contents << "<nav aria-label=\"contents\"><ul>";
   for (const Input& in : inputs) {
     const char* kinds[] = {"run", "sweep", "tune", "suite"};
-    const char* kind = kinds[static_cast<int>(in.kind)];
+    const std::string kind = kinds[static_cast<int>(in.kind)];
     const std::string name = in.summary.value(in.kind == InputKind::suite ? "suite" : "scenario", std::string("?"));
     if (title.empty() && heading.find(": " + name) == std::string::npos && heading.find(", " + name) == std::string::npos) {
       heading += (heading.empty() ? "elbench report: " : ", ") + name;
@@ -33,12 +31,16 @@ std::string make_report(const std::vector<std::string>& paths, const std::string
       }
     } catch (const nlohmann::json::exception& e) {  // a value of the wrong kind: edited, or another tool's
       throw InputError(in.path + ": not a " + kind + " summary as elbench writes it (" + e.what() + ")");
+    } catch (const InputError& e) {  // a bound of the page (html.hpp), or a file the section read
+      const std::string what = e.what();
+      throw InputError(what.rfind(in.path, 0) == 0 ? what : in.path + ": " + what);
     }
-    contents << "<li>" << kind << ": " << escape(name) << " (" << escape(in.path) << ")</li>";
+    contents << "<li>" << kind << ": " << name << " (" << in.path << ")</li>";
   }
   contents << "<li>provenance</li></ul></nav>\n";
   body << provenance_section(inputs, files, command);
-  return page(heading, contents.str() + body.str());
+  contents << std::move(body).done();
+  return page(heading, std::move(contents).done());
 }
 
 }  // namespace elbench::report

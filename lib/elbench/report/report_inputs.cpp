@@ -1,11 +1,13 @@
 #include "elbench/report/report_inputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "elbench/base/printable.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/metrics/npy_reader.hpp"
 
@@ -48,6 +50,35 @@ bool is_run_summary(const nlohmann::json& j) { return j.is_object() && j.contain
 bool is_tune_summary(const nlohmann::json& j) { return j.is_object() && j.contains("laws") && j.contains("budget_simulations"); }
 bool is_suite_summary(const nlohmann::json& j) { return j.is_object() && j.contains("suite") && j.contains("ranking"); }
 bool is_sweep_summary(const nlohmann::json& j) { return j.is_object() && j.contains("groups") && j.contains("runs"); }
+
+/// Refuses a name from `summary` that could not be a file's name in its
+/// folder: empty, "." or "..", a separator, or a control character.
+void check_plain_name(const std::string& name, const std::string& summary) {
+  const bool plain = !name.empty() && name != "." && name != ".." &&
+                     std::none_of(name.begin(), name.end(), [](char c) {
+                       return c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+                     });
+  if (!plain) {
+    throw InputError(summary + ": the name '" + printable(name) +
+                     "' cannot name a file in its folder (a name from a summary is a plain file name)");
+  }
+}
+
+/// `dir`/`name``suffix`, a file the input names: `name` must be plain and the
+/// file, its links followed, must lie inside `dir`. "" when there is no such file.
+std::string file_named_by(const fs::path& dir, const std::string& name, const std::string& suffix,
+                          const std::string& summary) {
+  check_plain_name(name, summary);
+  std::error_code ec;
+  const fs::path file = dir / (name + suffix);
+  if (!fs::exists(file, ec)) return "";
+  const fs::path inside = fs::weakly_canonical(dir, ec), real = fs::weakly_canonical(file, ec);
+  const auto rel = real.lexically_relative(inside);
+  if (ec || rel.empty() || *rel.begin() == "..") {
+    throw InputError(file.string() + ": leads outside its folder " + dir.string() + " (a link); refused");
+  }
+  return file.string();
+}
 
 }  // namespace
 
@@ -149,7 +180,7 @@ Input read_input(const std::string& path) {
   if (!fs::is_directory(path, ec)) throw InputError(path + ": no such file or folder");
   const fs::path dir(path);
   const fs::path summary = dir / "summary.json";
-  if (!fs::is_regular_file(summary, ec)) {
+  if (!fs::is_regular_file(summary, ec) || file_named_by(dir, "summary", ".json", path).empty()) {
     throw InputError(path + ": no summary.json: expected a run's trace folder (run --csv DIR), a sweep's, a tune's or a suite's folder");
   }
   in.summary = parse_json(read_recorded(summary.string(), in.files), summary.string());
@@ -157,22 +188,22 @@ Input read_input(const std::string& path) {
     in.kind = InputKind::run;
     for (const auto& c : in.summary["controllers"]) {  // a --csv or an --npy folder
       const std::string name = c.value("name", std::string());
-      const fs::path csv = dir / (name + ".csv"), npy = dir / (name + ".npy");
-      in.tables.push_back(fs::is_regular_file(csv, ec) ? csv.string() : fs::is_regular_file(npy, ec) ? npy.string() : "");
+      const std::string csv = file_named_by(dir, name, ".csv", summary.string());
+      in.tables.push_back(!csv.empty() ? csv : file_named_by(dir, name, ".npy", summary.string()));
     }
   } else if (is_tune_summary(in.summary)) {
     in.kind = InputKind::tune;
     for (const auto& law : in.summary["laws"]) {
-      const fs::path journal = dir / ("evaluations-" + law.value("name", std::string()) + ".csv");
-      in.tables.push_back(fs::is_regular_file(journal, ec) ? journal.string() : "");
+      check_plain_name(law.value("name", std::string()), summary.string());
+      in.tables.push_back(file_named_by(dir, "evaluations-" + law.value("name", std::string()), ".csv", summary.string()));
     }
   } else if (is_suite_summary(in.summary)) {
     in.kind = InputKind::suite;
   } else if (is_sweep_summary(in.summary)) {
     in.kind = InputKind::sweep;
-    const fs::path runs = dir / "runs.csv";
-    if (!fs::is_regular_file(runs, ec)) throw InputError(path + ": a sweep folder without runs.csv");
-    in.tables.push_back(runs.string());
+    const std::string runs = file_named_by(dir, "runs", ".csv", summary.string());
+    if (runs.empty()) throw InputError(path + ": a sweep folder without runs.csv");
+    in.tables.push_back(runs);
   } else {
     throw InputError(summary.string() + ": not the summary of a run, a sweep, a tune or a suite");
   }

@@ -90,16 +90,16 @@ constexpr MetricColumn kRunMetrics[] = {{"RMS e (deg)", "rms_e_deg"},         {"
 
 }  // namespace
 
-std::string run_section(const Input& input, std::vector<ReadFile>& files) {
+Markup run_section(const Input& input, std::vector<ReadFile>& files) {
   json s = input.summary;  // a copy: a key it lacks reads as null (a const json's [] would not)
   json& joints = s["joints"];
   const std::size_t n = joints.size();
-  std::ostringstream h;
+  Html h;
   const std::string name = str(s["scenario"]);
-  h << "<section id=\"run-" << id_of(name) << "\">\n<h2>Run: " << escape(name) << "</h2>\n<dl>"
-    << "<dt>input</dt><dd>" << escape(input.path) << "</dd><dt>plant</dt><dd>" << escape(str(s["plant"]))
+  h << "<section id=\"run-" << id_of(name) << "\">\n<h2>Run: " << name << "</h2>\n<dl>"
+    << "<dt>input</dt><dd>" << input.path << "</dd><dt>plant</dt><dd>" << str(s["plant"])
     << "</dd><dt>joints</dt><dd>";
-  for (std::size_t j = 0; j < n; ++j) h << (j ? ", " : "") << escape(str(joints[j]));
+  for (std::size_t j = 0; j < n; ++j) h << (j ? ", " : "") << str(joints[j]);
   h << "</dd><dt>duration</dt><dd>" << sig(number(s["duration_s"]), 6) << " s, metrics over [" << sig(at(s["window_s"], 0), 6)
     << ", " << sig(at(s["window_s"], 1), 6) << "] s</dd><dt>payloads</dt><dd>";
   if (s["payloads"].empty()) h << "none";
@@ -112,7 +112,7 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
                  {"controller", "type", "integrator", "constraint", "run", "wall (s)", "rhs evaluations"},
                  {}};
   for (auto& c : s["controllers"]) {
-    verdicts.rows.push_back({text_cell(str(c["name"])), text_cell(str(c["type"])), text_cell(str(c["integrator"])),
+    verdicts.add({text_cell(str(c["name"])), text_cell(str(c["type"])), text_cell(str(c["integrator"])),
                              text_cell(verdict_text(c)), text_cell(end_text(c)), number_cell(number(c["wall_s"])),
                              number_cell(c["steps"].is_object() ? number(c["steps"]["rhs_evaluations"]) : kNaN, 6)});
   }
@@ -141,7 +141,7 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
         row.push_back(number_cell(mine && mine->contains("rms_e_deg") ? at((*mine)["rms_e_deg"], j) : kNaN, 4));
         row.push_back(number_cell(mine && mine->contains("peak_e_deg") ? at((*mine)["peak_e_deg"], j) : kNaN, 4));
       }
-      metrics.rows.push_back(std::move(row));
+      metrics.add(std::move(row));
     }
   }
   h << table_html(metrics);
@@ -162,7 +162,7 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
         json& rms = m["rms_e_deg"][j];
         json& peak = m["peak_e_deg"][j];
         json& p99 = m["p99_tau"][j];
-        t.rows.push_back({text_cell(str(c["name"])), text_cell(str(joints[j])), number_cell(number(c["kept"]["share"])),
+        t.add({text_cell(str(c["name"])), text_cell(str(joints[j])), number_cell(number(c["kept"]["share"])),
                           text_cell(interval(c["kept"])), number_cell(number(c["completed"]["share"])),
                           text_cell(interval(c["completed"])), number_cell(number(rms["median"]), 4),
                           text_cell(interval(rms)), number_cell(number(peak["median"]), 4), text_cell(interval(peak)),
@@ -270,24 +270,24 @@ std::string run_section(const Input& input, std::vector<ReadFile>& files) {
     h << "<p>No traces: give the folder of <code>elbench run --csv DIR</code> for the figures.</p>\n";
   }
   h << "</section>\n";
-  return h.str();
+  return std::move(h).done();
 }
 
-std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
+Markup sweep_section(const Input& input, std::vector<ReadFile>& files) {
   json s = input.summary;  // a copy: a key it lacks reads as null (a const json's [] would not)
-  std::ostringstream h;
+  Html h;
   const std::string name = str(s["scenario"]);
   std::vector<std::string> grid;
   for (auto& g : s["grid"]) grid.push_back(str(g));
   std::vector<std::string> draws;
   for (auto& d : s["draws"]) draws.push_back(str(d));
-  h << "<section id=\"sweep-" << id_of(name) << "\">\n<h2>Sweep: " << escape(name) << "</h2>\n<dl><dt>input</dt><dd>"
-    << escape(input.path) << "</dd><dt>runs</dt><dd>" << str(s["runs"]) << " per grid point, " << str(s["replicas"])
+  h << "<section id=\"sweep-" << id_of(name) << "\">\n<h2>Sweep: " << name << "</h2>\n<dl><dt>input</dt><dd>"
+    << input.path << "</dd><dt>runs</dt><dd>" << str(s["runs"]) << " per grid point, " << str(s["replicas"])
     << " replica(s), seed " << str(s["seed"]) << "</dd><dt>grid</dt><dd>";
-  for (std::size_t i = 0; i < grid.size(); ++i) h << (i ? ", " : "") << escape(grid[i]);
+  for (std::size_t i = 0; i < grid.size(); ++i) h << (i ? ", " : "") << grid[i];
   h << (grid.empty() ? "none" : "") << "</dd><dt>draws</dt><dd>";
-  for (std::size_t i = 0; i < draws.size(); ++i) h << (i ? ", " : "") << escape(draws[i]);
-  h << (draws.empty() ? "none" : "") << "</dd><dt>paired against</dt><dd>" << escape(str(s["reference"])) << "</dd></dl>\n";
+  for (std::size_t i = 0; i < draws.size(); ++i) h << (i ? ", " : "") << draws[i];
+  h << (draws.empty() ? "none" : "") << "</dd><dt>paired against</dt><dd>" << str(s["reference"]) << "</dd></dl>\n";
 
   json& groups = s["groups"];
   const std::size_t n = groups.empty() ? 0 : groups[0]["rms_e_deg"].size();
@@ -314,7 +314,7 @@ std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
       row.push_back(number_cell(number(e["p95"]), 4));
       row.push_back(number_cell(number(e["worst"]), 4));
       row.push_back(number_cell(number(g["peak_e_deg"][j]["median"]), 4));
-      t.rows.push_back(std::move(row));
+      t.add(std::move(row));
     }
   }
   h << table_html(t);
@@ -386,12 +386,12 @@ std::string sweep_section(const Input& input, std::vector<ReadFile>& files) {
     h << "<p>A grid of " << grid.size() << " variables: the table gives every point.</p>\n";
   }
   h << "</section>\n";
-  return h.str();
+  return std::move(h).done();
 }
 
-std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
+Markup tune_section(const Input& input, std::vector<ReadFile>& files) {
   json s = input.summary;  // a copy: a key it lacks reads as null (a const json's [] would not)
-  std::ostringstream h;
+  Html h;
   const std::string name = str(s["scenario"]);
   const auto budget_text = [&](const char* key) {
     const json& b = s.contains(key) ? s[key] : json();
@@ -400,14 +400,14 @@ std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
     for (std::size_t i = 0; i < b.size(); ++i) out += (i ? ", " : "") + sig(number(b[i]));
     return out + " N·m";
   };
-  h << "<section id=\"tune-" << id_of(name) << "\">\n<h2>Tune: " << escape(name) << "</h2>\n<dl><dt>input</dt><dd>"
-    << escape(input.path) << "</dd><dt>command</dt><dd><code>" << escape(str(s["command"])) << "</code></dd>"
+  h << "<section id=\"tune-" << id_of(name) << "\">\n<h2>Tune: " << name << "</h2>\n<dl><dt>input</dt><dd>"
+    << input.path << "</dd><dt>command</dt><dd><code>" << str(s["command"]) << "</code></dd>"
     << "<dt>budget</dt><dd>" << str(s["budget_simulations"]) << " closed-loop simulations per law</dd>"
     << "<dt>draws</dt><dd>" << str(s["train"]["draws"]) << " training (seed " << str(s["train"]["seed"]) << "), "
     << str(s["test"]["draws"]) << " test (seed " << str(s["test"]["seed"]) << ")</dd><dt>objective</dt><dd>CVaR at "
     << sig(number(s["cvar_level"])) << " of the worst joint's RMS e; infeasible: bound left, run stopped, p99 |τ| over "
     << budget_text("torque_p99") << ", RMS |τ| over " << budget_text("torque_rms") << "</dd><dt>search</dt><dd>"
-    << escape(s.contains("global_search") ? str(s["global_search"]) : std::string("crs2")) << ", then a local stage</dd></dl>\n";
+    << (s.contains("global_search") ? str(s["global_search"]) : std::string("crs2")) << ", then a local stage</dd></dl>\n";
   Table t{"Default against tuned gains; test: feasible draws, and the median worst-joint RMS e (deg) over the feasible "
           "ones with its 95 % bootstrap interval",
           {"law", "gains: default → tuned", "evaluations", "train objective, default", "train objective, tuned",
@@ -430,7 +430,7 @@ std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
                                   ? "[" + sig(at(score["median_interval_95"], 0)) + ", " + sig(at(score["median_interval_95"], 1)) + "]"
                                   : "—"));
     }
-    t.rows.push_back(std::move(row));
+    t.add(std::move(row));
   }
   h << table_html(t);
   Chart c;
@@ -458,18 +458,18 @@ std::string tune_section(const Input& input, std::vector<ReadFile>& files) {
   }
   if (!c.lines.empty()) h << figure(c);
   h << "</section>\n";
-  return h.str();
+  return std::move(h).done();
 }
 
-std::string suite_section(const Input& input) {
+Markup suite_section(const Input& input) {
   json s = input.summary;  // a copy: a key it lacks reads as null (a const json's [] would not)
-  std::ostringstream h;
+  Html h;
   const std::string name = str(s["suite"]), metric = str(s["metric"]);
   std::vector<std::string> laws, scenarios;
   for (auto& l : s["laws"]) laws.push_back(str(l));
   for (auto& f : s["scenarios"]) scenarios.push_back(str(f));
-  h << "<section id=\"suite-" << id_of(name) << "\">\n<h2>Suite: " << escape(name) << "</h2>\n<dl><dt>input</dt><dd>"
-    << escape(input.path) << "</dd><dt>ranked by</dt><dd>the worst joint's " << escape(metric)
+  h << "<section id=\"suite-" << id_of(name) << "\">\n<h2>Suite: " << name << "</h2>\n<dl><dt>input</dt><dd>"
+    << input.path << "</dd><dt>ranked by</dt><dd>the worst joint's " << metric
     << " (median over replicas); a law that left its bound or stopped ranks last</dd><dt>cells</dt><dd>"
     << laws.size() << " laws × " << scenarios.size() << " scenarios × " << str(s["replicas"]) << " replica(s): "
     << str(s["ran"]) << " run, " << str(s["reused"]) << " reused from the cache</dd></dl>\n";
@@ -493,7 +493,7 @@ std::string suite_section(const Input& input) {
                           text_cell("[" + sig(at(rank["interval_95"][0], l)) + ", " + sig(at(rank["interval_95"][1], l)) + "]"),
                           number_cell(rho_at(l, 1.0)), number_cell(rho_at(l, 2.0)), number_cell(rho_at(l, 10.0))};
     for (auto& [key, value] : by.items()) row.push_back(number_cell(at(value, l)));
-    t.rows.push_back(std::move(row));
+    t.add(std::move(row));
   }
   h << table_html(t);
   Chart c;
@@ -525,7 +525,7 @@ std::string suite_section(const Input& input) {
       const double v = at(table[k], l);
       row.push_back(std::isfinite(v) ? number_cell(v, 4) : Cell{"failed", std::numeric_limits<double>::max(), true});
     }
-    scores.rows.push_back(std::move(row));
+    scores.add(std::move(row));
   }
   h << table_html(scores);
   Table wins{"Wins: the number of scenarios where the row's law scored strictly below the column's", {"law"}, {}};
@@ -533,15 +533,15 @@ std::string suite_section(const Input& input) {
   for (std::size_t a = 0; a < laws.size(); ++a) {
     std::vector<Cell> row{text_cell(laws[a])};
     for (std::size_t b = 0; b < laws.size(); ++b) row.push_back(number_cell(number(rank["wins"][a][b]), 6));
-    wins.rows.push_back(std::move(row));
+    wins.add(std::move(row));
   }
   h << table_html(wins) << "</section>\n";
-  return h.str();
+  return std::move(h).done();
 }
 
-std::string provenance_section(const std::vector<Input>& inputs, const std::vector<ReadFile>& files,
+Markup provenance_section(const std::vector<Input>& inputs, const std::vector<ReadFile>& files,
                                const std::string& command) {
-  std::ostringstream h;
+  Html h;
   char host[256] = {0};
   gethostname(host, sizeof host - 1);
   utsname u{};
@@ -554,38 +554,38 @@ std::string provenance_section(const std::vector<Input>& inputs, const std::vect
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  h << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl><dt>report made by</dt><dd><code>" << escape(command)
+  h << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl><dt>report made by</dt><dd><code>" << command
     << "</code></dd><dt>elbench</dt><dd>" << kVersion << ", commit " << kGitCommit << ", " << kCompiler << ", "
     << kBuildType << "</dd><dt>date</dt><dd>" << date << " (the report's; each input's files are checksummed below)"
-    << "</dd><dt>machine</dt><dd>" << escape(host) << ": " << escape(u.sysname) << " " << escape(u.release) << " "
-    << escape(u.machine) << (cpu.empty() ? "" : ", " + escape(cpu)) << ", " << std::thread::hardware_concurrency()
+    << "</dd><dt>machine</dt><dd>" << host << ": " << u.sysname << " " << u.release << " "
+    << u.machine << (cpu.empty() ? std::string() : ", " + cpu) << ", " << std::thread::hardware_concurrency()
     << " hardware threads</dd></dl>\n";
   for (const Input& in : inputs) {
     const json& p = in.summary.contains("provenance") ? in.summary["provenance"] : json();
-    h << "<h3>" << escape(in.path) << "</h3>\n<dl>";
+    h << "<h3>" << in.path << "</h3>\n<dl>";
     if (p.is_object()) {
       for (const char* key : {"version", "git", "compiler", "build_type", "command", "scenario_sha256"}) {
-        if (p.contains(key)) h << "<dt>" << key << "</dt><dd>" << escape(str(p[key])) << "</dd>";
+        if (p.contains(key)) h << "<dt>" << key << "</dt><dd>" << str(p[key]) << "</dd>";
       }
       if (p.contains("overrides") && !p["overrides"].empty()) {
         h << "<dt>overrides</dt><dd>";
-        for (auto& o : p["overrides"]) h << "<code>--set " << escape(str(o)) << "</code> ";
+        for (auto& o : p["overrides"]) h << "<code>--set " << str(o) << "</code> ";
         h << "</dd>";
       }
     }
-    if (in.summary.contains("command")) h << "<dt>command</dt><dd><code>" << escape(str(in.summary["command"])) << "</code></dd>";
+    if (in.summary.contains("command")) h << "<dt>command</dt><dd><code>" << str(in.summary["command"]) << "</code></dd>";
     h << "</dl>\n";
     if (p.is_object() && p.contains("scenario_text")) {
-      h << "<details><summary>The scenario as it ran (before its overrides)</summary><pre>" << escape(str(p["scenario_text"]))
+      h << "<details><summary>The scenario as it ran (before its overrides)</summary><pre>" << str(p["scenario_text"])
         << "</pre></details>\n";
     }
   }
   Table t{"Every file this report read, with its size and SHA-256", {"file", "bytes", "SHA-256"}, {}};
   for (const ReadFile& f : files) {
-    t.rows.push_back({text_cell(f.path), number_cell(static_cast<double>(f.bytes), 15), text_cell(f.sha256)});
+    t.add({text_cell(f.path), number_cell(static_cast<double>(f.bytes), 15), text_cell(f.sha256)});
   }
   h << table_html(t) << "</section>\n";
-  return h.str();
+  return std::move(h).done();
 }
 
 }  // namespace elbench::report

@@ -1,10 +1,12 @@
 // The sections of elbench's HTML report, one per input kind, and the
-// provenance that closes it. Each returns HTML (headings from <h2> down).
+// provenance that closes it. Each returns HTML (headings from <h2> down),
+// written by the one writer (html.hpp): every value from an input is escaped.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "elbench/report/html.hpp"
 #include "elbench/report/report_inputs.hpp"
 
 namespace elbench::report {
@@ -13,25 +15,25 @@ namespace elbench::report {
 /// published figures beside ours where the scenario carries them), and
 /// from its traces the errors against their bounds, the torques and the
 /// adaptive estimates. Trace files read are added to `files`.
-std::string run_section(const Input& input, std::vector<ReadFile>& files);
+Markup run_section(const Input& input, std::vector<ReadFile>& files);
 
 /// A sweep: its groups' outcome shares and error statistics with their
 /// intervals, and the errors against the grid (or against the first draw).
-std::string sweep_section(const Input& input, std::vector<ReadFile>& files);
+Markup sweep_section(const Input& input, std::vector<ReadFile>& files);
 
 /// A tune: default against tuned gains on the test draws, and each law's
 /// best objective against evaluations.
-std::string tune_section(const Input& input, std::vector<ReadFile>& files);
+Markup tune_section(const Input& input, std::vector<ReadFile>& files);
 
 /// A suite: the ranking across its scenarios by its metric (mean rank with
 /// its interval, the performance profile), every score, the win matrix,
 /// and the mean ranks by each metric.
-std::string suite_section(const Input& input);
+Markup suite_section(const Input& input);
 
 /// Who made what: this report's command, elbench's version and commit, the
 /// date and machine, each input's own provenance and scenario text, and
 /// every file read with its size and SHA-256.
-std::string provenance_section(const std::vector<Input>& inputs, const std::vector<ReadFile>& files,
+Markup provenance_section(const std::vector<Input>& inputs, const std::vector<ReadFile>& files,
                                const std::string& command);
 
 }  // namespace elbench::report

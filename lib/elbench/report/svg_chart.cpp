@@ -18,7 +18,7 @@ constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 // The plot's frame in the SVG's own units (it scales to the page's width).
 constexpr double kWidth = 720, kHeight = 320, kLeft = 70, kRight = 20, kTop = 12, kBottom = 46;
 
-const char* color(int i) { return i < 0 ? "#333333" : kPalette[i % kPaletteSize]; }
+std::string color(int i) { return i < 0 ? "#333333" : kPalette[i % kPaletteSize]; }
 
 /// A coordinate to a tenth of the frame's unit (about a tenth of a pixel
 /// on a laptop): finer only makes the file larger.
@@ -121,7 +121,7 @@ void thin(std::vector<double>& x, std::vector<double>& y, std::size_t buckets) {
   y.swap(ty);
 }
 
-std::string figure(const Chart& c) {
+Markup figure(const Chart& c) {
   Axes a{{}, {}, c.log_y};
   for (const Line& l : c.lines) {
     for (std::size_t i = 0; i < l.x.size() && i < l.y.size(); ++i) {
@@ -144,11 +144,11 @@ std::string figure(const Chart& c) {
   a.x = a.x.empty() ? Range{0.0, 1.0} : (a.x.hi > a.x.lo ? a.x : Range{a.x.lo - 1.0, a.x.hi + 1.0});
   a.y = padded(a.y, c.log_y);
 
-  std::ostringstream s;
+  Html s;
   const std::string id = "fig" + std::to_string(std::hash<std::string>{}(c.title + c.description) % 1000000007);
   s << "<figure>\n<svg viewBox=\"0 0 " << kWidth << ' ' << kHeight << "\" role=\"img\" aria-labelledby=\"" << id
-    << "t " << id << "d\" xmlns=\"http://www.w3.org/2000/svg\">\n<title id=\"" << id << "t\">" << escape(c.title)
-    << "</title>\n<desc id=\"" << id << "d\">" << escape(c.description) << "</desc>\n";
+    << "t " << id << "d\" xmlns=\"http://www.w3.org/2000/svg\">\n<title id=\"" << id << "t\">" << c.title
+    << "</title>\n<desc id=\"" << id << "d\">" << c.description << "</desc>\n";
   s << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << kWidth - kLeft - kRight << "\" height=\""
     << kHeight - kTop - kBottom << "\" fill=\"none\" stroke=\"#444\"/>\n";
   // Ticks and grid.
@@ -184,9 +184,9 @@ std::string figure(const Chart& c) {
       << tick_label(v) << "</text>\n";
   }
   s << "<text x=\"" << num((kLeft + kWidth - kRight) / 2) << "\" y=\"" << kHeight - 8
-    << "\" text-anchor=\"middle\">" << escape(c.x_label) << "</text>\n"
+    << "\" text-anchor=\"middle\">" << c.x_label << "</text>\n"
     << "<text transform=\"translate(16 " << num((kTop + kHeight - kBottom) / 2)
-    << ") rotate(-90)\" text-anchor=\"middle\">" << escape(c.y_label) << "</text>\n";
+    << ") rotate(-90)\" text-anchor=\"middle\">" << c.y_label << "</text>\n";
   // Bands under the lines.
   for (const Band& b : c.bands) {
     std::vector<double> x = b.x, y = b.hi;
@@ -210,22 +210,24 @@ std::string figure(const Chart& c) {
     }
     const std::string d = path_of(a, l.x, l.y);
     if (d.empty()) continue;
-    s << "<path d=\"" << d << "\" fill=\"none\" stroke=\"" << color(l.color) << "\" stroke-width=\"1.3\""
-      << (l.dashed ? " stroke-dasharray=\"5 3\"" : "") << "/>\n";
+    s << "<path d=\"" << d << "\" fill=\"none\" stroke=\"" << color(l.color) << "\" stroke-width=\"1.3\"";
+    if (l.dashed) s << " stroke-dasharray=\"5 3\"";
+    s << "/>\n";
   }
-  s << "</svg>\n<figcaption>" << escape(c.title);
+  s << "</svg>\n<figcaption>" << c.title;
   // The legend, in the caption: text a reader can select and a printer keeps.
   if (!c.lines.empty()) {
     s << "<span class=\"legend\">";
     for (const Line& l : c.lines) {
       if (l.label.empty()) continue;
-      s << "<span><i style=\"background:" << color(l.color) << (l.dashed ? ";opacity:.6" : "") << "\"></i>"
-        << escape(l.label) << "</span>";
+      s << "<span><i style=\"background:" << color(l.color);
+      if (l.dashed) s << ";opacity:.6";
+      s << "\"></i>" << l.label << "</span>";
     }
     s << "</span>";
   }
   s << "</figcaption>\n</figure>\n";
-  return s.str();
+  return std::move(s).done();
 }
 
 }  // namespace elbench::report

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "elbench/report/html.hpp"
+
 namespace elbench::report {
 
 /// One curve; non-finite values break it (a gap, not a jump to zero).
@@ -39,7 +41,7 @@ struct Chart {
 
 /// The chart as one <figure> element: the SVG, titled and described for
 /// screen readers, and its caption.
-std::string figure(const Chart& chart);
+Markup figure(const Chart& chart);
 
 /// Keeps at most 2·buckets points of (x, y), x increasing: per bucket of x
 /// its lowest and highest y, in order, so a spike survives the thinning.
