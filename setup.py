@@ -6,7 +6,10 @@ which is why the build is not isolated.
 
 CMake's build folder is reused when there is one, so an installed module is
 the one the tests ran: $ELBENCH_BUILD_DIR if set, else build/ when it is
-configured, else build-pip/ (configured here, Release, without the tests).
+configured for this checkout, else build-pip/ (configured here, Release,
+without the tests). A build folder configured for another checkout (a
+copied checkout carries its build/) is never used: it would build the other
+checkout's sources, into it.
 The module is built for the interpreter that runs pip; a build folder made
 for another one is refused rather than installed where it cannot load."""
 import glob
@@ -31,12 +34,30 @@ def version():
 
 
 def cmake_build_dir():
+    """The CMake build folder of this checkout: $ELBENCH_BUILD_DIR, or build/
+    when it is configured for this checkout, or build-pip/. A folder
+    configured for another checkout (this one a copy of it, build/ copied
+    along) would build that checkout's sources, there: it is not used."""
     given = os.environ.get("ELBENCH_BUILD_DIR")
     if given:
-        return os.path.abspath(given)
-    if os.path.exists(os.path.join(root, "build", "CMakeCache.txt")):
+        return own(os.path.abspath(given), required=True)
+    if os.path.exists(os.path.join(root, "build", "CMakeCache.txt")) and own(os.path.join(root, "build")):
         return os.path.join(root, "build")
-    return os.path.join(root, "build-pip")
+    return own(os.path.join(root, "build-pip"), required=True)
+
+
+def own(build, required=False):
+    """`build` when it is new or configured for this checkout; else None, or
+    with `required`, an exit saying whose it is."""
+    if not os.path.exists(os.path.join(build, "CMakeCache.txt")):
+        return build
+    source = cached(build, "CMAKE_HOME_DIRECTORY")
+    if os.path.realpath(source) == os.path.realpath(root):
+        return build
+    if required:
+        sys.exit(f"setup.py: {build} is configured for the checkout {source}, not this one ({root}): "
+                 "remove it (a copied checkout carries its build folders) or set ELBENCH_BUILD_DIR to a new folder")
+    return None
 
 
 def cached(build, key):

@@ -78,6 +78,8 @@ add_library(elbench_core
   elbench/sweep/sweep_memory.cpp
   elbench/sweep/sweep_summary.cpp
   elbench/io/ensemble_table.cpp
+  elbench/io/read_file.cpp
+  elbench/experiment/inputs.cpp
   elbench/io/table.cpp
   elbench/io/atomic_output.cpp
   elbench/io/progress.cpp

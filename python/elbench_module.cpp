@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "elbench/control/controller_types.hpp"
+#include "elbench/experiment/inputs.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
@@ -60,6 +61,17 @@ std::string run_scenario(const std::string& text, const std::string& file, const
   });
 }
 
+/// What a study's results depend on, as the CLI's study_inputs says it: a
+/// law written in Python is named (its code cannot be hashed), the
+/// library's own parts are not, so the CLI and Python agree on them.
+experiment::Inputs study_inputs(const std::string& text, const std::string& file, const std::vector<std::string>& sets) {
+  experiment::Inputs in{text, file, sets, {}};
+  for (const auto& c : scenario::parse_scenario(text, file, sets).controllers) {
+    if (python::is_python_controller(c.type)) in.registered.push_back("python law " + c.type);
+  }
+  return in;
+}
+
 /// Runs the sweep into out_dir (as `elbench sweep`) and returns its summary.json.
 std::string sweep_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& sets,
                   const std::string& out_dir, unsigned threads) {
@@ -69,9 +81,7 @@ std::string sweep_scenario(const std::string& text, const std::string& file, con
     o.out_dir = out_dir;
     o.threads = threads_for(scenario::parse_scenario(text, file, sets), {}, threads);
     o.cancel = cancel;
-    std::string identity = text;  // as the CLI: a resumed sweep must be this one
-    for (const auto& s : sets) identity += '\0' + s;
-    o.fingerprint = io::sha256_hex(identity);
+    o.fingerprint = experiment::identity(study_inputs(text, file, sets));  // the CLI's: a resumed sweep must be this one
     sweep::run_sweep(plan, o);
     std::ifstream in(out_dir + "/summary.json");
     std::stringstream summary;
@@ -93,11 +103,9 @@ std::string tune_scenario(const std::string& text, const std::string& file, cons
   o.seed = static_cast<std::uint64_t>(seed);
   o.threads = threads;
   o.only = only;
-  io::make_output_folder(out_dir);  // made before the work, as a sweep's
+  io::make_output_folder(out_dir, "tune");  // made before the work, as a sweep's
   o.journal_dir = out_dir;
-  std::string laws;  // the registered laws' names: a journal of other laws is another tune's
-  for (const auto& t : control::controller_types().entries()) laws += '\0' + t.name;
-  o.fingerprint = tune::tune_fingerprint(text, sets, budget, o.seed, laws);
+  o.fingerprint = tune::tune_fingerprint(experiment::identity(study_inputs(text, file, sets)), budget, o.seed);
   const auto tunings = tune::tune(plan, o);
   std::string command = "elbench.tune(" + file + ", budget=" + std::to_string(budget) + ", seed=" + std::to_string(seed) + ")";
   const tune::TuneInfo info = tune::tune_info(plan, command, budget, o.seed);

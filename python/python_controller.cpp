@@ -28,9 +28,18 @@ std::set<std::string>& python_types() {
 py::array_t<double> array_of(ConstVecRef v) { return py::array_t<double>(v.size(), v.data()); }
 
 /// What a Python law returns as a vector: `size` numbers (a list or a 1-d
-/// array), or a runtime_error saying `what` it should have been.
+/// array of integers or floats), or a runtime_error saying `what` it should
+/// have been. Text ("1") and booleans are refused, though numpy would cast them.
 py::array_t<double, py::array::c_style | py::array::forcecast> vector_of(const py::handle& value, py::ssize_t size,
                                                                          const std::string& what) {
+  const py::array as_given = py::array::ensure(value);
+  if (as_given) {
+    const char kind = as_given.dtype().kind();
+    if (kind != 'i' && kind != 'u' && kind != 'f') {
+      const char* named = kind == 'b' ? "booleans" : kind == 'U' || kind == 'S' ? "text" : "values that are not numbers";
+      throw std::runtime_error(what + " must be numbers (integers or floats), got " + named);
+    }
+  }
   const auto out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
   if (!out || out.ndim() != 1 || out.shape(0) != size) {
     throw std::runtime_error(what + " must be a list or 1-d array of length " +

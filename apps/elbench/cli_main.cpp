@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   // says so (and keeps the old file); the default action kills silently.
   std::signal(SIGXFSZ, SIG_IGN);
   try {
+    dry_run();  // a value it cannot read is refused before any command starts
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (!args.empty() && args[0] == "run") return run_command({args.begin() + 1, args.end()});
     if (!args.empty() && args[0] == "sweep") return sweep_command({args.begin() + 1, args.end()});

@@ -1,12 +1,15 @@
 #include "cli_support.hpp"
 
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <iterator>
 #include <sstream>
 
+#include "elbench/base/printable.hpp"
 #include "elbench/io/json_summary.hpp"
+#include "elbench/io/read_file.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/version.hpp"
 #include "plugins.hpp"
@@ -44,12 +47,33 @@ unsigned thread_option(const po::variables_map& vm) {
 
 bool dry_run() {
   const char* env = std::getenv("ELBENCH_DRY_RUN");
-  return env && *env && std::string(env) != "0";
+  if (!env) return false;
+  std::string value(env);
+  for (char& c : value) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* yes : {"1", "true", "yes", "on"}) {
+    if (value == yes) return true;
+  }
+  for (const char* no : {"", "0", "false", "no", "off"}) {
+    if (value == no) return false;
+  }
+  // A typo must not decide whether the work runs: "flase" is neither.
+  throw UsageError("ELBENCH_DRY_RUN: expected 1, true, yes or on (a dry run) or 0, false, no or off (none), got '" +
+                   printable(env) + "'");
 }
 
 int dry_run_done(const std::string& command) {
   std::cerr << "elbench " << command << ": checked (ELBENCH_DRY_RUN is set): nothing run, nothing written\n";
   return 0;
+}
+
+std::vector<std::filesystem::path> command_inputs(const po::variables_map& vm, const std::string& scenario,
+                                                  const std::string& plant_file) {
+  std::vector<std::filesystem::path> inputs{scenario};
+  if (!plant_file.empty()) inputs.emplace_back(plant_file);
+  if (vm.count("plugin")) {
+    for (const auto& p : vm["plugin"].as<std::vector<std::string>>()) inputs.emplace_back(p);
+  }
+  return inputs;
 }
 
 std::string path_option(const po::variables_map& vm, const char* name) {
@@ -80,26 +104,18 @@ po::variables_map parse_scenario_command(const std::vector<std::string>& args, c
   return parse_command(args, visible, hidden, "scenario", 1);
 }
 
-std::string plugin_identity(const po::variables_map& vm) {
-  std::string identity;
-  if (!vm.count("plugin")) return identity;
+std::vector<std::string> plugin_digests(const po::variables_map& vm) {
+  std::vector<std::string> digests;
+  if (!vm.count("plugin")) return digests;
   for (const auto& plugin : vm["plugin"].as<std::vector<std::string>>()) {
-    std::ifstream in(plugin, std::ios::binary);  // loaded already: it is there
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    identity += std::string("\0plugin\0", 8) + io::sha256_hex(bytes);
+    digests.push_back(io::sha256_hex(io::read_regular_file(plugin)));  // loaded already: it is there
   }
-  return identity;
+  return digests;
 }
 
-std::string inputs_identity(const std::string& text, const std::string& file, const std::vector<std::string>& sets) {
-  const scenario::Scenario s = scenario::parse_scenario(text, file, sets);
-  std::string identity = std::string("\0build\0", 7) + kVersion + " " + kGitCommit;
-  if (!s.plant_file.empty()) {
-    std::ifstream in(s.plant_file, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    identity += std::string("\0plant file\0", 12) + io::sha256_hex(bytes);
-  }
-  return identity;
+experiment::Inputs study_inputs(const po::variables_map& vm, const std::string& text, const std::string& file,
+                                const std::vector<std::string>& sets) {
+  return {text, file, sets, plugin_digests(vm)};
 }
 
 /// Parses "K/N" with 0 <= K < N <= 1e6 (more shards than that many runs is

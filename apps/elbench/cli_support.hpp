@@ -2,11 +2,13 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "elbench/experiment/inputs.hpp"
 #include "elbench/io/progress.hpp"
 
 namespace elbench::cli {
@@ -65,7 +67,8 @@ inline constexpr const char* kNoProgressHelp =
 /// ELBENCH_PROGRESS.
 io::ProgressStyle progress_option(const po::variables_map& vm);
 
-/// Whether ELBENCH_DRY_RUN is set (and not "0"): each command then checks
+/// Whether ELBENCH_DRY_RUN asks for a dry run (1, true, yes or on; 0, false,
+/// no, off, empty or unset do not; anything else is a UsageError): each command then checks
 /// what it is given (the command line, the scenario with its overrides,
 /// plugins, the places it would write) and stops before the work, saying
 /// so on stderr. A study checked before it is queued; how CI runs every
@@ -76,6 +79,11 @@ int dry_run_done(const std::string& command);
 
 /// The value of a path option (--json, --csv, --out); UsageError when empty.
 std::string path_option(const po::variables_map& vm, const char* name);
+
+/// The files a scenario command reads: the scenario, its plant's file
+/// ("" for none) and the --plugin files; an output must be none of them.
+std::vector<std::filesystem::path> command_inputs(const po::variables_map& vm, const std::string& scenario,
+                                                  const std::string& plant_file);
 
 /// The --threads option both commands take, as a signed number so that
 /// "-1" is refused by thread_option rather than wrapped.
@@ -93,14 +101,14 @@ void load_plugin_options(const po::variables_map& vm);
 po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& visible,
                                 const po::options_description& hidden, const char* positional, int count);
 
-/// The loaded --plugin files' checksums, for a fingerprint: results made with
-/// other plugin builds are other results ("" without plugins).
-std::string plugin_identity(const po::variables_map& vm);
+/// The loaded --plugin files' SHA-256s: results made with other plugin
+/// builds are other results (none without plugins).
+std::vector<std::string> plugin_digests(const po::variables_map& vm);
 
-/// What else a sweep's or a tune's results depend on, for its fingerprint:
-/// the plant file's checksum (a merge of two different arms must fail)
-/// and elbench's version and commit (another build is another result).
-std::string inputs_identity(const std::string& text, const std::string& file, const std::vector<std::string>& sets);
+/// What a study's results depend on (experiment/inputs.hpp): the scenario's
+/// text and file, the --set overrides, the plugins loaded.
+experiment::Inputs study_inputs(const po::variables_map& vm, const std::string& text, const std::string& file,
+                                const std::vector<std::string>& sets);
 
 /// parse_command for a command whose one positional argument is SCENARIO.yaml.
 po::variables_map parse_scenario_command(const std::vector<std::string>& args, const po::options_description& visible);

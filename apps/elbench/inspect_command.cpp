@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "elbench/base/printable.hpp"
 #include "elbench/base/units.hpp"
 #include "elbench/io/text_cells.hpp"
 #include "elbench/model/parameter_error.hpp"
@@ -37,8 +38,9 @@ void print_tree(std::ostream& out, const urdf::ModelInterface& model) {
   const std::function<void(const urdf::LinkConstSharedPtr&, int)> visit = [&](const urdf::LinkConstSharedPtr& link,
                                                                              int depth) {
     out << std::string(static_cast<std::size_t>(2 + 2 * depth), ' ');
-    if (link->parent_joint) out << link->parent_joint->name << " (" << joint_type(link->parent_joint->type) << ") → ";
-    out << link->name;
+    // Names as the file spells them, control characters escaped: a name may hold terminal escape codes.
+    if (link->parent_joint) out << printable(link->parent_joint->name) << " (" << joint_type(link->parent_joint->type) << ") → ";
+    out << printable(link->name);
     if (mass_of(*link) > 0) out << ", " << describe(mass_of(*link)) << " kg";
     out << "\n";
     for (const auto& child : link->child_links) visit(child, depth + 1);
@@ -60,13 +62,13 @@ void print_tips(std::ostream& out, const model::UrdfChainRequest& request, const
     asked.tip = name;
     try {
       const auto chain = model::read_urdf_chain(asked);
-      tips << (count++ ? ", " : "") << name << " (" << chain.joint_names.size() << ")";
+      tips << (count++ ? ", " : "") << printable(name) << " (" << chain.joint_names.size() << ")";
     } catch (const ParameterError& e) {
       if (e.key() == "file") throw;
       // else not a possible tip: above the base, beside it, or past a joint a chain cannot have
     }
   }
-  out << "possible tips from '" << base << "' (moving joints): " << (count ? tips.str() : "none") << "\n";
+  out << "possible tips from '" << printable(base) << "' (moving joints): " << (count ? tips.str() : "none") << "\n";
 }
 
 /// A per-joint pose from --q-deg (degrees, or metres for a prismatic joint), or
@@ -81,6 +83,7 @@ Vector pose(const po::variables_map& vm, const model::UrdfChain& chain) {
     }
     for (Eigen::Index i = 0; i < n; ++i) {
       const double v = given[static_cast<std::size_t>(i)];
+      if (!std::isfinite(v)) throw UsageError("--q-deg: value " + std::to_string(i + 1) + " is not a finite number");
       q[i] = chain.prismatic[static_cast<std::size_t>(i)] ? v : v / kDegPerRad;
     }
     return q;
@@ -106,12 +109,12 @@ void print_chain(std::ostream& out, const po::variables_map& vm, const model::Ur
   for (std::size_t i = 0; i < chain.joint_names.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     const bool prismatic = chain.prismatic[i];
-    out << "  " << io::pad(chain.joint_names[i], 24, false) << io::pad(limit_text(chain.lower[k], prismatic), 10)
+    out << "  " << io::pad(printable(chain.joint_names[i]), 24, false) << io::pad(limit_text(chain.lower[k], prismatic), 10)
         << io::pad(limit_text(chain.upper[k], prismatic), 10) << io::pad(limit_text(chain.effort[k], true), 12)
         << io::pad(describe(chain.damping[k]), 12) << "\n";
   }
-  if (!chain.folded.empty()) out << chain.folded << "\n";
-  for (const auto& w : chain.warnings) out << "warning: " << w << "\n";
+  if (!chain.folded.empty()) out << printable(chain.folded) << "\n";
+  for (const auto& w : chain.warnings) out << "warning: " << printable(w) << "\n";
   model::UrdfPlantOptions o;
   o.payload_link = chain.chain.segments.back().getName();
   const model::UrdfPlant plant(model::UrdfChain(chain), o);
@@ -187,7 +190,10 @@ int inspect_command(const std::vector<std::string>& args) {
     print_tips(std::cout, request, *model, base);
     if (!request.tip.empty()) print_chain(std::cout, vm, model::read_urdf_chain(request));
   } catch (const ParameterError& e) {  // the file's fault, not the command line's: no usage text
-    std::cerr << "elbench: " << file << ": " << e.key() << ": " << e.what() << "\n";
+    std::cerr << "elbench: " << file << ": " << e.key() << ": " << printable(e.what()) << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {  // what the plant refuses of the chain (over 32 joints): the file's too
+    std::cerr << "elbench: " << file << ": " << printable(e.what()) << "\n";
     return 2;
   }
   return 0;

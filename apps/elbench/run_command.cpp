@@ -32,7 +32,7 @@ void check_trace_folder(const std::filesystem::path& dir, const std::string& opt
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path parent = dir.parent_path();
-  if (dry_run() && !parent.empty() && !fs::exists(parent, ec)) return io::check_output_folder(parent);  // made by a run
+  if (dry_run() && !parent.empty() && !fs::exists(parent, ec)) return io::check_output_folder(parent, "");  // made by a run
   if (!parent.empty()) fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
   if (fs::is_symlink(dir, ec)) throw std::runtime_error(option + " " + dir.string() + ": a symbolic link; name the folder itself");
@@ -152,6 +152,7 @@ int run_command(const std::vector<std::string>& args) {
   const bool json_in_traces = !trace_dir.empty() && !json_path.empty() &&
                               std::filesystem::absolute(json_path).lexically_normal().parent_path() == trace_dir;
   if (!json_path.empty() && !json_in_traces) io::check_file_target(json_path);
+  if (!json_path.empty()) io::check_not_an_input(json_path, "--json", command_inputs(vm, file, s.plant_file));
   if (dry_run()) return dry_run_done("run");
   io::Progress progress("runs", chosen.size() * static_cast<std::size_t>(repeat.replicas), progress_option(vm), std::cerr);
   options.on_run_done = [&progress] { progress.step(); };

@@ -36,13 +36,13 @@ int suite_command(const std::vector<std::string>& args) {
   suite::SuiteOptions o;
   o.out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("suite", plan.name);
   o.threads = thread_option(vm);
-  o.extra_identity = plugin_identity(vm);  // a plugin's law is its build's
+  o.registered = plugin_digests(vm);  // a plugin's law is its build's
   if (vm.count("shard")) std::tie(o.shard, o.shards) = parse_shard(vm["shard"].as<std::string>());
   if (dry_run()) {
-    io::check_output_folder(o.out_dir);
+    io::check_output_folder(o.out_dir, "suite");
     return dry_run_done("suite");
   }
-  io::make_output_folder(o.out_dir);  // before the work
+  io::make_output_folder(o.out_dir, "suite");  // before the work
   const suite::SuiteResult result = suite::run_suite(plan, o);
   if (result.missing > 0) {  // a shard: its cells are written, the ranking waits for the others
     std::cerr << "elbench: shard " << o.shard << "/" << o.shards << ": " << result.ran << " cells run, "

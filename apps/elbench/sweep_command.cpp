@@ -59,14 +59,11 @@ int sweep_command(const std::vector<std::string>& args) {
   }
   if (vm.count("shard")) std::tie(o.shard, o.shards) = parse_shard(vm["shard"].as<std::string>());
   o.progress = progress_option(vm);
-  std::string identity = text;
-  for (const auto& s : sets) identity += '\0' + s;
   // Shards computed with other plugin builds are another sweep: never merged or skipped as this one's.
-  identity += plugin_identity(vm) + inputs_identity(text, file, sets);
-  o.fingerprint = io::sha256_hex(identity);
+  o.fingerprint = experiment::identity(study_inputs(vm, text, file, sets));
   if (dry_run()) {
     sweep::check_sweep_memory(sweep::sweep_info(plan, o));
-    io::check_output_folder(o.out_dir);
+    io::check_output_folder(o.out_dir, "sweep");
     return dry_run_done("sweep");
   }
   const sweep::SweepResult r = sweep::run_sweep(plan, o);
@@ -96,7 +93,7 @@ int merge_command(const std::vector<std::string>& args) {
   const auto dirs = vm["dirs"].as<std::vector<std::string>>();
   const std::string out = vm.count("out") ? path_option(vm, "out") : dirs.front();
   if (dry_run()) {  // its DIRs are other commands' outputs (shards yet to run): read when it runs
-    io::check_output_folder(out);
+    io::check_output_folder(out, "sweep");
     return dry_run_done("merge");
   }
   sweep::SweepResult r;

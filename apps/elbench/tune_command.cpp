@@ -80,13 +80,13 @@ int tune_command(const std::vector<std::string>& args) {
   }
   const std::string out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("tune", plan.train().name());
   if (dry_run()) {
-    io::check_output_folder(out_dir);
+    io::check_output_folder(out_dir, "tune");
     return dry_run_done("tune");
   }
-  io::make_output_folder(out_dir);  // made before the work, as a sweep's
+  io::make_output_folder(out_dir, "tune");  // made before the work, as a sweep's
   o.journal_dir = out_dir;
-  // A journal made with another plugin build is another tune's.
-  o.fingerprint = tune::tune_fingerprint(text, sets, budget, o.seed, plugin_identity(vm) + inputs_identity(text, file, sets));
+  // A journal made with another plugin build, plant file or elbench build is another tune's.
+  o.fingerprint = tune::tune_fingerprint(experiment::identity(study_inputs(vm, text, file, sets)), budget, o.seed);
   // One count per law: its evaluations (a resumed journal's come first, at once).
   const io::ProgressStyle style = progress_option(vm);
   std::unique_ptr<io::Progress> progress;

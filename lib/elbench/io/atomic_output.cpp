@@ -20,6 +20,29 @@ namespace {
   throw WriteError(what + ": " + std::strerror(error));
 }
 
+/// A command's folder holds .elbench-COMMAND (run --csv's has .elbench-traces).
+const std::string kMarkerPrefix = ".elbench-";
+
+/// Refuses an existing --out folder of another command's, or one whose
+/// summary.json `command` did not write (a user's, or an older elbench's).
+void check_folder_owner(const fs::path& target, const fs::path& path, const std::string& command) {
+  std::error_code ec;
+  if (fs::is_regular_file(target / (kMarkerPrefix + command), ec)) return;  // its own: resumed
+  for (const auto& entry : fs::directory_iterator(target, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(kMarkerPrefix, 0) == 0) {
+      const std::string other = name == kMarkerPrefix + "traces" ? "run --csv" : name.substr(kMarkerPrefix.size());
+      throw WriteError("cannot write " + path.string() + ": it holds the results of elbench " + other + " (" + name +
+                       "), not of elbench " + command +
+                       "; name a new or empty folder");
+    }
+  }
+  if (fs::exists(target / "summary.json", ec)) {
+    throw WriteError("cannot write " + path.string() + ": it holds a summary.json that elbench " + command +
+                     " did not write here (no " + kMarkerPrefix + command + "); name a new or empty folder");
+  }
+}
+
 /// The folder a path lives in ("." for a bare file name).
 fs::path folder_of(const fs::path& path) {
   const fs::path parent = path.parent_path();
@@ -191,13 +214,15 @@ void StagedFolder::commit() {
   sync(folder_of(target_), O_RDONLY | O_DIRECTORY);
 }
 
-void check_output_folder(const fs::path& path) {
+void check_output_folder(const fs::path& path, const std::string& command) {
   std::error_code ec;
   fs::path target = fs::absolute(path).lexically_normal();
   if (target.filename().empty()) target = target.parent_path();  // "out/" is "out"
   if (fs::exists(target, ec)) {  // filled file by file: the folder itself must take files; its parent need not
     if (!fs::is_directory(target, ec)) throw WriteError("cannot write " + path.string() + ": it exists and is not a folder");
-    return check_folder_writable(target, path);
+    check_folder_writable(target, path);
+    if (!command.empty()) check_folder_owner(target, path, command);
+    return;
   }
   fs::path existing = target;
   while (!fs::exists(existing, ec) && existing != existing.parent_path()) existing = existing.parent_path();
@@ -210,11 +235,26 @@ void check_output_folder(const fs::path& path) {
   }
 }
 
-void make_output_folder(const std::filesystem::path& path) {
-  check_output_folder(path);
+void make_output_folder(const std::filesystem::path& path, const std::string& command) {
+  check_output_folder(path, command);
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
   if (ec) throw WriteError("cannot create " + path.string() + ": " + ec.message());
+  if (!command.empty() && !fs::exists(path / (kMarkerPrefix + command), ec)) {
+    write_file_atomically(path / (kMarkerPrefix + command),
+                          "elbench " + command + " writes this folder; another command refuses it as its --out\n");
+  }
+}
+
+void check_not_an_input(const fs::path& path, const std::string& option, const std::vector<fs::path>& inputs) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return;
+  for (const fs::path& input : inputs) {
+    if (fs::equivalent(path, input, ec)) {
+      throw WriteError(option + " " + path.string() + ": is " + input.string() +
+                       ", which this command reads; writing it would destroy it, so name another file");
+    }
+  }
 }
 
 }  // namespace elbench::io

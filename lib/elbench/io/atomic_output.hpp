@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace elbench::io {
 
@@ -36,13 +37,26 @@ void check_folder_target(const std::filesystem::path& path);
 /// write into (its parent need not be); else the nearest folder that exists
 /// above it must be one, to make it and its missing parents in. Before the
 /// work, and a dry run's check.
-void check_output_folder(const std::filesystem::path& path);
+///
+/// `command` names the command whose results the folder holds ("sweep",
+/// "tune", "suite"; "" for a folder no command owns, such as report's -o
+/// file's). Such a folder carries the marker .elbench-COMMAND, and an
+/// existing one is refused (WriteError) when it holds another command's
+/// marker, or a summary.json without `command`'s marker: its results would
+/// be replaced and the folder left a mix. `command`'s own folder is resumed.
+void check_output_folder(const std::filesystem::path& path, const std::string& command);
 
 /// Makes the output folder `path` (and its missing parents) before the work
 /// of a command that fills it file by file (tune, suite, sweep, report's -o
-/// folder); throws std::runtime_error as check_output_folder does, or when
-/// it cannot be made.
-void make_output_folder(const std::filesystem::path& path);
+/// folder), with `command`'s marker; throws std::runtime_error as
+/// check_output_folder does, or when it cannot be made.
+void make_output_folder(const std::filesystem::path& path, const std::string& command);
+
+/// Throws WriteError, before the work, when the output `path` (given as
+/// `option`) is one of the files `inputs` names: writing it would destroy
+/// what the command reads (`run S.yaml --json S.yaml`).
+void check_not_an_input(const std::filesystem::path& path, const std::string& option,
+                        const std::vector<std::filesystem::path>& inputs);
 
 /// A folder built beside `target` and swapped in whole by commit(): until
 /// then a reader of `target` sees the old folder (or none), never a mix.

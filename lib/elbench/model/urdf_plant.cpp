@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <stdexcept>
 
+#include "elbench/base/printable.hpp"
 #include "elbench/base/say_once.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/physical_range.hpp"
@@ -106,8 +107,9 @@ PlantType urdf_plant_type() {
                 r.choice("allow_inconsistent_inertia", "false", {"false", "true"}, "value") == "true";
             request.locked_joints = r.scalars_under("locked_joints", Rule::finite);
             UrdfChain chain = read_urdf_chain(request);
-            for (const auto& w : chain.warnings) say_once("warning: " + request.file + ": " + w);
-            if (!chain.folded.empty()) say_once("note: " + request.file + ": " + chain.folded);
+            // The file's names, control characters escaped: a name may hold terminal escape codes.
+            for (const auto& w : chain.warnings) say_once("warning: " + request.file + ": " + printable(w));
+            if (!chain.folded.empty()) say_once("note: " + request.file + ": " + printable(chain.folded));
             if (chain.joint_names.size() > static_cast<std::size_t>(kMaxJoints)) {
               throw ParameterError("tip", "the chain to '" + request.tip + "' has " +
                                               std::to_string(chain.joint_names.size()) + " joints; elbench simulates at most " +

@@ -576,6 +576,23 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   return build_scenario(root, source, plants);
 }
 
+std::string emitted(const YAML::Node& n) {
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  out.SetDoublePrecision(17);
+  out << n;
+  return out.c_str();
+}
+
+std::string effective_text(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  YAML::Node root = parse_yaml_document(text, file);
+  Source source;
+  source.file = file;
+  apply_overrides(root, overrides, source);
+  return emitted(root);
+}
+
 std::string read_scenario_file(const std::string& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) throw ScenarioError(file, "", "is a directory, not a scenario file");

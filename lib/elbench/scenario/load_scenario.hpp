@@ -24,4 +24,9 @@ std::string rk4_lag_problem(const Scenario& s, const std::string& integrator);
 /// The same from text already in memory; `file` names it in messages.
 Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& overrides = {});
 
+/// The scenario's tree after its overrides, as one line of flow YAML: what
+/// a result depends on, however the file and the --set wrote it (comments,
+/// layout, `--set a=1 --set a=2` against `--set a=2`). ScenarioError as parse_scenario.
+std::string effective_text(const std::string& text, const std::string& file, const std::vector<std::string>& overrides);
+
 }  // namespace elbench::scenario

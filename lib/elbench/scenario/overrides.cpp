@@ -85,6 +85,12 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0) throw ScenarioError(where, "", "expected key.path=value");
     const std::string path = text.substr(0, eq);
+    // A --set is one line: tune writes its sets one a line (tuned_sets.txt),
+    // and a line break there would smuggle in another set.
+    if (text.find_first_of("\n\r") != std::string::npos) {
+      throw ScenarioError(where, path.substr(0, path.find_first_of("\n\r")),
+                          "a line break: a --set is one line (a list or map in flow style: [1, 2], {a: 1})");
+    }
     if (first_invalid_utf8(text)) throw ScenarioError(where, "", "not valid UTF-8 text");
     if (too_deep_flow_line(text.substr(eq + 1))) {
       throw ScenarioError(where, path, "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep");

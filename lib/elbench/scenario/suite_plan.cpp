@@ -13,19 +13,6 @@
 #include "elbench/scenario/scenario_tree.hpp"
 
 namespace elbench::scenario {
-namespace {
-
-std::string emitted(const YAML::Node& n) {
-  YAML::Emitter out;
-  out.SetMapFormat(YAML::Flow);
-  out.SetSeqFormat(YAML::Flow);
-  out.SetDoublePrecision(17);
-  out << n;
-  return out.c_str();
-}
-
-}  // namespace
-
 const char* metric_key(SuiteMetric m) {
   switch (m) {
     case SuiteMetric::rms_e: return "rms_e_deg";

@@ -15,6 +15,7 @@
 #include "elbench/base/units.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
+#include "elbench/io/read_file.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
 #include "elbench/version.hpp"
@@ -43,6 +44,40 @@ void read_cell(const std::string& text, CellResult& cell) {
   }
 }
 
+/// A cell's file: its run's JSON summary with "cell": {key, sha256}, the
+/// SHA-256 of the file's JSON without that sha256. It catches a damaged,
+/// edited or swapped file, not a forged one: a cache is trusted as far as
+/// its folder is.
+std::string cell_file_text(const std::string& summary, const std::string& key) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(summary);
+  j["cell"] = {{"key", key}};
+  j["cell"]["sha256"] = io::sha256_hex(j.dump());
+  return j.dump(1) + "\n";
+}
+
+/// The summary in a cell's file, verified: throws std::runtime_error naming
+/// `path` when it is not JSON, is another cell's (its key is not `key`:
+/// swapped or copied), or does not match its checksum (edited or damaged).
+std::string verified_cell(const std::filesystem::path& path, const std::string& key) {
+  const std::string remove = " (remove it and rerun to run it again)";
+  nlohmann::ordered_json j;
+  try {
+    j = nlohmann::ordered_json::parse(io::read_regular_file(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path.string() + ": a damaged cell" + remove + ": " + e.what());
+  }
+  const auto* cell = j.is_object() && j.contains("cell") && j["cell"].is_object() ? &j["cell"] : nullptr;
+  if (!cell || !(*cell).contains("key") || (*cell)["key"] != key) {
+    throw std::runtime_error(path.string() + ": another cell's result (its key is not its name's: swapped or copied)" + remove);
+  }
+  const auto sum = (*cell).contains("sha256") ? (*cell)["sha256"] : nlohmann::ordered_json();
+  j["cell"].erase("sha256");
+  if (!sum.is_string() || sum.get<std::string>() != io::sha256_hex(j.dump())) {
+    throw std::runtime_error(path.string() + ": a cell whose checksum does not match (edited or damaged)" + remove);
+  }
+  return j.dump();
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -57,6 +92,8 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
   const std::filesystem::path cells_dir = std::filesystem::path(options.out_dir) / "cells";
   std::filesystem::create_directories(cells_dir);
   SuiteResult out;
+  std::string registered;
+  for (const std::string& part : options.registered) registered += std::string("\0registered\0", 12) + part;
   for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
     for (std::size_t l = 0; l < plan.controllers.size(); ++l) {
       const std::string identity =
@@ -68,15 +105,16 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
         cell.replica = r;
         cell.key = io::sha256_hex(identity + std::string("\0replica\0", 9) + std::to_string(r) +
                                   std::string("\0perturbation\0", 14) + scenario::exact_text(plan.perturbation_deg) +
-                                  std::string("\0elbench\0", 9) + kVersion + " " + kGitCommit + options.extra_identity);
+                                  std::string("\0elbench\0", 9) + kVersion + " " + kGitCommit + registered);
         out.cells.push_back(cell);
       }
     }
   }
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < out.cells.size(); ++i) {
-    std::ifstream in(cells_dir / (out.cells[i].key + ".json"));
-    if (!in) {
+    const std::filesystem::path file = cells_dir / (out.cells[i].key + ".json");
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec))) {
       if (static_cast<long>(i % static_cast<std::size_t>(options.shards)) == options.shard) {
         pending.push_back(i);
       } else {
@@ -84,13 +122,11 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
       }
       continue;
     }
-    std::ostringstream text;
-    text << in.rdbuf();
+    const std::string text = verified_cell(file, out.cells[i].key);
     try {
-      read_cell(text.str(), out.cells[i]);
-    } catch (const json::exception& e) {  // written whole, so edited or damaged by hand
-      throw std::runtime_error((cells_dir / (out.cells[i].key + ".json")).string() +
-                               ": a damaged cell (remove it and rerun to run it again): " + e.what());
+      read_cell(text, out.cells[i]);
+    } catch (const json::exception& e) {  // verified, so written by another elbench
+      throw std::runtime_error(file.string() + ": a damaged cell (remove it and rerun to run it again): " + e.what());
     }
     out.cells[i].reused = true;
   }
@@ -104,7 +140,7 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
     const study::ControllerRun run = study::run_controller(s, spec);
     const std::string text =
         io::json_summary(s, {run}, {io::sha256_hex(source.text), {}, "", "elbench suite, replica " + std::to_string(cell.replica)});
-    io::write_file_atomically(cells_dir / (cell.key + ".json"), text);
+    io::write_file_atomically(cells_dir / (cell.key + ".json"), cell_file_text(text, cell.key));
     read_cell(text, cell);
     progress.step();
   });

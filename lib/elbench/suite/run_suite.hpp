@@ -27,7 +27,7 @@ struct CellResult {
 struct SuiteOptions {
   std::string out_dir;  ///< DIR: cells/KEY.json, summary.json
   unsigned threads = 0;  ///< 0: one per core
-  std::string extra_identity;  ///< what else a cell's result depends on (the plugins loaded)
+  std::vector<std::string> registered;  ///< parts registered from outside (experiment::Inputs::registered)
   /// Run only the missing cells whose index (scenario-major, then law, then
   /// replica) is `shard` mod `shards`; the others count as neither run nor
   /// reused. Shards share DIR/cells, and a plain run after them ranks.

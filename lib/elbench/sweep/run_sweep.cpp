@@ -18,6 +18,7 @@
 #include "elbench/base/parallel_for.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
+#include "elbench/io/read_file.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
 #include "elbench/study/run_study.hpp"
@@ -29,13 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+/// A shard's file: a FIFO or a device in a shard folder is refused, not waited on.
+std::string read_all(const fs::path& path) { return io::read_regular_file(path); }
 
 /// A run's metrics in runs.csv order and file units, NaN where unavailable.
 std::vector<double> metric_values(const study::ControllerRun& run, int dofs) {
@@ -264,7 +260,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   check_sweep_memory(info);
 
   const fs::path dir(o.out_dir);
-  io::make_output_folder(dir);  // a read-only folder fails now, not after the work
+  io::make_output_folder(dir, "sweep");  // a read-only folder fails now, not after the work
   const bool sharded = o.shards > 1;
   const fs::path marker = dir / (shard_stem(o.shard, o.shards) + ".json");
   if (sharded && fs::exists(marker)) {
@@ -328,7 +324,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
 }
 
 SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  io::check_output_folder(out_dir);  // before the shards are read
+  io::check_output_folder(out_dir, "sweep");  // before the shards are read
   SweepResult result;
   std::vector<std::pair<long, fs::path>> shards;  // (index, csv path)
   std::string fingerprint;
@@ -393,7 +389,7 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
   std::stable_sort(result.rows.begin(), result.rows.end(), [](const SweepRow& a, const SweepRow& b) {
     return std::tie(a.run, a.grid, a.replica) < std::tie(b.run, b.grid, b.replica);
   });
-  io::make_output_folder(out_dir);
+  io::make_output_folder(out_dir, "sweep");
   write_outputs(out_dir, result,
                 {{"merged_shards", count}, {"fingerprint", fingerprint}, {"provenance", provenance()}});
   return result;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "elbench/experiment/inputs.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/text_cells.hpp"
@@ -79,12 +80,8 @@ TuneInfo tune_info(const scenario::TunePlan& plan, const std::string& command, l
   return info;
 }
 
-std::string tune_fingerprint(const std::string& text, const std::vector<std::string>& sets, long budget,
-                             std::uint64_t seed, const std::string& extra) {
-  std::string identity = text + std::string("\0budget\0", 8) + std::to_string(budget) + std::string("\0seed\0", 6) +
-                         std::to_string(seed);
-  for (const auto& s : sets) identity += '\0' + s;
-  return io::sha256_hex(identity + extra);
+std::string tune_fingerprint(const std::string& inputs_identity, long budget, std::uint64_t seed) {
+  return experiment::identity_of(inputs_identity, "tune", "budget " + std::to_string(budget) + ", seed " + std::to_string(seed));
 }
 
 void write_tune_outputs(const std::string& dir, const TuneInfo& info, const std::vector<LawTuning>& tunings, int dofs) {

@@ -26,10 +26,10 @@ struct TuneInfo {
 /// The info of a tune of `plan` made by `command`.
 TuneInfo tune_info(const scenario::TunePlan& plan, const std::string& command, long budget, std::uint64_t seed);
 
-/// What identifies a tune for its journals: the scenario's text, its
-/// overrides, the budget, the seed, and `extra` (the plugins loaded).
-std::string tune_fingerprint(const std::string& text, const std::vector<std::string>& sets, long budget,
-                             std::uint64_t seed, const std::string& extra);
+/// What identifies a tune for its journals: its inputs' identity
+/// (experiment::identity), the budget and the seed; each law's journal
+/// adds the law (tune_study.cpp).
+std::string tune_fingerprint(const std::string& inputs_identity, long budget, std::uint64_t seed);
 
 /// Writes DIR/tuned_sets.txt and DIR/summary.json, each atomically.
 void write_tune_outputs(const std::string& dir, const TuneInfo& info, const std::vector<LawTuning>& tunings, int dofs);

@@ -10,7 +10,10 @@
 
 #include "elbench/base/parallel_for.hpp"
 #include "elbench/base/units.hpp"
+#include "elbench/experiment/inputs.hpp"
 #include "elbench/io/atomic_output.hpp"
+#include "elbench/io/json_summary.hpp"
+#include "elbench/io/read_file.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/stats/cvar.hpp"
 #include "elbench/study/run_study.hpp"
@@ -20,47 +23,73 @@ namespace {
 
 constexpr double kInfeasiblePenalty = 1e6;
 
-/// The journal of one law: a fingerprint line, a header, one row per evaluation.
+/// A journal row's check: what binds it to its journal's fingerprint (a
+/// row edited, or copied from another law's or tune's journal, no longer
+/// matches). It catches damage and mix-ups, not forgery: anyone can
+/// recompute it, so a journal is trusted only as far as its folder is.
+std::string row_check(const std::string& fingerprint, const std::string& row) {
+  return io::sha256_hex(fingerprint + '\n' + row).substr(0, 16);
+}
+
+/// The journal of one law: a fingerprint line, a header, one row per
+/// evaluation, each ending in its check.
 std::string journal_text(const std::string& fingerprint, const std::vector<control::TunableGain>& space,
                          const std::vector<double>& start_gains, const std::vector<Evaluation>& evaluations) {
   std::ostringstream out;
   out << "# elbench tune journal " << fingerprint << "\n" << "evaluation,stage,cost";
   for (const auto& g : space) out << ",unit_" << g.key;
   for (const auto& g : space) out << "," << g.key;
-  out << "\n";
+  out << ",check\n";
   for (std::size_t i = 0; i < evaluations.size(); ++i) {
     const Evaluation& e = evaluations[i];
-    out << i << "," << e.stage << "," << scenario::exact_text(e.cost);
-    for (const double u : e.unit) out << "," << scenario::exact_text(u);
-    for (const double g : i == 0 ? start_gains : to_gains(space, e.unit)) out << "," << scenario::exact_text(g);
-    out << "\n";
+    std::ostringstream row;
+    row << i << "," << e.stage << "," << scenario::exact_text(e.cost);
+    for (const double u : e.unit) row << "," << scenario::exact_text(u);
+    for (const double g : i == 0 ? start_gains : to_gains(space, e.unit)) row << "," << scenario::exact_text(g);
+    out << row.str() << "," << row_check(fingerprint, row.str()) << "\n";
   }
   return out.str();
 }
 
-/// The evaluations of a journal written by the same tune; empty when there
-/// is none. Throws std::runtime_error for one of another tune.
+/// The evaluations of a journal written by the same tune of the same law;
+/// empty when there is none. Throws std::runtime_error, naming the file and
+/// the line, for a journal of another tune or law, or a row that does not
+/// match its check (edited, damaged, or another journal's).
 std::vector<Evaluation> read_journal(const std::filesystem::path& path, const std::string& fingerprint,
                                      std::size_t dimensions) {
-  std::ifstream in(path);
-  if (!in) return {};
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return {};
+  std::istringstream in(io::read_regular_file(path));  // a FIFO is refused, not waited on
   std::string line;
   std::getline(in, line);
   if (line != "# elbench tune journal " + fingerprint) {
-    throw std::runtime_error(path.string() + ": a journal of another tune (scenario, --set, --budget or --seed "
-                             "differ); remove it or choose another --out");
+    throw std::runtime_error(path.string() + ": a journal of another tune or law (scenario, plant file, --set, "
+                             "--budget, --seed, the law or the elbench build differ); remove it or choose another --out");
   }
   std::getline(in, line);  // the header
   std::vector<Evaluation> out;
-  while (std::getline(in, line)) {
+  for (long number = 3; std::getline(in, line); ++number) {
+    const std::string where = path.string() + ":" + std::to_string(number);
+    const auto comma = line.rfind(',');
+    if (comma == std::string::npos || row_check(fingerprint, line.substr(0, comma)) != line.substr(comma + 1)) {
+      throw std::runtime_error(where + ": evaluation " + std::to_string(out.size()) +
+                               " does not match its check (edited, damaged, or another journal's row); "
+                               "remove the journal to tune afresh");
+    }
     std::vector<std::string> f;
-    std::istringstream row(line);
+    std::istringstream row(line.substr(0, comma));
     for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
-    if (f.size() != 3 + 2 * dimensions) throw std::runtime_error(path.string() + ": a malformed row: " + line);
+    if (f.size() != 3 + 2 * dimensions || f[0] != std::to_string(out.size())) {
+      throw std::runtime_error(where + ": a malformed row: " + line);
+    }
     Evaluation e;
     e.stage = f[1];
-    e.cost = std::stod(f[2]);  // "inf" reads back
-    for (std::size_t k = 0; k < dimensions; ++k) e.unit.push_back(std::stod(f[3 + k]));
+    try {
+      e.cost = std::stod(f[2]);  // "inf" reads back
+      for (std::size_t k = 0; k < dimensions; ++k) e.unit.push_back(std::stod(f[3 + k]));
+    } catch (const std::exception&) {
+      throw std::runtime_error(where + ": a malformed row: " + line);
+    }
     out.push_back(e);
   }
   return out;
@@ -153,8 +182,10 @@ std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& o
 
     const std::filesystem::path journal =
         options.journal_dir.empty() ? "" : std::filesystem::path(options.journal_dir) / ("evaluations-" + law + ".csv");
+    // Another law's journal is another journal, whatever its file is called.
+    const std::string fingerprint = experiment::identity_of(options.fingerprint, "law", law + " (" + spec.type + ")");
     const std::vector<Evaluation> replay =
-        journal.empty() ? std::vector<Evaluation>{} : read_journal(journal, options.fingerprint, t.space.size());
+        journal.empty() ? std::vector<Evaluation>{} : read_journal(journal, fingerprint, t.space.size());
     std::vector<Evaluation> done;  // this law's evaluations so far, journalled as each finishes
     const auto cost = [&](const std::vector<double>& unit, const std::string& stage) {
       const std::size_t k = done.size();
@@ -174,7 +205,7 @@ std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& o
       }
       done.push_back(e);
       if (!journal.empty() && k >= replay.size()) {
-        io::write_file_atomically(journal, journal_text(options.fingerprint, t.space, t.default_gains, done));
+        io::write_file_atomically(journal, journal_text(fingerprint, t.space, t.default_gains, done));
       }
       if (options.progress) options.progress(law, static_cast<long>(done.size()), evaluations);
       return e.cost;
