@@ -42,14 +42,21 @@ add_executable(elbench_tests
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)
 target_include_directories(elbench_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_compile_definitions(elbench_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(elbench_tests)
+# -w NoTests: an entry that matches no test case fails, where Catch2 would run nothing and pass.
+# Every Catch2 case is quick (the slowest takes 0.1 s in Release); one that is not belongs in a CLI test.
+catch_discover_tests(elbench_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS quick)
 
 # Its own binary: it replaces the global operator new and wraps malloc to count allocations.
 add_executable(elbench_allocation_tests test_main.cpp allocation_test.cpp)
 target_link_options(elbench_allocation_tests PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 target_link_libraries(elbench_allocation_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
 target_compile_definitions(elbench_allocation_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(elbench_allocation_tests)
+catch_discover_tests(elbench_allocation_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS quick)
+foreach(binary elbench_tests elbench_allocation_tests)
+  add_test(NAME tests.every_case_of_${binary}_runs
+           COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:${binary}> -DCTEST=${CMAKE_CTEST_COMMAND}
+                   -DTESTS_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/data/check_discovered.cmake)
+endforeach()
 
 # The CLI as a user runs it.
 add_test(NAME cli.help COMMAND elbench --help)
@@ -242,6 +249,12 @@ expect_exit(bad_suite.unknown_law 2 "suite_bad_law.yaml:2:13: scenarios.0: has n
 # provenance's checksums; with --browser, rendered by headless chromium (skipped without it: scripts/test-browser).
 add_test(NAME report.static COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py
                                     $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_static)
+# Folders someone sent (issue 33): escaped fields, the script policy, names and links, bounds, -o over inputs.
+add_test(NAME report.untrusted_inputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_untrusted_test.py
+                                              $<TARGET_FILE:elbench> ${CMAKE_CURRENT_BINARY_DIR}/report_untrusted)
+# Outputs over inputs, journals and cells checked before they are trusted, --set and ELBENCH_DRY_RUN (issue 33).
+add_test(NAME cli.untrusted_inputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/untrusted_inputs_test.py
+                                           $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/untrusted_inputs)
 add_test(NAME report.browser COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py
                                      $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_browser --browser)
 set_tests_properties(report.browser PROPERTIES SKIP_RETURN_CODE 77 LABELS browser)
@@ -290,6 +303,10 @@ if(ELBENCH_BUILD_PYTHON)
   # The plant's model from Python (issue 25): M, C, G, dynamics against independent facts.
   add_test(NAME python.plant
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH= ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_plant_test.py
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  # One fingerprint for the CLI and Python; a URDF edit changes it (issue 33).
+  add_test(NAME python.identity
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH= ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/identity_test.py
                    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   # Ctrl-C stops run and sweep from Python within about a second.
   add_test(NAME python.interrupt
@@ -398,7 +415,8 @@ expect_exit(bad.set_type_located 2 "^--set controllers.proposed.type=nosuch: con
 expect_exit(bad.set_twice_blames_the_last 2 "^--set controllers.proposed.eta=-1: controllers.proposed.eta: must be > 0"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set controllers.proposed.eta=1
             --set controllers.proposed.eta=-1)
-expect_exit(bad.set_newline_one_line 2 "^--set controllers.proposed.eta=-1\\\\n : controllers.proposed.eta: must be > 0, got -1\n$"
+# A line break in a --set is refused (it would add a line to tuned_sets.txt), in a one-line message.
+expect_exit(bad.set_newline_one_line 2 "^--set controllers.proposed.eta=-1\\\\n : controllers.proposed.eta: a line break: a --set is one line .*\\)\n$"
             bash -c "exec \"$0\" run \"$1\" --set \"$(printf 'controllers.proposed.eta=-1\\n ')\"" $<TARGET_FILE:elbench> ${configs}/pick_place.yaml)
 add_test(NAME cli.byte_order_mark_and_explicit_start COMMAND elbench run ${data}/bom_document.yaml --quiet)
 expect_exit(bad.rk4_step_over_budget 2 "simulation.dt: rk4 at this step needs 4e\\+06 evaluations per simulated second"
@@ -458,3 +476,26 @@ expect_exit(bad.against_unknown 2 "--against: 'nosuch' is not one of the control
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --repeat 2 --controllers ablf --against nosuch)
 expect_exit(bad.perturbation_too_large 2 "--perturbation-deg: must be from 0 to 1 deg"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --repeat 2 --perturbation-deg 5)
+
+# Labels by cost (docs/testing.md): `ctest -L quick` is the everyday loop (a
+# minute on two cores); golden, slow, python and browser are the expensive
+# sets, each run once by CI (in Release; the sanitizer pass runs quick).
+# slow: over 5 s in Release on the project's two-core machine.
+set(slow_tests plot.figures docs.commands install.custom_controller_out_of_tree)
+get_property(defined_tests DIRECTORY PROPERTY TESTS)
+foreach(name IN LISTS defined_tests)
+  if(name MATCHES "^golden\\.")
+    set(label golden)
+  elseif(name MATCHES "^python\\.")
+    set(label python)
+    # They import build/python, which pip's setup.py may relink: one at a time with it.
+    set_tests_properties(${name} PROPERTIES RESOURCE_LOCK build_tree)
+  elseif(name STREQUAL "report.browser")
+    set(label browser)
+  elseif(name IN_LIST slow_tests)
+    set(label slow)
+  else()
+    set(label quick)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS ${label})
+endforeach()

@@ -283,7 +283,7 @@ TEST_CASE("gains: defaults, rules and unknown keys", "[control]") {
   CHECK(key_of("lqr", {}) == "type: unknown controller type 'lqr'; valid types: " + names);
 }
 
-TEST_CASE("a single number for a per-joint gain is that number on every joint; the reader records its defaults",
+TEST_CASE("a single number for a per-joint gain is that number on every joint, and the reader records its defaults",
           "[controller]") {
   elbench::ParameterReader one({{"Kp", elbench::test::numbers({250.0})}});
   CHECK(one.per_joint("Kp", 3, 100.0, elbench::Rule::positive) == elbench::Vector::Constant(3, 250.0));

@@ -23,7 +23,7 @@ scenario::Scenario short_study(std::vector<std::string> extra = {}) {
 
 }  // namespace
 
-TEST_CASE("a replica moves q(0) within the perturbation and redraws the noise; replica 0 is the scenario", "[study][ensemble]") {
+TEST_CASE("a replica moves q(0) within the perturbation and redraws the noise, and replica 0 is the scenario", "[study][ensemble]") {
   const scenario::Scenario s = short_study();
   const double a = study::kDefaultPerturbation;
   const scenario::Scenario zero = study::replica_of(s, 0, a);

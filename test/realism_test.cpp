@@ -91,7 +91,7 @@ TEST_CASE("a measurement delay shifts a known input by exactly k periods", "[rea
   }
 }
 
-TEST_CASE("the difference estimate of a ramp is its slope; its low-pass is 1 - (1 - a)^k", "[realism]") {
+TEST_CASE("the difference estimate of a ramp is its slope, and its low-pass is 1 - (1 - a)^k", "[realism]") {
   constexpr double period = 1e-3, slope = 0.7, cutoff = 20;  // s, rad/s, Hz
   const double alpha = 1 - std::exp(-2 * M_PI * cutoff * period);
   for (const bool filtered : {false, true}) {

@@ -83,7 +83,7 @@ TEST_CASE("an error in an overridden value points at the --set", "[scenario]") {
   }
 }
 
-TEST_CASE("an override one past a list's end appends; further is refused", "[scenario]") {
+TEST_CASE("an override one past a list's end appends, and further is refused", "[scenario]") {
   const Scenario s = load_scenario(path("pick_place.yaml"), {"controllers.9={type: pd_gravity, name: pd_soft, Kp: [10, 10]}",
                                                               "payloads.3={attach: 140, detach: 145, mass: 2}"});
   REQUIRE(s.controllers.size() == 10);

@@ -121,7 +121,7 @@ TEST_CASE("a gripper's branches join the links they hang from, by the parallel-a
         "right_finger_joint at 0.03 m (mimics left_finger_joint) (plant.locked_joints sets them)");
 }
 
-TEST_CASE("a held finger moves the arm's inertia; a branch off the tip folds into the tip", "[model][urdf]") {
+TEST_CASE("a held finger moves the arm's inertia, and a branch off the tip folds into the tip", "[model][urdf]") {
   model::UrdfPlantOptions o;
   o.payload_link = "tool";
   const model::UrdfPlant closed(gripper({}), o), open(gripper({{"left_finger_joint", 0.04}}), o);

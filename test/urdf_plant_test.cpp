@@ -229,7 +229,7 @@ TEST_CASE("the PUMA 560 from its DH table matches robotics-toolbox's published M
   CHECK((m - m_published).cwiseAbs().maxCoeff() < 5e-5 + 5e-6);
 }
 
-TEST_CASE("a payload link off the chain is refused at payload_link; a chain past 32 joints at tip", "[model][urdf]") {
+TEST_CASE("a payload link off the chain is refused at payload_link, and a chain past 32 joints at tip", "[model][urdf]") {
   try {
     make({{"file", text(data("spatial_3dof.urdf"))}, {"tip", text("tool")}, {"payload_link", text("nowhere")}});
     FAIL("accepted a payload link that is not in the chain");
