@@ -12,10 +12,23 @@ ELBENCH = os.path.join(ROOT, "build", "apps", "elbench", "elbench")
 SCENARIO = os.path.join(ROOT, "configs", "pick_place.yaml")
 # The paper's three and the two model-based references: Table 1's rows.
 PAPER_STUDY = ["proposed", "ablf", "asmc", "pd_gravity", "computed_torque"]
-# ELBENCH_DRY_RUN set (not "0"): elbench checks each command the script gives
-# it and runs nothing, so there are no outputs to read; the script goes
-# through its commands, reads and writes nothing, and says so at the end.
-DRY_RUN = os.environ.get("ELBENCH_DRY_RUN", "") not in ("", "0")
+
+
+def dry_run_asked():
+    """Whether ELBENCH_DRY_RUN asks for a dry run, read as elbench reads it
+    (docs/cli.md: 1/true/yes/on, 0/false/no/off or empty; anything else exits 2).
+    In a dry run elbench checks each command the script gives it and runs
+    nothing, so there are no outputs to read; the script goes through its
+    commands, reads and writes nothing, and says so at the end."""
+    word = os.environ.get("ELBENCH_DRY_RUN", "").lower()
+    if word in ("1", "true", "yes", "on"):
+        return True
+    if word in ("", "0", "false", "no", "off"):
+        return False
+    sys.exit(f"ELBENCH_DRY_RUN: expected 1, true, yes or on (a dry run) or 0, false, no or off (none), got '{word}'")
+
+
+DRY_RUN = dry_run_asked()
 
 
 def dry_run_done(script):

@@ -118,6 +118,14 @@ foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz pick_p
                    -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/${scenario}.fresh.json
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
+# cbf_issf is in no shipped scenario: its golden is the paper's study's (scripts/update-golden).
+add_test(NAME golden.pick_place_cbf_issf
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml
+                 "-DEXTRA=--set;controllers.9={type: cbf_issf};--controllers;cbf_issf"
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place_cbf_issf.json
+                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/pick_place_cbf_issf.fresh.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 # The table does not hang on the integrator: every controller by cvode_bdf,
 # and every one by dopri5, against the golden of the shipped choice (all but
 # the figures that do depend on it, see golden_compare.cpp).
@@ -223,9 +231,10 @@ add_test(NAME cli.run_help COMMAND elbench run --help)
 set_tests_properties(cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controllers.*controller types: proposed, ablf, asmc")
 
 # A shipped robot is its table's: models/puma560.urdf is what scripts/urdf-from-dh
-# makes of models/puma560.yaml, and the scenario's armature is the table's Jm·G².
+# makes of models/puma560.yaml, and the scenario's armature is the table's Jm·G²
+# (an armature line the pattern no longer finds fails: grep -F "" would match anything).
 add_test(NAME models.puma560_urdf_is_generated_from_its_table
-         COMMAND sh -c "/usr/bin/python3 scripts/urdf-from-dh models/puma560.yaml | cmp - models/puma560.urdf && grep -F \"$(sed -n 's/^ *armature: \\(.*\\)  # kg.*/\\1/p' models/puma560.urdf)\" configs/puma560_pick_place.yaml"
+         COMMAND sh -c "/usr/bin/python3 scripts/urdf-from-dh models/puma560.yaml | cmp - models/puma560.urdf && a=\"$(sed -n 's/^ *armature: \\(.*\\)  # kg.*/\\1/p' models/puma560.urdf)\" && test -n \"$a\" && grep -F \"$a\" configs/puma560_pick_place.yaml"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # golden_compare itself: what it must refuse, and what it must let through.

@@ -11,6 +11,7 @@
 #include "elbench/metrics/tracking_metrics.hpp"
 #include "elbench/model/plant.hpp"
 #include "elbench/scenario/load_scenario.hpp"
+#include "library_parts.hpp"
 #include "elbench/sim/simulate.hpp"
 
 namespace {
@@ -80,6 +81,7 @@ long allocations_of_run(const std::string& controller, double duration, const st
   for (const auto& c : s.controllers) {
     if (c.name == controller) spec = &c;
   }
+  REQUIRE(spec);
   metrics::MetricsAccumulator metrics(s.dofs(), s.window_start, s.window_end, s.simulation.log_rate);
   const long before = allocations;
   const auto r = sim::simulate(*s.plant, *spec->law, s.problem, s.simulation, metrics);
@@ -159,13 +161,18 @@ TEST_CASE("the two-joint step loop allocates nothing", "[sim][allocation]") {
   // per period would make it allocate more.
   for (const auto& [integrator, control] : std::vector<std::pair<std::string, std::string>>{
            {"dopri5", "continuous"}, {"cvode_bdf", "continuous"}, {"rk4", "continuous"}, {"rk4", "sampled"}}) {
-    for (const char* controller : {"ablf", "asmc", "pd_gravity", "computed_torque", "ppc", "funnel", "blf_model", "cbf"}) {
+    // Every law of the library; proposed's stiff run has its own sections below.
+    const auto shipped = scenario::load_scenario(std::string(ELBENCH_SOURCE_DIR) + "/configs/pick_place.yaml");
+    for (const std::string& controller : test::kLibraryLaws) {
+      if (controller == "proposed") continue;
       // Sampled at 1 kHz funnel leaves its derivative funnel at 0.44 s
       // (docs/baselines.md): a run too short to compare.
-      if (control == "sampled" && std::string(controller) == "funnel") continue;
+      if (control == "sampled" && controller == "funnel") continue;
+      const std::string entry = test::entry_for(shipped, controller);
+      const std::vector<std::string> extra = entry.empty() ? std::vector<std::string>{} : std::vector<std::string>{entry};
       DYNAMIC_SECTION(controller << " " << integrator << " " << control) {
-        const long short_run = allocations_of_run(controller, 31.0, integrator, control);
-        const long long_run = allocations_of_run(controller, 50.0, integrator, control);
+        const long short_run = allocations_of_run(controller, 31.0, integrator, control, "plant.model=two_link", extra);
+        const long long_run = allocations_of_run(controller, 50.0, integrator, control, "plant.model=two_link", extra);
         CHECK(short_run > 0);  // the counter counts: set-up allocates
         CHECK(long_run == short_run);
       }

@@ -70,7 +70,9 @@ def git_status():
 
 
 checkout_before = git_status()
-ci_lines = [ln for ln in ci_text.splitlines() if "FATAL_ERROR" not in ln and "message(" not in ln]
+# Code only: a script named in a comment or a message is mentioned, not run
+# (the shell, CMake and Python files here all comment with '#').
+ci_lines = [ln.split("#", 1)[0] for ln in ci_text.splitlines() if "FATAL_ERROR" not in ln and "message(" not in ln]
 
 # A sandbox with the checkout's layout: what a command writes lands here, not in the checkout.
 sandbox = tempfile.mkdtemp(prefix="docs-commands-")

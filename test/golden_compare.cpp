@@ -12,7 +12,8 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-/// Relative tolerance per metric, with an absolute floor for values near 0;
+/// Relative tolerance per metric, with an absolute floor for values near 0
+/// (at most half the golden value, so never accepting 0 for a non-zero one);
 /// or, where ratio > 1, the band [golden / ratio, golden × ratio] (which,
 /// unlike a relative tolerance of 1, does not accept zero).
 struct Tolerance {
@@ -143,6 +144,10 @@ int compare(const Json& golden, const Json& fresh, bool across_solvers) {
     same("constraint", "kept");
     same("constraint", "joint");
     near("constraint", "violated_at");
+    // A metric the code computes and the golden lacks is not guarded: regenerate the golden.
+    for (const auto& [metric, fv] : f["metrics"].items()) {
+      if (!g["metrics"].contains(metric)) fail(name + "." + metric + ": not in the golden (scripts/update-golden adds it)");
+    }
     for (const auto& [metric, gv] : g["metrics"].items()) {
       if (!f["metrics"].contains(metric)) {
         fail(name + "." + metric + ": missing in the fresh summary");
@@ -170,7 +175,13 @@ int compare(const Json& golden, const Json& fresh, bool across_solvers) {
           ok = b >= a / tol.ratio && b <= a * tol.ratio;
           allowed = "within [" + std::to_string(a / tol.ratio) + ", " + std::to_string(a * tol.ratio) + "]";
         } else {
-          const double margin = std::max(tol.abs, tol.rel * std::abs(a));
+          // The floor is for a golden of (about) zero. It never exceeds half the
+          // golden's own size, so a metric that drops to zero or flips its sign
+          // fails however small it is (a 1e-6 floor let five of the proposed
+          // law's 7-joint and PUMA errors, four saturated shares and the PUMA
+          // funnel's margins pass at 0, issue 33).
+          const double floor = a == 0.0 ? tol.abs : std::min(tol.abs, 0.5 * std::abs(a));
+          const double margin = std::max(floor, tol.rel * std::abs(a));
           ok = std::abs(a - b) <= margin;
           allowed = "allowed ±" + std::to_string(margin);
         }

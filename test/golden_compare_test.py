@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """golden_compare must fail on what it guards: a lost or reordered
 controller, a changed verdict (the run's end, its detail or time, the true
-constraint kept or its crossing), a metric past its tolerance; and pass
-on the golden itself and on a fresh run with a controller the golden lacks."""
+constraint kept or its crossing), a metric past its tolerance, a metric
+zeroed (however small: the floor never accepts 0) or its sign flipped, a
+bursting torque outside its factor-of-two band, a metric the golden lacks;
+and pass on the golden itself, inside each bar, and on a fresh run with a
+controller the golden lacks."""
 import copy
 import json
 import os
@@ -73,6 +76,43 @@ for what, change in [("a kept constraint", {"kept": True, "violated_at": None, "
 moved = copy.deepcopy(golden)
 moved["controllers"][1]["metrics"]["rms_e_deg"][0] *= 1.02  # past the 1 % bar
 expect(1, moved, "an error metric 2 % off fails")
+
+by_name = {c["name"]: i for i, c in enumerate(golden["controllers"])}
+
+
+def with_metric(law, metric, joint, value, reference=golden):
+    doc = copy.deepcopy(reference)
+    doc["controllers"][by_name[law]]["metrics"][metric][joint] = value
+    return doc
+
+
+# Zeroed and flipped, on tiny values too (where a 1e-6 floor once let 0 pass).
+tiny = copy.deepcopy(golden)
+tiny["controllers"][by_name["ablf"]]["metrics"]["rms_e_deg"][0] = 4e-7
+expect(0, tiny, "a tiny golden error passes itself", tiny)
+expect(1, with_metric("ablf", "rms_e_deg", 0, 0.0, tiny), "a tiny error (4e-7 deg) zeroed fails", tiny)
+expect(1, with_metric("ablf", "rms_e_deg", 0, 0.0), "an error metric zeroed fails")
+expect(0, with_metric("ablf", "rms_e_deg", 0, golden["controllers"][by_name["ablf"]]["metrics"]["rms_e_deg"][0] * 1.005),
+       "an error metric 0.5 % off passes (the 1 % bar)")
+share = copy.deepcopy(golden)
+share["controllers"][by_name["ablf"]]["metrics"]["saturated_share"][0] = 0.003
+expect(0, share, "a small share passes itself", share)
+expect(1, with_metric("ablf", "saturated_share", 0, 0.0, share), "a share of 0.003 zeroed fails (the ±0.005 floor is capped)", share)
+expect(0, with_metric("ablf", "saturated_share", 0, 0.004, share), "a share of 0.003 read as 0.004 passes", share)
+margin = copy.deepcopy(golden)
+margin["controllers"][by_name["ablf"]]["metrics"]["bound_margin"][0] = 0.3
+expect(1, with_metric("ablf", "bound_margin", 0, -0.3, margin), "a bound margin with its sign flipped fails", margin)
+expect(0, with_metric("ablf", "bound_margin", 0, 0.305, margin), "a bound margin 0.005 off passes (its ±0.01 bar)", margin)
+# The bursting law's peak torque: within a factor of two, not outside it.
+peak = golden["controllers"][by_name["proposed"]]["metrics"]["peak_tau"][0]
+expect(0, with_metric("proposed", "peak_tau", 0, peak * 1.9), "proposed's peak τ 1.9× passes (its factor-of-two band)")
+expect(1, with_metric("proposed", "peak_tau", 0, peak * 2.1), "proposed's peak τ 2.1× fails")
+expect(1, with_metric("proposed", "peak_tau", 0, peak / 2.1), "proposed's peak τ / 2.1 fails")
+expect(1, with_metric("proposed", "peak_tau", 0, 0.0), "proposed's peak τ zeroed fails")
+# A metric the fresh run has and the golden lacks.
+lacking = copy.deepcopy(golden)
+del lacking["controllers"][0]["metrics"]["rms_e_deg"]
+expect(1, golden, "a metric the golden lacks fails (it would go unguarded)", lacking)
 
 if failures:
     sys.exit(1)

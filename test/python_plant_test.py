@@ -21,16 +21,16 @@ rng = np.random.default_rng(42)
 for k in range(5):
     q, qd, qdd = rng.uniform(-2, 2, 3), rng.uniform(-1, 1, 3), rng.uniform(-3, 3, 3)
     m = arm.mass_matrix(q, payload=0.5)
-    check(np.allclose(m, m.T, atol=1e-15) and np.linalg.eigvalsh(m).min() > 0, f"M symmetric positive definite ({k})")
+    check(np.allclose(m, m.T, rtol=0, atol=1e-15) and np.linalg.eigvalsh(m).min() > 0, f"M symmetric positive definite ({k})")
     # Central differences of V with h = 1e-6: error ~ h² V''' ≈ 1e-12, rounding ~ 1e-16 V / h ≈ 1e-10.
     h = 1e-6
     grad = [(arm.potential_energy(q + h * e, 0.5) - arm.potential_energy(q - h * e, 0.5)) / (2 * h) for e in np.eye(3)]
-    check(np.allclose(arm.gravity(q, payload=0.5), grad, atol=1e-7), f"G = dV/dq by central differences ({k})")
+    check(np.allclose(arm.gravity(q, payload=0.5), grad, rtol=0, atol=1e-7), f"G = dV/dq by central differences ({k})")
     tau = arm.inverse_dynamics(q, qd, qdd, payload=0.5)
-    check(np.allclose(arm.forward_dynamics(q, qd, tau, payload=0.5), qdd, atol=1e-9), f"forward undoes inverse ({k})")
+    check(np.allclose(arm.forward_dynamics(q, qd, tau, payload=0.5), qdd, rtol=0, atol=1e-9), f"forward undoes inverse ({k})")
     c = arm.coriolis_matrix(q, qd, payload=0.5)
     bias = arm.inverse_dynamics(q, qd, np.zeros(3), payload=0.5) - arm.gravity(q, 0.5) - arm.friction(qd)
-    check(np.allclose(c @ qd, bias, atol=1e-12), f"C q̇ is the bias without G and F ({k})")
+    check(np.allclose(c @ qd, bias, rtol=0, atol=1e-12), f"C q̇ is the bias without G and F ({k})")
 
 closed = elbench.plant("urdf", file=os.path.join(source, "test/data/urdf/gripper_arm.urdf"), tip="tool")
 q = np.array([0.3, -0.7, 1.1])
@@ -51,7 +51,7 @@ a, b, c = i1 + i2 + m1 * r1 ** 2 + m2 * (l1 ** 2 + r2 ** 2), m2 * l1 * r2, i2 + 
 q2 = 0.8
 expected = np.array([[a + 2 * b * math.cos(q2), c + b * math.cos(q2)], [c + b * math.cos(q2), c]])
 got = two.mass_matrix([0.4, q2])
-check(np.allclose(got, expected, rtol=1e-12), f"two-link M is the closed form worked here: {got.tolist()}")
+check(np.allclose(got, expected, rtol=1e-12, atol=0), f"two-link M is the closed form worked here: {got.tolist()}")
 
 for call, says in [(lambda: arm.gravity([1.0, 2.0]), "q: needs 3 values"),
                    (lambda: arm.mass_matrix([1.0, float("nan"), 0.0]), "q: must be finite"),

@@ -231,11 +231,11 @@ with tempfile.TemporaryDirectory() as d:
             "--set", "metrics.window=[20,21]", "--quiet", "--no-progress"]
     subprocess.run(args + ["--csv", os.path.join(d, "csv")], check=True)
     subprocess.run(args + ["--npy", os.path.join(d, "npy")], check=True)
-    worst = 0.0
+    worst, same_columns = 0.0, True  # over both laws: each must have the CSV's columns
     for law in ("proposed", "ablf"):
         npy = np.load(os.path.join(d, "npy", law + ".npy"))
         csv = np.genfromtxt(os.path.join(d, "csv", law + ".csv"), delimiter=",", names=True)
-        same_columns = npy.dtype.names == csv.dtype.names and npy.shape == csv.shape
+        same_columns = same_columns and npy.dtype.names == csv.dtype.names and npy.shape == csv.shape
         for name in npy.dtype.names:
             worst = max(worst, float(np.max(np.abs(npy[name] - csv[name]) / np.maximum(np.abs(csv[name]), 1e-300))))
     check(same_columns and worst < 1e-8, f"--npy traces equal --csv's to {worst:.1e} (9 significant digits: 5e-9)")

@@ -10,8 +10,11 @@ test/data/tune_small.yaml, and the suite test/data/suite_small.yaml:
 - --browser: Debian's chromium renders it headless: the DOM it builds has
   every table and figure, the sorting script ran (each header got its
   aria-sort), no script error is logged (a page with a deliberate error is
-  caught, so the check can fail), and a screenshot is kept.
+  caught, so the check can fail), an inline script injected into the page
+  does not run (its policy allows the page's own script alone, by hash),
+  and a screenshot is kept.
 Exit 77 (skipped) with --browser and no chromium."""
+import base64
 import hashlib
 import html.parser
 import os
@@ -162,9 +165,22 @@ try:
         check(dom.headers and all(h.get("aria-sort") == "none" for h in dom.headers),
               f"the sorting script ran: every header has aria-sort ({len(dom.headers)} headers)")
         check(not errors, f"no script error logged ({errors[:2]})")
+        # The policy runs the page's own script alone (by its SHA-256): an inline script that got in does not run.
+        injected = os.path.join(d, "injected.html")
+        with open(injected, "w", encoding="utf-8") as f:
+            f.write(text.replace("</body>", "<script>document.title = 'injected ran'</script></body>"))
+        r, _ = render(injected, "--dump-dom")
+        check(r.returncode == 0 and "<title>" in r.stdout and "<title>injected ran</title>" not in r.stdout,
+              "an inline script injected into the page does not run (its Content-Security-Policy)")
+        # A script error is caught (the check can fail): the page's own script made to throw, its hash updated.
+        own = re.search(r"<script>(.*?)</script>", text, re.S).group(1)
+        throwing = "throw new Error('a deliberate error');" + own
+
+        def digest(script):
+            return base64.b64encode(hashlib.sha256(script.encode()).digest()).decode()
         broken = os.path.join(d, "broken.html")
         with open(broken, "w", encoding="utf-8") as f:
-            f.write(text.replace("</body>", "<script>throw new Error('a deliberate error')</script></body>"))
+            f.write(text.replace(own, throwing).replace(digest(own), digest(throwing)))
         _, caught = render(broken, "--dump-dom")
         check(bool(caught), "a page with a script error is caught (the check can fail)")
         shot = os.path.join(work, "report_screenshot.png")

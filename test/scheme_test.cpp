@@ -7,6 +7,7 @@
 
 #include "elbench/sim/log_grid.hpp"
 #include "elbench/sim/scheme.hpp"
+#include "library_parts.hpp"
 
 using namespace elbench;
 using sim::OdeSystem;
@@ -170,7 +171,7 @@ TEST_CASE("cvode_bdf solves a stiff linear problem to its tolerance in few steps
 }
 
 TEST_CASE("every scheme stops where the law's domain ends", "[sim][scheme]") {
-  for (const std::string scheme : {"dopri5", "rk4", "cvode_bdf"}) {
+  for (const std::string& scheme : test::kLibrarySchemes) {
     for (const auto failure : {sim::StageFailure::outside_domain, sim::StageFailure::non_finite}) {
       INFO(scheme << (failure == sim::StageFailure::outside_domain ? ", outside the domain" : ", non-finite"));
       RunsIntoBoundary sys(failure);
@@ -189,7 +190,7 @@ TEST_CASE("every scheme stops where the law's domain ends", "[sim][scheme]") {
 }
 
 TEST_CASE("every scheme stops a loop that runs into a barrier at the barrier", "[sim][scheme]") {
-  for (const std::string scheme : {"dopri5", "rk4", "cvode_bdf"}) {
+  for (const std::string& scheme : test::kLibrarySchemes) {
     INFO(scheme);
     BarrierApproach sys;
     Trace trace;

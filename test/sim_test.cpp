@@ -12,6 +12,7 @@
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/sim/simulate.hpp"
 #include "elbench/study/run_study.hpp"
+#include "library_parts.hpp"
 #include "planar_chain_plant.hpp"
 #include "sim_support.hpp"
 #include "test_support.hpp"
@@ -250,8 +251,12 @@ TEST_CASE("a loop too stiff for its scheme ends within its budget, not in minute
 }
 
 TEST_CASE("every controller keeps its adaptive state bounded on the nominal plant", "[sim][contract]") {
-  auto s = scenario::load_scenario(scenario_path("pick_place.yaml"), {"simulation.duration=35", "metrics.window=[20,35]"});
-  for (const auto& spec : s.controllers) {
+  const auto shipped = scenario::load_scenario(scenario_path("pick_place.yaml"));
+  for (const std::string& type : test::kLibraryLaws) {  // every law of the library, not pick_place's nine
+    std::vector<std::string> sets{"simulation.duration=35", "metrics.window=[20,35]"};
+    if (const std::string entry = test::entry_for(shipped, type); !entry.empty()) sets.push_back(entry);
+    const auto s = scenario::load_scenario(scenario_path("pick_place.yaml"), sets);
+    const scenario::ControllerSpec spec = study::select_controllers(s, {type}).front();
     DYNAMIC_SECTION(spec.name) {
       Recorder rec;
       const auto r = sim::simulate(*s.plant, *spec.law, s.problem, s.simulation, rec);

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "elbench/sim/simulate.hpp"
+#include "library_parts.hpp"
 #include "sim_support.hpp"
 #include "test_support.hpp"
 
@@ -94,7 +95,7 @@ TEST_CASE("a crossing between control ticks is found at the true time, on the tr
   // A linear motion is exact in every scheme's interpolant (rk4's is linear).
   const UnitMasses plant(2);
   const PushLaw law(Vector::Zero(2), 20.0);
-  for (const std::string integrator : {"dopri5", "rk4", "cvode_bdf"}) {
+  for (const std::string& integrator : test::kLibrarySchemes) {
     for (const auto control : {sim::ControlMode::sampled, sim::ControlMode::continuous}) {
       INFO(integrator << (control == sim::ControlMode::sampled ? " sampled" : " continuous"));
       Recorder rec;

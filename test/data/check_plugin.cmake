@@ -19,6 +19,9 @@ file(READ ${WORK}/sweep/runs.csv rows)
 if(NOT rows MATCHES ",plugin_pd,completed,")
   message(FATAL_ERROR "the sweep has no plugin_pd row:\n${rows}")
 endif()
+# A plugin law that throws is named in the message (issue 33: it named no controller).
+expect(1 "elbench: controller 'plugin_throws': an index past its table"
+       run ${SCENARIO} --plugin ${GOOD} "--set=controllers.9={type: plugin_throws}" ${short} --controllers plugin_throws)
 expect(2 "controllers.plugin_pd.Kd.1: must be > 0"
        run ${SCENARIO} --plugin ${GOOD} "--set=controllers.9={type: plugin_pd, Kd: [20, -1]}")
 expect(2 "--plugin ${WRONG}: built for elbench 0.0.9 \\(git .*\\), this is elbench .*rebuild it"

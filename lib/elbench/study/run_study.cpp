@@ -78,7 +78,14 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   options.window_start = s.window_start;
   options.window_end = s.window_end;
   run.integrator = options.integrator;
-  run.result = sim::simulate(*s.plant, *spec.law, s.problem, options, observer);
+  try {
+    run.result = sim::simulate(*s.plant, *spec.law, s.problem, options, observer);
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const std::exception& e) {  // a law that throws (a plugin's, a Python one): say which
+    const std::string named = "controller '" + spec.name + "'", what = e.what();
+    throw std::runtime_error(what.rfind(named, 0) == 0 ? what : named + ": " + what);
+  }
   if (trace) trace->close();
   run.metrics = metrics.result(run.result.constraint);
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
