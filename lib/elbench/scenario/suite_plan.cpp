@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 
@@ -41,16 +42,28 @@ SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
     }
     plan.controllers.push_back(name);
   }
+  // A scenario is its content, not its path: x.yaml, ./x.yaml and ../D/x.yaml
+  // (or a copy) are one scenario, which a ranking must count once.
+  std::vector<std::string> contents;
   for (const YamlNode& s : list.elements()) {
     std::filesystem::path p(s.text());
     if (p.is_relative()) p = here / p;
     SuiteScenario entry{p.string(), "", {}};
-    for (const auto& seen : plan.scenarios) {
-      if (seen.file == entry.file) s.fail("'" + s.text() + "' is listed twice");
-    }
     try {
       entry.text = read_scenario_file(entry.file);
       entry.scenario = parse_scenario(entry.text, entry.file);
+      std::string content = effective_text(entry.text, entry.file, {});
+      if (!entry.scenario.plant_file.empty()) {
+        std::ifstream in(entry.scenario.plant_file, std::ios::binary);  // read by parse_scenario just now
+        content += std::string("\0plant file\0", 12) + std::string(std::istreambuf_iterator<char>(in), {});
+      }
+      for (std::size_t k = 0; k < contents.size(); ++k) {
+        if (contents[k] == content) {
+          s.fail("'" + s.text() + "' is the scenario of entry " + std::to_string(k) + " ('" +
+                 list.elements()[k].text() + "') again (the same content): a suite ranks each scenario once");
+        }
+      }
+      contents.push_back(std::move(content));
       for (const std::string& law : plan.controllers) {
         bool found = false;
         for (const auto& c : entry.scenario.controllers) found = found || c.name == law;
