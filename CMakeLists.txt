@@ -48,7 +48,10 @@ if(ELBENCH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   # GCC 12 reports false maybe-uninitialized warnings inside libstdc++'s
   # <regex> (pulled in by Catch2) when instrumenting; the Release build keeps it.
-  add_compile_options(-Wno-maybe-uninitialized)
+  # (scripts/setup builds this with clang-14, which has no such warning.)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 include(GNUInstallDirs)

@@ -51,7 +51,9 @@ add_executable(elbench_allocation_tests test_main.cpp allocation_test.cpp)
 target_link_options(elbench_allocation_tests PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 target_link_libraries(elbench_allocation_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
 target_compile_definitions(elbench_allocation_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(elbench_allocation_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS quick)
+# Slow: 7 s in Release (its runs are 31 s and 50 s long, twice per law and scheme), 150 s under ASan,
+# where its allocation counts say nothing the quick set's runs do not.
+catch_discover_tests(elbench_allocation_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS slow)
 foreach(binary elbench_tests elbench_allocation_tests)
   add_test(NAME tests.every_case_of_${binary}_runs
            COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:${binary}> -DCTEST=${CMAKE_CTEST_COMMAND}
@@ -252,6 +254,8 @@ add_test(NAME tune.puma_tuned_sets_rescored COMMAND /usr/bin/python3 ${CMAKE_CUR
 add_test(NAME suite.cells_cached_and_rerun_by_edit
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DDATA=${data} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${data}/check_suite.cmake)
+expect_exit(bad_suite.same_scenario_twice 2 "suite_same_scenario.yaml:3:33: scenarios.1: './../tune_small.yaml' is the scenario of entry 0 \\('../tune_small.yaml'\\) again"
+            $<TARGET_FILE:elbench> suite ${data}/bad_suite/suite_same_scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_suite_out)
 expect_exit(bad_suite.unknown_law 2 "suite_bad_law.yaml:2:13: scenarios.0: has no controller 'nope'"
             $<TARGET_FILE:elbench> suite ${data}/bad_suite/suite_bad_law.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_suite_out)
 # elbench report from a run, two sweeps and a tune: every table and figure, no outside address, the

@@ -61,7 +61,7 @@ TEST_CASE("a variant's errors point where a fresh parse's do", "[scenario][sweep
   const scenario::ScenarioTemplate base(text, kSmall, {});
   // Each is refused at a node the override did not write (a bound, a gain
   // of the file), or at the override itself; the messages must be equal.
-  for (const std::vector<std::string> sets : {std::vector<std::string>{"initial.q_deg.1=45"},
+  for (const std::vector<std::string>& sets : {std::vector<std::string>{"initial.q_deg.1=45"},
                                               std::vector<std::string>{"bounds.rho_ss_deg=[50, 50]"},
                                               std::vector<std::string>{"controllers.asmc.k=-1"},
                                               std::vector<std::string>{"simulation.integrator=rk4", "simulation.dt=1.0e-6"},

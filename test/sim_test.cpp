@@ -133,8 +133,9 @@ TEST_CASE("dopri5 conserves a free swing's energy, exactly across a payload even
       // there (the tip gains mass at unchanged velocity). A step straddling
       // the event would mix the two plants and drift. rtol 1e-7 over ~1e4
       // steps: ≈ 1e-6 J.
-      const auto energy = [&](double payload, const sim::Sample& s) {
-        return plant->kinetic_energy(s.q, s.qd, payload) + plant->potential_energy(s.q, payload);
+      // An init-capture: C++17 lambdas cannot capture a structured binding (clang refuses it).
+      const auto energy = [&arm = *plant](double payload, const sim::Sample& s) {
+        return arm.kinetic_energy(s.q, s.qd, payload) + arm.potential_energy(s.q, payload);
       };
       const double e_before = energy(0.0, rec.samples.front()), e_after = energy(0.8, rec.samples[1300]);
       for (const auto& s : rec.samples) {
