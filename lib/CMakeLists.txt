@@ -17,6 +17,7 @@ configure_file(elbench/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/elbe
 
 add_library(elbench_core
   elbench/base/sincos_pair.cpp
+  elbench/base/read_file.cpp
   elbench/model/parameters.cpp
   elbench/model/plant.cpp
   elbench/model/plant_types.cpp
@@ -78,7 +79,6 @@ add_library(elbench_core
   elbench/sweep/sweep_memory.cpp
   elbench/sweep/sweep_summary.cpp
   elbench/io/ensemble_table.cpp
-  elbench/io/read_file.cpp
   elbench/experiment/inputs.cpp
   elbench/io/table.cpp
   elbench/io/atomic_output.cpp

@@ -25,7 +25,9 @@ def dry_run_asked():
         return True
     if word in ("", "0", "false", "no", "off"):
         return False
-    sys.exit(f"ELBENCH_DRY_RUN: expected 1, true, yes or on (a dry run) or 0, false, no or off (none), got '{word}'")
+    print(f"ELBENCH_DRY_RUN: expected 1, true, yes or on (a dry run) or 0, false, no or off (none), got '{word}'",
+          file=sys.stderr)
+    sys.exit(2)
 
 
 DRY_RUN = dry_run_asked()

@@ -97,6 +97,17 @@ os.symlink(os.path.join(outside, "secret.csv"), os.path.join(linked, "law.csv"))
 p, page = report(linked)
 check(p.returncode == 2 and "leads outside its folder" in p.stderr, f"a trace linked out of its folder is refused ({p.stderr.strip()})")
 
+# Values of the wrong kind: refused naming the input (exit 2), never a library's bare message.
+odd = folder("run_odd", {"summary.json": {"scenario": 5, "joints": ["a"], "controllers": [{"name": "x"}]}})
+p, _ = report(odd)
+check(p.returncode == 0, f"a scenario name that is a number is shown as what it is, not a crash (exit {p.returncode}: {p.stderr.strip()})")
+for what, summary in [("a controller name that is a list", {"scenario": "r", "joints": ["a"], "controllers": [{"name": [1]}]}),
+                      ("a controller that is a number", {"scenario": "r", "joints": ["a"], "controllers": [7]})]:
+    odd = folder("run_odd", {"summary.json": summary})
+    p, _ = report(odd)
+    check(p.returncode == 2 and "run_odd" in p.stderr and "not a" in p.stderr,
+          f"{what} is refused naming the input, exit 2 (exit {p.returncode}: {p.stderr.strip()})")
+
 # A page without bound.
 laws = [f"l{i}" for i in range(2000)]
 big = folder("suite_big", {"summary.json": {"suite": "u", "metric": "rms_e_deg", "laws": laws, "scenarios": ["s"],

@@ -68,6 +68,10 @@ check(p.returncode == 1 and "holds a summary.json that elbench tune did not writ
       f"a folder with a user's summary.json is refused ({p.stderr.strip()})")
 p = elb("tune", "tune_small.yaml", "--budget", "2", "--out", "tuned", "--quiet")
 check(p.returncode == 0, f"a tune's own folder is resumed ({p.stderr.strip()[-200:]})")
+os.remove(os.path.join(work, "tuned", ".elbench-tune"))  # as an earlier elbench left it: no marker
+p = elb("tune", "tune_small.yaml", "--budget", "2", "--out", "tuned", "--quiet")
+check(p.returncode == 0 and os.path.exists(os.path.join(work, "tuned", ".elbench-tune")),
+      f"a tune folder an earlier elbench wrote (summary.json and tuned_sets.txt, no marker) is resumed and marked ({p.stderr.strip()[-200:]})")
 
 # Journals: an edited row, another law's journal, a FIFO.
 journal = os.path.join(work, "tuned", "evaluations-asmc.csv")

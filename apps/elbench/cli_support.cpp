@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "elbench/base/printable.hpp"
+#include "elbench/base/read_file.hpp"
 #include "elbench/io/json_summary.hpp"
-#include "elbench/io/read_file.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/version.hpp"
 #include "plugins.hpp"
@@ -108,7 +108,7 @@ std::vector<std::string> plugin_digests(const po::variables_map& vm) {
   std::vector<std::string> digests;
   if (!vm.count("plugin")) return digests;
   for (const auto& plugin : vm["plugin"].as<std::vector<std::string>>()) {
-    digests.push_back(io::sha256_hex(io::read_regular_file(plugin)));  // loaded already: it is there
+    digests.push_back(io::sha256_hex(read_regular_file(plugin)));  // loaded already: it is there
   }
   return digests;
 }

@@ -23,21 +23,34 @@ namespace {
 /// A command's folder holds .elbench-COMMAND (run --csv's has .elbench-traces).
 const std::string kMarkerPrefix = ".elbench-";
 
+/// What an earlier elbench's folder of `command` holds beside its
+/// summary.json (it wrote no marker): such a folder is the command's own.
+const char* own_file_of(const std::string& command) {
+  if (command == "sweep") return "meta.json";
+  if (command == "tune") return "tuned_sets.txt";
+  if (command == "suite") return "cells";
+  return nullptr;
+}
+
 /// Refuses an existing --out folder of another command's, or one whose
-/// summary.json `command` did not write (a user's, or an older elbench's).
+/// summary.json `command` did not write (a user's).
 void check_folder_owner(const fs::path& target, const fs::path& path, const std::string& command) {
   std::error_code ec;
-  if (fs::is_regular_file(target / (kMarkerPrefix + command), ec)) return;  // its own: resumed
+  const std::string own = kMarkerPrefix + command;
+  if (fs::is_regular_file(target / own, ec)) return;  // its own: resumed
   for (const auto& entry : fs::directory_iterator(target, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind(kMarkerPrefix, 0) == 0) {
+    // Its own marker may appear while the folder is scanned: shards of one
+    // sweep (a Slurm array) start into one folder at once.
+    if (name.rfind(kMarkerPrefix, 0) == 0 && name != own) {
       const std::string other = name == kMarkerPrefix + "traces" ? "run --csv" : name.substr(kMarkerPrefix.size());
       throw WriteError("cannot write " + path.string() + ": it holds the results of elbench " + other + " (" + name +
                        "), not of elbench " + command +
                        "; name a new or empty folder");
     }
   }
-  if (fs::exists(target / "summary.json", ec)) {
+  const char* legacy = own_file_of(command);
+  if (fs::exists(target / "summary.json", ec) && !(legacy && fs::exists(target / legacy, ec))) {
     throw WriteError("cannot write " + path.string() + ": it holds a summary.json that elbench " + command +
                      " did not write here (no " + kMarkerPrefix + command + "); name a new or empty folder");
   }

@@ -18,7 +18,9 @@ std::string make_report(const std::vector<std::string>& paths, const std::string
   for (const Input& in : inputs) {
     const char* kinds[] = {"run", "sweep", "tune", "suite"};
     const std::string kind = kinds[static_cast<int>(in.kind)];
-    const std::string name = in.summary.value(in.kind == InputKind::suite ? "suite" : "scenario", std::string("?"));
+    const char* key = in.kind == InputKind::suite ? "suite" : "scenario";
+    const bool named = in.summary.contains(key) && in.summary[key].is_string();  // an edited summary may say anything
+    const std::string name = named ? in.summary[key].get<std::string>() : "?";
     if (title.empty() && heading.find(": " + name) == std::string::npos && heading.find(", " + name) == std::string::npos) {
       heading += (heading.empty() ? "elbench report: " : ", ") + name;
     }

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "elbench/base/printable.hpp"
+#include "elbench/base/read_file.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/metrics/npy_reader.hpp"
 
@@ -69,18 +69,20 @@ void check_plain_name(const std::string& name, const std::string& summary) {
 std::string file_named_by(const fs::path& dir, const std::string& name, const std::string& suffix,
                           const std::string& summary) {
   check_plain_name(name, summary);
-  std::error_code ec;
+  std::error_code ec, dir_ec, file_ec;
   const fs::path file = dir / (name + suffix);
-  if (!fs::exists(file, ec)) return "";
-  const fs::path inside = fs::weakly_canonical(dir, ec), real = fs::weakly_canonical(file, ec);
+  if (!fs::is_regular_file(file, ec)) return "";
+  const fs::path inside = fs::weakly_canonical(dir, dir_ec), real = fs::weakly_canonical(file, file_ec);
   const auto rel = real.lexically_relative(inside);
-  if (ec || rel.empty() || *rel.begin() == "..") {
+  if (dir_ec || file_ec || rel.empty() || *rel.begin() == "..") {
     throw InputError(file.string() + ": leads outside its folder " + dir.string() + " (a link); refused");
   }
   return file.string();
 }
 
 }  // namespace
+
+Input recognised_input(const std::string& path);
 
 const std::vector<double>* NumericCsv::find(const std::string& name) const {
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -97,13 +99,12 @@ int TextCsv::index(const std::string& name) const {
 }
 
 std::string read_recorded(const std::string& path, std::vector<ReadFile>& files) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
+  std::string s;
+  try {
+    s = read_regular_file(path);  // bounded, and a FIFO is refused at once
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
   files.push_back({path, s.size(), io::sha256_hex(s)});
   return s;
 }
@@ -164,6 +165,14 @@ TextCsv parse_text_csv(const std::string& text, const std::string& path) {
 }
 
 Input read_input(const std::string& path) {
+  try {
+    return recognised_input(path);
+  } catch (const nlohmann::json::exception& e) {  // a name that is no text, a list that is no list: edited
+    throw InputError(path + ": not a summary as elbench writes it (" + e.what() + ")");
+  }
+}
+
+Input recognised_input(const std::string& path) {
   Input in;
   in.path = path;
   std::error_code ec;

@@ -82,9 +82,9 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
     run.result = sim::simulate(*s.plant, *spec.law, s.problem, options, observer);
   } catch (const Cancelled&) {
     throw;
-  } catch (const std::exception& e) {  // a law that throws (a plugin's, a Python one): say which
-    const std::string named = "controller '" + spec.name + "'", what = e.what();
-    throw std::runtime_error(what.rfind(named, 0) == 0 ? what : named + ": " + what);
+  } catch (const std::exception& e) {  // a law that throws (a plugin's): say which, unless it did (Python's do)
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind("controller '", 0) == 0 ? what : "controller '" + spec.name + "': " + what);
   }
   if (trace) trace->close();
   run.metrics = metrics.result(run.result.constraint);

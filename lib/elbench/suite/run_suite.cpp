@@ -12,10 +12,10 @@
 #include <stdexcept>
 
 #include "elbench/base/parallel_for.hpp"
+#include "elbench/base/read_file.hpp"
 #include "elbench/base/units.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
-#include "elbench/io/read_file.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
 #include "elbench/version.hpp"
@@ -62,7 +62,7 @@ std::string verified_cell(const std::filesystem::path& path, const std::string& 
   const std::string remove = " (remove it and rerun to run it again)";
   nlohmann::ordered_json j;
   try {
-    j = nlohmann::ordered_json::parse(io::read_regular_file(path));
+    j = nlohmann::ordered_json::parse(read_regular_file(path));
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path.string() + ": a damaged cell" + remove + ": " + e.what());
   }

@@ -14,11 +14,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "elbench/scenario/scenario_error.hpp"
 #include "elbench/base/parallel_for.hpp"
+#include "elbench/base/read_file.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
-#include "elbench/io/read_file.hpp"
+#include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
 #include "elbench/study/run_study.hpp"
@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 /// A shard's file: a FIFO or a device in a shard folder is refused, not waited on.
-std::string read_all(const fs::path& path) { return io::read_regular_file(path); }
+std::string read_all(const fs::path& path) { return read_regular_file(path); }
 
 /// A run's metrics in runs.csv order and file units, NaN where unavailable.
 std::vector<double> metric_values(const study::ControllerRun& run, int dofs) {

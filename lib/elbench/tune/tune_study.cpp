@@ -9,11 +9,11 @@
 #include <stdexcept>
 
 #include "elbench/base/parallel_for.hpp"
+#include "elbench/base/read_file.hpp"
 #include "elbench/base/units.hpp"
 #include "elbench/experiment/inputs.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
-#include "elbench/io/read_file.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/stats/cvar.hpp"
 #include "elbench/study/run_study.hpp"
@@ -59,7 +59,7 @@ std::vector<Evaluation> read_journal(const std::filesystem::path& path, const st
                                      std::size_t dimensions) {
   std::error_code ec;
   if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return {};
-  std::istringstream in(io::read_regular_file(path));  // a FIFO is refused, not waited on
+  std::istringstream in(read_regular_file(path));  // a FIFO is refused, not waited on
   std::string line;
   std::getline(in, line);
   if (line != "# elbench tune journal " + fingerprint) {

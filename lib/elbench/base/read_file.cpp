@@ -1,11 +1,11 @@
-#include "elbench/io/read_file.hpp"
+#include "elbench/base/read_file.hpp"
 
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
 
-namespace elbench::io {
+namespace elbench {
 
 std::string read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes) {
   namespace fs = std::filesystem;
@@ -28,4 +28,4 @@ std::string read_regular_file(const std::filesystem::path& path, std::uintmax_t 
   return text.str();
 }
 
-}  // namespace elbench::io
+}  // namespace elbench

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-namespace elbench::io {
+namespace elbench {
 
 /// What one read may hold: 1 GiB, past any file elbench writes for a study
 /// (a sweep's runs.csv at its caps is about 300 MB).
@@ -18,4 +18,4 @@ inline constexpr std::uintmax_t kMaxReadBytes = std::uintmax_t{1} << 30;
 /// `max_bytes`, or cannot be read.
 std::string read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes = kMaxReadBytes);
 
-}  // namespace elbench::io
+}  // namespace elbench
