@@ -2,16 +2,13 @@
 
 #include <cctype>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 
 #include "elbench/base/printable.hpp"
 #include "elbench/base/read_file.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/version.hpp"
 #include "plugins.hpp"
 
 namespace elbench::cli {

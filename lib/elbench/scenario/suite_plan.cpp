@@ -2,11 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <optional>
 #include <sstream>
 
+#include "elbench/base/read_file.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/node_rules.hpp"
 #include "elbench/scenario/overrides.hpp"
@@ -14,6 +13,16 @@
 #include "elbench/scenario/scenario_tree.hpp"
 
 namespace elbench::scenario {
+namespace {
+
+/// What a scenario's results depend on of its plant's file: its bytes,
+/// tagged (none for a closed-form plant). The tag is always there, so cell
+/// keys are those of earlier builds' caches.
+std::string plant_bytes(const std::string& plant_file) {
+  return std::string("\0plant file\0", 12) + (plant_file.empty() ? "" : read_regular_file(plant_file));
+}
+
+}  // namespace
 const char* metric_key(SuiteMetric m) {
   switch (m) {
     case SuiteMetric::rms_e: return "rms_e_deg";
@@ -52,11 +61,7 @@ SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
     try {
       entry.text = read_scenario_file(entry.file);
       entry.scenario = parse_scenario(entry.text, entry.file);
-      std::string content = effective_text(entry.text, entry.file, {});
-      if (!entry.scenario.plant_file.empty()) {
-        std::ifstream in(entry.scenario.plant_file, std::ios::binary);  // read by parse_scenario just now
-        content += std::string("\0plant file\0", 12) + std::string(std::istreambuf_iterator<char>(in), {});
-      }
+      std::string content = effective_text(entry.text, entry.file, {}) + plant_bytes(entry.scenario.plant_file);
       for (std::size_t k = 0; k < contents.size(); ++k) {
         if (contents[k] == content) {
           s.fail("'" + s.text() + "' is the scenario of entry " + std::to_string(k) + " ('" +
@@ -100,7 +105,8 @@ SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
   return plan;
 }
 
-std::string cell_identity(const std::string& text, const std::string& file, const std::string& name) {
+std::string cell_identity(const std::string& text, const std::string& file, const std::string& plant_file,
+                          const std::string& name) {
   YAML::Node root = YAML::Clone(parse_yaml_document(text, file));
   // By index: a YAML::Node assigned to another writes into the tree.
   const YAML::Node list = root["controllers"];
@@ -110,17 +116,8 @@ std::string cell_identity(const std::string& text, const std::string& file, cons
   }
   if (!at) throw ScenarioError(file + ":1:1", "controllers", "has no controller '" + name + "'");
   const std::string law = emitted(list[*at]);
-  std::string plant_file;
-  if (root["plant"] && root["plant"].IsMap() && root["plant"]["file"]) {
-    std::filesystem::path p(root["plant"]["file"].as<std::string>());
-    if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    plant_file = bytes.str();
-  }
   for (const char* ignored : {"controllers", "sweep", "tune", "published"}) root.remove(ignored);
-  return emitted(root) + std::string("\0controller\0", 12) + law + std::string("\0plant file\0", 12) + plant_file;
+  return emitted(root) + std::string("\0controller\0", 12) + law + plant_bytes(plant_file);
 }
 
 }  // namespace elbench::scenario

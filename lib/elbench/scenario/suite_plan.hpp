@@ -37,8 +37,10 @@ struct SuitePlan {
 /// What a cell's result depends on in scenario `text` (at `file`) for
 /// controller `name`: the scenario without its controllers and its
 /// sweep/tune/published blocks (which runs ignore), that controller's entry,
-/// and the bytes of the plant's file if it has one. Editing another law's
-/// gains leaves it as it is. Throws ScenarioError.
-std::string cell_identity(const std::string& text, const std::string& file, const std::string& name);
+/// and the bytes of its plant's file `plant_file` (Scenario::plant_file; ""
+/// for none). Editing another law's gains leaves it as it is. Throws
+/// ScenarioError, or std::runtime_error when the plant file cannot be read.
+std::string cell_identity(const std::string& text, const std::string& file, const std::string& plant_file,
+                          const std::string& name);
 
 }  // namespace elbench::scenario

@@ -97,7 +97,8 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
   for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
     for (std::size_t l = 0; l < plan.controllers.size(); ++l) {
       const std::string identity =
-          scenario::cell_identity(plan.scenarios[s].text, plan.scenarios[s].file, plan.controllers[l]);
+          scenario::cell_identity(plan.scenarios[s].text, plan.scenarios[s].file, plan.scenarios[s].scenario.plant_file,
+                                  plan.controllers[l]);
       for (int r = 0; r < plan.replicas; ++r) {
         CellResult cell;
         cell.scenario = s;

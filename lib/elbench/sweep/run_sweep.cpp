@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <tuple>
@@ -30,8 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-/// A shard's file: a FIFO or a device in a shard folder is refused, not waited on.
-std::string read_all(const fs::path& path) { return read_regular_file(path); }
 
 /// A run's metrics in runs.csv order and file units, NaN where unavailable.
 std::vector<double> metric_values(const study::ControllerRun& run, int dofs) {
@@ -212,7 +209,7 @@ void check_shard_rows(const std::vector<SweepRow>& rows, const SweepInfo& info, 
 bool matches_marker(const fs::path& csv, const Json& marker) {
   std::error_code ec;
   if (!fs::is_regular_file(csv, ec)) return false;
-  return marker.contains("sha256") && marker["sha256"] == io::sha256_hex(read_all(csv));
+  return marker.contains("sha256") && marker["sha256"] == io::sha256_hex(read_regular_file(csv));
 }
 
 Json provenance() {
@@ -269,7 +266,7 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
     // shard just runs again and writes its own.
     const auto done_already = [&] {
       try {
-        const Json m = Json::parse(read_all(marker));
+        const Json m = Json::parse(read_regular_file(marker));
         if (m.value("fingerprint", "") != o.fingerprint) return false;
         const SweepInfo done = info_from(m.at("info"));
         return done.controllers == info.controllers && done.reference == info.reference && matches_marker(csv, m);
@@ -338,7 +335,7 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
       SweepInfo info;
       long of = 0, index = 0;
       try {  // a marker is data from disk: whatever is wrong with it, its file is named
-        m = Json::parse(read_all(entry.path()));
+        m = Json::parse(read_regular_file(entry.path()));
         info = info_from(m.at("info"));
         of = whole(m, "shards");
         index = whole(m, "shard");
@@ -379,7 +376,7 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
     }
   }
   for (const auto& [k, csv] : shards) {
-    auto rows = parse_rows(read_all(csv), csv.string(), result.info.grid_paths.size(), result.info.draw_paths.size(),
+    auto rows = parse_rows(read_regular_file(csv), csv.string(), result.info.grid_paths.size(), result.info.draw_paths.size(),
                            result.info.dofs);
     check_shard_rows(rows, result.info, k, count, csv.string());
     for (auto& r : rows) result.rows.push_back(std::move(r));
