@@ -8,6 +8,7 @@ add_executable(elbench_bench
   run_bench.cpp
   metrics_bench.cpp
   sweep_bench.cpp
+  qp_bench.cpp
 )
 target_link_libraries(elbench_bench PRIVATE elbench::core benchmark::benchmark_main elbench_warnings)
 target_compile_definitions(elbench_bench PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

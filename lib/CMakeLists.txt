@@ -18,6 +18,7 @@ configure_file(elbench/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/elbe
 add_library(elbench_core
   elbench/base/sincos_pair.cpp
   elbench/base/read_file.cpp
+  elbench/qp/dense_qp.cpp
   elbench/model/parameters.cpp
   elbench/model/plant.cpp
   elbench/model/plant_types.cpp

@@ -38,6 +38,7 @@ add_executable(elbench_tests
   breaking_point_test.cpp
   burst_test.cpp
   chain_dynamics_test.cpp
+  qp/dense_qp_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)
 target_include_directories(elbench_tests PRIVATE ${MUJOCO_INCLUDE_DIR})
@@ -59,6 +60,12 @@ foreach(binary elbench_tests elbench_allocation_tests)
            COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:${binary}> -DCTEST=${CMAKE_CTEST_COMMAND}
                    -DTESTS_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/data/check_discovered.cmake)
 endforeach()
+
+# The QP solver judged against cvxopt (qpbenchmark's measures) on 1000+ problems.
+add_executable(qp_solve_tool qp/qp_solve_tool.cpp)
+target_link_libraries(qp_solve_tool PRIVATE elbench::core elbench_warnings)
+add_test(NAME qp.against_cvxopt COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/qp/qp_cvxopt_test.py
+                                        $<TARGET_FILE:qp_solve_tool>)
 
 # The CLI as a user runs it.
 add_test(NAME cli.help COMMAND elbench --help)
