@@ -171,6 +171,8 @@ TEST_CASE("the two-joint step loop allocates nothing", "[sim][allocation]") {
       const std::string entry = test::entry_for(shipped, controller);
       const std::vector<std::string> extra = entry.empty() ? std::vector<std::string>{} : std::vector<std::string>{entry};
       DYNAMIC_SECTION(controller << " " << integrator << " " << control) {
+        // A first, short run builds the thread's scratch (cbf_qp's QP), once per thread.
+        (void)allocations_of_run(controller, 1.0, integrator, control, "plant.model=two_link", extra);
         const long short_run = allocations_of_run(controller, 31.0, integrator, control, "plant.model=two_link", extra);
         const long long_run = allocations_of_run(controller, 50.0, integrator, control, "plant.model=two_link", extra);
         CHECK(short_run > 0);  // the counter counts: set-up allocates
@@ -246,7 +248,9 @@ TEST_CASE("every registered law and its plant evaluate without allocating at 2, 
                                                                       {src + "/test/data/synthetic_7dof.yaml", 7}}) {
     for (const auto& type : control::controller_types().entries()) {
       DYNAMIC_SECTION(type.name << " at " << n << " joints") {
-        const auto s = scenario::load_scenario(file, {"controllers=[{type: " + type.name + "}]"});
+        const auto shipped = scenario::load_scenario(file);
+        const auto s =
+            scenario::load_scenario(file, {"controllers=[{type: " + type.name + test::gains_needed(shipped, type.name) + "}]"});
         REQUIRE(s.dofs() == n);
         const control::Controller& law = *s.controllers.front().law;
         const model::Plant& plant = *s.plant;
@@ -259,6 +263,8 @@ TEST_CASE("every registered law and its plant evaluate without allocating at 2, 
         const Vector z = law.z0();
         Vector tau(n), z_rate(law.adaptive_size()), qdd(n), g(n);
         Matrix m(n, n), c(n, n);
+        // The first evaluation on a thread builds its thread's scratch (cbf_qp's QP), once.
+        REQUIRE(law.evaluate(in, z, tau, z_rate) == control::ControlStatus::ok);
         const long before = allocations;
         for (int k = 0; k < 20; ++k) {
           REQUIRE(law.evaluate(in, z, tau, z_rate) == control::ControlStatus::ok);

@@ -63,10 +63,13 @@ PayloadKnowledge default_knowledge(const ControllerType& type) {
                                                                 : PayloadKnowledge::none();
 }
 
-/// The context a scenario builds: a model only for model-based types.
+/// The context a scenario builds: a model only for model-based types, and
+/// actuators' limits (the plant's effort, else 1e4 N·m, a box these
+/// inputs do not reach, so a law that plans within it is its filter).
 ControllerContext context_for(const ControllerType& type, const std::shared_ptr<const Plant>& plant) {
   ControllerContext ctx;
   ctx.dofs = plant->dofs();
+  ctx.torque_limit = plant->effort_limits() ? plant->effort_limits() : Vector::Constant(ctx.dofs, 1e4);
   if (type.uses_model) {
     ctx.model = plant;
     ctx.payload = default_knowledge(type);

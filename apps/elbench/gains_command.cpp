@@ -19,6 +19,7 @@ void print_gains(std::ostream& out, const control::ControllerType& t, int dofs) 
   // A model-based law is built on the two-link arm here: its gains' defaults
   // do not depend on the arm.
   if (t.uses_model) ctx.model = std::make_shared<model::TwoLinkArm>();
+  ctx.torque_limit = Vector::Constant(dofs, 1.0);  // a law's tau_max defaults to the plant's: stand-in limits
   ParameterReader reader;
   try {
     (void)t.make(reader, ctx);

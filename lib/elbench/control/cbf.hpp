@@ -35,6 +35,49 @@ struct CbfGains {
   double pole() const { return 0.5 * (k1 + std::sqrt(k1 * k1 - 4.0 * k0)); }
 };
 
+/// h±(0) > 0 (inside the bound), ḣ±(0) + p h±(0) ≥ 0 for both barriers,
+/// and l ≤ r, i.e. b̈ + k1 ḃ + k0 b ≥ 0 (else no u keeps both barriers and
+/// the clip would keep only the upper one). For eq. 2's bound that sum is
+/// affine in e^(−ωt) and tends to k0 ρss > 0, so t = 0 is its worst time.
+inline std::optional<Infeasibility> cbf_initial_check(const CbfGains& g, const ControlInput& in0) {
+  if (auto broken_bound = initial_inside_bound(in0)) return broken_bound;
+  const double p = g.pole();
+  for (int i = 0; i < static_cast<int>(in0.q.size()); ++i) {
+    const double room = in0.bdd[i] + g.k1 * in0.bd[i] + g.k0 * in0.b[i];  // (r − l)/2
+    if (!(room >= 0.0)) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "b̈(0) + k1 ḃ(0) + k0 b(0) = %.4g rad/s² < 0: no acceleration keeps both barriers "
+                                     "(position bound)", room);
+      return Infeasibility{i, buf};
+    }
+    const double e = in0.q[i] - in0.q_ref[i], ed = in0.qd[i] - in0.qd_ref[i];
+    for (const double sign : {1.0, -1.0}) {  // h+ = b − e, h− = b + e
+      const double rate = in0.bd[i] - sign * ed + p * (in0.b[i] - sign * e);
+      if (!(rate >= 0.0)) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "ḣ(0) + p h(0) = %.4g rad/s < 0 for h = b %s e, p = %.4g 1/s (position bound)",
+                      rate, sign > 0 ? "−" : "+", p);
+        return Infeasibility{i, buf};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+/// The nominal u_nom = q̈_d − Kd ė − Kp e and the window [l, r] of
+/// accelerations (rad/s²) that keep ḧ± + k1 ḣ± + k0 h± ≥ 0 for h± = b ∓ e.
+template <int N>
+void cbf_window(const CbfGains& g, const LocalVec<N>& kp, const LocalVec<N>& kd, const ControlInput& in,
+                LocalVec<N>& nominal, LocalVec<N>& lower, LocalVec<N>& upper) {
+  const LocalVec<N> error = sized<N>(in.q) - sized<N>(in.q_ref), error_rate = sized<N>(in.qd) - sized<N>(in.qd_ref);
+  const auto e = error.array(), ed = error_rate.array();
+  const auto qdd_ref = sized<N>(in.qdd_ref).array();
+  const auto b = sized<N>(in.b).array(), bd = sized<N>(in.bd).array(), bdd = sized<N>(in.bdd).array();
+  nominal = (qdd_ref - kd.array() * ed - kp.array() * e).matrix();
+  upper = (qdd_ref + bdd + g.k1 * (bd - ed) + g.k0 * (b - e)).matrix();
+  lower = (qdd_ref - bdd - g.k1 * (bd + ed) - g.k0 * (b + e)).matrix();
+}
+
 /// u_nom = q̈_d − Kd ė − Kp e; with cost ‖u − u_nom‖² and no torque limit
 /// the QP is separable and solved exactly by clipping u to [l, r], the
 /// accelerations that keep ḧ± + k1 ḣ± + k0 h± ≥ 0:
@@ -61,43 +104,13 @@ class Cbf final : public Controller {
   int adaptive_size() const override { return 0; }
   Vector z0() const override { return Vector(0); }
 
-  /// h±(0) > 0 (inside the bound), ḣ±(0) + p h±(0) ≥ 0 for both barriers,
-  /// and l ≤ r, i.e. b̈ + k1 ḃ + k0 b ≥ 0 (else no u keeps both barriers and
-  /// the clip would keep only the upper one). For eq. 2's bound that sum is
-  /// affine in e^(−ωt) and tends to k0 ρss > 0, so t = 0 is its worst time.
   std::optional<Infeasibility> check_initial(const ControlInput& in0) const override {
-    if (auto broken_bound = initial_inside_bound(in0)) return broken_bound;
-    const double p = g_.pole();
-    for (int i = 0; i < dofs(); ++i) {
-      const double room = in0.bdd[i] + g_.k1 * in0.bd[i] + g_.k0 * in0.b[i];  // (r − l)/2
-      if (!(room >= 0.0)) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "b̈(0) + k1 ḃ(0) + k0 b(0) = %.4g rad/s² < 0: no acceleration keeps both barriers "
-                                       "(position bound)", room);
-        return Infeasibility{i, buf};
-      }
-      const double e = in0.q[i] - in0.q_ref[i], ed = in0.qd[i] - in0.qd_ref[i];
-      for (const double sign : {1.0, -1.0}) {  // h+ = b − e, h− = b + e
-        const double rate = in0.bd[i] - sign * ed + p * (in0.b[i] - sign * e);
-        if (!(rate >= 0.0)) {
-          char buf[200];
-          std::snprintf(buf, sizeof buf, "ḣ(0) + p h(0) = %.4g rad/s < 0 for h = b %s e, p = %.4g 1/s (position bound)",
-                        rate, sign > 0 ? "−" : "+", p);
-          return Infeasibility{i, buf};
-        }
-      }
-    }
-    return std::nullopt;
+    return cbf_initial_check(g_, in0);
   }
 
   ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
-    const LocalVec<N> error = sized<N>(in.q) - sized<N>(in.q_ref), error_rate = sized<N>(in.qd) - sized<N>(in.qd_ref);
-    const auto e = error.array(), ed = error_rate.array();
-    const auto qdd_ref = sized<N>(in.qdd_ref).array();
-    const auto b = sized<N>(in.b).array(), bd = sized<N>(in.bd).array(), bdd = sized<N>(in.bdd).array();
-    const LocalVec<N> nominal = (qdd_ref - kd_.array() * ed - kp_.array() * e).matrix();
-    LocalVec<N> upper = (qdd_ref + bdd + g_.k1 * (bd - ed) + g_.k0 * (b - e)).matrix();
-    LocalVec<N> lower = (qdd_ref - bdd - g_.k1 * (bd + ed) - g_.k0 * (b + e)).matrix();
+    LocalVec<N> nominal, lower, upper;
+    cbf_window<N>(g_, kp_, kd_, in, nominal, lower, upper);
     const double payload = payload_.at(in.t);
     if (g_.epsilon > 0.0) {
       LocalMat<N> m(dofs(), dofs());

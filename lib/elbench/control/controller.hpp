@@ -22,17 +22,21 @@ struct ControlInput {
 /// Whether the law could be evaluated, and if not, which of its constraints
 /// the state has left. Barrier laws are undefined once some |e_i| ≥ b_i
 /// (the position bound); some have a second funnel on a velocity. That is
-/// reported, never turned into NaN or infinity.
-enum class ControlStatus { ok, outside_position_bound, outside_velocity_funnel, outside_derivative_funnel };
+/// reported, never turned into NaN or infinity. A law that solves an
+/// optimisation each tick (cbf_qp, mpc) ends the same way when the solver
+/// finds no answer (unsolved_qp): never a clipped guess.
+enum class ControlStatus { ok, outside_position_bound, outside_velocity_funnel, outside_derivative_funnel, unsolved_qp };
 
 /// The constraint a status names, as the table and the JSON say it:
-/// "position bound", "velocity funnel", "derivative funnel" ("" for ok).
+/// "position bound", "velocity funnel", "derivative funnel", "QP's domain"
+/// (the states where its QP is solved; "" for ok).
 inline const char* constraint_name(ControlStatus s) {
   switch (s) {
     case ControlStatus::ok: return "";
     case ControlStatus::outside_position_bound: return "position bound";
     case ControlStatus::outside_velocity_funnel: return "velocity funnel";
     case ControlStatus::outside_derivative_funnel: return "derivative funnel";
+    case ControlStatus::unsolved_qp: return "QP's domain";
   }
   return "?";
 }

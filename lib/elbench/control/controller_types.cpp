@@ -8,6 +8,7 @@
 #include "elbench/control/asmc.hpp"
 #include "elbench/control/blf_model.hpp"
 #include "elbench/control/cbf.hpp"
+#include "elbench/control/cbf_qp.hpp"
 #include "elbench/control/computed_torque.hpp"
 #include "elbench/control/funnel.hpp"
 #include "elbench/control/pd_gravity.hpp"
@@ -29,6 +30,7 @@ Registry<ControllerType>& controller_types() {
     r.add(blf_model_type());
     r.add(cbf_type());
     r.add(cbf_issf_type());
+    r.add(cbf_qp_type());
     return r;
   }();
   return types;

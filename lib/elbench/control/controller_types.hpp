@@ -20,6 +20,10 @@ struct ControllerContext {
   int dofs = 0;                               ///< joint count n
   std::shared_ptr<const model::Plant> model;  ///< its own model; null for model-free types
   PayloadKnowledge payload = PayloadKnowledge::none();  ///< what that model assumes
+  /// The actuators' limits (N·m per joint) for laws that plan within them:
+  /// the scenario's plant.torque_limit, else the plant description's effort
+  /// limits; none when neither is given.
+  std::optional<Vector> torque_limit;
 };
 
 /// A gain `elbench tune` may change: its key (as in the scenario), the range

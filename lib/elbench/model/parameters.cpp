@@ -92,6 +92,22 @@ Vector ParameterReader::per_joint(const std::string& key, int size, double fallb
   return Eigen::Map<const Vector>(v.data(), size);
 }
 
+Vector ParameterReader::per_joint_or(const std::string& key, int size, const std::optional<Vector>& fallback,
+                                     const std::string& fallback_text, Rule rule) {
+  if (numeric(key)) {
+    Vector v = per_joint(key, size, 0.0, rule);
+    asked_.back().fallback = fallback_text;
+    return v;
+  }
+  asked_.push_back({key, fallback_text});
+  if (!fallback || fallback->size() != size) {
+    throw ParameterError(key, "has no default on this plant (" + fallback_text + "): give " + std::to_string(size) +
+                                  " numbers, one per joint, or one for every joint");
+  }
+  for (int i = 0; i < size; ++i) check(key + "." + std::to_string(i), (*fallback)[i], rule);
+  return *fallback;
+}
+
 std::string ParameterReader::choice(const std::string& key, const std::string& fallback,
                                     const std::vector<std::string>& allowed, const std::string& what) {
   std::string options;

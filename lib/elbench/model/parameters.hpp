@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -42,6 +43,11 @@ class ParameterReader {
   /// A vector of `size` numbers, one per joint, or one number for every
   /// joint (`fallback` fills each).
   Vector per_joint(const std::string& key, int size, double fallback, Rule rule);
+  /// per_joint with a default that comes from elsewhere (the plant's limits),
+  /// described as `fallback_text`; absent and without one, a ParameterError
+  /// asks for the key.
+  Vector per_joint_or(const std::string& key, int size, const std::optional<Vector>& fallback,
+                      const std::string& fallback_text, Rule rule);
   /// One of `allowed` names; `what` names the kind in the message ("variant").
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed,
                      const std::string& what);

@@ -390,6 +390,7 @@ void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s, Pla
     control::ControllerContext ctx;
     ctx.dofs = s.dofs();
     ctx.payload = payload_knowledge(entry, *type, s);
+    ctx.torque_limit = s.problem.torque_limit ? s.problem.torque_limit : s.plant->effort_limits();
     if (type->uses_model) {
       ctx.model = build_plant(plant, plants);  // the simulated plant's object: a plant is constant
       c.model_payload = control::PayloadKnowledge::name(ctx.payload.kind());
