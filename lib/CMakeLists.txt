@@ -81,6 +81,7 @@ add_library(elbench_core
   elbench/sweep/sweep_summary.cpp
   elbench/io/ensemble_table.cpp
   elbench/experiment/inputs.cpp
+  elbench/experiment/run_cell.cpp
   elbench/io/table.cpp
   elbench/io/atomic_output.cpp
   elbench/io/progress.cpp

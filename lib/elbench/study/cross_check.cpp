@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "elbench/base/parallel_for.hpp"
+#include "elbench/experiment/run_cells.hpp"
 
 namespace elbench::study {
 namespace {
@@ -62,28 +62,35 @@ std::string default_check_integrator(const std::string& first) {
 std::vector<CrossCheck> cross_check(const scenario::Scenario& s, const std::vector<ControllerRun>& runs,
                                     const std::string& integrator, unsigned threads) {
   std::vector<CrossCheck> out(runs.size());
-  parallel_for(runs.size(), thread_count(threads, runs.size()), [&](std::size_t i) {
-    const ControllerRun& first = runs[i];
-    const auto spec = select_controllers(s, {first.name}).front();
-    scenario::Scenario again = s;
-    scenario::ControllerSpec check_spec = spec;
-    check_spec.integrator = integrator.empty() ? default_check_integrator(first.integrator) : integrator;
-    CrossCheck& c = out[i];
-    c.finer = check_spec.integrator == first.integrator;
-    if (c.finer) {
-      again.simulation.dt /= 10;
-      again.simulation.rtol /= 100;
-      again.simulation.atol /= 100;
-      again.simulation.work_budget *= 10;  // ten times the steps are the point, not a runaway
-    }
-    c.check = run_controller(again, check_spec);
-    c.outcome_differs = verdicts_differ(first.result, c.check.result);
-    for (int id = 0; id < metrics::kMetricCount; ++id) {
-      const auto m = static_cast<metrics::Metric>(id);
-      c.change.push_back(change_of(first, c.check, m));
-      if (c.change.back() && *c.change.back() > cross_check_tolerance(m)) c.dependent.push_back(m);
-    }
-  });
+  experiment::CellLoop loop;
+  loop.threads = threads;
+  experiment::run_cells(
+      runs.size(),
+      [&](std::size_t i) {
+        const ControllerRun& first = runs[i];
+        auto again = std::make_shared<scenario::Scenario>(s);
+        scenario::ControllerSpec check_spec = select_controllers(s, {first.name}).front();
+        check_spec.integrator = integrator.empty() ? default_check_integrator(first.integrator) : integrator;
+        out[i].finer = check_spec.integrator == first.integrator;
+        if (out[i].finer) {
+          again->simulation.dt /= 10;
+          again->simulation.rtol /= 100;
+          again->simulation.atol /= 100;
+          again->simulation.work_budget *= 10;  // ten times the steps are the point, not a runaway
+        }
+        return std::vector<experiment::Cell>{{std::move(again), check_spec, 0, ""}};
+      },
+      [&](std::size_t i, std::size_t, const experiment::Cell&, experiment::CellOutcome&& outcome) {
+        CrossCheck& c = out[i];
+        c.check = std::move(outcome.run);
+        c.outcome_differs = verdicts_differ(runs[i].result, c.check.result);
+        for (int id = 0; id < metrics::kMetricCount; ++id) {
+          const auto m = static_cast<metrics::Metric>(id);
+          c.change.push_back(change_of(runs[i], c.check, m));
+          if (c.change.back() && *c.change.back() > cross_check_tolerance(m)) c.dependent.push_back(m);
+        }
+      },
+      loop);
   return out;
 }
 

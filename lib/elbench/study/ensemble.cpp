@@ -3,7 +3,6 @@
 #include <cstdint>
 
 #include "elbench/base/counter_noise.hpp"
-#include "elbench/base/parallel_for.hpp"
 
 namespace elbench::study {
 namespace {
@@ -34,12 +33,17 @@ std::vector<std::vector<ControllerRun>> run_replicas(const scenario::Scenario& s
   for (std::size_t k = 0; k < replicas; ++k) scenarios.push_back(replica_of(s, static_cast<int>(k), repeat.perturbation));
   std::vector<std::vector<ControllerRun>> runs(replicas, std::vector<ControllerRun>(chosen.size()));
   const std::size_t units = replicas * chosen.size();
-  parallel_for(units, thread_count(options.threads, units), [&](std::size_t u) {
-    const std::size_t k = u / chosen.size(), c = u % chosen.size();
-    runs[k][c] = run_controller(scenarios[k], chosen[c], k == 0 ? options.csv_dir : "", options.cancel,
-                                options.trace_format);
-    if (options.on_run_done) options.on_run_done();
-  });
+  experiment::run_cells(
+      units,
+      [&](std::size_t u) {
+        const std::size_t k = u / chosen.size(), c = u % chosen.size();
+        return std::vector<experiment::Cell>{
+            {experiment::borrowed(scenarios[k]), chosen[c], static_cast<int>(k), k == 0 ? options.csv_dir : ""}};
+      },
+      [&](std::size_t u, std::size_t, const experiment::Cell&, experiment::CellOutcome&& out) {
+        runs[u / chosen.size()][u % chosen.size()] = std::move(out.run);
+      },
+      loop_of(options));
   return runs;
 }
 

@@ -4,26 +4,19 @@
 
 #include <atomic>
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "elbench/metrics/trace_file.hpp"
-#include "elbench/metrics/tracking_metrics.hpp"
-#include "elbench/scenario/scenario.hpp"
-#include "elbench/sim/run_result.hpp"
+#include "elbench/experiment/run_cells.hpp"
 
 namespace elbench::study {
 
-struct ControllerRun {
-  std::string name;
-  std::string type;
-  std::string model_payload;  ///< what a model-based law's model knew of the payload ("" model-free)
-  std::string integrator;     ///< the scheme that integrated this run
-  sim::RunResult result;
-  metrics::TrackingMetrics metrics;
-  double wall_s = 0.0;  ///< this controller's simulation, wall clock (s)
-};
+// A cell's run is the kernel's (experiment/run_cell.hpp); the study kinds
+// name its parts as their own.
+using experiment::Cancelled;
+using experiment::ControllerRun;
+using experiment::run_controller;
+using experiment::select_controllers;
 
 struct StudyOptions {
   std::vector<std::string> only;  ///< controller names to run, in this order; empty: all
@@ -36,23 +29,18 @@ struct StudyOptions {
   metrics::TraceFormat trace_format = metrics::TraceFormat::csv;  ///< the traces' format
 };
 
-/// A run stopped because StudyOptions::cancel was set.
-struct Cancelled : std::runtime_error {
-  Cancelled() : std::runtime_error("stopped: interrupted") {}
-};
-
-/// The controllers `options.only` picks, in its order (throws
-/// std::invalid_argument naming the unknown one and the valid names).
-std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenario& s,
-                                                         const std::vector<std::string>& only);
+/// The kernel's loop as these options ask for it.
+inline experiment::CellLoop loop_of(const StudyOptions& o) {
+  experiment::CellLoop loop;
+  loop.threads = o.threads;
+  loop.cancel = o.cancel;
+  loop.on_group_done = o.on_run_done;
+  loop.trace_format = o.trace_format;
+  return loop;
+}
 
 /// Runs the chosen controllers; results come back in selection order and do
 /// not depend on the thread count (each run is independent and serial).
 std::vector<ControllerRun> run_study(const scenario::Scenario& s, const StudyOptions& options);
-
-/// One controller of `s` (the unit of work of run_study).
-ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
-                             const std::string& csv_dir = "", const std::atomic<bool>* cancel = nullptr,
-                             metrics::TraceFormat format = metrics::TraceFormat::csv);
 
 }  // namespace elbench::study

@@ -11,9 +11,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "elbench/base/parallel_for.hpp"
 #include "elbench/base/read_file.hpp"
 #include "elbench/base/units.hpp"
+#include "elbench/experiment/run_cells.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
@@ -132,19 +132,28 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
     out.cells[i].reused = true;
   }
   io::Progress progress("cells", pending.size(), options.progress, std::cerr);
-  parallel_for(pending.size(), thread_count(options.threads, pending.size()), [&](std::size_t k) {
-    CellResult& cell = out.cells[pending[k]];
-    const scenario::SuiteScenario& source = plan.scenarios[cell.scenario];
-    const scenario::Scenario s =
-        study::replica_of(source.scenario, cell.replica, plan.perturbation_deg / kDegPerRad);
-    const auto spec = study::select_controllers(s, {plan.controllers[cell.law]}).front();
-    const study::ControllerRun run = study::run_controller(s, spec);
-    const std::string text =
-        io::json_summary(s, {run}, {io::sha256_hex(source.text), {}, "", "elbench suite, replica " + std::to_string(cell.replica)});
-    io::write_file_atomically(cells_dir / (cell.key + ".json"), cell_file_text(text, cell.key));
-    read_cell(text, cell);
-    progress.step();
-  });
+  experiment::CellLoop loop;
+  loop.threads = options.threads;
+  loop.on_group_done = [&] { progress.step(); };
+  experiment::run_cells(
+      pending.size(),
+      [&](std::size_t k) {
+        const CellResult& cell = out.cells[pending[k]];
+        auto s = std::make_shared<const scenario::Scenario>(study::replica_of(
+            plan.scenarios[cell.scenario].scenario, cell.replica, plan.perturbation_deg / kDegPerRad));
+        auto spec = study::select_controllers(*s, {plan.controllers[cell.law]}).front();
+        return std::vector<experiment::Cell>{{std::move(s), std::move(spec), cell.replica, ""}};
+      },
+      [&](std::size_t k, std::size_t, const experiment::Cell& c, experiment::CellOutcome&& outcome) {
+        CellResult& cell = out.cells[pending[k]];
+        const scenario::SuiteScenario& source = plan.scenarios[cell.scenario];
+        const std::string text = io::json_summary(*c.scenario, {outcome.run},
+                                                  {io::sha256_hex(source.text), {}, "",
+                                                   "elbench suite, replica " + std::to_string(cell.replica)});
+        io::write_file_atomically(cells_dir / (cell.key + ".json"), cell_file_text(text, cell.key));
+        read_cell(text, cell);
+      },
+      loop);
   progress.finish();
   out.ran = static_cast<long>(pending.size());
   out.reused = static_cast<long>(out.cells.size() - pending.size()) - out.missing;

@@ -13,8 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "elbench/base/parallel_for.hpp"
 #include "elbench/base/read_file.hpp"
+#include "elbench/experiment/run_cells.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/scenario_error.hpp"
@@ -73,14 +73,20 @@ SweepRow invalid_row(const SweepRow& base, long replica, const std::string& cont
   return row;
 }
 
-std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vector<std::string>& controllers, long run,
-                               long grid, int dofs, const std::atomic<bool>* cancel) {
+SweepRow base_row(const scenario::SweepPlan& plan, long run, long grid) {
   SweepRow base;
   base.run = run;
   base.grid = grid;
   base.grid_values = plan.grid_values(static_cast<std::size_t>(grid));
   base.drawn = plan.drawn_values(run);
-  std::vector<SweepRow> rows;
+  return base;
+}
+
+/// A unit's cells: its scenario variant's replicas × the controllers. A
+/// variant the scenario refuses has none; its rows are invalid, naming why.
+std::vector<experiment::Cell> cells_of_unit(const scenario::SweepPlan& plan, const std::vector<std::string>& controllers,
+                                            long run, long grid, int dofs, std::vector<SweepRow>& rows) {
+  std::vector<experiment::Cell> cells;
   try {
     const scenario::Scenario s = plan.scenario(run, static_cast<std::size_t>(grid));
     if (s.dofs() != dofs) {
@@ -88,27 +94,20 @@ std::vector<SweepRow> run_unit(const scenario::SweepPlan& plan, const std::vecto
                                                          "), this draw has " + std::to_string(s.dofs()));
     }
     for (long k = 0; k < plan.replicas(); ++k) {
-      const scenario::Scenario replica = study::replica_of(s, static_cast<int>(k), study::kDefaultPerturbation);
-      for (const auto& spec : study::select_controllers(replica, controllers)) {
-        try {
-          rows.push_back(row_of(base, k, study::run_controller(replica, spec, "", cancel), dofs));
-        } catch (const study::Cancelled&) {
-          throw;  // the whole sweep stops, no row is made of it
-        } catch (const std::exception& e) {
-          // A law that throws (a plugin's or a Python law's bug) loses its
-          // row, not the sweep: recorded as invalid, naming it.
-          const std::string named = "controller '" + spec.name + "'";
-          const std::string what = e.what();
-          rows.push_back(invalid_row(base, k, spec.name, what.rfind(named, 0) == 0 ? what : named + ": " + what, dofs));
-        }
+      auto replica = std::make_shared<const scenario::Scenario>(
+          study::replica_of(s, static_cast<int>(k), study::kDefaultPerturbation));
+      for (auto& spec : study::select_controllers(*replica, controllers)) {
+        cells.push_back({replica, std::move(spec), static_cast<int>(k), ""});
       }
     }
   } catch (const scenario::ScenarioError& e) {
+    const SweepRow base = base_row(plan, run, grid);
     for (long k = 0; k < plan.replicas(); ++k) {
       for (const auto& name : controllers) rows.push_back(invalid_row(base, k, name, e.what(), dofs));
     }
+    cells.clear();
   }
-  return rows;
+  return cells;
 }
 
 Json info_json(const SweepInfo& i) {
@@ -288,10 +287,30 @@ SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
   std::vector<std::vector<SweepRow>> out(units.size());
   io::Progress progress("runs", units.size(), o.progress, std::cerr);
   const std::size_t n_threads = thread_count(o.threads, units.size());
-  parallel_for(units.size(), n_threads, [&](std::size_t u) {
-    out[u] = run_unit(plan, info.controllers, units[u].first, units[u].second, info.dofs, o.cancel);
-    progress.step();
-  });
+  experiment::CellLoop loop;
+  loop.threads = o.threads;
+  loop.cancel = o.cancel;
+  loop.on_group_done = [&] { progress.step(); };
+  // A law that throws (a plugin's or a Python law's bug) loses its row, not
+  // the sweep: recorded as invalid, naming it.
+  loop.record_law_errors = true;
+  experiment::run_cells(
+      units.size(),
+      [&](std::size_t u) {
+        return cells_of_unit(plan, info.controllers, units[u].first, units[u].second, info.dofs, out[u]);
+      },
+      [&](std::size_t u, std::size_t, const experiment::Cell& cell, experiment::CellOutcome&& outcome) {
+        const SweepRow base = base_row(plan, units[u].first, units[u].second);
+        if (outcome.law_error.empty()) {
+          out[u].push_back(row_of(base, cell.replica, outcome.run, info.dofs));
+        } else {
+          const std::string named = "controller '" + cell.law.name + "'";
+          const std::string& what = outcome.law_error;
+          out[u].push_back(
+              invalid_row(base, cell.replica, cell.law.name, what.rfind(named, 0) == 0 ? what : named + ": " + what, info.dofs));
+        }
+      },
+      loop);
   progress.finish();
   std::size_t total = 0;
   for (const auto& rows : out) total += rows.size();

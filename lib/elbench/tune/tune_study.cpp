@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "elbench/base/parallel_for.hpp"
+#include "elbench/experiment/run_cells.hpp"
 #include "elbench/base/read_file.hpp"
 #include "elbench/base/units.hpp"
 #include "elbench/experiment/inputs.hpp"
@@ -120,40 +120,49 @@ DrawScores score(const scenario::TunePlan& plan, const scenario::SweepPlan& draw
   DrawScores out;
   out.costs.assign(n, std::numeric_limits<double>::infinity());
   out.objective_terms.assign(n, 2.0 * kInfeasiblePenalty);
-  parallel_for(n, thread_count(threads, n), [&](std::size_t i) {
-    scenario::Scenario s;
-    try {
-      s = draws.scenario(static_cast<long>(i), 0, sets);
-    } catch (const scenario::ScenarioError&) {
-      return;  // a refused draw: infeasible for every gain alike
-    }
-    const auto spec = study::select_controllers(s, {law}).front();
-    const study::ControllerRun run = study::run_controller(s, spec);
-    const sim::RunResult& r = run.result;
-    double excess = 0.0;  // how far from feasible, in [0, 1]
-    if (!r.completed() || !r.constraint.kept) {
-      const double held = r.constraint.kept ? r.end.t : std::min(r.constraint.violated_at, r.end.t);
-      excess = std::clamp(1.0 - held / s.simulation.duration, 0.0, 1.0);
-      if (excess == 0.0) excess = 1e-9;  // left at the very end: infeasible still
-    } else if (!run.metrics.available(metrics::rms_e)) {
-      excess = 1.0;
-    } else {
-      // The larger relative excess of the two torque budgets.
-      double ratio = 0.0;
-      if (const auto& limit = plan.torque_p99()) {
-        ratio = (run.metrics[metrics::p99_tau].array() / limit->array()).maxCoeff();
-      }
-      if (const auto& limit = plan.torque_rms()) {
-        ratio = std::max(ratio, (run.metrics[metrics::rms_tau].array() / limit->array()).maxCoeff());
-      }
-      if (ratio > 1.0) excess = std::min(1.0, ratio - 1.0);
-    }
-    if (excess > 0.0) {
-      out.objective_terms[i] = kInfeasiblePenalty * (1.0 + excess);
-      return;
-    }
-    out.costs[i] = out.objective_terms[i] = run.metrics[metrics::rms_e].maxCoeff() * kDegPerRad;
-  });
+  experiment::CellLoop loop;
+  loop.threads = threads;
+  experiment::run_cells(
+      n,
+      [&](std::size_t i) {
+        std::shared_ptr<const scenario::Scenario> s;
+        try {
+          s = std::make_shared<const scenario::Scenario>(draws.scenario(static_cast<long>(i), 0, sets));
+        } catch (const scenario::ScenarioError&) {
+          return std::vector<experiment::Cell>{};  // a refused draw: infeasible for every gain alike
+        }
+        auto spec = study::select_controllers(*s, {law}).front();
+        return std::vector<experiment::Cell>{{std::move(s), std::move(spec), 0, ""}};
+      },
+      [&](std::size_t i, std::size_t, const experiment::Cell& cell, experiment::CellOutcome&& outcome) {
+        const scenario::Scenario& s = *cell.scenario;
+        const study::ControllerRun& run = outcome.run;
+        const sim::RunResult& r = run.result;
+        double excess = 0.0;  // how far from feasible, in [0, 1]
+        if (!r.completed() || !r.constraint.kept) {
+          const double held = r.constraint.kept ? r.end.t : std::min(r.constraint.violated_at, r.end.t);
+          excess = std::clamp(1.0 - held / s.simulation.duration, 0.0, 1.0);
+          if (excess == 0.0) excess = 1e-9;  // left at the very end: infeasible still
+        } else if (!run.metrics.available(metrics::rms_e)) {
+          excess = 1.0;
+        } else {
+          // The larger relative excess of the two torque budgets.
+          double ratio = 0.0;
+          if (const auto& limit = plan.torque_p99()) {
+            ratio = (run.metrics[metrics::p99_tau].array() / limit->array()).maxCoeff();
+          }
+          if (const auto& limit = plan.torque_rms()) {
+            ratio = std::max(ratio, (run.metrics[metrics::rms_tau].array() / limit->array()).maxCoeff());
+          }
+          if (ratio > 1.0) excess = std::min(1.0, ratio - 1.0);
+        }
+        if (excess > 0.0) {
+          out.objective_terms[i] = kInfeasiblePenalty * (1.0 + excess);
+          return;
+        }
+        out.costs[i] = out.objective_terms[i] = run.metrics[metrics::rms_e].maxCoeff() * kDegPerRad;
+      },
+      loop);
   out.infeasible = std::count_if(out.costs.begin(), out.costs.end(), [](double c) { return !std::isfinite(c); });
   return out;
 }

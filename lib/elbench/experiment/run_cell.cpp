@@ -1,0 +1,94 @@
+#include "elbench/experiment/run_cell.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "elbench/metrics/csv_trace.hpp"
+#include "elbench/sim/simulate.hpp"
+
+namespace elbench::experiment {
+namespace {
+
+/// Sends each sample to the metrics and, when tracing, to the CSV file; stops
+/// the run when asked to (a throw from here unwinds C++ frames only: the
+/// schemes call their sink from their own loop, never from CVODE's callbacks).
+class FanOut final : public sim::SampleObserver {
+ public:
+  FanOut(sim::SampleObserver& a, sim::SampleObserver* b, const std::atomic<bool>* cancel)
+      : a_(a), b_(b), cancel_(cancel) {}
+  void on_sample(const sim::Sample& s) override {
+    if (cancel_ && cancel_->load(std::memory_order_relaxed)) throw Cancelled();
+    a_.on_sample(s);
+    if (b_) b_->on_sample(s);
+  }
+
+ private:
+  sim::SampleObserver& a_;
+  sim::SampleObserver* b_;
+  const std::atomic<bool>* cancel_;
+};
+
+}  // namespace
+
+std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenario& s,
+                                                         const std::vector<std::string>& only) {
+  if (only.empty()) return s.controllers;
+  std::vector<scenario::ControllerSpec> out;
+  for (const std::string& name : only) {
+    const auto it = std::find_if(s.controllers.begin(), s.controllers.end(),
+                                 [&](const scenario::ControllerSpec& c) { return c.name == name; });
+    if (it == s.controllers.end()) {
+      std::string valid;
+      for (const auto& c : s.controllers) valid += (valid.empty() ? "" : ", ") + c.name;
+      throw std::invalid_argument("unknown controller '" + name + "'; this scenario has: " + valid);
+    }
+    out.push_back(*it);
+  }
+  return out;
+}
+
+ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
+                             const std::string& csv_dir, const std::atomic<bool>* cancel,
+                             metrics::TraceFormat format) {
+  const auto start = std::chrono::steady_clock::now();
+  metrics::MetricsPlan plan;
+  plan.t0 = s.window_start;
+  plan.t1 = s.window_end;
+  plan.log_rate = s.simulation.log_rate;
+  plan.torque_limit = s.problem.torque_limit;
+  plan.bursts = s.bursts;
+  for (const auto& p : s.problem.payloads) {  // all of them, t = 0 too: the script's guard
+    plan.payload_changes.push_back(p.attach);
+    plan.payload_changes.push_back(p.detach);
+  }
+  metrics::MetricsAccumulator metrics(s.dofs(), std::move(plan));
+  std::unique_ptr<metrics::TraceFile> trace;
+  if (!csv_dir.empty()) {
+    trace = metrics::make_trace(format, csv_dir + "/" + spec.name, s.dofs(), spec.law->adaptive_size());
+  }
+  FanOut observer(metrics, trace.get(), cancel);
+  ControllerRun run;
+  run.name = spec.name;
+  run.type = spec.type;
+  run.model_payload = spec.model_payload;
+  sim::SimulationOptions options = s.simulation;
+  if (!spec.integrator.empty()) options.integrator = spec.integrator;
+  options.window_start = s.window_start;
+  options.window_end = s.window_end;
+  run.integrator = options.integrator;
+  try {
+    run.result = sim::simulate(*s.plant, *spec.law, s.problem, options, observer);
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const std::exception& e) {  // a law that throws (a plugin's): say which, unless it did (Python's do)
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind("controller '", 0) == 0 ? what : "controller '" + spec.name + "': " + what);
+  }
+  if (trace) trace->close();
+  run.metrics = metrics.result(run.result.constraint);
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+}  // namespace elbench::experiment

@@ -1,0 +1,44 @@
+// One cell's run: a scenario (variant) and one of its laws, simulated, its
+// metrics computed — the unit of work of every study kind.
+#pragma once
+
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "elbench/metrics/trace_file.hpp"
+#include "elbench/metrics/tracking_metrics.hpp"
+#include "elbench/scenario/scenario.hpp"
+#include "elbench/sim/run_result.hpp"
+
+namespace elbench::experiment {
+
+struct ControllerRun {
+  std::string name;
+  std::string type;
+  std::string model_payload;  ///< what a model-based law's model knew of the payload ("" model-free)
+  std::string integrator;     ///< the scheme that integrated this run
+  sim::RunResult result;
+  metrics::TrackingMetrics metrics;
+  double wall_s = 0.0;  ///< this controller's simulation, wall clock (s)
+};
+
+/// A run stopped because its cancel flag was set (Ctrl-C in Python).
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("stopped: interrupted") {}
+};
+
+/// The controllers `only` picks, in its order; all of them when empty
+/// (throws std::invalid_argument naming the unknown one and the valid names).
+std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenario& s,
+                                                         const std::vector<std::string>& only);
+
+/// Runs law `spec` of `s`; traces to CSV_DIR/NAME.csv (or .npy) when
+/// `csv_dir` is set; throws Cancelled once `cancel` is set, and a law's
+/// own exception (a plugin's) with the controller named.
+ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
+                             const std::string& csv_dir = "", const std::atomic<bool>* cancel = nullptr,
+                             metrics::TraceFormat format = metrics::TraceFormat::csv);
+
+}  // namespace elbench::experiment
