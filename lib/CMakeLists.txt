@@ -82,6 +82,7 @@ add_library(elbench_core
   elbench/io/ensemble_table.cpp
   elbench/experiment/inputs.cpp
   elbench/experiment/run_cell.cpp
+  elbench/experiment/build.cpp
   elbench/io/table.cpp
   elbench/io/atomic_output.cpp
   elbench/io/progress.cpp

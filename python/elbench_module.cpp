@@ -18,7 +18,7 @@
 #include "elbench/study/run_study.hpp"
 #include "elbench/sweep/run_sweep.hpp"
 #include "elbench/tune/tune_output.hpp"
-#include "elbench/version.hpp"
+#include "elbench/experiment/build.hpp"
 #include "interruptible.hpp"
 #include "plant_bindings.hpp"
 #include "python_controller.hpp"
@@ -118,7 +118,7 @@ std::string tune_scenario(const std::string& text, const std::string& file, cons
 PYBIND11_MODULE(_elbench, m) {
   m.doc() = "elbench's library, for the Python API in elbench/__init__.py";
   py::register_exception<scenario::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
-  m.attr("version") = kVersion;
+  m.attr("version") = experiment::this_build().version;
   m.def("read_scenario_file", &scenario::read_scenario_file, "the scenario file's text (checked: UTF-8, a text file)");
   m.def("check", &check);
   m.def("run", &run_scenario);

@@ -13,7 +13,7 @@
 #include "elbench/scenario/scenario_template.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/breaking_point.hpp"
-#include "elbench/version.hpp"
+#include "elbench/io/build_json.hpp"
 
 namespace elbench::cli {
 namespace {
@@ -25,6 +25,14 @@ std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
+}
+
+/// The build's provenance and the inputs': the scenario's checksum and overrides.
+Json provenance_json(const io::Provenance& provenance) {
+  Json p = io::build_json();
+  p["scenario_sha256"] = provenance.scenario_sha256;
+  p["overrides"] = provenance.overrides;
+  return p;
 }
 
 Json result_json(const std::string& scenario, const std::string& axis, const study::AxisSearch& search,
@@ -50,9 +58,7 @@ Json result_json(const std::string& scenario, const std::string& axis, const stu
           {"perturbation_deg", search.repeat.perturbation * kDegPerRad},
           {"share", search.share},
           {"controllers", controllers},
-          {"provenance",
-           {{"version", kVersion}, {"git", kGitCommit}, {"scenario_sha256", provenance.scenario_sha256},
-            {"overrides", provenance.overrides}}}};
+          {"provenance", provenance_json(provenance)}};
 }
 
 void print_result(std::ostream& out, const std::string& scenario, const std::string& axis,

@@ -7,7 +7,7 @@
 #include "cli_support.hpp"
 #include "elbench/cli.hpp"
 #include "elbench/scenario/scenario_error.hpp"
-#include "elbench/version.hpp"
+#include "elbench/experiment/build.hpp"
 
 namespace elbench::cli {
 
@@ -39,7 +39,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (vm.count("version")) {
-      std::cout << "elbench " << kVersion << " (git " << kGitCommit << ", " << kCompiler << ", " << kBuildType << ")\n";
+      const experiment::BuildInfo& build = experiment::this_build();
+      std::cout << "elbench " << build.version << " (git " << build.commit << ", " << build.compiler << ", "
+                << build.build_type << ")\n";
       return 0;
     }
     throw UsageError(args.empty() ? "no command given" : "unknown command '" + args[0] + "'");

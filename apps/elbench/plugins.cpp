@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cli_support.hpp"
+#include "elbench/experiment/build.hpp"
 #include "elbench/plugin.hpp"
 
 namespace elbench::cli {
@@ -70,10 +71,12 @@ void load_plugins(const std::vector<std::string>& files) {
                        ": rebuild it against this elbench");
     }
     const auto same = [](const char* a, const char* b) { return a && std::strcmp(a, b) == 0; };
-    if (!same(plugin->built_for, kVersion) || !same(plugin->built_at, kGitCommit) || !plugin->register_parts) {
+    const experiment::BuildInfo& build = experiment::this_build();
+    if (!same(plugin->built_for, build.version.c_str()) || !same(plugin->built_at, build.commit.c_str()) ||
+        !plugin->register_parts) {
       throw UsageError(where + "built for elbench " + (plugin->built_for ? plugin->built_for : "?") + " (git " +
-                       (plugin->built_at ? plugin->built_at : "?") + "), this is elbench " + kVersion + " (git " +
-                       kGitCommit + "): rebuild it against this elbench");
+                       (plugin->built_at ? plugin->built_at : "?") + "), this is elbench " + build.version + " (git " +
+                       build.commit + "): rebuild it against this elbench");
     }
     try {
       plugin->register_parts();

@@ -3,7 +3,7 @@
 #include "elbench/base/read_file.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/version.hpp"
+#include "elbench/experiment/build.hpp"
 
 namespace elbench::experiment {
 namespace {
@@ -23,7 +23,7 @@ std::string identity(const Inputs& in) {
   // The run reads the plant's file when it loads the scenario: what it read then is hashed now.
   if (!s.plant_file.empty()) field(text, "plant file", io::sha256_hex(read_regular_file(s.plant_file)));
   for (const std::string& part : in.registered) field(text, "registered", part);
-  field(text, "elbench", std::string(kVersion) + " " + kGitCommit);
+  field(text, "elbench", build_stamp());
   return io::sha256_hex(text);
 }
 

@@ -7,7 +7,7 @@
 #include "elbench/base/units.hpp"
 #include "elbench/io/stats_json.hpp"
 #include "elbench/study/improvement.hpp"
-#include "elbench/version.hpp"
+#include "elbench/io/build_json.hpp"
 
 namespace elbench::io {
 namespace {
@@ -173,14 +173,10 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
       {"payloads", payloads},
       {"controllers", controllers},
       {"improvement_pct", improvement},
-      {"provenance",
-       {{"version", kVersion},
-        {"git", kGitCommit},
-        {"compiler", kCompiler},
-        {"build_type", kBuildType},
-        {"scenario_sha256", provenance.scenario_sha256},
-        {"overrides", provenance.overrides}}},
+      {"provenance", build_json()},
   };
+  doc["provenance"]["scenario_sha256"] = provenance.scenario_sha256;
+  doc["provenance"]["overrides"] = provenance.overrides;
   if (!provenance.scenario_text.empty()) doc["provenance"]["scenario_text"] = provenance.scenario_text;
   if (!provenance.command.empty()) doc["provenance"]["command"] = provenance.command;
   if (s.published) {

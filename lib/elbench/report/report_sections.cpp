@@ -14,9 +14,9 @@
 #include <thread>
 #include <unistd.h>
 
+#include "elbench/experiment/build.hpp"
 #include "elbench/report/html.hpp"
 #include "elbench/report/svg_chart.hpp"
-#include "elbench/version.hpp"
 
 namespace elbench::report {
 namespace {
@@ -554,9 +554,10 @@ Markup provenance_section(const std::vector<Input>& inputs, const std::vector<Re
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  const experiment::BuildInfo& build = experiment::this_build();
   h << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl><dt>report made by</dt><dd><code>" << command
-    << "</code></dd><dt>elbench</dt><dd>" << kVersion << ", commit " << kGitCommit << ", " << kCompiler << ", "
-    << kBuildType << "</dd><dt>date</dt><dd>" << date << " (the report's; each input's files are checksummed below)"
+    << "</code></dd><dt>elbench</dt><dd>" << build.version << ", commit " << build.commit << ", " << build.compiler << ", "
+    << build.build_type << "</dd><dt>date</dt><dd>" << date << " (the report's; each input's files are checksummed below)"
     << "</dd><dt>machine</dt><dd>" << host << ": " << u.sysname << " " << u.release << " "
     << u.machine << (cpu.empty() ? std::string() : ", " + cpu) << ", " << std::thread::hardware_concurrency()
     << " hardware threads</dd></dl>\n";

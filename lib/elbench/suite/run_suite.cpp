@@ -18,7 +18,7 @@
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
-#include "elbench/version.hpp"
+#include "elbench/io/build_json.hpp"
 
 namespace elbench::suite {
 namespace {
@@ -106,7 +106,7 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
         cell.replica = r;
         cell.key = io::sha256_hex(identity + std::string("\0replica\0", 9) + std::to_string(r) +
                                   std::string("\0perturbation\0", 14) + scenario::exact_text(plan.perturbation_deg) +
-                                  std::string("\0elbench\0", 9) + kVersion + " " + kGitCommit + registered);
+                                  std::string("\0elbench\0", 9) + experiment::build_stamp() + registered);
         out.cells.push_back(cell);
       }
     }
@@ -217,7 +217,7 @@ std::string suite_summary_json(const scenario::SuitePlan& plan, const SuiteResul
                   {"profile", {{"tau", taus}, {"rho", performance_profile(t, taus)}}},
                   {"mean_rank_by_metric", by_metric},
                   {"cells", cells},
-                  {"provenance", {{"version", kVersion}, {"git", kGitCommit}, {"compiler", kCompiler}, {"build_type", kBuildType}}}};
+                  {"provenance", io::build_json()}};
   return j.dump(2) + "\n";
 }
 

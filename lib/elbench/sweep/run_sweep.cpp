@@ -21,7 +21,7 @@
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
 #include "elbench/study/run_study.hpp"
-#include "elbench/version.hpp"
+#include "elbench/io/build_json.hpp"
 
 namespace elbench::sweep {
 namespace {
@@ -212,7 +212,7 @@ bool matches_marker(const fs::path& csv, const Json& marker) {
 }
 
 Json provenance() {
-  return {{"version", kVersion}, {"git", kGitCommit}, {"compiler", kCompiler}, {"build_type", kBuildType}};
+  return io::build_json();
 }
 
 std::string shard_stem(long k, long n) { return "shard-" + std::to_string(k) + "-of-" + std::to_string(n); }
