@@ -218,9 +218,10 @@ set_tests_properties(cli.sweep_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PRO
 add_test(NAME cli.read_only_out COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/read_only_out_test.sh $<TARGET_FILE:elbench> ${data})
 # A sweep over the memory bound is refused before it runs (issue 25): 12 000 rows of ~2.4 kB over 10 MB.
 # The same under a dry run, which must check what the run would refuse. Neither makes the folder.
+# Each its own folder and log: under ctest -j the two ran at once on one name.
 foreach(dry 0 1)
   add_test(NAME sweep.memory_bound_dry${dry}
-           COMMAND sh -c "rm -rf memory_bound; ELBENCH_SWEEP_MEMORY_GB=0.01 ELBENCH_DRY_RUN=${dry} $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --set sweep.runs=2000 --quiet --out memory_bound 2>err; rc=$?; cat err; test $rc = 1 && grep -q 'would hold 12000 rows in memory.*the bound is 0.01 GB' err && test ! -e memory_bound"
+           COMMAND sh -c "rm -rf memory_bound${dry}; ELBENCH_SWEEP_MEMORY_GB=0.01 ELBENCH_DRY_RUN=${dry} $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --set sweep.runs=2000 --quiet --out memory_bound${dry} 2>err${dry}; rc=$?; cat err${dry}; test $rc = 1 && grep -q 'would hold 12000 rows in memory.*the bound is 0.01 GB' err${dry} && test ! -e memory_bound${dry}"
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 # elbench inspect: the tree, the possible tips, the chain with its folded
