@@ -249,6 +249,7 @@ TEST_CASE("every registered law and its plant evaluate without allocating at 2, 
     for (const auto& type : control::controller_types().entries()) {
       DYNAMIC_SECTION(type.name << " at " << n << " joints") {
         const auto shipped = scenario::load_scenario(file);
+        if (type.name == "slotine_li" && !shipped.plant->regressor()) continue;  // refused at load (no regressor yet)
         const auto s =
             scenario::load_scenario(file, {"controllers=[{type: " + type.name + test::gains_needed(shipped, type.name) + "}]"});
         REQUIRE(s.dofs() == n);

@@ -57,6 +57,12 @@ std::vector<PlantCase> plants() {
 /// A payload on [10, 60) s, so seeded times in [0, 150] s see it both ways.
 const std::vector<elbench::model::PayloadEvent> kSchedule{{10.0, 60.0, 1.0}};
 
+/// Whether law `type` can be built on `plant` at all: slotine_li needs the
+/// plant's regressor, which the test-only planar chain does not have.
+bool builds_on(const ControllerType& type, const Plant& plant) {
+  return type.name != "slotine_li" || plant.regressor() != nullptr;
+}
+
 /// What a scenario gives a type that says nothing: its default knowledge.
 PayloadKnowledge default_knowledge(const ControllerType& type) {
   return type.default_payload == PayloadKnowledge::Kind::exact ? PayloadKnowledge::exact(kSchedule)
@@ -115,6 +121,12 @@ TEST_CASE("every controller: finite, deterministic, sized, on every joint count"
     const ErrorBound bound = bound_for(n);
     for (const ControllerType& entry : controller_types().entries()) {
       DYNAMIC_SECTION(entry.name << " on " << pc.name) {
+        if (!builds_on(entry, *pc.plant)) {
+          // Its refusal is the contract here: named, at build time, never at a run.
+          CHECK_THROWS_WITH(make_controller(entry.name, {}, context_for(entry, pc.plant)),
+                            Catch::Contains("has none yet"));
+          continue;
+        }
         const auto c = make_controller(entry.name, {}, context_for(entry, pc.plant));
         CHECK(c->type() == entry.name);
         CHECK(c->dofs() == n);

@@ -26,6 +26,8 @@ struct JointRange {
 /// payload m_p (kg), which the simulator takes from the run's schedule; the
 /// external disturbance is part of τ. Every output is written into a view
 /// of the right size, so the step loop does not allocate.
+class Regressor;
+
 class Plant {
  public:
   /// Throws std::invalid_argument past kMaxJoints joints.
@@ -65,6 +67,10 @@ class Plant {
   /// URDF's <limit lower upper>); none otherwise. A scenario's reference
   /// and initial pose are checked against them at load.
   virtual std::optional<JointRange> position_limits() const { return std::nullopt; }
+
+  /// The plant's dynamics as linear in its parameters (model/regressor.hpp),
+  /// for the laws that adapt them (slotine_li); null when it has none yet.
+  virtual const Regressor* regressor() const { return nullptr; }
 
   /// T = ½ q̇ᵀ M q̇ (J). Allocates: for tests and reports, not the step loop.
   double kinetic_energy(ConstVecRef q, ConstVecRef qd, double payload) const;

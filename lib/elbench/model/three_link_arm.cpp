@@ -40,6 +40,48 @@ struct ThreeLinkArm::Angles {
   }
 };
 
+/// The arm's regressor: its own copy of the coefficients (a plant is
+/// constant), evaluated through the arm's own M, C and G at unit coefficients.
+class ThreeLinkRegressor final : public Regressor {
+ public:
+  using Coefficients = ThreeLinkArm::Coefficients;
+  ThreeLinkRegressor(const Coefficients& unloaded, const Coefficients& per_kg, const std::array<double, 3>& viscous)
+      : unloaded_(unloaded), per_kg_(per_kg), viscous_(viscous) {}
+  int parameters() const override { return 12; }
+  std::vector<std::string> parameter_names() const override {
+    return {"b1", "b2", "b3", "l1a2", "l1a3", "l2a3", "e1", "e2", "e3", "gamma1", "gamma2", "gamma3"};
+  }
+  Vector parameters_at(double payload) const override {
+    Vector theta(12);
+    for (int j = 0; j < 9; ++j) theta[j] = unloaded_.*kFields[j] + payload * per_kg_.*kFields[j];
+    for (int j = 0; j < 3; ++j) theta[9 + j] = viscous_[static_cast<std::size_t>(j)];
+    return theta;
+  }
+  void regressor(ConstVecRef q, ConstVecRef qd, ConstVecRef v, ConstVecRef a, MatRef y) const override {
+    const ThreeLinkArm::Angles angles(q);
+    const Vec<3> acc = a, rate = v;
+    y.setZero();
+    for (int j = 0; j < 9; ++j) {
+      Coefficients unit{};
+      unit.*kFields[j] = 1.0;
+      y.col(j) = ThreeLinkArm::mass3(unit, angles) * acc + ThreeLinkArm::coriolis3(unit, angles, qd) * rate +
+                 ThreeLinkArm::gravity3(unit, angles);
+    }
+    for (int i = 0; i < 3; ++i) y(i, 9 + i) = v[i];
+  }
+
+  /// The coefficients in θ's order.
+  static constexpr double Coefficients::*kFields[9] = {&Coefficients::b1,   &Coefficients::b2,   &Coefficients::b3,
+                                                       &Coefficients::l1a2, &Coefficients::l1a3, &Coefficients::l2a3,
+                                                       &Coefficients::e1,   &Coefficients::e2,   &Coefficients::e3};
+
+ private:
+  Coefficients unloaded_, per_kg_;
+  std::array<double, 3> viscous_;
+};
+
+const Regressor* ThreeLinkArm::regressor() const { return regressor_.get(); }
+
 ThreeLinkArm::ThreeLinkArm(const ThreeLinkParameters& p) : Plant({"shoulder", "elbow", "wrist"}), p_(p) {
   validate(p_);
   const auto& [m1, m2, m3] = p_.mass;
@@ -60,6 +102,7 @@ ThreeLinkArm::ThreeLinkArm(const ThreeLinkParameters& p) : Plant({"shoulder", "e
   // Per kilogram at the tip: a point at l_i on every link, so a2 and a3 gain
   // l2 and l3, and b_i gains l_i².
   per_kg_ = {l1 * l1, l2 * l2, l3 * l3, l1 * l2, l1 * l3, l2 * l3, g * l1, g * l2, g * l3};
+  regressor_ = std::make_shared<const ThreeLinkRegressor>(unloaded_, per_kg_, p_.viscous_friction);
 }
 
 double ThreeLinkArm::link_inertia(int i) const {

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <array>
+#include <memory>
 
 #include "elbench/model/coulomb_friction.hpp"
 #include "elbench/model/plant.hpp"
+#include "elbench/model/regressor.hpp"
 
 namespace elbench::model {
 
@@ -22,6 +24,8 @@ struct ThreeLinkParameters {
 
 /// Throws ParameterError naming the first parameter that breaks its rule.
 void validate(const ThreeLinkParameters& p);
+
+class ThreeLinkRegressor;
 
 /// q = [θ1, θ2, θ3]: θ1 from the horizontal x axis, θ2 and θ3 relative to
 /// the previous link; a point payload m_p at the tip of link 3. As in the
@@ -46,8 +50,13 @@ class ThreeLinkArm final : public Plant {
   /// Fixed-size 3×3 Cholesky solve, no allocation.
   void forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, VecRef qdd) const override;
   void inverse_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef qdd, double payload, VecRef tau) const override;
+  /// 12 parameters: the nine coefficients below (b1 … e3) and γ1 … γ3;
+  /// Y's column j is M a + C v + G with coefficient j set to 1 and the
+  /// others 0 (each enters M, C and G linearly), F_v v's for the γ's.
+  const Regressor* regressor() const override;
 
  private:
+  friend class ThreeLinkRegressor;
   /// In absolute link angles φ_i the kinetic energy is ½ Σ K_ab ω_a ω_b
   /// cos(φ_a − φ_b): b_i = K_ii, and K_ab = l_a a_b (a < b), where a_b is the
   /// first moment of link b and everything beyond it about joint b.
@@ -67,6 +76,7 @@ class ThreeLinkArm final : public Plant {
 
   ThreeLinkParameters p_;
   Coefficients unloaded_{}, per_kg_{};
+  std::shared_ptr<const ThreeLinkRegressor> regressor_;
 };
 
 /// The registry entry "three_link" (keys: mass, length, com, radius,

@@ -41,6 +41,39 @@ double TwoLinkArm::link_inertia(int i) const {
   return p_.variant == Variant::consistent ? solid_cylinder / 12.0 : solid_cylinder;
 }
 
+std::vector<std::string> TwoLinkRegressor::parameter_names() const {
+  return {"theta1", "theta2", "theta3", "theta4", "theta5", "gamma1", "gamma2"};
+}
+
+Vector TwoLinkRegressor::parameters_at(double payload) const {
+  const auto& [m1, m2] = p_.mass;
+  const auto& [l1, l2] = p_.length;
+  const auto& [r1, r2] = p_.com;
+  const double i1 = m1 * (3.0 * p_.radius * p_.radius + l1 * l1) / 12.0;
+  const double i2 = m2 * (3.0 * p_.radius * p_.radius + l2 * l2) / 12.0;
+  const double a = m2 * r2 + payload * l2;
+  Vector theta(7);
+  theta << i1 + i2 + m1 * r1 * r1 + m2 * (l1 * l1 + r2 * r2) + payload * (l1 * l1 + l2 * l2), a * l1,
+      i2 + m2 * r2 * r2 + payload * l2 * l2, p_.gravity * (m1 * r1 + (m2 + payload) * l1), p_.gravity * a,
+      p_.viscous_friction[0], p_.viscous_friction[1];
+  return theta;
+}
+
+void TwoLinkRegressor::regressor(ConstVecRef q, ConstVecRef qd, ConstVecRef v, ConstVecRef a, MatRef y) const {
+  const double c1 = std::cos(q[0]), c2 = std::cos(q[1]), s2 = std::sin(q[1]), c12 = std::cos(q[0] + q[1]);
+  y.setZero();
+  y(0, 0) = a[0];
+  y(0, 1) = c2 * (2.0 * a[0] + a[1]) - s2 * (qd[1] * v[0] + (qd[0] + qd[1]) * v[1]);
+  y(0, 2) = a[1];
+  y(0, 3) = c1;
+  y(0, 4) = c12;
+  y(0, 5) = v[0];
+  y(1, 1) = c2 * a[0] + s2 * qd[0] * v[0];
+  y(1, 2) = a[0] + a[1];
+  y(1, 4) = c12;
+  y(1, 6) = v[1];
+}
+
 PlantType two_link_arm_type() {
   return {"two_link", "the seed paper's planar 2-link arm, closed form (variant: consistent | as_printed)",
           [](ParameterReader& r) -> std::shared_ptr<const Plant> {

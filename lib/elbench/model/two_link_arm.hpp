@@ -8,6 +8,7 @@
 #include "elbench/base/sincos_pair.hpp"
 #include "elbench/model/coulomb_friction.hpp"
 #include "elbench/model/plant.hpp"
+#include "elbench/model/regressor.hpp"
 
 namespace elbench::model {
 
@@ -31,6 +32,26 @@ struct TwoLinkParameters {
 
 /// Throws ParameterError naming the first parameter that breaks its rule.
 void validate(const TwoLinkParameters& p);
+
+/// The two-link arm's regressor in closed form (docs/controllers.md,
+/// slotine_li): 7 parameters, θ = (θ1 … θ5, γ1, γ2) with A = m2 r2 + m_p l2,
+///   θ1 = I1 + I2 + m1 r1² + m2 (l1² + r2²) + m_p (l1² + l2²),  θ2 = A l1,
+///   θ3 = I2 + m2 r2² + m_p l2²,  θ4 = g (m1 r1 + (m2 + m_p) l1),  θ5 = g A,
+/// so M11 = θ1 + 2θ2 cos q2, M12 = θ3 + θ2 cos q2, M22 = θ3, h = −θ2 sin q2,
+/// G1 = θ4 cos q1 + θ5 cos(q1+q2), G2 = θ5 cos(q1+q2). Always the
+/// consistent equations, I_i = m_i (3r² + l_i²)/12 included: for the
+/// as_printed variant it is what a law that does not know the typos uses.
+class TwoLinkRegressor final : public Regressor {
+ public:
+  explicit TwoLinkRegressor(const TwoLinkParameters& p) : p_(p) {}
+  int parameters() const override { return 7; }
+  std::vector<std::string> parameter_names() const override;
+  Vector parameters_at(double payload) const override;
+  void regressor(ConstVecRef q, ConstVecRef qd, ConstVecRef v, ConstVecRef a, MatRef y) const override;
+
+ private:
+  TwoLinkParameters p_;
+};
 
 /// The arm in closed form. Every coefficient of M and G is affine in the
 /// tip payload m_p, so both parts are computed once and each evaluation
@@ -116,6 +137,9 @@ class TwoLinkArm final : public Plant {
              p_.coulomb.at(1, qd[1]);
   }
 
+  /// θ's 7 parameters, M, C, G and F_v linear in them (TwoLinkRegressor).
+  const Regressor* regressor() const override { return &regressor_; }
+
  private:
   /// M11 = m11 + 2 l1 a cos θ2, M12 = m22 + l1 a cos θ2, M22 = m22, with
   /// a = m2 r2 + m_p l2; G1 = g_link1 cos θ1 + g_a cos(θ1+θ2), G2 = g_a cos(θ1+θ2).
@@ -130,6 +154,7 @@ class TwoLinkArm final : public Plant {
   }
 
   TwoLinkParameters p_;
+  TwoLinkRegressor regressor_{p_};
   Coefficients unloaded_{}, per_kg_{};
   std::array<double, 2> friction_{};
   double c21_sign_ = -1.0;  // consistent C21 = −h θ̇1; the printed one is +h θ̇1
