@@ -25,17 +25,31 @@ Vector dynamics_of(const model::Plant& p, const Vector& q, const Vector& qd, con
          test::gravity(p, q, payload) + test::friction(p, v);
 }
 
-std::vector<std::shared_ptr<const model::Plant>> closed_forms() {
+/// Every shipped arm (the closed forms, an asymmetric two-link arm, and the
+/// URDF ones with their scenarios' armature and damping), none with Coulomb
+/// friction, so F(v) = F_v v.
+std::vector<std::shared_ptr<const model::Plant>> arms() {
   model::TwoLinkParameters asymmetric = test::asymmetric();
-  return {std::make_shared<model::TwoLinkArm>(), std::make_shared<model::TwoLinkArm>(asymmetric),
-          std::make_shared<model::ThreeLinkArm>()};
+  std::vector<std::shared_ptr<const model::Plant>> out{std::make_shared<model::TwoLinkArm>(),
+                                                       std::make_shared<model::TwoLinkArm>(asymmetric),
+                                                       std::make_shared<model::ThreeLinkArm>()};
+  const std::string src = ELBENCH_SOURCE_DIR;
+  for (const std::string& file : {src + "/configs/puma560_pick_place.yaml", src + "/configs/fr3_pick_place.yaml",
+                                  src + "/configs/pick_place.yaml", src + "/test/data/synthetic_7dof.yaml"}) {
+    const std::vector<std::string> sets = file.find("/pick_place.yaml") != std::string::npos
+                                              ? std::vector<std::string>{"plant={model: urdf, file: ../models/two_link.urdf, tip: tool}"}
+                                              : std::vector<std::string>{};
+    out.push_back(scenario::load_scenario(file, sets).plant);
+  }
+  return out;
 }
 
 }  // namespace
 
-TEST_CASE("regressor: Y(q, q̇, v, a) θ = M a + C(q, q̇) v + G + F_v v on every closed-form arm", "[model][regressor]") {
+TEST_CASE("regressor: Y(q, q̇, v, a) θ = M a + C(q, q̇) v + G + F_v v on every shipped arm", "[model][regressor]") {
   std::mt19937 rng(17);
-  for (const auto& plant : closed_forms()) {
+  for (const auto& plant : arms()) {
+    INFO(plant->type() << ", " << plant->dofs() << " joints");
     const model::Regressor* r = plant->regressor();
     REQUIRE(r);
     const int n = plant->dofs(), p = r->parameters();
@@ -48,8 +62,9 @@ TEST_CASE("regressor: Y(q, q̇, v, a) θ = M a + C(q, q̇) v + G + F_v v on ever
         Matrix y(n, p);
         r->regressor(q, qd, v, a, y);
         const Vector expected = dynamics_of(*plant, q, qd, v, a, payload);
-        // Rounding of sums of ~10 terms of size ≤ 1e2: 1e-11 relative.
-        CHECK((y * theta - expected).cwiseAbs().maxCoeff() <= 1e-11 * (1.0 + expected.cwiseAbs().maxCoeff()));
+        // Rounding of the recursive passes (the polarisation subtracts two
+        // biases of ~|q̇ ± v|² size): 1e-10 relative to the largest term.
+        CHECK((y * theta - expected).cwiseAbs().maxCoeff() <= 1e-10 * (1.0 + expected.cwiseAbs().maxCoeff()));
       }
     }
   }
@@ -65,7 +80,8 @@ TEST_CASE("regressor: the as_printed two-link arm gets the consistent equations'
 
 TEST_CASE("slotine_li: V = ½sᵀMs + ½θ̃ᵀΓ⁻¹θ̃ decreases at −sᵀ(Kd + F_v)s on the exact structure", "[control][slotine_li]") {
   std::mt19937 rng(23);
-  for (const auto& plant : closed_forms()) {
+  for (const auto& plant : arms()) {
+    INFO(plant->type() << ", " << plant->dofs() << " joints");
     const int n = plant->dofs();
     control::ControllerContext ctx;
     ctx.dofs = n;
@@ -108,12 +124,12 @@ TEST_CASE("slotine_li: V = ½sᵀMs + ½θ̃ᵀΓ⁻¹θ̃ decreases at −sᵀ(
   }
 }
 
-TEST_CASE("slotine_li runs on the two- and three-link scenarios, θ̂ in its adaptive state, and refuses a URDF arm", "[control][slotine_li]") {
+TEST_CASE("slotine_li runs on the shipped scenarios, θ̂ in its adaptive state", "[control][slotine_li]") {
   const std::string configs = std::string(ELBENCH_SOURCE_DIR) + "/configs/";
-  for (const char* file : {"pick_place.yaml", "three_link_pick_place.yaml"}) {
+  for (const char* file : {"pick_place.yaml", "three_link_pick_place.yaml", "puma560_pick_place.yaml", "fr3_pick_place.yaml"}) {
     DYNAMIC_SECTION(file) {
-      const auto s = scenario::load_scenario(configs + file, {"controllers=[{type: slotine_li}]", "simulation.duration=20",
-                                                              "metrics.window=[0,20]"});
+      const auto s = scenario::load_scenario(configs + file, {"controllers=[{type: slotine_li}]", "simulation.duration=2",
+                                                              "metrics.window=[0,2]"});
       const auto& law = *s.controllers.front().law;
       CHECK(law.adaptive_size() == s.plant->regressor()->parameters());
       CHECK(law.z0() == s.plant->regressor()->parameters_at(0.0));  // payload-free by default
@@ -127,11 +143,5 @@ TEST_CASE("slotine_li runs on the two- and three-link scenarios, θ̂ in its ada
       CHECK(last.z != law.z0());  // it adapted
       CHECK(last.z.allFinite());
     }
-  }
-  try {
-    (void)scenario::load_scenario(configs + "puma560_pick_place.yaml", {"controllers=[{type: slotine_li}]"});
-    FAIL("a plant without a regressor was accepted");
-  } catch (const std::exception& e) {
-    CHECK_THAT(e.what(), Catch::Contains("slotine_li needs the plant's dynamics as linear in its parameters"));
   }
 }

@@ -85,7 +85,7 @@ inline ControllerType slotine_li_type() {
             const model::Regressor* regressor = ctx.model->regressor();
             if (!regressor) {
               throw ParameterError("type", "slotine_li needs the plant's dynamics as linear in its parameters (a "
-                                           "regressor): two_link and three_link have one, " +
+                                           "regressor): two_link, three_link and urdf arms have one, " +
                                                ctx.model->type() + " has none yet");
             }
             return make_sized<SlotineLi>(SlotineLiGains(g, ctx.dofs, regressor->parameters()), ctx);

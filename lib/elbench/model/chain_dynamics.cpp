@@ -224,6 +224,91 @@ void ChainDynamics::rnea(const Poses& x, const double* qd, const double* qdd, do
   }
 }
 
+Vector ChainDynamics::inertial_parameters(double payload) const {
+  Vector phi(10 * dofs());
+  for (int i = 0; i < dofs(); ++i) {
+    const SpatialInertia in = inertia_of(i, payload);
+    const M3& r = in.rotational;
+    phi.segment<10>(10 * i) << in.mass, in.first_moment, r(0, 0), r(0, 1), r(0, 2), r(1, 1), r(1, 2), r(2, 2);
+  }
+  return phi;
+}
+
+void ChainDynamics::inertial_regressor(ConstVecRef q, ConstVecRef qd, ConstVecRef v, ConstVecRef a, MatRef y) const {
+  const int n = dofs();
+  Poses x;
+  poses(q, x);
+  y.setZero();
+  add_regressor(x, nullptr, a.data(), true, 1.0, y);  // M a + G
+  std::array<double, kMax> sum{}, difference{};
+  for (int i = 0; i < n; ++i) sum[i] = qd[i] + v[i], difference[i] = qd[i] - v[i];
+  add_regressor(x, sum.data(), nullptr, false, 0.25, y);  // + ¼ h(q̇ + v)
+  add_regressor(x, difference.data(), nullptr, false, -0.25, y);  // − ¼ h(q̇ − v)
+}
+
+void ChainDynamics::add_regressor(const Poses& x, const double* qd, const double* qdd, bool with_gravity,
+                                  double weight, MatRef y) const {
+  const int n = dofs();
+  // The forward pass of rnea(), without the inertias.
+  std::array<V3, kMax> w, v, dw, dv;
+  V3 wp = V3::Zero(), vp = V3::Zero(), dwp = V3::Zero();
+  V3 dvp = with_gravity ? V3(-gravity_) : V3::Zero();
+  for (int i = 0; i < n; ++i) {
+    const ChainBody& b = bodies_[static_cast<std::size_t>(i)];
+    const M3& r = x.rotation[i];
+    const V3& p = x.translation[i];
+    const double rate = qd ? qd[i] : 0.0, acc = qdd ? qdd[i] : 0.0;
+    w[i].noalias() = r.transpose() * wp;
+    v[i].noalias() = r.transpose() * (vp + wp.cross(p));
+    dw[i].noalias() = r.transpose() * dwp;
+    dv[i].noalias() = r.transpose() * (dvp + dwp.cross(p));
+    if (b.prismatic) {
+      dv[i] += cross_z(w[i], rate);
+      dv[i].z() += acc;
+      v[i].z() += rate;
+    } else {
+      dw[i] += cross_z(w[i], rate);
+      dw[i].z() += acc;
+      dv[i] += cross_z(v[i], rate);
+      w[i].z() += rate;
+    }
+    wp = w[i], vp = v[i], dwp = dw[i], dvp = dv[i];
+  }
+  // Body i's wrench (moment about its origin, force) is linear in its
+  // parameters: rnea's moment = Ī ω̇ + h × v̇ + ω × (Ī ω + h × v) + v × (m v − h × ω)
+  // and force = m v̇ − h × ω̇ + ω × (m v − h × ω), column by column; then
+  // carried down the chain as rnea's backward pass carries the wrench.
+  using Block = Eigen::Matrix<double, 6, 10>;
+  const V3 e[3] = {V3::UnitX(), V3::UnitY(), V3::UnitZ()};
+  for (int i = 0; i < n; ++i) {
+    Block block = Block::Zero();
+    block.col(0).tail<3>() = dv[i] + w[i].cross(v[i]);
+    for (int k = 0; k < 3; ++k) {
+      block.col(1 + k).head<3>() = e[k].cross(dv[i]) + w[i].cross(e[k].cross(v[i])) - v[i].cross(e[k].cross(w[i]));
+      block.col(1 + k).tail<3>() = -e[k].cross(dw[i]) - w[i].cross(e[k].cross(w[i]));
+    }
+    int column = 4;
+    for (int a = 0; a < 3; ++a) {
+      for (int c = a; c < 3; ++c, ++column) {  // Ī = E_ac + E_ca (once on the diagonal)
+        M3 unit = M3::Zero();
+        unit(a, c) = unit(c, a) = 1.0;
+        block.col(column).head<3>() = unit * dw[i] + w[i].cross(unit * w[i]);
+      }
+    }
+    for (int j = i; j >= 0; --j) {
+      const int row = bodies_[static_cast<std::size_t>(j)].prismatic ? 5 : 2;  // Sᵀ: force z or moment z
+      y.block(j, 10 * i, 1, 10) += weight * block.row(row);
+      if (j == 0) break;
+      const M3& r = x.rotation[j];
+      for (int col = 0; col < 10; ++col) {
+        const V3 f = r * block.col(col).tail<3>();
+        block.col(col).head<3>() = r * block.col(col).head<3>() + x.translation[j].cross(f);
+        block.col(col).tail<3>() = f;
+      }
+    }
+  }
+}
+
 void ChainDynamics::crba(const Poses& x, double payload, MatRef m) const {
   const int n = dofs();
   // Composite inertias, uninitialised storage (Eigen's fixed-size types are

@@ -69,6 +69,16 @@ class ChainDynamics {
   void gravity(ConstVecRef q, double payload, VecRef g) const;
   /// V(q) (J), every link's mass against gravity, base-fixed links included.
   double potential_energy(ConstVecRef q, double payload) const;
+  /// Every body's 10 inertial parameters, payload included, in its frame:
+  /// m, h = m c (x, y, z), Ī about the frame's origin (xx, xy, xz, yy, yz, zz).
+  Vector inertial_parameters(double payload) const;
+  /// Y (n × 10n) with Y φ = M(q) a + C(q, q̇) v + G(q) for those φ: the
+  /// RNEA's regressor (Atkeson, An & Hollerbach 1986), linear in the body
+  /// accelerations, polarised for the two velocities Slotine–Li needs:
+  /// C(q, q̇) v = ¼ [h(q̇ + v) − h(q̇ − v)], h(x) = C(q, x) x the bias at
+  /// zero acceleration (the Christoffel form is h's symmetric bilinear
+  /// form). Three passes; no allocation.
+  void inertial_regressor(ConstVecRef q, ConstVecRef qd, ConstVecRef v, ConstVecRef a, MatRef y) const;
   /// q̈ = (M + diag(armature))⁻¹ (τ − C q̇ − G − f) (rad/s²); NaN where that
   /// matrix is not positive definite. `f`: the friction torque at q̇.
   void forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, ConstVecRef armature,
@@ -80,6 +90,10 @@ class ChainDynamics {
   /// RNEA with the poses computed: τ for rates qd, accelerations qdd (either may be null: zero).
   void rnea(const Poses& x, const double* qd, const double* qdd, double payload, bool with_gravity, double* tau) const;
   void crba(const Poses& x, double payload, MatRef m) const;
+  /// Adds weight × the RNEA's regressor at rates qd, accelerations qdd
+  /// (either may be null: zero), gravity or not, into y (n × 10n).
+  void add_regressor(const Poses& x, const double* qd, const double* qdd, bool with_gravity, double weight,
+                     MatRef y) const;
   SpatialInertia inertia_of(int body, double payload) const;
 
   std::vector<ChainBody> bodies_;

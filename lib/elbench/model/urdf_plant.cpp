@@ -39,6 +39,48 @@ using StackVector = LocalVec<Eigen::Dynamic>;
 
 }  // namespace
 
+/// The plant's regressor, with its own copy of the compiled chain (a plant
+/// is constant): the chain's inertial regressor, then armature and viscous
+/// columns.
+class UrdfRegressor final : public Regressor {
+ public:
+  UrdfRegressor(ChainDynamics dynamics, std::vector<std::string> joints, Vector armature, Vector viscous)
+      : dynamics_(std::move(dynamics)), joints_(std::move(joints)), armature_(std::move(armature)),
+        viscous_(std::move(viscous)) {}
+  int parameters() const override { return 12 * dofs(); }
+  std::vector<std::string> parameter_names() const override {
+    std::vector<std::string> names;
+    for (const auto& j : joints_) {
+      for (const char* p : {"m", "hx", "hy", "hz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"}) names.push_back(j + "." + p);
+    }
+    for (const auto& j : joints_) names.push_back(j + ".armature");
+    for (const auto& j : joints_) names.push_back(j + ".viscous");
+    return names;
+  }
+  Vector parameters_at(double payload) const override {
+    Vector theta(parameters());
+    theta << dynamics_.inertial_parameters(payload), armature_, viscous_;
+    return theta;
+  }
+  void regressor(ConstVecRef q, ConstVecRef qd, ConstVecRef v, ConstVecRef a, MatRef y) const override {
+    const int n = dofs();
+    dynamics_.inertial_regressor(q, qd, v, a, y.leftCols(10 * n));
+    y.rightCols(2 * n).setZero();
+    for (int i = 0; i < n; ++i) {
+      y(i, 10 * n + i) = a[i];
+      y(i, 11 * n + i) = v[i];
+    }
+  }
+
+ private:
+  int dofs() const { return static_cast<int>(joints_.size()); }
+  ChainDynamics dynamics_;
+  std::vector<std::string> joints_;
+  Vector armature_, viscous_;
+};
+
+const Regressor* UrdfPlant::regressor() const { return regressor_.get(); }
+
 UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
     : Plant(chain.joint_names),
       chain_(std::move(chain)),
@@ -64,6 +106,7 @@ UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
                                        "their inertia, or the joint an armature)");
     }
   }
+  regressor_ = std::make_shared<const UrdfRegressor>(dynamics_, joint_names(), armature_, friction_);
 }
 
 void UrdfPlant::mass_matrix(ConstVecRef q, double payload, MatRef m) const {

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <kdl/rigidbodyinertia.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "elbench/model/chain_dynamics.hpp"
 #include "elbench/model/coulomb_friction.hpp"
 #include "elbench/model/plant.hpp"
+#include "elbench/model/regressor.hpp"
 #include "elbench/model/urdf_chain.hpp"
 
 namespace elbench::model {
@@ -26,6 +28,8 @@ struct UrdfPlantOptions {
   CoulombFriction coulomb;               ///< F_c,i tanh(q̇_i / w), none by default
   Vector armature;                       ///< per joint, added to M's diagonal (kg·m²); empty: none
 };
+
+class UrdfRegressor;
 
 /// The payload, a mass m_p (a point, or a body with radii of gyration) on one
 /// link, is added to that link's inertia in every evaluation; M, C, G and V
@@ -65,6 +69,10 @@ class UrdfPlant final : public Plant {
     return JointRange{chain_.lower, chain_.upper};
   }
 
+  /// 12 parameters per joint: its body's 10 inertial ones (ChainDynamics::
+  /// inertial_parameters, payload-free), then every joint's armature, then
+  /// every joint's viscous friction; Coulomb friction stays out.
+  const Regressor* regressor() const override;
   /// The file's chain and limits, per joint: position (rad or m) and effort (N·m or N).
   const UrdfChain& description() const { return chain_; }
   /// The compiled chain the dynamics run on.
@@ -76,6 +84,7 @@ class UrdfPlant final : public Plant {
   Vector friction_;
   CoulombFriction coulomb_;
   Vector armature_;  ///< motor inertia reflected through the gearbox, Jm G² (a URDF has no element for it)
+  std::shared_ptr<const UrdfRegressor> regressor_;
 };
 
 /// The registry entry "urdf".
