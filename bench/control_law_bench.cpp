@@ -5,6 +5,7 @@
 #include "elbench/control/controller_types.hpp"
 #include "elbench/control/error_bound.hpp"
 #include "elbench/model/two_link_arm.hpp"
+#include "elbench/scenario/load_scenario.hpp"
 
 using namespace elbench;
 using namespace elbench::control;
@@ -17,6 +18,7 @@ void control_law(benchmark::State& state, const char* type) {
   ctx.dofs = 2;
   ctx.model = std::make_shared<model::TwoLinkArm>();
   ctx.payload = PayloadKnowledge::nominal(1.0);
+  ctx.torque_limit = V2(40.0, 30.0);  // the realistic actuators' (cbf_qp, mpc)
   const auto controller = make_controller(type, {}, ctx);
   const ErrorBound bound{V2(2.09, 3.23), V2(0.052, 0.052), V2(0.1, 0.1)};
   const double t = 12.0;
@@ -37,8 +39,37 @@ void control_law(benchmark::State& state, const char* type) {
   }
 }
 
+/// One tick of a law on the FR3 (7 joints, from configs/fr3_pick_place.yaml,
+/// its effort limits the box) on the reference at t = 3 s, the error a tenth
+/// of the bound and a velocity error that makes the bound rows matter.
+void control_law_fr3(benchmark::State& state, const char* type) {
+  const auto s = scenario::load_scenario(std::string(ELBENCH_SOURCE_DIR) + "/configs/fr3_pick_place.yaml",
+                                         {std::string("controllers=[{type: ") + type + "}]"});
+  const Controller& law = *s.controllers.front().law;
+  const int n = s.dofs();
+  Vector q_ref(n), qd_ref(n), qdd_ref(n), b(n), bd(n), bdd(n);
+  s.problem.reference.at(3.0, q_ref, qd_ref, qdd_ref);
+  s.problem.bound.at(3.0, b, bd, bdd);
+  const Vector q = q_ref + 0.1 * b, qd = qd_ref + Vector::Constant(n, 0.2);
+  const ControlInput in{3.0, q, qd, q_ref, qd_ref, qdd_ref, b, bd, bdd};
+  const Vector z = law.z0();
+  Vector tau(n), z_rate(law.adaptive_size());
+  (void)law.evaluate(in, z, tau, z_rate);  // the thread's scratch, built once
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(law.evaluate(in, z, tau, z_rate));
+    benchmark::DoNotOptimize(tau.data());
+  }
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(control_law_fr3, cbf, "cbf");
+BENCHMARK_CAPTURE(control_law_fr3, cbf_qp, "cbf_qp");
+BENCHMARK_CAPTURE(control_law_fr3, slotine_li, "slotine_li");
+BENCHMARK_CAPTURE(control_law_fr3, mpc, "mpc");
+BENCHMARK_CAPTURE(control_law, cbf_qp, "cbf_qp");
+BENCHMARK_CAPTURE(control_law, slotine_li, "slotine_li");
+BENCHMARK_CAPTURE(control_law, mpc, "mpc");
 BENCHMARK_CAPTURE(control_law, proposed, "proposed");
 BENCHMARK_CAPTURE(control_law, ablf, "ablf");
 BENCHMARK_CAPTURE(control_law, asmc, "asmc");

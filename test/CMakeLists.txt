@@ -41,6 +41,7 @@ add_executable(elbench_tests
   qp/dense_qp_test.cpp
   control/cbf_qp_test.cpp
   control/slotine_li_test.cpp
+  control/mpc_test.cpp
   experiment/run_cells_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)

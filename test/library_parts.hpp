@@ -36,7 +36,8 @@ inline constexpr const char* kUnlimitedTorque = "200";
 /// defaults in scenario `s`: a torque box where its default, the plant's,
 /// does not exist.
 inline std::string gains_needed(const scenario::Scenario& s, const std::string& type) {
-  const bool needs_box = type == "cbf_qp" && !s.problem.torque_limit && !s.plant->effort_limits();
+  const bool boxed = type == "cbf_qp" || type == "mpc";  // their tau_max defaults to the plant's
+  const bool needs_box = boxed && !s.problem.torque_limit && !s.plant->effort_limits();
   return needs_box ? std::string(", tau_max: ") + kUnlimitedTorque : "";
 }
 

@@ -72,6 +72,10 @@ class Controller {
   /// Torque τ (N·m, dim n) and adaptive rate ż (dim adaptive_size()) at
   /// `in` with adaptive state `z`. Does not allocate for small n.
   virtual ControlStatus evaluate(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate) const = 0;
+  /// A law that is digital by design (mpc) holds its torque over this
+  /// period (s), also in a continuous scenario; 0 (the default): the
+  /// scenario's control decides. A sampled scenario's own period wins.
+  virtual double hold_period() const { return 0.0; }
 };
 
 /// A view of `v` as a fixed-size vector when N is fixed: the fast path that

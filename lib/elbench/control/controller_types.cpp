@@ -9,6 +9,7 @@
 #include "elbench/control/blf_model.hpp"
 #include "elbench/control/cbf.hpp"
 #include "elbench/control/cbf_qp.hpp"
+#include "elbench/control/mpc.hpp"
 #include "elbench/control/slotine_li.hpp"
 #include "elbench/control/computed_torque.hpp"
 #include "elbench/control/funnel.hpp"
@@ -33,6 +34,7 @@ Registry<ControllerType>& controller_types() {
     r.add(cbf_issf_type());
     r.add(cbf_qp_type());
     r.add(slotine_li_type());
+    r.add(mpc_type());
     return r;
   }();
   return types;

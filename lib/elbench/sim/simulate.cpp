@@ -203,11 +203,17 @@ RunResult simulate(const model::Plant& plant, const control::Controller& control
   if (!scheme) {
     throw std::invalid_argument("unknown integrator '" + options.integrator + "'; valid: " + scheme_types().names());
   }
+  // A law digital by design is sampled at its own period in a continuous scenario.
+  SimulationOptions held = options;
+  if (held.control == ControlMode::continuous && controller.hold_period() > 0.0) {
+    held.control = ControlMode::sampled;
+    held.control_rate = 1.0 / controller.hold_period();
+  }
   // The joint counts unrolled at compile time; any other runs sized at run time.
   switch (n) {
-    case 2: return run<2>(plant, controller, problem, options, observer, *scheme);
-    case 3: return run<3>(plant, controller, problem, options, observer, *scheme);
-    default: return run<Eigen::Dynamic>(plant, controller, problem, options, observer, *scheme);
+    case 2: return run<2>(plant, controller, problem, held, observer, *scheme);
+    case 3: return run<3>(plant, controller, problem, held, observer, *scheme);
+    default: return run<Eigen::Dynamic>(plant, controller, problem, held, observer, *scheme);
   }
 }
 
