@@ -5,9 +5,7 @@
 // the barriers cannot all hold. Its model is payload-free by default.
 #pragma once
 
-#include <memory>
-#include <vector>
-
+#include "elbench/base/thread_scratch.hpp"
 #include "elbench/control/cbf.hpp"
 #include "elbench/qp/dense_qp.hpp"
 
@@ -146,11 +144,7 @@ inline CbfQpWorkspace::CbfQpWorkspace(int n)
 }
 
 inline CbfQpWorkspace& CbfQpWorkspace::of_this_thread(int n) {
-  thread_local std::vector<std::unique_ptr<CbfQpWorkspace>> by_size;
-  if (by_size.size() <= static_cast<std::size_t>(n)) by_size.resize(static_cast<std::size_t>(n) + 1);
-  auto& w = by_size[static_cast<std::size_t>(n)];
-  if (!w) w = std::make_unique<CbfQpWorkspace>(n);
-  return *w;
+  return thread_scratch<CbfQpWorkspace>(static_cast<std::size_t>(n), [n] { return CbfQpWorkspace(n); });
 }
 
 /// The registry entry "cbf_qp" (by default its model knows no payload).

@@ -12,13 +12,17 @@
 #include <memory>
 #include <vector>
 
-#include "elbench/control/precondition.hpp"
+#include "elbench/base/thread_scratch.hpp"
 #include "elbench/control/controller_types.hpp"
+#include "elbench/control/precondition.hpp"
 #include "elbench/qp/dense_qp.hpp"
 
 namespace elbench::control {
 
-/// N (whole, 1 to 50), Δ (s) and the period (s) > 0; Q (1/rad²), Qd
+/// The longest horizon N (steps) a scenario may ask for.
+inline constexpr int kMaxHorizon = 50;
+
+/// N (whole, 1 to kMaxHorizon), Δ (s) and the period (s) > 0; Q (1/rad²), Qd
 /// (s²/rad²), R (s⁴/rad²) per joint > 0; τmax as cbf_qp; ρ > 0.
 struct MpcGains {
   MpcGains(ParameterReader& g, const ControllerContext& ctx);
@@ -176,8 +180,18 @@ class Mpc final : public Controller {
   PayloadKnowledge payload_;
 };
 
+/// N from the gains: a whole number of steps, 1 to kMaxHorizon.
+inline int horizon_steps(ParameterReader& g) {
+  const double n = g.scalar("N", 10.0, Rule::positive);
+  if (n != std::floor(n) || n > kMaxHorizon) {
+    throw ParameterError("N", "must be a whole number of steps from 1 to " + std::to_string(kMaxHorizon) + ", got " +
+                                  describe(n));
+  }
+  return static_cast<int>(n);
+}
+
 inline MpcGains::MpcGains(ParameterReader& g, const ControllerContext& ctx)
-    : horizon(0),
+    : horizon(horizon_steps(g)),
       step(g.scalar("step", 0.02, Rule::positive)),
       period(g.scalar("period", 0.001, Rule::positive)),
       q(g.per_joint("Q", ctx.dofs, 1e4, Rule::positive)),
@@ -185,11 +199,7 @@ inline MpcGains::MpcGains(ParameterReader& g, const ControllerContext& ctx)
       r(g.per_joint("R", ctx.dofs, 1.0, Rule::positive)),
       tau_max(g.per_joint_or("tau_max", ctx.dofs, ctx.torque_limit,
                              "the plant's torque_limit, else its description's effort limits", Rule::positive)),
-      slack_weight(g.scalar("slack_weight", 1e4, Rule::positive)) {
-  const double n = g.scalar("N", 10.0, Rule::positive);
-  if (n != std::floor(n) || n > 50.0) throw ParameterError("N", "must be a whole number of steps from 1 to 50, got " + describe(n));
-  horizon = static_cast<int>(n);
-}
+      slack_weight(g.scalar("slack_weight", 1e4, Rule::positive)) {}
 
 inline MpcPlan::MpcPlan(const MpcGains& g, int joints)
     : n(joints), horizon(g.horizon), s_e(Matrix::Zero(g.horizon, g.horizon)), s_v(Matrix::Zero(g.horizon, g.horizon)),
@@ -223,12 +233,8 @@ inline MpcWorkspace::MpcWorkspace(int n, int horizon)
 }
 
 inline MpcWorkspace& MpcWorkspace::of_this_thread(int n, int horizon) {
-  thread_local std::vector<std::unique_ptr<MpcWorkspace>> by_size;  // (n, N) → index n·51 + N
-  const auto index = static_cast<std::size_t>(n * 51 + horizon);
-  if (by_size.size() <= index) by_size.resize(index + 1);
-  auto& w = by_size[index];
-  if (!w) w = std::make_unique<MpcWorkspace>(n, horizon);
-  return *w;
+  const auto key = static_cast<std::size_t>(n * (kMaxHorizon + 1) + horizon);
+  return thread_scratch<MpcWorkspace>(key, [n, horizon] { return MpcWorkspace(n, horizon); });
 }
 
 /// The registry entry "mpc" (by default its model knows no payload).

@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "elbench/base/thread_scratch.hpp"
 #include "elbench/control/controller_types.hpp"
 #include "elbench/model/regressor.hpp"
 
@@ -62,10 +63,10 @@ class SlotineLi final : public Controller {
   }
 
  private:
-  /// Y's storage, per thread: the law object serves every run at once. Sized
-  /// on a thread's first evaluation, then reused.
+  /// Y's storage, per thread: the law object serves every run at once.
+  /// Resized only when a thread moves to a plant of another size.
   static Matrix& scratch(int rows, int cols) {
-    thread_local Matrix y;
+    Matrix& y = thread_scratch<Matrix>(static_cast<std::size_t>(rows), [] { return Matrix(); });
     if (y.rows() != rows || y.cols() != cols) y.resize(rows, cols);
     return y;
   }
