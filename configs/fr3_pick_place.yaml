@@ -48,3 +48,5 @@ controllers:
   - {type: funnel}
   - {type: blf_model}
   - {type: cbf}
+  - {type: cbf_qp}                # within the URDF's effort limits (torque_limit: effort)
+  - {type: mpc}

@@ -131,14 +131,22 @@ foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz pick_p
                    -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/${scenario}.fresh.json
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
-# cbf_issf is in no shipped scenario: its golden is the paper's study's (scripts/update-golden).
-add_test(NAME golden.pick_place_cbf_issf
-         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
-                 -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml
-                 "-DEXTRA=--set;controllers.9={type: cbf_issf};--controllers;cbf_issf"
-                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place_cbf_issf.json
-                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/pick_place_cbf_issf.fresh.json
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+# Laws in no shipped list of the paper's study: each one's golden is that
+# study's, the law added by --set (scripts/update-golden), the planning
+# laws within the realistic actuators' box (40, 30) N·m.
+foreach(entry "cbf_issf|{type: cbf_issf}" "cbf_qp|{type: cbf_qp, tau_max: [40, 30]}" "slotine_li|{type: slotine_li}"
+              "mpc|{type: mpc, tau_max: [40, 30]}")
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 law)
+  list(GET parts 1 spec)
+  add_test(NAME golden.pick_place_${law}
+           COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml
+                   "-DEXTRA=--set;controllers.9=${spec};--controllers;${law}"
+                   -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place_${law}.json
+                   -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/pick_place_${law}.fresh.json
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+endforeach()
 # The table does not hang on the integrator: every controller by cvode_bdf,
 # and every one by dopri5, against the golden of the shipped choice (all but
 # the figures that do depend on it, see golden_compare.cpp).
