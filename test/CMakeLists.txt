@@ -240,6 +240,10 @@ add_test(NAME cli.inspect COMMAND elbench inspect ${data}/urdf/gripper_arm.urdf 
                                   --lock left_finger_joint=0.03)
 set_tests_properties(cli.inspect PROPERTIES PASS_REGULAR_EXPRESSION
   "9 links, 8 joints \\(1 continuous, 2 fixed, 2 prismatic, 3 revolute\\), 5.2 kg\n  base\n    yaw \\(revolute\\) → link1, 2 kg\n.*possible tips from 'base' \\(moving joints\\): camera \\(3\\), hand \\(3\\).*link1 \\(1\\).*tool \\(3\\)\nchain: 3 moving joints.*pitch +-114.6 +114.6 +60 +0.1\n.*held camera_pan at 0.2 rad.*left_finger_joint at 0.03 m \\(given\\).*at q = \\[10, 20, 30\\] \\(deg, or m\\):\nM\\(q\\) \\(kg·m²\\):\n.*G\\(q\\) \\(N·m\\):")
+# A negative value after a multi-value option is its value, not an unknown option "-20" (issue 36).
+add_test(NAME cli.inspect_negative_pose COMMAND elbench inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 10 -20 -.5
+                                                --lock left_finger_joint=0.03)
+set_tests_properties(cli.inspect_negative_pose PROPERTIES PASS_REGULAR_EXPRESSION "at q = \\[ *10, +-20, +-0.5\\] \\(deg, or m\\)")
 expect_exit(bad.inspect_refused_file 2 "bad_inertia.urdf: file: link 'link2': its principal moments"
             $<TARGET_FILE:elbench> inspect ${data}/urdf/bad_inertia.urdf)
 expect_exit(bad.inspect_missing_file 2 "^elbench: no.urdf: file: no URDF file 'no.urdf'" $<TARGET_FILE:elbench> inspect no.urdf)

@@ -1,6 +1,5 @@
 #include "cli_support.hpp"
 
-#include <cctype>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -79,6 +78,40 @@ std::string path_option(const po::variables_map& vm, const char* name) {
   return path;
 }
 
+namespace {
+
+/// Whether `token` is a number as a whole ("10", "-30", "-.5", "-1e-3").
+bool number(const std::string& token) {
+  if (token.empty()) return false;
+  char* end = nullptr;
+  std::strtod(token.c_str(), &end);
+  return end == token.c_str() + token.size();
+}
+
+/// Boost reads "--q-deg 0 -30" as an unknown option "-30". No elbench
+/// option is named by a digit, so where the numbers after a long option
+/// include a negative one, each is that option's value, written
+/// "--q-deg=0 --q-deg=-30" for the parser (a multi-value option must then be
+/// composing, as --q-deg is; "--threads -1" becomes "--threads=-1").
+std::vector<std::string> with_negative_values_attached(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& token = args[i];
+    out.push_back(token);
+    if (token.rfind("--", 0) != 0 || token.size() <= 2 || token.find('=') != std::string::npos) continue;
+    std::size_t end = i + 1;
+    bool negative = false;
+    for (; end < args.size() && number(args[end]); ++end) negative = negative || args[end][0] == '-';
+    if (!negative) continue;
+    out.pop_back();
+    for (std::size_t k = i + 1; k < end; ++k) out.push_back(token + "=" + args[k]);
+    i = end - 1;
+  }
+  return out;
+}
+
+}  // namespace
+
 po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& visible,
                                 const po::options_description& hidden, const char* positional, int count) {
   po::options_description all;
@@ -86,7 +119,7 @@ po::variables_map parse_command(const std::vector<std::string>& args, const po::
   po::positional_options_description where;
   where.add(positional, count);
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(where).run(), vm);
+  po::store(po::command_line_parser(with_negative_values_attached(args)).options(all).positional(where).run(), vm);
   po::notify(vm);
   return vm;
 }

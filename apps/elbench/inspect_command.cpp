@@ -137,7 +137,7 @@ po::options_description inspect_options() {
   po::options_description o("inspect options");
   o.add_options()("base", po::value<std::string>(), "the chain's base link (default: the file's root)")(
       "tip", po::value<std::string>(), "the chain's tip link: print its joints, what is folded into it, M(q) and G(q)")(
-      "q-deg", po::value<std::vector<double>>()->multitoken(),
+      "q-deg", po::value<std::vector<double>>()->multitoken()->composing(),
       "the pose for M(q) and G(q), one value per joint (default: each joint's zero, or its limits' middle)")(
       "lock", po::value<std::vector<std::string>>()->composing(),
       "hold a joint off the chain at a position: --lock NAME=VALUE (rad or m), as plant.locked_joints")(
