@@ -34,7 +34,12 @@ void flatten(const py::dict& d, const std::string& prefix, ParameterValues& out)
       flatten(py::reinterpret_borrow<py::dict>(value), name + ".", out);
       continue;
     }
-    if (py::isinstance<py::str>(value)) {
+    if (py::isinstance<py::bool_>(value)) {
+      // As YAML writes it, and text: a switch reads it, a number refuses it
+      // (Python's True is also the integer 1, which a mass must not become).
+      v.text = py::cast<bool>(value) ? "true" : "false";
+      v.is_text = true;
+    } else if (py::isinstance<py::str>(value)) {
       v.text = py::cast<std::string>(value);
       v.is_text = true;
     } else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {

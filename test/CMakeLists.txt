@@ -244,6 +244,11 @@ set_tests_properties(cli.inspect PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.inspect_negative_pose COMMAND elbench inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 10 -20 -.5
                                                 --lock left_finger_joint=0.03)
 set_tests_properties(cli.inspect_negative_pose PROPERTIES PASS_REGULAR_EXPRESSION "at q = \\[ *10, +-20, +-0.5\\] \\(deg, or m\\)")
+# The way past it that a scenario has (plant.allow_inconsistent_inertia), on the command line too (issue 36).
+add_test(NAME cli.inspect_allows_inconsistent_inertia
+         COMMAND elbench inspect ${data}/urdf/bad_inertia.urdf --tip tool --allow-inconsistent-inertia)
+set_tests_properties(cli.inspect_allows_inconsistent_inertia PROPERTIES PASS_REGULAR_EXPRESSION
+  "chain: 3 moving joints.*M\\(q\\) \\(kg·m²\\)")
 expect_exit(bad.inspect_refused_file 2 "bad_inertia.urdf: file: link 'link2': its principal moments"
             $<TARGET_FILE:elbench> inspect ${data}/urdf/bad_inertia.urdf)
 expect_exit(bad.inspect_missing_file 2 "^elbench: no.urdf: file: no URDF file 'no.urdf'" $<TARGET_FILE:elbench> inspect no.urdf)

@@ -53,7 +53,15 @@ expected = np.array([[a + 2 * b * math.cos(q2), c + b * math.cos(q2)], [c + b * 
 got = two.mass_matrix([0.4, q2])
 check(np.allclose(got, expected, rtol=1e-12, atol=0), f"two-link M is the closed form worked here: {got.tolist()}")
 
+# A switch as Python writes it (issue 36: only the string 'true' worked).
+bad_inertia = os.path.join(source, "test/data/urdf/bad_inertia.urdf")
+check(elbench.plant("urdf", file=bad_inertia, tip="tool", allow_inconsistent_inertia=True).dofs == 3,
+      "allow_inconsistent_inertia=True accepts the file that breaks the triangle inequality")
+
 for call, says in [(lambda: arm.gravity([1.0, 2.0]), "q: needs 3 values"),
+                   (lambda: elbench.plant("urdf", file=bad_inertia, tip="tool", allow_inconsistent_inertia=False),
+                    "triangle inequality"),
+                   (lambda: elbench.plant("two_link", gravity=True), "gravity: must be a finite number"),
                    (lambda: arm.mass_matrix([1.0, float("nan"), 0.0]), "q: must be finite"),
                    (lambda: elbench.plant("urdf", file="no.urdf", tip="tool"), "file: no URDF file"),
                    (lambda: elbench.plant("urdf", file=os.path.join(source, "test/data/urdf/gripper_arm.urdf"), tip="tool",

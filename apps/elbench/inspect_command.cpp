@@ -141,6 +141,8 @@ po::options_description inspect_options() {
       "the pose for M(q) and G(q), one value per joint (default: each joint's zero, or its limits' middle)")(
       "lock", po::value<std::vector<std::string>>()->composing(),
       "hold a joint off the chain at a position: --lock NAME=VALUE (rad or m), as plant.locked_joints")(
+      "allow-inconsistent-inertia",
+      "accept a link whose inertia no rigid body has, with a warning, as plant.allow_inconsistent_inertia")(
       "help,h", "print this help");
   return o;
 }
@@ -156,6 +158,7 @@ int inspect_command(const std::vector<std::string>& args) {
   const std::string file = vm["scenario"].as<std::string>();
   model::UrdfChainRequest request{file, vm.count("base") ? vm["base"].as<std::string>() : "",
                                   vm.count("tip") ? vm["tip"].as<std::string>() : ""};
+  request.allow_inconsistent_inertia = vm.count("allow-inconsistent-inertia") > 0;
   if (vm.count("lock")) {
     for (const auto& entry : vm["lock"].as<std::vector<std::string>>()) {
       const auto eq = entry.find('=');
