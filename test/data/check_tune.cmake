@@ -31,6 +31,14 @@ string(REGEX REPLACE "\"command\": \"[^\"]*\"" "" again "${again}")
 if(NOT again STREQUAL two)
   message(FATAL_ERROR "the resumed tune's summary.json differs from the uninterrupted one")
 endif()
+# The table, from the finished journal (no simulation): each column ends two
+# spaces before the next, however long its cell (a gain list once ran into
+# the objective: "eta 0.1->0.001891.06e+06").
+execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 48 --threads 2 --out ${out}/t1 --no-progress
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table)
+if(NOT rc EQUAL 0 OR NOT table MATCHES "\nasmc +lambda [^ ]+, K [^ ]+, gamma [0-9.e+-]+->[0-9.e+-]+  +[0-9.e+-]+ -> ")
+  message(FATAL_ERROR "the tune table's gains and objective are not two spaces apart (exit ${rc}):\n${table}")
+endif()
 file(READ ${out}/t1/tuned_sets.txt sets)
 if(NOT sets MATCHES "controllers.asmc.K=\\[[0-9.e+-]+,[0-9.e+-]+\\]")
   message(FATAL_ERROR "tuned_sets.txt has no per-joint gain as one shell word: ${sets}")

@@ -99,16 +99,28 @@ void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector
       << (info.torque_p99 ? ", p99 |tau| over budget" : "") << (info.torque_rms ? ", RMS |tau| over budget" : "")
       << ") costs 1e6 to 2e6 by how far; search: " << global_name(info.global_search) << ", then local\n"
       << "test: feasible draws and the median worst-joint RMS e (deg) [95 % bootstrap]\n\n";
-  out << std::left << std::setw(16) << "law" << std::setw(48) << "gains: default -> tuned" << std::setw(24)
-      << "train objective" << std::setw(32) << "test, default" << "test, tuned\n";
+  // Columns as wide as their widest cell and two spaces apart: a long
+  // gain list (three gains of 1e-6 precision) ran into the objective.
+  std::vector<std::vector<std::string>> rows{
+      {"law", "gains: default -> tuned", "train objective", "test, default", "test, tuned"}};
   for (const LawTuning& t : tunings) {
     std::string gains;
     for (std::size_t i = 0; i < t.space.size(); ++i) {
       gains += (i ? ", " : "") + t.space[i].key + " " + gain_text(t.default_gains[i]) + "->" + gain_text(t.tuned_gains[i]);
     }
-    out << std::setw(16) << t.law << std::setw(48) << gains << std::setw(24)
-        << (gain_text(t.train_default) + " -> " + gain_text(t.train_tuned)) << std::setw(32) << test_cell(t.test_default)
-        << test_cell(t.test_tuned) << "\n";
+    rows.push_back({t.law, gains, gain_text(t.train_default) + " -> " + gain_text(t.train_tuned), test_cell(t.test_default),
+                    test_cell(t.test_tuned)});
+  }
+  std::vector<int> widths(rows.front().size(), 0);
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], io::width(row[c]));
+  }
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      line += c + 1 < row.size() ? io::pad(row[c], widths[c] + 2, false) : row[c];
+    }
+    out << line << "\n";
   }
 }
 
