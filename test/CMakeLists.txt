@@ -217,6 +217,10 @@ add_test(NAME cli.run_shows_progress COMMAND elbench run ${configs}/pick_place.y
                                               --set simulation.duration=25 --set metrics.window=[20,25] --quiet)
 set_tests_properties(cli.run_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live
   PASS_REGULAR_EXPRESSION "2/2 runs, [0-9.e+]+ runs/s, [0-9]+ s elapsed, ETA 0 s")
+add_test(NAME cli.suite_shows_progress COMMAND sh -c "rm -rf suite_progress && $<TARGET_FILE:elbench> suite ${data}/suite_small.yaml --out suite_progress --quiet"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.suite_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live
+  PASS_REGULAR_EXPRESSION "[0-9]+/[0-9]+ cells, [0-9.e+]+ cells/s")
 add_test(NAME cli.no_progress COMMAND elbench sweep ${data}/sweep_small.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/no_progress
                                        --quiet --no-progress)
 set_tests_properties(cli.no_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live FAIL_REGULAR_EXPRESSION "runs/s")

@@ -36,6 +36,7 @@ int suite_command(const std::vector<std::string>& args) {
   suite::SuiteOptions o;
   o.out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("suite", plan.name);
   o.threads = thread_option(vm);
+  o.progress = progress_option(vm);  // it read --no-progress and never showed any (issue 36)
   o.registered = plugin_digests(vm);  // a plugin's law is its build's
   if (vm.count("shard")) std::tie(o.shard, o.shards) = parse_shard(vm["shard"].as<std::string>());
   if (dry_run()) {
