@@ -43,6 +43,7 @@ add_executable(elbench_tests
   control/slotine_li_test.cpp
   control/mpc_test.cpp
   experiment/run_cells_test.cpp
+  sim/stop_rule_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)
 target_include_directories(elbench_tests PRIVATE ${MUJOCO_INCLUDE_DIR})

@@ -19,12 +19,17 @@ enum class EndReason {
   budget_exhausted, ///< the run used its work budget (simulation.work_budget) before its end
   diverged,         ///< a non-finite (or runaway) state or torque
   infeasible,       ///< the initial state breaks a precondition of the law's guarantee: not run
+  /// Stopped where the true constraint was first left, under the stop rule
+  /// (SimulationOptions::stop_at_violation): the run's use was decided
+  /// then; its figures cover [0, t] only.
+  stopped_at_violation,
 };
 
 /// Every end reason, in enum order.
 inline constexpr EndReason kEndReasons[] = {EndReason::completed,        EndReason::law_domain_exit,
                                             EndReason::step_floor,       EndReason::budget_exhausted,
-                                            EndReason::diverged,         EndReason::infeasible};
+                                            EndReason::diverged,         EndReason::infeasible,
+                                            EndReason::stopped_at_violation};
 
 inline const char* to_string(EndReason r) {
   switch (r) {
@@ -34,6 +39,7 @@ inline const char* to_string(EndReason r) {
     case EndReason::budget_exhausted: return "budget_exhausted";
     case EndReason::diverged: return "diverged";
     case EndReason::infeasible: return "infeasible";
+    case EndReason::stopped_at_violation: return "stopped_at_violation";
   }
   return "?";
 }

@@ -50,12 +50,30 @@ class EventClock {
 template <int N>
 class RunSink final : public StepSink {
  public:
-  RunSink(ClosedLoop<N>& loop, ConstraintMonitor& monitor, LogGrid& grid, Sample& sample, SampleObserver& observer)
+  RunSink(ClosedLoop<N>& loop, ConstraintMonitor& monitor, LogGrid& grid, Sample& sample, SampleObserver& observer,
+          bool stop_at_violation)
       : loop_(loop), monitor_(monitor), grid_(grid), sample_(sample), observer_(observer),
-        x_(static_cast<std::size_t>(loop.dimension())) {}
+        x_(static_cast<std::size_t>(loop.dimension())), stop_at_violation_(stop_at_violation) {}
+
+  /// Thrown from accepted() under the stop rule; the schemes call their sink
+  /// from their own loop, never from CVODE's callbacks, so it unwinds only
+  /// C++ frames (as a cancel does).
+  struct Decided {
+    double t;
+  };
 
   void accepted(double t0, double t1, const StepInterpolant& x) override {
     monitor_.check(t0, t1, x);
+    if (stop_at_violation_ && !monitor_.verdict().kept) {
+      // The samples up to the violation, then the end: nothing after it is simulated.
+      const double at = std::clamp(monitor_.verdict().violated_at, t0, t1);
+      grid_.emit_until(at, [&](double tl) {
+        x.at(tl, x_);
+        log(tl, x_);
+        return true;
+      });
+      throw Decided{at};
+    }
     grid_.emit_until(t1, [&](double tl) {
       x.at(tl, x_);
       log(tl, x_);
@@ -76,6 +94,7 @@ class RunSink final : public StepSink {
   Sample& sample_;
   SampleObserver& observer_;
   OdeSystem::State x_;  // a log time's state
+  bool stop_at_violation_;
 };
 
 template <int N>
@@ -89,7 +108,7 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
   LogGrid grid(opt.log_rate, opt.duration);
   Sample sample(plant.dofs(), controller.adaptive_size());
   ConstraintMonitor monitor(problem, plant.dofs(), opt.window_start, opt.window_end);
-  RunSink<N> sink(loop, monitor, grid, sample, observer);
+  RunSink<N> sink(loop, monitor, grid, sample, observer, opt.stop_at_violation);
 
   double t = 0.0, last_tick = 0.0;
   long tick = 0;  // control ticks held so far, from 0 at t = 0
@@ -148,24 +167,32 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
   grid.emit_until(t, [&](double tl) { sink.log(tl, x); return true; });
 
   EventClock events(problem.payloads, opt);
-  while (t < opt.duration) {
-    const double t_end = events.next(t);
-    if (const auto s = scheme->advance(loop, t, x, t_end, sink, result)) return finish(stopped(*s));
-    bool changed = false;
-    if (const double now = model::payload_at(problem.payloads, t); now != payload) {
-      payload = now;
-      loop.set_payload(payload);
-      changed = true;
-    }
-    if (events.is_tick(t)) {
-      loop.advance_adaptive(x, t - last_tick);
-      last_tick = t;
-      if (t < opt.duration) {
-        if (const StageFailure f = loop.hold(x, t, ++tick); f != StageFailure::none) return finish(held(f));
+  try {
+    while (t < opt.duration) {
+      const double t_end = events.next(t);
+      if (const auto s = scheme->advance(loop, t, x, t_end, sink, result)) return finish(stopped(*s));
+      bool changed = false;
+      if (const double now = model::payload_at(problem.payloads, t); now != payload) {
+        payload = now;
+        loop.set_payload(payload);
+        changed = true;
       }
-      changed = true;
+      if (events.is_tick(t)) {
+        loop.advance_adaptive(x, t - last_tick);
+        last_tick = t;
+        if (t < opt.duration) {
+          if (const StageFailure f = loop.hold(x, t, ++tick); f != StageFailure::none) return finish(held(f));
+        }
+        changed = true;
+      }
+      if (changed) scheme->restart();
     }
-    if (changed) scheme->restart();
+  } catch (const typename RunSink<N>::Decided& decided) {
+    t = decided.t;
+    return finish({EndReason::stopped_at_violation, t,
+                   "the true state left its bound (joint " + std::to_string(monitor.verdict().joint + 1) +
+                       "): the stop rule ends the run there",
+                   {}});
   }
   return finish({});
 }

@@ -29,6 +29,11 @@ struct SimulationOptions {
   /// stiff or runaway loop ends `budget_exhausted` instead of running for
   /// minutes. The shipped scenarios use at most 1.3e5 per second.
   double work_budget = 1e6;
+  /// End the run at the first accepted step on which the true constraint
+  /// is left (EndReason::stopped_at_violation): for designs whose use of a
+  /// run is decided then (tune: an infeasible candidate costs by how long
+  /// it held). Off: every run goes to its end, as a table's must.
+  bool stop_at_violation = false;
   /// The metrics window [window_start, window_end] (s): the true
   /// constraint's margin figures are taken over it (the scenario's window).
   double window_start = 0.0;

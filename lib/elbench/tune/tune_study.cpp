@@ -125,12 +125,16 @@ DrawScores score(const scenario::TunePlan& plan, const scenario::SweepPlan& draw
   experiment::run_cells(
       n,
       [&](std::size_t i) {
-        std::shared_ptr<const scenario::Scenario> s;
+        std::shared_ptr<scenario::Scenario> s;
         try {
-          s = std::make_shared<const scenario::Scenario>(draws.scenario(static_cast<long>(i), 0, sets));
+          s = std::make_shared<scenario::Scenario>(draws.scenario(static_cast<long>(i), 0, sets));
         } catch (const scenario::ScenarioError&) {
           return std::vector<experiment::Cell>{};  // a refused draw: infeasible for every gain alike
         }
+        // A draw whose bound is left costs by how long it held, whatever
+        // follows: the rest of its run is not simulated. Its cost is the
+        // full run's, bit for bit (the run is the same up to that step).
+        s->simulation.stop_at_violation = true;
         auto spec = study::select_controllers(*s, {law}).front();
         return std::vector<experiment::Cell>{{std::move(s), std::move(spec), 0, ""}};
       },
