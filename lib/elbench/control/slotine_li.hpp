@@ -19,7 +19,7 @@ struct SlotineLiGains {
   SlotineLiGains(ParameterReader& g, int n, int parameters)
       : lambda(g.per_joint("Lambda", n, 5.0, Rule::positive)),
         kd(g.per_joint("Kd", n, 20.0, Rule::positive)),
-        gamma(as_vector(g.scalar_or_list("gamma", parameters, 5.0, Rule::positive))) {}
+        gamma(as_vector(g.scalar_or_list("gamma", parameters, 5.0, Rule::positive, "per parameter"))) {}
   Vector lambda, kd, gamma;
 
  private:

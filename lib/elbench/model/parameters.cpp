@@ -57,8 +57,9 @@ std::map<std::string, double> ParameterReader::scalars_under(const std::string& 
   return out;
 }
 
-std::vector<double> ParameterReader::scalar_or_list(const std::string& key, int size, double fallback, Rule rule) {
-  asked_.push_back({key, describe(fallback) + " per joint"});
+std::vector<double> ParameterReader::scalar_or_list(const std::string& key, int size, double fallback, Rule rule,
+                                                    const std::string& each) {
+  asked_.push_back({key, describe(fallback) + " " + each});
   const ParameterValue* v = numeric(key);
   if (!v) return std::vector<double>(static_cast<std::size_t>(size), fallback);
   if (v->numbers.size() == 1) {

@@ -36,8 +36,10 @@ class ParameterReader {
 
   /// One number.
   double scalar(const std::string& key, double fallback, Rule rule);
-  /// A list of `size` numbers, or one number broadcast to all (e.g. η).
-  std::vector<double> scalar_or_list(const std::string& key, int size, double fallback, Rule rule);
+  /// A list of `size` numbers, or one number broadcast to all (e.g. η);
+  /// `each` names what one number stands for in `elbench gains`.
+  std::vector<double> scalar_or_list(const std::string& key, int size, double fallback, Rule rule,
+                                     const std::string& each = "per joint");
   /// A list of exactly `size` numbers (`fallback` when absent).
   std::vector<double> list(const std::string& key, const std::vector<double>& fallback, Rule rule);
   /// A vector of `size` numbers, one per joint, or one number for every
