@@ -180,40 +180,51 @@ void ChainDynamics::poses(ConstVecRef q, Poses& x) const {
   }
 }
 
-void ChainDynamics::rnea(const Poses& x, const double* qd, const double* qdd, double payload, bool with_gravity,
-                         double* tau) const {
-  const int n = dofs();
+void ChainDynamics::motions(const Poses& x, const double* qd, const double* qdd, bool with_gravity,
+                            Motions& m) const {
   // Per body, in its own frame: angular and linear velocity and (spatial)
-  // acceleration, then the moment and force its parent exerts on it. With
-  // S = e_z, S q̇ and the velocity-product terms w × S q̇, v × S q̇ are sparse.
-  std::array<V3, kMax> w, v, dw, dv, moment, force;
+  // acceleration. With S = e_z, S q̇ and the velocity-product terms
+  // w × S q̇, v × S q̇ are sparse.
   V3 wp = V3::Zero(), vp = V3::Zero(), dwp = V3::Zero();
   V3 dvp = with_gravity ? V3(-gravity_) : V3::Zero();  // the base accelerating up against gravity
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < dofs(); ++i) {
     const ChainBody& b = bodies_[static_cast<std::size_t>(i)];
     const M3& r = x.rotation[i];
     const V3& p = x.translation[i];
     const double rate = qd ? qd[i] : 0.0, acc = qdd ? qdd[i] : 0.0;
-    w[i].noalias() = r.transpose() * wp;
-    v[i].noalias() = r.transpose() * (vp + wp.cross(p));
-    dw[i].noalias() = r.transpose() * dwp;
-    dv[i].noalias() = r.transpose() * (dvp + dwp.cross(p));
+    V3 &w = m.w[i], &v = m.v[i], &dw = m.dw[i], &dv = m.dv[i];
+    w.noalias() = r.transpose() * wp;
+    v.noalias() = r.transpose() * (vp + wp.cross(p));
+    dw.noalias() = r.transpose() * dwp;
+    dv.noalias() = r.transpose() * (dvp + dwp.cross(p));
     if (b.prismatic) {  // S = [0; e_z]: w × S q̇
-      dv[i] += cross_z(w[i], rate);
-      dv[i].z() += acc;
-      v[i].z() += rate;
+      dv += cross_z(w, rate);
+      dv.z() += acc;
+      v.z() += rate;
     } else {  // S = [e_z; 0]: w × S q̇ (S q̇ × S q̇ = 0) and v × S q̇
-      dw[i] += cross_z(w[i], rate);
-      dw[i].z() += acc;
-      dv[i] += cross_z(v[i], rate);
-      w[i].z() += rate;
+      dw += cross_z(w, rate);
+      dw.z() += acc;
+      dv += cross_z(v, rate);
+      w.z() += rate;
     }
+    wp = w, vp = v, dwp = dw, dvp = dv;
+  }
+}
+
+void ChainDynamics::rnea(const Poses& x, const double* qd, const double* qdd, double payload, bool with_gravity,
+                         double* tau) const {
+  const int n = dofs();
+  // The bodies' motions, then the moment and force each one's parent exerts on it.
+  Motions mo;
+  motions(x, qd, qdd, with_gravity, mo);
+  const auto &w = mo.w, &v = mo.v, &dw = mo.dw, &dv = mo.dv;
+  std::array<V3, kMax> moment, force;
+  for (int i = 0; i < n; ++i) {
     const SpatialInertia in = inertia_of(i, payload);
     const V3 lv = in.rotational * w[i] + in.first_moment.cross(v[i]);  // I v: angular, then linear
     const V3 pv = in.mass * v[i] - in.first_moment.cross(w[i]);
     moment[i] = in.rotational * dw[i] + in.first_moment.cross(dv[i]) + w[i].cross(lv) + v[i].cross(pv);
     force[i] = in.mass * dv[i] - in.first_moment.cross(dw[i]) + w[i].cross(pv);
-    wp = w[i], vp = v[i], dwp = dw[i], dvp = dv[i];
   }
   for (int i = n - 1; i >= 0; --i) {
     tau[i] = bodies_[static_cast<std::size_t>(i)].prismatic ? force[i].z() : moment[i].z();  // Sᵀ f
@@ -249,31 +260,9 @@ void ChainDynamics::inertial_regressor(ConstVecRef q, ConstVecRef qd, ConstVecRe
 void ChainDynamics::add_regressor(const Poses& x, const double* qd, const double* qdd, bool with_gravity,
                                   double weight, MatRef y) const {
   const int n = dofs();
-  // The forward pass of rnea(), without the inertias.
-  std::array<V3, kMax> w, v, dw, dv;
-  V3 wp = V3::Zero(), vp = V3::Zero(), dwp = V3::Zero();
-  V3 dvp = with_gravity ? V3(-gravity_) : V3::Zero();
-  for (int i = 0; i < n; ++i) {
-    const ChainBody& b = bodies_[static_cast<std::size_t>(i)];
-    const M3& r = x.rotation[i];
-    const V3& p = x.translation[i];
-    const double rate = qd ? qd[i] : 0.0, acc = qdd ? qdd[i] : 0.0;
-    w[i].noalias() = r.transpose() * wp;
-    v[i].noalias() = r.transpose() * (vp + wp.cross(p));
-    dw[i].noalias() = r.transpose() * dwp;
-    dv[i].noalias() = r.transpose() * (dvp + dwp.cross(p));
-    if (b.prismatic) {
-      dv[i] += cross_z(w[i], rate);
-      dv[i].z() += acc;
-      v[i].z() += rate;
-    } else {
-      dw[i] += cross_z(w[i], rate);
-      dw[i].z() += acc;
-      dv[i] += cross_z(v[i], rate);
-      w[i].z() += rate;
-    }
-    wp = w[i], vp = v[i], dwp = dw[i], dvp = dv[i];
-  }
+  Motions mo;
+  motions(x, qd, qdd, with_gravity, mo);
+  const auto &w = mo.w, &v = mo.v, &dw = mo.dw, &dv = mo.dv;
   // Body i's wrench (moment about its origin, force) is linear in its
   // parameters: rnea's moment = Ī ω̇ + h × v̇ + ω × (Ī ω + h × v) + v × (m v − h × ω)
   // and force = m v̇ − h × ω̇ + ω × (m v − h × ω), column by column; then

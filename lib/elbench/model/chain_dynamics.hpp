@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <kdl/chain.hpp>
 #include <kdl/rigidbodyinertia.hpp>
+#include <array>
 #include <vector>
 
 #include "elbench/model/joint_types.hpp"
@@ -87,6 +88,13 @@ class ChainDynamics {
  private:
   struct Poses;
   void poses(ConstVecRef q, Poses& x) const;
+  /// Each body's angular and linear velocity and acceleration in its frame.
+  struct Motions {
+    std::array<Eigen::Vector3d, kMaxJoints> w, v, dw, dv;
+  };
+  /// RNEA's forward pass: rates qd, accelerations qdd (either may be null:
+  /// zero), the base accelerating against gravity or not.
+  void motions(const Poses& x, const double* qd, const double* qdd, bool with_gravity, Motions& m) const;
   /// RNEA with the poses computed: τ for rates qd, accelerations qdd (either may be null: zero).
   void rnea(const Poses& x, const double* qd, const double* qdd, double payload, bool with_gravity, double* tau) const;
   void crba(const Poses& x, double payload, MatRef m) const;
