@@ -3,43 +3,16 @@
 // that binds, no torque it commands leaves the box, on every shipped arm and
 // over a whole run; where the box leaves the barriers room, the slack stays 0.
 #include <catch2/catch.hpp>
-#include <random>
 
 #include "../sim_support.hpp"
-#include "../test_support.hpp"
+#include "arm_cases.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/sim/simulate.hpp"
 
 using namespace elbench;
 
-namespace {
-
-std::string config(const std::string& name) { return std::string(ELBENCH_SOURCE_DIR) + "/configs/" + name; }
-
-/// States around the scenario's reference at seeded times, errors inside
-/// the bound (|eᵢ| ≤ 0.9 bᵢ), velocity errors up to 0.5 rad/s.
-std::vector<test::ControlData> states_of(const scenario::Scenario& s, int count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), when(0.0, s.simulation.duration);
-  const int n = s.dofs();
-  std::vector<test::ControlData> out;
-  for (int k = 0; k < count; ++k) {
-    test::ControlData in;
-    in.t = when(rng);
-    in.q_ref.resize(n), in.qd_ref.resize(n), in.qdd_ref.resize(n), in.b.resize(n), in.bd.resize(n), in.bdd.resize(n);
-    s.problem.reference.at(in.t, in.q_ref, in.qd_ref, in.qdd_ref);
-    s.problem.bound.at(in.t, in.b, in.bd, in.bdd);
-    in.q = in.q_ref, in.qd = in.qd_ref;
-    for (int i = 0; i < n; ++i) {
-      in.q[i] += 0.9 * in.b[i] * unit(rng);
-      in.qd[i] += 0.5 * unit(rng);
-    }
-    out.push_back(in);
-  }
-  return out;
-}
-
-}  // namespace
+using test::config;
+using test::states_around_reference;
 
 TEST_CASE("cbf_qp with a box it never meets is cbf", "[control][cbf_qp]") {
   for (const char* file : {"pick_place.yaml", "three_link_pick_place.yaml", "puma560_pick_place.yaml", "fr3_pick_place.yaml"}) {
@@ -47,7 +20,7 @@ TEST_CASE("cbf_qp with a box it never meets is cbf", "[control][cbf_qp]") {
       const auto s = scenario::load_scenario(config(file), {"controllers=[{type: cbf}, {type: cbf_qp, tau_max: 1e6}]"});
       const auto& cbf = *s.controllers[0].law;
       const auto& qp = *s.controllers[1].law;
-      for (const auto& in : states_of(s, 200, 1)) {
+      for (const auto& in : states_around_reference(s, 200, 1)) {
         const auto a = test::evaluate(cbf, in, cbf.z0()), b = test::evaluate(qp, in, qp.z0());
         REQUIRE(b.status == control::ControlStatus::ok);
         // Both are M̂ u + ĥ with the same u to rounding: the dual method's
@@ -61,11 +34,7 @@ TEST_CASE("cbf_qp with a box it never meets is cbf", "[control][cbf_qp]") {
 
 TEST_CASE("cbf_qp never commands a torque outside its box, on every shipped arm", "[control][cbf_qp]") {
   // Boxes well under what cbf commands at these states, so they bind.
-  for (const auto& [file, box] : std::vector<std::pair<std::string, std::string>>{
-           {"pick_place.yaml", "[6, 3]"},
-           {"three_link_pick_place.yaml", "[10, 5, 2]"},
-           {"puma560_pick_place.yaml", "[20, 40, 10, 2, 2, 1]"},
-           {"fr3_pick_place.yaml", "[20, 20, 20, 20, 3, 3, 3]"}}) {
+  for (const auto& [file, box] : test::kBindingBoxes) {
     DYNAMIC_SECTION(file) {
       const auto s = scenario::load_scenario(config(file), {"controllers=[{type: cbf}, {type: cbf_qp, tau_max: " + box + "}]"});
       const auto& cbf = *s.controllers[0].law;
@@ -73,7 +42,7 @@ TEST_CASE("cbf_qp never commands a torque outside its box, on every shipped arm"
       const auto limit = scenario::load_scenario(config(file), {"plant.torque_limit=" + box}).problem.torque_limit;
       REQUIRE(limit);
       int binding = 0;
-      for (const auto& in : states_of(s, 300, 2)) {
+      for (const auto& in : states_around_reference(s, 300, 2)) {
         const auto free = test::evaluate(cbf, in, cbf.z0());
         const auto r = test::evaluate(qp, in, qp.z0());
         REQUIRE(r.status == control::ControlStatus::ok);
@@ -110,7 +79,7 @@ TEST_CASE("cbf_qp without a box of its own takes the plant's, and refuses a plan
       {"controllers=[{type: cbf_qp}, {type: cbf_qp, name: given, tau_max: [87, 87, 87, 87, 12, 12, 12]}]"});
   const auto& by_default = *fr3.controllers[0].law;
   const auto& given = *fr3.controllers[1].law;
-  for (const auto& in : states_of(fr3, 50, 3)) {
+  for (const auto& in : states_around_reference(fr3, 50, 3)) {
     CHECK(test::evaluate(by_default, in, by_default.z0()).tau == test::evaluate(given, in, given.z0()).tau);
   }
   try {

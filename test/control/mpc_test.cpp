@@ -7,15 +7,15 @@
 #include <random>
 
 #include "../sim_support.hpp"
-#include "../test_support.hpp"
+#include "arm_cases.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/sim/simulate.hpp"
 
 using namespace elbench;
 
-namespace {
+using test::config;
 
-std::string config(const std::string& name) { return std::string(ELBENCH_SOURCE_DIR) + "/configs/" + name; }
+namespace {
 
 /// The plan without constraints, built from docs/controllers.md's
 /// definitions: per joint, e_k = e0 + kΔ ė0 + Σ_{j<k} (k − j − ½)Δ² w_j,
@@ -73,26 +73,13 @@ TEST_CASE("mpc without active constraints applies the unconstrained plan's first
 }
 
 TEST_CASE("mpc never commands a torque outside its box, and the bound rows act", "[control][mpc]") {
-  std::mt19937 rng(37);
-  for (const auto& [file, box] : std::vector<std::pair<std::string, std::string>>{
-           {"pick_place.yaml", "[6, 3]"},
-           {"three_link_pick_place.yaml", "[10, 5, 2]"},
-           {"puma560_pick_place.yaml", "[20, 40, 10, 2, 2, 1]"},
-           {"fr3_pick_place.yaml", "[20, 20, 20, 20, 3, 3, 3]"}}) {
+  for (const auto& [file, box] : test::kBindingBoxes) {
     DYNAMIC_SECTION(file) {
       const auto s = scenario::load_scenario(config(file), {"controllers=[{type: mpc, tau_max: " + box + "}]"});
       const auto limit = scenario::load_scenario(config(file), {"plant.torque_limit=" + box}).problem.torque_limit;
       const auto& law = *s.controllers.front().law;
-      const int n = s.dofs();
       int at_box = 0;
-      for (int k = 0; k < 200; ++k) {
-        test::ControlData in;
-        in.t = 3.0;
-        in.q_ref.resize(n), in.qd_ref.resize(n), in.qdd_ref.resize(n), in.b.resize(n), in.bd.resize(n), in.bdd.resize(n);
-        s.problem.reference.at(in.t, in.q_ref, in.qd_ref, in.qdd_ref);
-        s.problem.bound.at(in.t, in.b, in.bd, in.bdd);
-        in.q = in.q_ref + 0.9 * in.b.cwiseProduct(test::uniform(rng, n, -1, 1));
-        in.qd = in.qd_ref + test::uniform(rng, n, -0.5, 0.5);
+      for (const auto& in : test::states_around_reference(s, 200, 37, 3.0)) {
         const auto r = test::evaluate(law, in, law.z0());
         REQUIRE(r.status == control::ControlStatus::ok);
         CHECK((r.tau.cwiseAbs() - *limit).maxCoeff() <= 1e-9);
