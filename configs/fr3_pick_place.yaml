@@ -49,4 +49,5 @@ controllers:
   - {type: blf_model}
   - {type: cbf}
   - {type: cbf_qp}                # within the URDF's effort limits (torque_limit: effort)
+  - {type: slotine_li}
   - {type: mpc}

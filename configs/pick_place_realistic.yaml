@@ -62,8 +62,10 @@ controllers:                   # run in this order
   - {type: funnel, gain: [1, 1], psi0: [100, 100], psi_inf: [1, 1], lambda: [1, 1]}
   - {type: blf_model, kappa: [1.2, 1.2], K2: [20, 20], beta: 1.0e-3}
   - {type: cbf, k1: 20, k0: 100, Kp: [25, 25], Kd: [10, 10]}   # a nominal slower than the barrier: the filter acts
-  # the peers that plan within the actuators' box (plant.torque_limit, their tau_max's default)
+  # the peers a reviewer names (docs/baselines.md), the planning ones within the actuators'
+  # box (plant.torque_limit, their tau_max's default)
   - {type: cbf_qp, k1: 20, k0: 100, Kp: [25, 25], Kd: [10, 10]}
+  - {type: slotine_li}
   - {type: mpc, N: 10, step: 0.02, Q: [1.0e+4, 1.0e+4], Qd: [200, 200], R: [1, 1]}
 sweep:                         # the draws elbench tune chooses and scores gains on, as configs/pick_place.yaml's
   runs: 100

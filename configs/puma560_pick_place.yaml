@@ -39,6 +39,9 @@ controllers:
   - {type: funnel}
   - {type: blf_model}
   - {type: cbf}
+  - {type: cbf_qp, tau_max: [16, 75, 25, 1, 1, 1]}   # within the tune block's torque_p99 budget: the arm has no limit
+  - {type: slotine_li}
+  - {type: mpc, tau_max: [16, 75, 25, 1, 1, 1]}
 sweep:                             # the draws elbench tune chooses and scores gains on (docs/tuning.md)
   runs: 100
   seed: 5600

@@ -9,6 +9,7 @@ scenarios:                          # relative to this file
   - three_link_pick_place.yaml      # a third link
   - puma560_pick_place.yaml         # the PUMA 560 from its published parameters
   - fr3_pick_place.yaml             # a seven-joint arm
-controllers: [proposed, ablf, asmc, pd_gravity, computed_torque, ppc, funnel, blf_model, cbf]
+controllers: [proposed, ablf, asmc, pd_gravity, computed_torque, ppc, funnel, blf_model, cbf,
+              cbf_qp, slotine_li, mpc]
 replicas: 3                         # q(0) moved by at most 1e-6 deg: the chaotic figures' spread
 metric: rms_e_deg                   # the worst joint's RMS tracking error over each scenario's window

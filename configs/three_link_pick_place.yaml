@@ -42,3 +42,9 @@ controllers:   # cvode_bdf: 1.6-16x faster than dopri5 here, except the smooth c
   - {type: funnel, gain: [1, 1, 1], psi0: [100, 100, 100], psi_inf: [1, 1, 1], lambda: [1, 1, 1]}
   - {type: blf_model, kappa: [1.2, 1.2, 1.2], K2: [20, 20, 20], beta: 1.0e-3}
   - {type: cbf, k1: 20, k0: 100, Kp: [25, 25, 25], Kd: [10, 10, 10]}   # a nominal slower than the barrier: the filter acts
+  # the peers a reviewer names (docs/baselines.md); the planning laws within 1.5x the peaks
+  # computed_torque needs (44.5, 26.8, 7.1 N·m), since this arm has no torque limit; mpc holds
+  # its torque for 1 ms, which restarts a multistep method: dopri5
+  - {type: cbf_qp, tau_max: [67, 40, 11]}
+  - {type: slotine_li}
+  - {type: mpc, tau_max: [67, 40, 11], integrator: dopri5}

@@ -132,22 +132,15 @@ foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz pick_p
                    -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/${scenario}.fresh.json
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
-# Laws in no shipped list of the paper's study: each one's golden is that
-# study's, the law added by --set (scripts/update-golden), the planning
-# laws within the realistic actuators' box (40, 30) N·m.
-foreach(entry "cbf_issf|{type: cbf_issf}" "cbf_qp|{type: cbf_qp, tau_max: [40, 30]}" "slotine_li|{type: slotine_li}"
-              "mpc|{type: mpc, tau_max: [40, 30]}")
-  string(REPLACE "|" ";" parts "${entry}")
-  list(GET parts 0 law)
-  list(GET parts 1 spec)
-  add_test(NAME golden.pick_place_${law}
-           COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
-                   -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml
-                   "-DEXTRA=--set;controllers.9=${spec};--controllers;${law}"
-                   -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place_${law}.json
-                   -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/pick_place_${law}.fresh.json
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
-endforeach()
+# The law in no shipped list of the paper's study: its golden is that study's,
+# the law added by --set (scripts/update-golden).
+add_test(NAME golden.pick_place_cbf_issf
+         COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml
+                 "-DEXTRA=--set;controllers.+={type: cbf_issf};--controllers;cbf_issf"
+                 -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place_cbf_issf.json
+                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/pick_place_cbf_issf.fresh.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 # The table does not hang on the integrator: every controller by cvode_bdf,
 # and every one by dopri5, against the golden of the shipped choice (all but
 # the figures that do depend on it, see golden_compare.cpp).
@@ -167,10 +160,12 @@ endforeach()
 # differs from the first at round-off, and the proposed law's torque peak
 # and total variation are chaotic under round-off (golden_compare.cpp; with
 # the URDF plant: peak τ1 1022 N·m against 2602), so they are not compared,
-# as across solvers.
+# as across solvers. slotine_li is excepted: it adapts the plant's own
+# parameters (7 of the closed form, 12 per joint from a URDF), so the two
+# formulations give two laws (measured: worst RMS e 1.68° against 0.29°).
 add_test(NAME golden.pick_place_on_urdf_plant
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
-                 -DCOMPARE_FLAGS=--across-solvers
+                 "-DCOMPARE_FLAGS=--across-solvers;--except;slotine_li"
                  -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/pick_place.yaml
                  "-DEXTRA=--set;plant={model: urdf, file: ../models/two_link.urdf, tip: tool}"
                  -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place.json

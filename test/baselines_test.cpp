@@ -221,7 +221,7 @@ TEST_CASE("cbf_issf: an unmodelled torque moves the kept set less than without t
   // at ε = 1 and (1.04, 1.24) at ε = 0.3.
   const std::vector<std::string> sets = {
       "controllers.cbf.model_payload=true", "controllers.cbf.Kp=[0.01,0.01]", "controllers.cbf.Kd=[0.1,0.1]",
-      "controllers.9={type: cbf_issf, name: issf_1, epsilon: 1, Kp: [0.01, 0.01], Kd: [0.1, 0.1], model_payload: true}",
+      "controllers.+={type: cbf_issf, name: issf_1, epsilon: 1, Kp: [0.01, 0.01], Kd: [0.1, 0.1], model_payload: true}",
       "controllers.10={type: cbf_issf, name: issf_03, epsilon: 0.3, Kp: [0.01, 0.01], Kd: [0.1, 0.1], model_payload: true}"};
   const auto s = scenario::load_scenario(scenario_path("pick_place.yaml"), sets);
   const auto ratio = [&](const char* name) {

@@ -1,12 +1,14 @@
 // Compares a fresh `elbench run --json` summary with the stored golden one,
 // metric by metric with stated tolerances; or (--write) stores a new golden.
-//   golden_compare GOLDEN.json FRESH.json
+//   golden_compare [--across-solvers] [--except NAME]... GOLDEN.json FRESH.json
 //   golden_compare --write GOLDEN.json FRESH.json
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 using Json = nlohmann::ordered_json;
 
@@ -94,7 +96,9 @@ bool solver_dependent(const std::string& type, const std::string& metric) {
   return bursting && (metric == "peak_tau" || metric == "tv_tau");
 }
 
-int compare(const Json& golden, const Json& fresh, bool across_solvers) {
+/// `excepted`: laws whose figures are not the golden's by design in this
+/// comparison (say why where the test names them); they need not be run.
+int compare(const Json& golden, const Json& fresh, bool across_solvers, const std::vector<std::string>& excepted) {
   int failures = 0;
   const auto fail = [&](const std::string& what) {
     std::cout << "MISMATCH " << what << "\n";
@@ -111,6 +115,10 @@ int compare(const Json& golden, const Json& fresh, bool across_solvers) {
   }
   for (const Json& g : golden["controllers"]) {
     const std::string name = g["name"];
+    if (std::find(excepted.begin(), excepted.end(), name) != excepted.end()) {
+      std::cout << "skipped  " << name << " (excepted)\n";
+      continue;
+    }
     std::size_t i = 0;
     while (i < fresh["controllers"].size() && fresh["controllers"][i]["name"] != g["name"]) ++i;
     if (i == fresh["controllers"].size()) {
@@ -205,12 +213,24 @@ int main(int argc, char** argv) {
       out << normalised(read(argv[3])).dump(2) << "\n";
       return out ? 0 : 1;
     }
-    const bool across_solvers = argc == 4 && std::string(argv[1]) == "--across-solvers";
-    if (argc != 3 && !across_solvers) {
-      std::cerr << "usage: golden_compare [--write | --across-solvers] GOLDEN.json FRESH.json\n";
+    bool across_solvers = false;
+    std::vector<std::string> excepted;
+    int at = 1;
+    for (; at < argc - 2; ++at) {
+      const std::string option = argv[at];
+      if (option == "--across-solvers") {
+        across_solvers = true;
+      } else if (option == "--except" && at + 1 < argc - 2) {
+        excepted.push_back(argv[++at]);
+      } else {
+        break;
+      }
+    }
+    if (argc < 3 || at != argc - 2) {
+      std::cerr << "usage: golden_compare [--across-solvers] [--except NAME]... GOLDEN.json FRESH.json\n";
       return 2;
     }
-    return compare(read(argv[argc - 2]), read(argv[argc - 1]), across_solvers);
+    return compare(read(argv[argc - 2]), read(argv[argc - 1]), across_solvers, excepted);
   } catch (const std::exception& e) {
     std::cerr << "golden_compare: " << e.what() << "\n";
     return 2;

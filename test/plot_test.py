@@ -27,15 +27,15 @@ def png_size(path):
     return struct.unpack(">II", head[16:24])
 
 
-def check_figures(figs, svg=True, height=650):
+def check_figures(figs, svg=True, height=650, adaptive_laws=4):
     for name in FIGURES:
         png = os.path.join(figs, name + ".png")
         check(os.path.exists(png), f"{name}.png exists")
         if os.path.exists(png):
             check(os.path.getsize(png) > 20000, f"{name}.png is a real picture ({os.path.getsize(png)} bytes)")
-            if name == "adaptive_estimates" and height != 650:  # one panel per adaptive law, not per joint
-                continue
-            check(png_size(png) == (1000, height), f"{name}.png is 1000x{height} (got {png_size(png)})")
+            # One panel per adaptive law (proposed, ablf, asmc, slotine_li), not per joint: 160 px each past three.
+            want = 650 + 160 * max(0, adaptive_laws - 3) if name == "adaptive_estimates" else height
+            check(png_size(png) == (1000, want), f"{name}.png is 1000x{want} (got {png_size(png)})")
         if svg:
             check(os.path.exists(os.path.join(figs, name + ".svg")), f"{name}.svg exists")
 
@@ -85,7 +85,7 @@ with tempfile.TemporaryDirectory() as tmp:
                     "--set", "metrics.window=[1,3]"], check=True, stderr=subprocess.DEVNULL)
     r = subprocess.run([plot, csv6, figs6], capture_output=True, text=True)
     check(r.returncode == 0, f"plot exits 0 on puma560_pick_place ({r.stderr.strip()})")
-    check_figures(figs6, svg=False, height=650 + 3 * 160)
+    check_figures(figs6, svg=False, height=650 + 3 * 160, adaptive_laws=1)
 
     # An infeasible run has a header-only trace: it is named and left out, the others drawn.
     csvi, figsi = os.path.join(tmp, "csvi"), os.path.join(tmp, "figsi")
@@ -95,7 +95,7 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([plot, csvi, figsi], capture_output=True, text=True)
     check(r.returncode == 0 and "funnel never started (infeasible" in r.stderr,
           f"an infeasible run is left out, not an error ({r.returncode}: {r.stderr.strip()})")
-    check_figures(figsi, svg=False)
+    check_figures(figsi, svg=False, adaptive_laws=1)
     os.remove(os.path.join(csvi, "summary.json"))  # without the outcome, an empty trace is an error
     r = subprocess.run([plot, csvi, figsi], capture_output=True, text=True)
     check(r.returncode == 2 and "no rows" in r.stderr, f"an empty trace of unknown outcome: exit 2 ({r.stderr.strip()})")

@@ -26,10 +26,12 @@ std::pair<Vector, Vector> respond(const control::Controller& law, const Vector& 
   REQUIRE(law.evaluate(in, z, tau, z_rate) == control::ControlStatus::ok);
   return {tau, z_rate};
 }
-/// The shipped studies' rows: the paper's three, the two references, then
-/// the constraint baselines (so the table's first rows stay the paper's).
-const std::vector<std::string> kShippedControllers = {"proposed",        "ablf", "asmc",   "pd_gravity",
-                                                      "computed_torque", "ppc",  "funnel", "blf_model", "cbf"};
+/// The shipped studies' rows: the paper's three, the two references, the
+/// constraint baselines, then the peers a reviewer names (so the table's
+/// first rows stay the paper's).
+const std::vector<std::string> kShippedControllers = {
+    "proposed", "ablf", "asmc", "pd_gravity", "computed_torque", "ppc", "funnel", "blf_model", "cbf",
+    "cbf_qp",   "slotine_li", "mpc"};
 
 std::vector<std::string> controller_names(const Scenario& s) {
   std::vector<std::string> names;
@@ -83,27 +85,39 @@ TEST_CASE("an error in an overridden value points at the --set", "[scenario]") {
   }
 }
 
-TEST_CASE("an override one past a list's end appends, and further is refused", "[scenario]") {
-  const Scenario s = load_scenario(path("pick_place.yaml"), {"controllers.9={type: pd_gravity, name: pd_soft, Kp: [10, 10]}",
-                                                              "payloads.3={attach: 140, detach: 145, mass: 2}"});
-  REQUIRE(s.controllers.size() == 10);
-  CHECK(s.controllers[9].name == "pd_soft");
-  REQUIRE(s.problem.payloads.size() == 4);
+TEST_CASE("an override at '+' or one past a list's end appends, and further is refused", "[scenario]") {
+  const std::size_t shipped = load_scenario(path("pick_place.yaml")).controllers.size();
+  const std::string past_end = std::to_string(shipped);
+  const Scenario s = load_scenario(path("pick_place.yaml"), {"controllers.+={type: pd_gravity, name: pd_soft, Kp: [10, 10]}",
+                                                              "controllers." + std::to_string(shipped + 1) +
+                                                                  "={type: pd_gravity, name: pd_hard}",
+                                                              "payloads.3={attach: 140, detach: 145, mass: 2}",
+                                                              "payloads.+={attach: 146, detach: 148, mass: 3}"});
+  REQUIRE(s.controllers.size() == shipped + 2);
+  CHECK(s.controllers[shipped].name == "pd_soft");
+  CHECK(s.controllers[shipped + 1].name == "pd_hard");
+  REQUIRE(s.problem.payloads.size() == 5);
   CHECK(s.problem.payloads[3].mass == 2.0);
+  CHECK(s.problem.payloads[4].mass == 3.0);
   // An appended controller's bad gain is located at its --set, by its name.
   try {
-    load_scenario(path("pick_place.yaml"), {"controllers.9={type: pd_gravity, name: pd_soft, Kp: [-1, 10]}"});
+    load_scenario(path("pick_place.yaml"), {"controllers.+={type: pd_gravity, name: pd_soft, Kp: [-1, 10]}"});
     FAIL("accepted a negative gain");
   } catch (const ScenarioError& e) {
-    CHECK_THAT(e.what(), Catch::Matchers::StartsWith("--set controllers.9={type: pd_gravity, name: pd_soft, Kp: [-1, 10]}: "
+    CHECK_THAT(e.what(), Catch::Matchers::StartsWith("--set controllers.+={type: pd_gravity, name: pd_soft, Kp: [-1, 10]}: "
                                                      "controllers.pd_soft.Kp.0: must be > 0"));
   }
+  const std::string gap = std::to_string(shipped + 1);  // one past the end is `shipped`
   try {
-    load_scenario(path("pick_place.yaml"), {"controllers.10={type: pd_gravity}"});
+    load_scenario(path("pick_place.yaml"), {"controllers." + gap + "={type: pd_gravity}"});
     FAIL("accepted a gap in the list");
   } catch (const ScenarioError& e) {
-    CHECK_THAT(e.what(), Catch::Matchers::Contains("no element '10' in controllers (9 elements, indices from 0; index 9 appends)"));
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("no element '" + gap + "' in controllers (" + past_end +
+                                                   " elements, indices from 0; '+' or index " + past_end + " appends)"));
   }
+  // '+' is a position to append at, not an element to walk into.
+  CHECK_THROWS_WITH(load_scenario(path("pick_place.yaml"), {"controllers.+.eta=1"}),
+                    Catch::Matchers::Contains("no element '+' in controllers"));
 }
 
 TEST_CASE("named controllers: one type twice with other gains", "[scenario]") {

@@ -6,9 +6,9 @@
 #   cmake -S examples/custom_controller -B build-example -DCMAKE_PREFIX_PATH=P
 #   cmake --build build-example
 #   build-example/my-elbench run configs/pick_place.yaml \
-#       --set 'controllers.9={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20]}'
+#       --set 'controllers.+={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20]}'
 #   P/bin/elbench run configs/pick_place.yaml --plugin build-example/libpd_feedforward_plugin.so \
-#       --set 'controllers.9={type: pd_feedforward}'
+#       --set 'controllers.+={type: pd_feedforward}'
 cmake_minimum_required(VERSION 3.18)
 project(custom_controller LANGUAGES CXX)
 if(NOT CMAKE_BUILD_TYPE)

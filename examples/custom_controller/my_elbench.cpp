@@ -1,6 +1,6 @@
 // A program of your own: elbench's command line with your law registered.
 //   my-elbench run configs/pick_place.yaml \
-//       --set 'controllers.9={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20]}'
+//       --set 'controllers.+={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20]}'
 #include <elbench/cli.hpp>
 
 #include "pd_feedforward.hpp"

@@ -1,6 +1,6 @@
 // The same law as a plugin for an installed elbench:
 //   elbench run configs/pick_place.yaml --plugin ./libpd_feedforward_plugin.so \
-//       --set 'controllers.9={type: pd_feedforward}'
+//       --set 'controllers.+={type: pd_feedforward}'
 #include <elbench/plugin.hpp>
 
 #include "pd_feedforward.hpp"

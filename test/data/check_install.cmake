@@ -25,7 +25,7 @@ run(${CMAKE_COMMAND} -S ${SOURCE}/examples/custom_controller -B ${WORK}/example 
     -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK}/example -j2)
 run(${WORK}/example/my-elbench run ${SOURCE}/configs/pick_place.yaml
-    "--set=controllers.9={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20], model_payload: true}"
+    "--set=controllers.+={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20], model_payload: true}"
     --set=controllers.computed_torque.model_payload=true --set=disturbance.amplitude=[0,0]
     --set=initial.q_deg=[90,-180] --set=simulation.duration=40 --set=metrics.window=[0,40]
     --controllers computed_torque,pd_feedforward --json ${WORK}/summary.json)
@@ -43,7 +43,7 @@ if(NOT name STREQUAL "pd_feedforward" OR e1 GREATER 1e-3 OR e2 GREATER 1e-3)
 endif()
 # The same law as a plugin of the installed elbench: the same figures.
 run(${WORK}/prefix/bin/elbench run ${SOURCE}/configs/pick_place.yaml --plugin ${WORK}/example/libpd_feedforward_plugin.so
-    "--set=controllers.9={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20], model_payload: true}"
+    "--set=controllers.+={type: pd_feedforward, Kp: [100, 100], Kd: [20, 20], model_payload: true}"
     --set=controllers.computed_torque.model_payload=true --set=disturbance.amplitude=[0,0]
     --set=initial.q_deg=[90,-180] --set=simulation.duration=40 --set=metrics.window=[0,40]
     --controllers computed_torque,pd_feedforward --json ${WORK}/plugin_summary.json)
@@ -54,7 +54,7 @@ if(NOT plugin_e1 STREQUAL e1)
 endif()
 # A bad gain of the outside law gets a built-in law's FILE:LINE:COL message and exit 2.
 execute_process(COMMAND ${WORK}/example/my-elbench run ${SOURCE}/configs/pick_place.yaml
-                        "--set=controllers.9={type: pd_feedforward, Kp: [-1, 100]}" --controllers pd_feedforward
+                        "--set=controllers.+={type: pd_feedforward, Kp: [-1, 100]}" --controllers pd_feedforward
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "controllers.pd_feedforward.Kp.0: must be > 0")
   message(FATAL_ERROR "expected exit 2 naming Kp.0, got ${rc}: ${err}")

@@ -3,7 +3,7 @@
 # for another version, a library without the entry point and a missing file
 # are refused with exit 2 and a message naming the plugin.
 file(REMOVE_RECURSE ${WORK})
-set(add "--set=controllers.9={type: plugin_pd, Kp: [100, 100], Kd: [20, 20]}")
+set(add "--set=controllers.+={type: plugin_pd, Kp: [100, 100], Kd: [20, 20]}")
 set(short --set=simulation.duration=2 --set=metrics.window=[0,2])
 function(expect code pattern)
   execute_process(COMMAND ${ELBENCH} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -21,9 +21,9 @@ if(NOT rows MATCHES ",plugin_pd,completed,")
 endif()
 # A plugin law that throws is named in the message (issue 33: it named no controller).
 expect(1 "elbench: controller 'plugin_throws': an index past its table"
-       run ${SCENARIO} --plugin ${GOOD} "--set=controllers.9={type: plugin_throws}" ${short} --controllers plugin_throws)
+       run ${SCENARIO} --plugin ${GOOD} "--set=controllers.+={type: plugin_throws}" ${short} --controllers plugin_throws)
 expect(2 "controllers.plugin_pd.Kd.1: must be > 0"
-       run ${SCENARIO} --plugin ${GOOD} "--set=controllers.9={type: plugin_pd, Kd: [20, -1]}")
+       run ${SCENARIO} --plugin ${GOOD} "--set=controllers.+={type: plugin_pd, Kd: [20, -1]}")
 expect(2 "--plugin ${WRONG}: built for elbench 0.0.9 \\(git .*\\), this is elbench .*rebuild it"
        run ${SCENARIO} --plugin ${WRONG})
 expect(2 "--plugin ${NO_ENTRY}: not an elbench plugin: it has no entry point 'elbench_plugin'"

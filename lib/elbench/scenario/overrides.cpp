@@ -134,9 +134,11 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
             if (entry_name(cur[k]) == part) index = k;
           }
         }
-        // One past the end appends, so a run can add a controller (or a
-        // payload, a move) to a scenario: --set 'controllers.9={type: mine}'.
-        if (last && is_index(part) && part.size() <= 9 && index == cur.size()) {
+        // `+` (or the index one past the end) appends, so a run can add a
+        // controller (or a payload, a move) to a scenario without counting
+        // its list: --set 'controllers.+={type: mine}'.
+        const bool append = part == "+" || (is_index(part) && part.size() <= 9 && index == cur.size());
+        if (last && append) {
           cur.push_back(value);
           const std::string name = entry_name(value);
           canonical += (canonical.empty() ? "" : ".") +
@@ -145,8 +147,8 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& sets, Sou
         }
         if (index >= cur.size()) {
           throw ScenarioError(where, path, "no element '" + part + "' in " + here + " (" + std::to_string(cur.size()) +
-                                               " elements, indices from 0; index " + std::to_string(cur.size()) +
-                                               " appends)");
+                                               " elements, indices from 0; '+' or index " +
+                                               std::to_string(cur.size()) + " appends)");
         }
         // Controllers are addressed by name in key paths, other lists by index.
         const std::string name = entry_name(cur[index]);
