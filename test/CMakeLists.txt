@@ -38,6 +38,7 @@ add_executable(elbench_tests
   breaking_point_test.cpp
   burst_test.cpp
   chain_dynamics_test.cpp
+  model/tip_kinematics_test.cpp
   qp/dense_qp_test.cpp
   control/cbf_qp_test.cpp
   control/slotine_li_test.cpp

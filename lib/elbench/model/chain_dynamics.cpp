@@ -156,6 +156,66 @@ ChainDynamics::ChainDynamics(const KDL::Chain& chain, std::size_t payload_segmen
     b.inertia = to_joint_frame(b.inertia, i);
   }
   if (payload_body_ >= 0) unit_payload_ = to_joint_frame(unit_payload_, static_cast<std::size_t>(payload_body_));
+  // `fixed` is now the chain's end in the last body's frame F: into its J.
+  tip_translation_ = v3(fixed.p);
+  if (!bodies_.empty()) tip_translation_ = axes.back().transpose() * (tip_translation_ - origin.back());
+}
+
+namespace {
+
+/// Each body's frame in the base frame, from the poses in their parents'.
+struct BaseFrames {
+  std::array<M3, kMax> rotation;
+  std::array<V3, kMax> origin;
+};
+
+}  // namespace
+
+Eigen::Vector3d ChainDynamics::tip_position(ConstVecRef q) const {
+  Poses x;
+  poses(q, x);
+  M3 r = M3::Identity();
+  V3 p = V3::Zero();
+  for (int i = 0; i < dofs(); ++i) {
+    p += r * x.translation[i];
+    r = r * x.rotation[i];
+  }
+  return p + r * tip_translation_;
+}
+
+void ChainDynamics::tip_jacobian(ConstVecRef q, MatRef j) const {
+  Poses x;
+  poses(q, x);
+  BaseFrames f;
+  M3 r = M3::Identity();
+  V3 p = V3::Zero();
+  for (int i = 0; i < dofs(); ++i) {
+    p += r * x.translation[i];
+    r = r * x.rotation[i];
+    f.rotation[i] = r, f.origin[i] = p;
+  }
+  const V3 tip = p + r * tip_translation_;
+  for (int i = 0; i < dofs(); ++i) {
+    const V3 axis = f.rotation[i].col(2);
+    j.col(i) = bodies_[static_cast<std::size_t>(i)].prismatic ? axis : V3(axis.cross(tip - f.origin[i]));
+  }
+}
+
+Eigen::Vector3d ChainDynamics::tip_bias_acceleration(ConstVecRef q, ConstVecRef qd) const {
+  if (dofs() == 0) return V3::Zero();
+  Poses x;
+  poses(q, x);
+  Motions m;
+  motions(x, qd.data(), nullptr, false, m);
+  const int last = dofs() - 1;
+  // dv is the spatial acceleration: a point r of the body accelerates at
+  // dv + dw × r + w × (v + w × r).
+  const V3& w = m.w[last];
+  const V3& r = tip_translation_;
+  const V3 a = m.dv[last] + m.dw[last].cross(r) + w.cross(m.v[last] + w.cross(r));
+  M3 base = M3::Identity();
+  for (int i = 0; i < dofs(); ++i) base = base * x.rotation[i];
+  return base * a;
 }
 
 SpatialInertia ChainDynamics::inertia_of(int body, double payload) const {

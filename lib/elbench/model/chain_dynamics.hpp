@@ -80,6 +80,15 @@ class ChainDynamics {
   /// zero acceleration (the Christoffel form is h's symmetric bilinear
   /// form). Three passes; no allocation.
   void inertial_regressor(ConstVecRef q, ConstVecRef qd, ConstVecRef v, ConstVecRef a, MatRef y) const;
+  /// The chain's end (its last segment's tip frame, the scenario's `tip`)
+  /// in the base frame (m).
+  Eigen::Vector3d tip_position(ConstVecRef q) const;
+  /// ∂p/∂q of that point (3 × n): z_i × (p − o_i) for a revolute joint i
+  /// (axis z_i through o_i), z_i for a prismatic one.
+  void tip_jacobian(ConstVecRef q, MatRef j) const;
+  /// J̇ q̇ of that point: its classical acceleration at q̈ = 0 without
+  /// gravity, from the RNEA's forward pass (m/s²).
+  Eigen::Vector3d tip_bias_acceleration(ConstVecRef q, ConstVecRef qd) const;
   /// q̈ = (M + diag(armature))⁻¹ (τ − C q̇ − G − f) (rad/s²); NaN where that
   /// matrix is not positive definite. `f`: the friction torque at q̇.
   void forward_dynamics(ConstVecRef q, ConstVecRef qd, ConstVecRef tau, double payload, ConstVecRef armature,
@@ -108,6 +117,8 @@ class ChainDynamics {
   int payload_body_ = -1;  ///< the body the payload rides on; −1: the base (it moves nothing, counts in V)
   SpatialInertia unit_payload_;  ///< 1 kg of payload in that body's frame (the base's for −1)
   Eigen::Vector3d gravity_;
+  /// The chain's end's origin in the last body's frame (the base's without a joint).
+  Eigen::Vector3d tip_translation_ = Eigen::Vector3d::Zero();
   double base_potential_ = 0.0;  ///< V of the links fixed to the base (J)
 };
 

@@ -27,6 +27,7 @@ struct JointRange {
 /// external disturbance is part of τ. Every output is written into a view
 /// of the right size, so the step loop does not allocate.
 class Regressor;
+class TipKinematics;
 
 class Plant {
  public:
@@ -71,6 +72,9 @@ class Plant {
   /// The plant's dynamics as linear in its parameters (model/regressor.hpp),
   /// for the laws that adapt them (slotine_li); null when it has none yet.
   virtual const Regressor* regressor() const { return nullptr; }
+  /// Where its tip is and how it moves (model/tip_kinematics.hpp), for
+  /// constraints and laws in task space; null when it has no tip (a Python plant).
+  virtual const TipKinematics* tip() const { return nullptr; }
 
   /// T = ½ q̇ᵀ M q̇ (J). Allocates: for tests and reports, not the step loop.
   double kinetic_energy(ConstVecRef q, ConstVecRef qd, double payload) const;

@@ -8,6 +8,7 @@
 #include "elbench/model/coulomb_friction.hpp"
 #include "elbench/model/plant.hpp"
 #include "elbench/model/regressor.hpp"
+#include "elbench/model/tip_kinematics.hpp"
 
 namespace elbench::model {
 
@@ -54,6 +55,8 @@ class ThreeLinkArm final : public Plant {
   /// Y's column j is M a + C v + G with coefficient j set to 1 and the
   /// others 0 (each enters M, C and G linearly), F_v v's for the γ's.
   const Regressor* regressor() const override;
+  /// The end of link 3, where the payload rides.
+  const TipKinematics* tip() const override { return &tip_; }
 
  private:
   friend class ThreeLinkRegressor;
@@ -77,6 +80,7 @@ class ThreeLinkArm final : public Plant {
   ThreeLinkParameters p_;
   Coefficients unloaded_{}, per_kg_{};
   std::shared_ptr<const ThreeLinkRegressor> regressor_;
+  PlanarTip tip_{{p_.length[0], p_.length[1], p_.length[2]}};
 };
 
 /// The registry entry "three_link" (keys: mass, length, com, radius,

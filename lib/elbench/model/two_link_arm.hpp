@@ -9,6 +9,7 @@
 #include "elbench/model/coulomb_friction.hpp"
 #include "elbench/model/plant.hpp"
 #include "elbench/model/regressor.hpp"
+#include "elbench/model/tip_kinematics.hpp"
 
 namespace elbench::model {
 
@@ -139,6 +140,8 @@ class TwoLinkArm final : public Plant {
 
   /// θ's 7 parameters, M, C, G and F_v linear in them (TwoLinkRegressor).
   const Regressor* regressor() const override { return &regressor_; }
+  /// The end of link 2, where the payload rides.
+  const TipKinematics* tip() const override { return &tip_; }
 
  private:
   /// M11 = m11 + 2 l1 a cos θ2, M12 = m22 + l1 a cos θ2, M22 = m22, with
@@ -155,6 +158,7 @@ class TwoLinkArm final : public Plant {
 
   TwoLinkParameters p_;
   TwoLinkRegressor regressor_{p_};
+  PlanarTip tip_{{p_.length[0], p_.length[1]}};
   Coefficients unloaded_{}, per_kg_{};
   std::array<double, 2> friction_{};
   double c21_sign_ = -1.0;  // consistent C21 = −h θ̇1; the printed one is +h θ̇1

@@ -7,6 +7,7 @@
 #include "elbench/base/say_once.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/physical_range.hpp"
+#include "elbench/model/tip_kinematics.hpp"
 
 namespace elbench::model {
 namespace {
@@ -42,6 +43,19 @@ using StackVector = LocalVec<Eigen::Dynamic>;
 /// The plant's regressor, with its own copy of the compiled chain (a plant
 /// is constant): the chain's inertial regressor, then armature and viscous
 /// columns.
+class ChainTip final : public TipKinematics {
+ public:
+  explicit ChainTip(ChainDynamics dynamics) : dynamics_(std::move(dynamics)) {}
+  Eigen::Vector3d position(ConstVecRef q) const override { return dynamics_.tip_position(q); }
+  void jacobian(ConstVecRef q, MatRef j) const override { dynamics_.tip_jacobian(q, j); }
+  Eigen::Vector3d bias_acceleration(ConstVecRef q, ConstVecRef qd) const override {
+    return dynamics_.tip_bias_acceleration(q, qd);
+  }
+
+ private:
+  ChainDynamics dynamics_;
+};
+
 class UrdfRegressor final : public Regressor {
  public:
   UrdfRegressor(ChainDynamics dynamics, std::vector<std::string> joints, Vector armature, Vector viscous)
@@ -80,6 +94,7 @@ class UrdfRegressor final : public Regressor {
 };
 
 const Regressor* UrdfPlant::regressor() const { return regressor_.get(); }
+const TipKinematics* UrdfPlant::tip() const { return tip_.get(); }
 
 UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
     : Plant(chain.joint_names),
@@ -107,6 +122,7 @@ UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
     }
   }
   regressor_ = std::make_shared<const UrdfRegressor>(dynamics_, joint_names(), armature_, friction_);
+  tip_ = std::make_shared<const ChainTip>(dynamics_);
 }
 
 void UrdfPlant::mass_matrix(ConstVecRef q, double payload, MatRef m) const {

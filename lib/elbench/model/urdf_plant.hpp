@@ -30,6 +30,7 @@ struct UrdfPlantOptions {
 };
 
 class UrdfRegressor;
+class ChainTip;
 
 /// The payload, a mass m_p (a point, or a body with radii of gyration) on one
 /// link, is added to that link's inertia in every evaluation; M, C, G and V
@@ -73,6 +74,8 @@ class UrdfPlant final : public Plant {
   /// inertial_parameters, payload-free), then every joint's armature, then
   /// every joint's viscous friction; Coulomb friction stays out.
   const Regressor* regressor() const override;
+  /// The chain's end: the scenario's `tip` link's frame origin.
+  const TipKinematics* tip() const override;
   /// The file's chain and limits, per joint: position (rad or m) and effort (N·m or N).
   const UrdfChain& description() const { return chain_; }
   /// The compiled chain the dynamics run on.
@@ -85,6 +88,7 @@ class UrdfPlant final : public Plant {
   CoulombFriction coulomb_;
   Vector armature_;  ///< motor inertia reflected through the gearbox, Jm G² (a URDF has no element for it)
   std::shared_ptr<const UrdfRegressor> regressor_;
+  std::shared_ptr<const ChainTip> tip_;
 };
 
 /// The registry entry "urdf".

@@ -1,0 +1,72 @@
+// Where the arm's tip is and how it moves: the point a task-space constraint
+// bounds and a task-space law steers (the frame the scenario's `tip` names,
+// the end of a planar arm's last link). p̈ = J(q) q̈ + J̇(q, q̇) q̇.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <vector>
+
+#include "elbench/model/joint_types.hpp"
+
+namespace elbench::model {
+
+class TipKinematics {
+ public:
+  virtual ~TipKinematics() = default;
+  /// p(q): the tip's position in the base frame (m).
+  virtual Eigen::Vector3d position(ConstVecRef q) const = 0;
+  /// J(q) = ∂p/∂q (3 × n) into `j`. Does not allocate.
+  virtual void jacobian(ConstVecRef q, MatRef j) const = 0;
+  /// J̇(q, q̇) q̇: the tip's acceleration at q̈ = 0 (m/s²).
+  virtual Eigen::Vector3d bias_acceleration(ConstVecRef q, ConstVecRef qd) const = 0;
+};
+
+/// A planar serial arm of revolute joints about the base's z axis, angles
+/// from the x axis, y up (the closed-form two- and three-link arms): with
+/// φ_i = q_1 + … + q_i, p = Σ l_i (cos φ_i, sin φ_i, 0).
+class PlanarTip final : public TipKinematics {
+ public:
+  explicit PlanarTip(std::vector<double> lengths) : lengths_(std::move(lengths)) {}
+
+  Eigen::Vector3d position(ConstVecRef q) const override {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    double phi = 0.0;
+    for (std::size_t i = 0; i < lengths_.size(); ++i) {
+      phi += q[static_cast<Eigen::Index>(i)];
+      p.x() += lengths_[i] * std::cos(phi);
+      p.y() += lengths_[i] * std::sin(phi);
+    }
+    return p;
+  }
+  /// Column j: Σ_{i ≥ j} l_i (−sin φ_i, cos φ_i, 0), summed from the tip down.
+  void jacobian(ConstVecRef q, MatRef j) const override {
+    const auto n = static_cast<Eigen::Index>(lengths_.size());
+    LocalVec<Eigen::Dynamic> phi(n);
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) phi[i] = sum += q[i];
+    double x = 0.0, y = 0.0;
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      x -= lengths_[static_cast<std::size_t>(i)] * std::sin(phi[i]);
+      y += lengths_[static_cast<std::size_t>(i)] * std::cos(phi[i]);
+      j(0, i) = x, j(1, i) = y, j(2, i) = 0.0;
+    }
+  }
+  /// Σ l_i φ̇_i² (−cos φ_i, −sin φ_i, 0): each link's centripetal term.
+  Eigen::Vector3d bias_acceleration(ConstVecRef q, ConstVecRef qd) const override {
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    double phi = 0.0, rate = 0.0;
+    for (std::size_t i = 0; i < lengths_.size(); ++i) {
+      phi += q[static_cast<Eigen::Index>(i)];
+      rate += qd[static_cast<Eigen::Index>(i)];
+      a.x() -= lengths_[i] * rate * rate * std::cos(phi);
+      a.y() -= lengths_[i] * rate * rate * std::sin(phi);
+    }
+    return a;
+  }
+
+ private:
+  std::vector<double> lengths_;
+};
+
+}  // namespace elbench::model
