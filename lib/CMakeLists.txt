@@ -39,12 +39,14 @@ add_library(elbench_core
   elbench/metrics/metric_schema.cpp
   elbench/metrics/burst_counter.cpp
   elbench/metrics/tracking_metrics.cpp
+  elbench/metrics/tip_metrics.cpp
   elbench/metrics/csv_trace.cpp
   elbench/metrics/npy_reader.cpp
   elbench/metrics/npy_trace.cpp
   elbench/scenario/yaml_node.cpp
   elbench/scenario/overrides.cpp
   elbench/scenario/read_realism.cpp
+  elbench/scenario/read_task_constraint.cpp
   elbench/scenario/yaml_tree_check.cpp
   elbench/scenario/load_scenario.cpp
   elbench/scenario/sweep_plan.cpp

@@ -39,6 +39,7 @@ add_executable(elbench_tests
   burst_test.cpp
   chain_dynamics_test.cpp
   model/tip_kinematics_test.cpp
+  sim/task_constraint_test.cpp
   qp/dense_qp_test.cpp
   control/cbf_qp_test.cpp
   control/slotine_li_test.cpp
@@ -125,7 +126,7 @@ add_executable(golden_compare golden_compare.cpp)
 target_link_libraries(golden_compare PRIVATE nlohmann_json::nlohmann_json elbench_warnings)
 target_compile_features(golden_compare PRIVATE cxx_std_17)
 foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz pick_place_realistic three_link_pick_place
-                 puma560_pick_place fr3_pick_place)
+                 puma560_pick_place fr3_pick_place fr3_task_space)
   add_test(NAME golden.${scenario}
            COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/${scenario}.yaml

@@ -149,9 +149,34 @@ int compare(const Json& golden, const Json& fresh, bool across_solvers, const st
     same("end", "detail");
     same("end", "true_state_inside");
     near("end", "t");
+    same("constraint", "space");
     same("constraint", "kept");
     same("constraint", "joint");
+    same("constraint", "axis");
     near("constraint", "violated_at");
+    // A task-space run: the joints' verdict beside the tip's, and the tip's
+    // errors (mm) held to the joints' error bar (1 %).
+    if (g.contains("joint_constraint") != f.contains("joint_constraint") || g.contains("tip") != f.contains("tip")) {
+      fail(name + ": a task-space block in one summary only");
+    } else if (g.contains("joint_constraint")) {
+      same("joint_constraint", "kept");
+      same("joint_constraint", "joint");
+      near("joint_constraint", "violated_at");
+      for (const char* key : {"rms_e_mm", "peak_e_mm"}) {
+        const Json &a = g["tip"][key], &b = f["tip"][key];
+        if (a.is_null() || b.is_null() || a.size() != b.size()) {
+          if (a != b) fail(name + ".tip." + key + ": " + b.dump() + " vs golden " + a.dump());
+          continue;
+        }
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          const double x = a[k], y = b[k];
+          const double margin = std::max(std::min(1e-6, 0.5 * std::abs(x)), 0.01 * std::abs(x));
+          std::cout << (std::abs(x - y) <= margin ? "ok       " : "") << name << ".tip." << key << "[" << k
+                    << "] = " << y << " (golden " << x << ", allowed ±" << margin << ")\n";
+          if (std::abs(x - y) > margin) fail(name + ".tip." + key + "[" + std::to_string(k) + "]");
+        }
+      }
+    }
     // A metric the code computes and the golden lacks is not guarded: regenerate the golden.
     for (const auto& [metric, fv] : f["metrics"].items()) {
       if (!g["metrics"].contains(metric)) fail(name + "." + metric + ": not in the golden (scripts/update-golden adds it)");

@@ -1,6 +1,7 @@
 #include "elbench/experiment/run_cell.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <stdexcept>
 
@@ -10,22 +11,22 @@
 namespace elbench::experiment {
 namespace {
 
-/// Sends each sample to the metrics and, when tracing, to the CSV file; stops
-/// the run when asked to (a throw from here unwinds C++ frames only: the
-/// schemes call their sink from their own loop, never from CVODE's callbacks).
+/// Sends each sample to the metrics, the tip's metrics and the trace (where
+/// there are any); stops the run when asked to (a throw from here unwinds C++
+/// frames only: the schemes call their sink from their own loop, never from
+/// CVODE's callbacks).
 class FanOut final : public sim::SampleObserver {
  public:
-  FanOut(sim::SampleObserver& a, sim::SampleObserver* b, const std::atomic<bool>* cancel)
-      : a_(a), b_(b), cancel_(cancel) {}
+  FanOut(std::array<sim::SampleObserver*, 3> to, const std::atomic<bool>* cancel) : to_(to), cancel_(cancel) {}
   void on_sample(const sim::Sample& s) override {
     if (cancel_ && cancel_->load(std::memory_order_relaxed)) throw Cancelled();
-    a_.on_sample(s);
-    if (b_) b_->on_sample(s);
+    for (sim::SampleObserver* o : to_) {
+      if (o) o->on_sample(s);
+    }
   }
 
  private:
-  sim::SampleObserver& a_;
-  sim::SampleObserver* b_;
+  std::array<sim::SampleObserver*, 3> to_;
   const std::atomic<bool>* cancel_;
 };
 
@@ -67,7 +68,9 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   if (!csv_dir.empty()) {
     trace = metrics::make_trace(format, csv_dir + "/" + spec.name, s.dofs(), spec.law->adaptive_size());
   }
-  FanOut observer(metrics, trace.get(), cancel);
+  std::optional<metrics::TipMetricsAccumulator> tip;
+  if (s.problem.task_bound) tip.emplace(*s.plant->tip(), s.window_start, s.window_end);
+  FanOut observer({&metrics, tip ? &*tip : nullptr, trace.get()}, cancel);
   ControllerRun run;
   run.name = spec.name;
   run.type = spec.type;
@@ -86,7 +89,8 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
     throw std::runtime_error(what.rfind("controller '", 0) == 0 ? what : "controller '" + spec.name + "': " + what);
   }
   if (trace) trace->close();
-  run.metrics = metrics.result(run.result.constraint);
+  run.metrics = metrics.result(run.result.joint_constraint);  // the per-joint bound figures
+  if (tip) run.tip = tip->result();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

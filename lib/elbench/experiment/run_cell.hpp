@@ -3,11 +3,13 @@
 #pragma once
 
 #include <atomic>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "elbench/metrics/trace_file.hpp"
+#include "elbench/metrics/tip_metrics.hpp"
 #include "elbench/metrics/tracking_metrics.hpp"
 #include "elbench/scenario/scenario.hpp"
 #include "elbench/sim/run_result.hpp"
@@ -21,6 +23,7 @@ struct ControllerRun {
   std::string integrator;     ///< the scheme that integrated this run
   sim::RunResult result;
   metrics::TrackingMetrics metrics;
+  std::optional<metrics::TipMetrics> tip;  ///< in a scenario with a task-space box
   double wall_s = 0.0;  ///< this controller's simulation, wall clock (s)
 };
 

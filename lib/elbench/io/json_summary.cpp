@@ -34,16 +34,48 @@ Json end_json(const sim::RunEnd& e) {
           {"true_state_inside", e.true_state_inside ? Json(*e.true_state_inside) : Json(nullptr)}};
 }
 
-/// The true constraint: the verdict, and per joint the window's largest
-/// |e|/b and margin (null before the window opened).
-Json constraint_json(const sim::RunResult& r, const metrics::TrackingMetrics& m) {
-  const sim::ConstraintVerdict& c = r.constraint;
-  return {{"kept", c.kept},
+/// The joints' bound: the verdict, and per joint the window's largest |e|/b
+/// and margin (null before the window opened).
+Json joint_constraint_json(const sim::ConstraintVerdict& c, const sim::RunResult& r,
+                           const metrics::TrackingMetrics& m) {
+  return {{"space", "joint"},
+          {"kept", c.kept},
           {"violated_at", maybe(c.violated_at)},
           {"joint", c.kept ? Json(nullptr) : Json(c.joint + 1)},
           {"checked_until", r.end.t},
           {"max_ratio", joints(m, metrics::max_bound_ratio)},
           {"margin", joints(m, metrics::bound_margin)}};
+}
+
+/// The tip's box: the verdict, the axis that crossed, and per axis x, y, z
+/// the window's largest |e|/b and margin (null before the window opened).
+Json task_constraint_json(const sim::ConstraintVerdict& c, const sim::RunResult& r) {
+  Json ratio = nullptr, margin = nullptr;
+  if (c.window_points > 0) {
+    ratio = Json::array(), margin = Json::array();
+    for (const double v : c.max_ratio_window) ratio.push_back(v), margin.push_back(1.0 - v);
+  }
+  static const char* const axes[] = {"x", "y", "z"};
+  return {{"space", "task"},
+          {"kept", c.kept},
+          {"violated_at", maybe(c.violated_at)},
+          {"axis", c.kept ? Json(nullptr) : Json(axes[c.joint])},
+          {"checked_until", r.end.t},
+          {"max_ratio", ratio},
+          {"margin", margin}};
+}
+
+/// The run's true constraint (docs/verdicts.md): the joints' bound, or the tip's box.
+Json constraint_json(const sim::RunResult& r, const metrics::TrackingMetrics& m) {
+  return r.constraint.space == sim::ConstraintSpace::task ? task_constraint_json(r.constraint, r)
+                                                          : joint_constraint_json(r.constraint, r, m);
+}
+
+/// The tip's tracking error over the window, per base axis (mm); null before the window opened.
+Json tip_json(const metrics::TipMetrics& t) {
+  if (t.window_samples == 0) return {{"rms_e_mm", nullptr}, {"peak_e_mm", nullptr}, {"peak_distance_mm", nullptr}};
+  const auto mm = [](const Eigen::Vector3d& v) { return Json{1e3 * v.x(), 1e3 * v.y(), 1e3 * v.z()}; };
+  return {{"rms_e_mm", mm(t.rms)}, {"peak_e_mm", mm(t.peak)}, {"peak_distance_mm", 1e3 * t.peak_distance}};
 }
 
 /// The single status and failure time of earlier outputs, kept one more release.
@@ -146,7 +178,7 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
                          const EnsembleReport* ensemble) {
   Json controllers = Json::array();
   for (const auto& r : runs) {
-    controllers.push_back({
+    Json row = {
         {"name", r.name},
         {"type", r.type},
         {"model_payload", r.model_payload.empty() ? Json(nullptr) : Json(r.model_payload)},
@@ -158,7 +190,12 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
         {"metrics", metrics_json(r.metrics)},
         {"steps", steps(r.result)},
         {"wall_s", r.wall_s},
-    });
+    };
+    if (r.tip) {  // a task-space box is the true constraint: the joints' bound and the tip's figures beside it
+      row["joint_constraint"] = joint_constraint_json(r.result.joint_constraint, r.result, r.metrics);
+      row["tip"] = tip_json(*r.tip);
+    }
+    controllers.push_back(std::move(row));
   }
   Json improvement = Json::array();
   for (const auto& v : study::improvement_pct(runs, s.dofs())) improvement.push_back(v ? Json(*v) : Json(nullptr));

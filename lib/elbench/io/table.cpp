@@ -207,6 +207,31 @@ void verdicts_table(std::ostream& out, const std::vector<study::ControllerRun>& 
   out << '\n';
 }
 
+/// In a scenario with a task-space box: per controller the tip's verdict,
+/// the joints' bound beside it, and the tip's figures per base axis.
+void tip_table(std::ostream& out, const std::vector<study::ControllerRun>& runs) {
+  const std::vector<std::string> groups = {"max |e|/b (window)", "RMS tip error (mm)", "peak tip error (mm)"};
+  const int group_w = 3 * kNum;
+  out << std::string(kName + kConstraint + kEnd, ' ');
+  for (std::size_t g = 0; g < groups.size(); ++g) out << (g ? std::string(kGap, ' ') : "") << pad(groups[g], group_w);
+  out << '\n';
+  std::vector<std::string> labels;
+  for (int g = 0; g < 3; ++g) labels.insert(labels.end(), {"x", "y", "z"});
+  row(out, "controller", "tip's box (true constraint)", "joints' bound", labels, 3);
+  for (const auto& r : runs) {
+    if (!r.tip) continue;
+    std::vector<std::string> cells;
+    const sim::ConstraintVerdict& c = r.result.constraint;
+    for (int k = 0; k < 3; ++k) cells.push_back(c.window_points ? fixed(c.max_ratio_window[k]) : kMissing);
+    for (const Eigen::Vector3d* v : {&r.tip->rms, &r.tip->peak}) {
+      for (int k = 0; k < 3; ++k) cells.push_back(r.tip->window_samples ? fixed(1e3 * (*v)[k], 2) : kMissing);
+    }
+    sim::RunResult joints = r.result;
+    joints.constraint = r.result.joint_constraint;
+    row(out, r.name, constraint_text(r.result), constraint_text(joints), cells, 3);
+  }
+}
+
 /// The footnote of a table with marked cells.
 void solver_footnote(std::ostream& out, bool marked) {
   if (marked) out << "* moves by more than its tolerance between integrators (the cross-check below): one solver's figure\n";
@@ -283,7 +308,9 @@ std::string describe_conditions(const sim::Problem& p) {
 std::string constraint_text(const sim::RunResult& r) {
   char buf[64];
   const sim::ConstraintVerdict& c = r.constraint;
-  if (!c.kept) {
+  if (!c.kept && c.space == sim::ConstraintSpace::task) {
+    std::snprintf(buf, sizeof buf, "violated at %.4g s (tip %c)", c.violated_at, "xyz"[c.joint]);
+  } else if (!c.kept) {
     std::snprintf(buf, sizeof buf, "violated at %.4g s (j%d)", c.violated_at, c.joint + 1);
   } else if (r.end.reason == sim::EndReason::infeasible) {
     return "not run";
@@ -344,6 +371,10 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
   out << '\n';
   solver_footnote(out, across ? metrics_table(out, runs, 2, n, nullptr, checks)
                               : joint_rows_table(out, runs, 2, joints, nullptr, checks));
+  if (s.problem.task_bound) {
+    out << '\n';
+    tip_table(out, runs);
+  }
   out << '\n' << pad("controller", kName, false) << pad("integrator", 12, false) << pad("steps accepted", 16)
       << pad("rejected", 12) << pad("rhs evals", 12) << pad("wall (s)", 10) << '\n';
   for (const auto& r : runs) {

@@ -54,9 +54,12 @@ std::string id_of(const std::string& text) {
 std::string verdict_text(json& c) {
   json& k = c["constraint"];
   if (k.is_object() && k.value("kept", false) == false && !k["violated_at"].is_null()) {
+    if (str(k["space"]) == "task") {  // a task-space scenario: the tip's box, by axis
+      return "left the tip's box at " + sig(number(k["violated_at"]), 4) + " s (axis " + str(k["axis"]) + ")";
+    }
     return "left the bound at " + sig(number(k["violated_at"]), 4) + " s (joint " + str(k["joint"]) + ")";
   }
-  return "kept the bound";
+  return str(k["space"]) == "task" ? "kept the tip's box" : "kept the bound";
 }
 
 std::string end_text(json& c) {

@@ -20,6 +20,7 @@
 #include "elbench/scenario/node_rules.hpp"
 #include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/read_realism.hpp"
+#include "elbench/scenario/read_task_constraint.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_tree.hpp"
 #include "elbench/scenario/yaml_node.hpp"
@@ -517,8 +518,8 @@ YAML::Node parse_yaml_document(const std::string& text, const std::string& file)
 
 Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache& plants) {
   const YamlNode top(root, "", source, root.Mark());
-  top.expect_keys({"name", "plant", "initial", "reference", "payloads", "disturbance", "bounds", "simulation",
-                   "sensing", "actuation", "metrics", "controllers", "published", "sweep", "tune"});
+  top.expect_keys({"name", "plant", "initial", "reference", "payloads", "disturbance", "bounds", "constraint",
+                   "simulation", "sensing", "actuation", "metrics", "controllers", "published", "sweep", "tune"});
   const auto section = [&](const char* key) {
     return top.find(key).value_or(YamlNode(YAML::Node(YAML::NodeType::Map), key, source, root.Mark()));
   };
@@ -536,6 +537,7 @@ Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache
   optional(top, "payloads", [&](const YamlNode& n) { read_payloads(n, s); });
   optional(top, "disturbance", [&](const YamlNode& n) { read_disturbance(n, s); });
   read_bounds(section("bounds"), s);
+  optional(top, "constraint", [&](const YamlNode& n) { read_constraint(n, s); });
   optional(top, "simulation", [&](const YamlNode& n) { read_simulation(n, s); });
   optional(top, "sensing", [&](const YamlNode& n) { read_sensing(n, s); });
   optional(top, "actuation", [&](const YamlNode& n) { read_actuation(n, s); });

@@ -18,12 +18,12 @@ constexpr double kHermiteBulge = 4.0 / 27.0;
 constexpr double kScreenMargin = 0.01;
 }  // namespace
 
-ConstraintMonitor::ConstraintMonitor(const Problem& problem, int n, double window_start, double window_end)
-    : problem_(problem), n_(n), window_start_(window_start), window_end_(window_end), q_ref_(n), qd_ref_(n),
-      qdd_ref_(n), b_(n), bd_(n), bdd_(n), ratio_(n), start_{Vector(n), Vector(n), Vector(n), Vector(n)},
-      end_{Vector(n), Vector(n), Vector(n), Vector(n)} {
-  verdict_.max_ratio_window = Vector::Zero(n);
-  verdict_.max_ratio_run = Vector::Zero(n);
+ConstraintMonitor::ConstraintMonitor(ConstrainedCoordinates& coordinates, double window_start, double window_end)
+    : coordinates_(coordinates), n_(coordinates.size()), window_start_(window_start), window_end_(window_end),
+      ratio_(n_), now_{Vector(n_), Vector(n_), Vector(n_), Vector(n_)}, start_(now_), end_(now_) {
+  verdict_.space = coordinates.space();
+  verdict_.max_ratio_window = Vector::Zero(n_);
+  verdict_.max_ratio_run = Vector::Zero(n_);
 }
 
 bool ConstraintMonitor::in_window(double t) const {
@@ -31,23 +31,13 @@ bool ConstraintMonitor::in_window(double t) const {
 }
 
 double ConstraintMonitor::ratio_at(double t, const OdeSystem::State& x, int& joint) {
-  problem_.reference.at(t, q_ref_, qd_ref_, qdd_ref_);
-  problem_.bound.at(t, b_, bd_, bdd_);
+  coordinates_.at(t, x, now_.e, now_.ed, now_.b, now_.bd);
   double worst = -1.0;
   for (int i = 0; i < n_; ++i) {
-    ratio_[i] = std::abs(x[static_cast<std::size_t>(i)] - q_ref_[i]) / b_[i];
+    ratio_[i] = std::abs(now_.e[i]) / now_.b[i];
     if (ratio_[i] > worst) worst = ratio_[i], joint = i;
   }
   return worst;
-}
-
-void ConstraintMonitor::keep_ends(const OdeSystem::State& x, Ends& ends) const {
-  for (int i = 0; i < n_; ++i) {
-    ends.e[i] = x[static_cast<std::size_t>(i)] - q_ref_[i];
-    ends.ed[i] = x[static_cast<std::size_t>(n_ + i)] - qd_ref_[i];
-    ends.b[i] = b_[i];
-    ends.bd[i] = bd_[i];
-  }
 }
 
 void ConstraintMonitor::start(const OdeSystem::State& x0) {
@@ -58,7 +48,7 @@ void ConstraintMonitor::start(const OdeSystem::State& x0) {
     verdict_.violated_at = 0.0;
     verdict_.joint = joint;
   }
-  keep_ends(x0, start_);
+  keep_ends(start_);
 }
 
 double ConstraintMonitor::visit(double t, const OdeSystem::State& x, int& joint) {
@@ -93,7 +83,7 @@ bool ConstraintMonitor::interior_is_below(double t0, double t1) const {
 void ConstraintMonitor::check(double t0, double t1, const StepInterpolant& x) {
   int joint = 0;
   const double at_end = visit(t1, x.end(), joint);
-  keep_ends(x.end(), end_);
+  keep_ends(end_);
   double previous = t0;  // the last point checked inside the bound
   if (!interior_is_below(t0, t1)) {
     const int points = x.interior_points();

@@ -20,6 +20,10 @@ struct Problem {
   JointState initial;
   ReferenceTrajectory reference;
   control::ErrorBound bound;
+  /// A box on the tip's position around the reference's tip, |p_k − p_ref,k|
+  /// < b_k(t) on the base axes x, y, z (m, the paper's eq. 2 in shape):
+  /// where set, the run's true constraint (the joints' bound still reported).
+  std::optional<control::ErrorBound> task_bound;
   std::vector<model::PayloadEvent> payloads;
   Disturbance disturbance;
   std::optional<Vector> torque_limit;  ///< |τ_i| ≤ limit_i (N·m), actuator saturation

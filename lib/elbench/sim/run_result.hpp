@@ -59,22 +59,32 @@ struct RunEnd {
   bool error_test_floor = false;
 };
 
-/// Did the true arm keep |e_i(t)| < b_i(t), up to the run's end? Checked on
+/// What a constraint bounds: each joint's angle, or the tip's position on the base axes x, y, z.
+enum class ConstraintSpace { joint, task };
+
+/// Did the true arm keep |e_k(t)| < b_k(t), up to the run's end? Checked on
 /// the integrator's continuous solution (each accepted step's dense output),
 /// on the plant's state whatever the law measured.
 struct ConstraintVerdict {
   bool kept = true;
   double violated_at = std::numeric_limits<double>::quiet_NaN();  ///< s, the first crossing (±1e-9 s); NaN when kept
-  int joint = -1;                                                 ///< 0-based joint that crossed; −1 when kept
-  /// Largest |e_i|/b_i per joint over the metrics window, and over the
+  /// 0-based coordinate that crossed (the joint, or the axis 0, 1, 2 for x, y, z); −1 when kept.
+  int joint = -1;
+  /// Largest |e_k|/b_k per coordinate over the metrics window, and over the
   /// whole run with t = 0 excluded; zero where no point was checked.
   Vector max_ratio_window, max_ratio_run;
   long window_points = 0;  ///< points checked inside the window (0: the run ended before it)
+  ConstraintSpace space = ConstraintSpace::joint;
 };
 
 struct RunResult {
   RunEnd end;
+  /// The scenario's true constraint: the task-space box where the problem
+  /// has one, else the joints' bound.
   ConstraintVerdict constraint;
+  /// The joints' bound, always (the per-joint bound metrics are its); the
+  /// same as `constraint` without a task-space box.
+  ConstraintVerdict joint_constraint;
   long accepted_steps = 0;
   long rejected_steps = 0;   ///< error-control and domain rejections (dopri5)
   long rhs_evaluations = 0;  ///< closed-loop (or plant, in sampled mode) evaluations

@@ -45,14 +45,15 @@ class EventClock {
   long tick_ = 0;
 };
 
-/// Every accepted step: the true constraint checked on it, then the log
-/// samples inside it from the same interpolant.
+/// Every accepted step: the true constraint (and, beside a task-space one,
+/// the joints' bound) checked on it, then the log samples inside it from
+/// the same interpolant.
 template <int N>
 class RunSink final : public StepSink {
  public:
-  RunSink(ClosedLoop<N>& loop, ConstraintMonitor& monitor, LogGrid& grid, Sample& sample, SampleObserver& observer,
-          bool stop_at_violation)
-      : loop_(loop), monitor_(monitor), grid_(grid), sample_(sample), observer_(observer),
+  RunSink(ClosedLoop<N>& loop, ConstraintMonitor& truth, ConstraintMonitor* joints, LogGrid& grid, Sample& sample,
+          SampleObserver& observer, bool stop_at_violation)
+      : loop_(loop), truth_(truth), joints_(joints), grid_(grid), sample_(sample), observer_(observer),
         x_(static_cast<std::size_t>(loop.dimension())), stop_at_violation_(stop_at_violation) {}
 
   /// Thrown from accepted() under the stop rule; the schemes call their sink
@@ -63,10 +64,11 @@ class RunSink final : public StepSink {
   };
 
   void accepted(double t0, double t1, const StepInterpolant& x) override {
-    monitor_.check(t0, t1, x);
-    if (stop_at_violation_ && !monitor_.verdict().kept) {
+    truth_.check(t0, t1, x);
+    if (joints_) joints_->check(t0, t1, x);
+    if (stop_at_violation_ && !truth_.verdict().kept) {
       // The samples up to the violation, then the end: nothing after it is simulated.
-      const double at = std::clamp(monitor_.verdict().violated_at, t0, t1);
+      const double at = std::clamp(truth_.verdict().violated_at, t0, t1);
       grid_.emit_until(at, [&](double tl) {
         x.at(tl, x_);
         log(tl, x_);
@@ -89,7 +91,8 @@ class RunSink final : public StepSink {
 
  private:
   ClosedLoop<N>& loop_;
-  ConstraintMonitor& monitor_;
+  ConstraintMonitor& truth_;
+  ConstraintMonitor* joints_;  // null without a task-space box: the truth is the joints'
   LogGrid& grid_;
   Sample& sample_;
   SampleObserver& observer_;
@@ -107,8 +110,17 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
   RunResult result;
   LogGrid grid(opt.log_rate, opt.duration);
   Sample sample(plant.dofs(), controller.adaptive_size());
-  ConstraintMonitor monitor(problem, plant.dofs(), opt.window_start, opt.window_end);
-  RunSink<N> sink(loop, monitor, grid, sample, observer, opt.stop_at_violation);
+  JointCoordinates joint_coordinates(problem, plant.dofs());
+  ConstraintMonitor joint_monitor(joint_coordinates, opt.window_start, opt.window_end);
+  std::optional<TipCoordinates> tip_coordinates;
+  std::optional<ConstraintMonitor> task_monitor;
+  if (problem.task_bound) {
+    tip_coordinates.emplace(problem, *plant.tip(), plant.dofs());
+    task_monitor.emplace(*tip_coordinates, opt.window_start, opt.window_end);
+  }
+  ConstraintMonitor& monitor = task_monitor ? *task_monitor : joint_monitor;  // the true constraint
+  RunSink<N> sink(loop, monitor, task_monitor ? &joint_monitor : nullptr, grid, sample, observer,
+                  opt.stop_at_violation);
 
   double t = 0.0, last_tick = 0.0;
   long tick = 0;  // control ticks held so far, from 0 at t = 0
@@ -117,14 +129,15 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
     end.t = t;
     result.end = std::move(end);
     result.constraint = monitor.verdict();
+    result.joint_constraint = joint_monitor.verdict();
     result.rhs_evaluations = loop.evaluations();
     return result;
   };
   // A law that left its domain at a tick, as its sensors measured it: the
-  // true state may still be inside.
+  // true state may still be inside (the joints' bound, the laws' domain).
   const auto domain_exit = [&](const char* how) {
     int joint = 0;
-    const double ratio = monitor.ratio_at(t, x, joint);
+    const double ratio = joint_monitor.ratio_at(t, x, joint);
     char where[160];
     std::snprintf(where, sizeof where, "; true state %s (max |e|/b %.4g, joint %d)",
                   ratio < 1.0 ? "inside" : "outside", ratio, joint + 1);
@@ -156,6 +169,7 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
 
   if (sampled) loop.use_control_period(1.0 / opt.control_rate);
   monitor.start(x);
+  if (task_monitor) joint_monitor.start(x);
   if (const auto broken = loop.check_initial(x)) {
     return finish({EndReason::infeasible, 0.0, "joint " + std::to_string(broken->joint + 1) + ": " + broken->condition, {}});
   }
@@ -189,8 +203,11 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
     }
   } catch (const typename RunSink<N>::Decided& decided) {
     t = decided.t;
+    const ConstraintVerdict& v = monitor.verdict();
     return finish({EndReason::stopped_at_violation, t,
-                   "the true state left its bound (joint " + std::to_string(monitor.verdict().joint + 1) +
+                   (v.space == ConstraintSpace::task ? std::string("the tip left its box (axis ") + "xyz"[v.joint]
+                                                     : "the true state left its bound (joint " +
+                                                           std::to_string(v.joint + 1)) +
                        "): the stop rule ends the run there",
                    {}});
   }
@@ -210,11 +227,14 @@ RunResult simulate(const model::Plant& plant, const control::Controller& control
                     (!problem.torque_limit || sized(problem.torque_limit->size())) &&
                     (problem.sensing.noise_q.size() == 0 || sized(problem.sensing.noise_q.size())) &&
                     (problem.sensing.noise_qd.size() == 0 || sized(problem.sensing.noise_qd.size())) &&
-                    (problem.actuation.rate_limit.size() == 0 || sized(problem.actuation.rate_limit.size()));
+                    (problem.actuation.rate_limit.size() == 0 || sized(problem.actuation.rate_limit.size())) &&
+                    (!problem.task_bound || (problem.task_bound->rho0.size() == 3 &&
+                                             problem.task_bound->rho_ss.size() == 3 &&
+                                             problem.task_bound->omega.size() == 3));
   if (!fits) {
     throw std::invalid_argument("simulate: the plant has " + std::to_string(n) + " joints; the controller (" +
                                 std::to_string(controller.dofs()) +
-                                ") and every vector of the problem must have as many");
+                                ") and every vector of the problem must have as many (a task-space box 3, one per axis)");
   }
   // The scenario layer refuses these with their keys; a library caller gets
   // the same rules here instead of an effect silently ignored.
@@ -225,6 +245,9 @@ RunResult simulate(const model::Plant& plant, const control::Controller& control
   if (options.control == ControlMode::continuous && (problem.sensing.active() || problem.actuation.at_ticks())) {
     throw std::invalid_argument("simulate: sensing effects, actuation delays and rate limits act at control ticks: "
                                 "they need sampled control");
+  }
+  if (problem.task_bound && !plant.tip()) {
+    throw std::invalid_argument("simulate: a task-space box needs the plant's tip kinematics; this plant has none");
   }
   const SchemeType* scheme = scheme_types().find(options.integrator);
   if (!scheme) {
