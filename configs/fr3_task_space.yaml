@@ -4,7 +4,8 @@
 # joint-space laws keep their own 1° bands (the joints' verdict is still
 # reported beside the tip's). A 1° band per joint allows the flange
 # several centimetres: keeping every joint inside its band does not keep
-# the tip inside its box (docs/verdicts.md).
+# the tip inside its box (docs/verdicts.md). task_cbf filters the same
+# soft nominal as cbf_qp through barriers on the tip's position.
 name: fr3_task_space
 plant:
   model: urdf
@@ -46,3 +47,5 @@ controllers:
   - {type: cbf_qp}                # within the URDF's effort limits (torque_limit: effort)
   - {type: slotine_li}
   - {type: mpc}
+  # the law that acts on the tip's box: cbf_qp's QP with the tip's barriers
+  - {type: task_cbf}

@@ -43,6 +43,7 @@ add_executable(elbench_tests
   qp/dense_qp_test.cpp
   control/cbf_qp_test.cpp
   control/slotine_li_test.cpp
+  control/task_cbf_test.cpp
   control/mpc_test.cpp
   experiment/run_cells_test.cpp
   sim/stop_rule_test.cpp

@@ -168,8 +168,7 @@ TEST_CASE("the two-joint step loop allocates nothing", "[sim][allocation]") {
       // Sampled at 1 kHz funnel leaves its derivative funnel at 0.44 s
       // (docs/baselines.md): a run too short to compare.
       if (control == "sampled" && controller == "funnel") continue;
-      const std::string entry = test::entry_for(shipped, controller);
-      const std::vector<std::string> extra = entry.empty() ? std::vector<std::string>{} : std::vector<std::string>{entry};
+      const std::vector<std::string> extra = test::sets_for(shipped, controller);
       DYNAMIC_SECTION(controller << " " << integrator << " " << control) {
         // A first, short run builds the thread's scratch (cbf_qp's QP), once per thread.
         (void)allocations_of_run(controller, 1.0, integrator, control, "plant.model=two_link", extra);
@@ -250,8 +249,9 @@ TEST_CASE("every registered law and its plant evaluate without allocating at 2, 
       DYNAMIC_SECTION(type.name << " at " << n << " joints") {
         const auto shipped = scenario::load_scenario(file);
         if (type.name == "slotine_li" && !shipped.plant->regressor()) continue;  // refused at load (no regressor yet)
-        const auto s =
-            scenario::load_scenario(file, {"controllers=[{type: " + type.name + test::gains_needed(shipped, type.name) + "}]"});
+        std::vector<std::string> sets = test::scenario_needs(shipped, type.name);
+        sets.push_back("controllers=[{type: " + type.name + test::gains_needed(shipped, type.name) + "}]");
+        const auto s = scenario::load_scenario(file, sets);
         REQUIRE(s.dofs() == n);
         const control::Controller& law = *s.controllers.front().law;
         const model::Plant& plant = *s.plant;

@@ -76,6 +76,8 @@ ControllerContext context_for(const ControllerType& type, const std::shared_ptr<
   ControllerContext ctx;
   ctx.dofs = plant->dofs();
   ctx.torque_limit = plant->effort_limits() ? plant->effort_limits() : Vector::Constant(ctx.dofs, 1e4);
+  // A task-space box these inputs do not reach (1 km), for a law that keeps one (task_cbf).
+  ctx.task_bound = ErrorBound{Vector::Constant(3, 1e3), Vector::Constant(3, 1e3), Vector::Zero(3)};
   if (type.uses_model) {
     ctx.model = plant;
     ctx.payload = default_knowledge(type);

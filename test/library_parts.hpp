@@ -36,18 +36,33 @@ inline constexpr const char* kUnlimitedTorque = "200";
 /// defaults in scenario `s`: a torque box where its default, the plant's,
 /// does not exist.
 inline std::string gains_needed(const scenario::Scenario& s, const std::string& type) {
-  const bool boxed = type == "cbf_qp" || type == "mpc";  // their tau_max defaults to the plant's
+  // their tau_max defaults to the plant's
+  const bool boxed = type == "cbf_qp" || type == "mpc" || type == "task_cbf";
   const bool needs_box = boxed && !s.problem.torque_limit && !s.plant->effort_limits();
   return needs_box ? std::string(", tau_max: ") + kUnlimitedTorque : "";
 }
 
-/// The --set that adds law `type` with its defaults to a scenario that does
-/// not run it (`s`), at the end of its list; "" when `s` runs it by that name.
-inline std::string entry_for(const scenario::Scenario& s, const std::string& type) {
+/// A task-space box no arm reaches (1 km): for a law that needs one
+/// (task_cbf) in a joint-space scenario, where it is then its nominal.
+inline constexpr const char* kUnreachedTaskBox = "constraint={space: task, rho0_mm: 1e6, rho_ss_mm: 1e6, omega: 0}";
+
+/// What scenario `s` needs beyond its own file for law `type` to run in it:
+/// a task-space box for a law that keeps one, where `s` has none.
+inline std::vector<std::string> scenario_needs(const scenario::Scenario& s, const std::string& type) {
+  if (type == "task_cbf" && !s.problem.task_bound) return {kUnreachedTaskBox};
+  return {};
+}
+
+/// The --sets that add law `type` with its defaults to a scenario that does
+/// not run it (`s`), at the end of its list, with what the scenario then
+/// needs; none when `s` runs it by that name.
+inline std::vector<std::string> sets_for(const scenario::Scenario& s, const std::string& type) {
   for (const auto& c : s.controllers) {
-    if (c.name == type) return "";
+    if (c.name == type) return {};
   }
-  return "controllers." + std::to_string(s.controllers.size()) + "={type: " + type + gains_needed(s, type) + "}";
+  std::vector<std::string> sets = scenario_needs(s, type);
+  sets.push_back("controllers.+={type: " + type + gains_needed(s, type) + "}");
+  return sets;
 }
 
 }  // namespace elbench::test

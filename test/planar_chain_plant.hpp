@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "elbench/model/plant.hpp"
+#include "elbench/model/tip_kinematics.hpp"
 
 namespace elbench::test {
 
@@ -72,6 +73,9 @@ class PlanarChain final : public model::Plant {
   void friction(ConstVecRef qd, VecRef f) const override {
     for (int i = 0; i < dofs(); ++i) f[i] = friction_[i] * qd[i];
   }
+
+  /// The end of the last link, where the payload rides (angles from x, y up, as V's).
+  const model::TipKinematics* tip() const override { return &tip_; }
 
   /// V = g Σ_b m_b y_b (J): zero with all links horizontal.
   double potential_energy(ConstVecRef q, double payload) const override {
@@ -176,6 +180,7 @@ class PlanarChain final : public model::Plant {
   }
 
   std::vector<double> mass_, length_, com_;
+  model::PlanarTip tip_{length_};
   double radius_, gravity_;
   std::vector<double> friction_;
 };

@@ -255,7 +255,7 @@ TEST_CASE("every controller keeps its adaptive state bounded on the nominal plan
   const auto shipped = scenario::load_scenario(scenario_path("pick_place.yaml"));
   for (const std::string& type : test::kLibraryLaws) {  // every law of the library, not pick_place's nine
     std::vector<std::string> sets{"simulation.duration=35", "metrics.window=[20,35]"};
-    if (const std::string entry = test::entry_for(shipped, type); !entry.empty()) sets.push_back(entry);
+    for (const std::string& set : test::sets_for(shipped, type)) sets.push_back(set);
     const auto s = scenario::load_scenario(scenario_path("pick_place.yaml"), sets);
     const scenario::ControllerSpec spec = study::select_controllers(s, {type}).front();
     DYNAMIC_SECTION(spec.name) {

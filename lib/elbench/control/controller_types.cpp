@@ -11,6 +11,7 @@
 #include "elbench/control/cbf_qp.hpp"
 #include "elbench/control/mpc.hpp"
 #include "elbench/control/slotine_li.hpp"
+#include "elbench/control/task_cbf.hpp"
 #include "elbench/control/computed_torque.hpp"
 #include "elbench/control/funnel.hpp"
 #include "elbench/control/pd_gravity.hpp"
@@ -35,6 +36,7 @@ Registry<ControllerType>& controller_types() {
     r.add(cbf_qp_type());
     r.add(slotine_li_type());
     r.add(mpc_type());
+    r.add(task_cbf_type());
     return r;
   }();
   return types;

@@ -4,11 +4,13 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "elbench/base/registry.hpp"
 #include "elbench/control/controller.hpp"
+#include "elbench/control/error_bound.hpp"
 #include "elbench/control/payload_knowledge.hpp"
 #include "elbench/model/parameters.hpp"
 #include "elbench/model/plant.hpp"
@@ -24,6 +26,9 @@ struct ControllerContext {
   /// the scenario's plant.torque_limit, else the plant description's effort
   /// limits; none when neither is given.
   std::optional<Vector> torque_limit;
+  /// The scenario's task-space box on the tip (constraint: {space: task}),
+  /// for laws that keep it; none in a joint-space scenario.
+  std::optional<ErrorBound> task_bound;
 };
 
 /// A gain `elbench tune` may change: its key (as in the scenario), the range

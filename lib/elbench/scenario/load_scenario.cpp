@@ -392,6 +392,7 @@ void read_controllers(const YamlNode& n, const YamlNode& plant, Scenario& s, Pla
     ctx.dofs = s.dofs();
     ctx.payload = payload_knowledge(entry, *type, s);
     ctx.torque_limit = s.problem.torque_limit ? s.problem.torque_limit : s.plant->effort_limits();
+    ctx.task_bound = s.problem.task_bound;
     if (type->uses_model) {
       ctx.model = build_plant(plant, plants);  // the simulated plant's object: a plant is constant
       c.model_payload = control::PayloadKnowledge::name(ctx.payload.kind());

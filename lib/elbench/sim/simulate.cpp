@@ -171,7 +171,9 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
   monitor.start(x);
   if (task_monitor) joint_monitor.start(x);
   if (const auto broken = loop.check_initial(x)) {
-    return finish({EndReason::infeasible, 0.0, "joint " + std::to_string(broken->joint + 1) + ": " + broken->condition, {}});
+    // A joint's condition, or (joint −1) one of the task space's, which names its axis.
+    const std::string where = broken->joint >= 0 ? "joint " + std::to_string(broken->joint + 1) + ": " : "";
+    return finish({EndReason::infeasible, 0.0, where + broken->condition, {}});
   }
   double payload = model::payload_at(problem.payloads, t);
   loop.set_payload(payload);
