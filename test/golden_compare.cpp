@@ -154,6 +154,25 @@ int compare(const Json& golden, const Json& fresh, bool across_solvers, const st
     same("constraint", "joint");
     same("constraint", "axis");
     near("constraint", "violated_at");
+    // A law that relaxes its constraints: how often (half a percentage point
+    // of the samples, as the other shares) and how far (2 %, as torques).
+    if (g.contains("relaxation") != f.contains("relaxation")) {
+      fail(name + ": a relaxation report in one summary only");
+    } else if (g.contains("relaxation")) {
+      same("relaxation", "unit");
+      const Json &a = g["relaxation"], &b = f["relaxation"];
+      for (const char* key : {"share", "peak"}) {
+        if (a[key].is_null() || b[key].is_null()) {
+          if (a[key] != b[key]) fail(name + ".relaxation." + key + ": null in one summary only");
+          continue;
+        }
+        const double x = a[key], y = b[key];
+        const double margin = std::string(key) == "share" ? 0.005 : std::max(1e-9, 0.02 * std::abs(x));
+        std::cout << (std::abs(x - y) <= margin ? "ok       " : "") << name << ".relaxation." << key << " = " << y
+                  << " (golden " << x << ", allowed ±" << margin << ")\n";
+        if (std::abs(x - y) > margin) fail(name + ".relaxation." + key);
+      }
+    }
     // A task-space run: the joints' verdict beside the tip's, and the tip's
     // errors (mm) held to the joints' error bar (1 %).
     if (g.contains("joint_constraint") != f.contains("joint_constraint") || g.contains("tip") != f.contains("tip")) {

@@ -324,6 +324,24 @@ TEST_CASE("the 99th percentile of |τ| and the time at the torque limit, over th
   CHECK(m[metrics::saturated_share][1] == 0.0);
 }
 
+TEST_CASE("a law's relaxation: the share of window samples with a slack, and the largest there", "[metrics]") {
+  metrics::MetricsAccumulator acc(2, 1.0, 3.0);
+  sim::Sample s(2, 0);
+  s.q.setZero(), s.q_ref.setZero(), s.qd.setZero(), s.qd_ref.setZero();
+  s.b = V2(1.0, 1.0);
+  for (int k = 0; k <= 400; ++k) {  // window [1, 3]: samples 100..300
+    s.t = k * 0.01;
+    // Outside the window a large slack (not counted); inside, 50 samples at
+    // k / 100, 151 at a zero the QP returns as 1e-12 (below kRelaxed).
+    s.relaxation = k < 100 || k > 300 ? 1e3 : (k < 150 ? k / 100.0 : 1e-12);
+    acc.on_sample(s);
+  }
+  const auto m = acc.result(sim::ConstraintVerdict{});
+  CHECK(m.window_samples == 201);
+  CHECK(m.relaxed_samples == 50);
+  CHECK(m.peak_relaxation == 1.49);
+}
+
 TEST_CASE("metrics on a synthetic signal", "[metrics]") {
   metrics::MetricsAccumulator acc(2, 1.0, 3.0);
   sim::Sample s(2, 0);

@@ -1,11 +1,15 @@
 // cbf_qp against facts that do not come from its QP: with a box it never
 // meets it is cbf (whose clip solves the separable QP exactly); with a box
 // that binds, no torque it commands leaves the box, on every shipped arm and
-// over a whole run; where the box leaves the barriers room, the slack stays 0.
+// over a whole run; where the box leaves the barriers room, the slack stays 0;
+// the slack it reports is how far its u is outside the barriers' window.
+#include <Eigen/Cholesky>
 #include <catch2/catch.hpp>
 
 #include "../sim_support.hpp"
 #include "arm_cases.hpp"
+#include "elbench/control/cbf.hpp"
+#include "elbench/metrics/tracking_metrics.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/sim/simulate.hpp"
 
@@ -87,5 +91,41 @@ TEST_CASE("cbf_qp without a box of its own takes the plant's, and refuses a plan
     FAIL("a plant without limits was accepted");
   } catch (const std::exception& e) {
     CHECK_THAT(e.what(), Catch::Contains("tau_max: has no default on this plant"));
+  }
+}
+
+TEST_CASE("cbf_qp's reported slack is how far its u lies outside the barriers' window", "[control][cbf_qp]") {
+  // The relaxed QP's optimal δᵢ is max(0, lᵢ − uᵢ, uᵢ − rᵢ): recomputed here
+  // from the torque (u = M̂⁻¹(τ − ĥ), the payload-free model) and cbf's window.
+  for (const auto& [file, box] : test::kBindingBoxes) {
+    DYNAMIC_SECTION(file) {
+      const auto s = scenario::load_scenario(config(file), {"controllers=[{type: cbf_qp, tau_max: " + box + "}]"});
+      const auto& law = *s.controllers[0].law;
+      CHECK(law.relaxation_unit() == "rad/s²");
+      const int n = s.dofs();
+      ParameterReader reader;  // cbf's defaults, which cbf_qp's entry keeps
+      const control::CbfGains gains(reader, n);
+      const Vector kp = gains.kp, kd = gains.kd;
+      int relaxed = 0;
+      for (const auto& in : states_around_reference(s, 300, 5)) {
+        Vector tau(n), z_rate(0);
+        double slack = -1.0;
+        REQUIRE(law.evaluate_relaxed(in.view(), law.z0(), tau, z_rate, slack) == control::ControlStatus::ok);
+        Matrix m(n, n);
+        s.plant->mass_matrix(in.q, 0.0, m);
+        Vector bias(n);
+        const Vector rest = Vector::Zero(n);
+        s.plant->inverse_dynamics(in.q, in.qd, rest, 0.0, bias);
+        const Vector u = m.llt().solve(tau - bias);
+        LocalVec<Eigen::Dynamic> nominal(n), lower(n), upper(n);
+        control::cbf_window<Eigen::Dynamic>(gains, kp, kd, in.view(), nominal, lower, upper);
+        double outside = 0.0;
+        for (int i = 0; i < n; ++i) outside = std::max({outside, lower[i] - u[i], u[i] - upper[i]});
+        // u back from τ carries M̂'s conditioning: 1e-6 of the window's size.
+        CHECK(std::abs(slack - outside) <= 1e-6 * (1.0 + lower.cwiseAbs().maxCoeff() + upper.cwiseAbs().maxCoeff()));
+        if (slack > metrics::kRelaxed) ++relaxed;
+      }
+      CHECK(relaxed > 0);  // the boxes leave the barriers no room somewhere: the check is not vacuous
+    }
   }
 }

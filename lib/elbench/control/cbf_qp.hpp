@@ -69,7 +69,15 @@ class CbfQp final : public Controller {
     return cbf_initial_check(g_.barrier, in0);
   }
 
-  ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
+  ControlStatus evaluate(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate) const override {
+    double slack = 0.0;
+    return evaluate_relaxed(in, z, tau, z_rate, slack);
+  }
+  /// δ's unit: the barriers' accelerations.
+  std::string relaxation_unit() const override { return "rad/s²"; }
+
+  ControlStatus evaluate_relaxed(const ControlInput& in, ConstVecRef, VecRef tau, VecRef, double& slack) const override {
+    slack = 0.0;
     const int n = dofs();
     LocalVec<N> nominal, lower, upper;
     cbf_window<N>(g_.barrier, kp_, kd_, in, nominal, lower, upper);
@@ -106,6 +114,7 @@ class CbfQp final : public Controller {
     LocalVec<N> u(n);
     if (relaxed) {
       u = w.soft.x().head(n);
+      slack = w.soft.x().tail(n).maxCoeff() / std::sqrt(g_.slack_weight);  // δ = δ'/√ρ
     } else {
       u = w.hard.x();
     }

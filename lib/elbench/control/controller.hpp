@@ -76,6 +76,18 @@ class Controller {
   /// period (s), also in a continuous scenario; 0 (the default): the
   /// scenario's control decides. A sampled scenario's own period wins.
   virtual double hold_period() const { return 0.0; }
+  /// The unit of the slack a law may use where its constraints cannot all
+  /// hold (a QP law's relaxation: "rad/s²" for cbf_qp), or "" for a law
+  /// that never relaxes them.
+  virtual std::string relaxation_unit() const { return ""; }
+  /// evaluate(), and the largest slack it used there (0: none). The
+  /// simulator asks at log samples and control ticks, never in a stage;
+  /// the default evaluates and reports none.
+  virtual ControlStatus evaluate_relaxed(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate,
+                                         double& slack) const {
+    slack = 0.0;
+    return evaluate(in, z, tau, z_rate);
+  }
 };
 
 /// A view of `v` as a fixed-size vector when N is fixed: the fast path that

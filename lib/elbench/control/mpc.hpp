@@ -85,7 +85,15 @@ class Mpc final : public Controller {
     return initial_inside_bound(in0);
   }
 
-  ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
+  ControlStatus evaluate(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate) const override {
+    double slack = 0.0;
+    return evaluate_relaxed(in, z, tau, z_rate, slack);
+  }
+  /// σ's unit: the predicted errors' (the bound rows').
+  std::string relaxation_unit() const override { return "rad"; }
+
+  ControlStatus evaluate_relaxed(const ControlInput& in, ConstVecRef, VecRef tau, VecRef, double& slack) const override {
+    slack = 0.0;
     const int n = dofs(), h = plan_->horizon, v = n * h;
     MpcWorkspace& w = MpcWorkspace::of_this_thread(n, h);
     if (w.plan != plan_->id) {  // this thread's first tick of this law (allocates, once)
@@ -152,6 +160,7 @@ class Mpc final : public Controller {
         }
       }
       if (w.soft.solve(w.g_soft, w.c_soft, w.d_soft) != qp::QpStatus::optimal) return ControlStatus::unsolved_qp;
+      slack = w.soft.x().tail(n).maxCoeff() * slack_gain;
     }
     const Vector& x = relaxed ? w.soft.x() : w.hard.x();
     LocalVec<N> first(n);

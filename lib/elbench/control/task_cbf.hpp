@@ -107,7 +107,15 @@ class TaskCbf final : public Controller {
     return std::nullopt;
   }
 
-  ControlStatus evaluate(const ControlInput& in, ConstVecRef, VecRef tau, VecRef) const override {
+  ControlStatus evaluate(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate) const override {
+    double slack = 0.0;
+    return evaluate_relaxed(in, z, tau, z_rate, slack);
+  }
+  /// δ's unit: the tip's barrier accelerations.
+  std::string relaxation_unit() const override { return "m/s²"; }
+
+  ControlStatus evaluate_relaxed(const ControlInput& in, ConstVecRef, VecRef tau, VecRef, double& slack) const override {
+    slack = 0.0;
     const int n = dofs();
     const LocalVec<N> e = sized<N>(in.q) - sized<N>(in.q_ref), ed = sized<N>(in.qd) - sized<N>(in.qd_ref);
     const LocalVec<N> nominal =
@@ -148,6 +156,7 @@ class TaskCbf final : public Controller {
       w.d_soft.tail(2 * n) = w.d_hard.tail(2 * n);
       if (w.soft.solve(w.g_soft, w.c_soft, w.d_soft) != qp::QpStatus::optimal) return ControlStatus::unsolved_qp;
       u = w.soft.x().head(n);
+      slack = w.soft.x().tail(3).maxCoeff() * slack_gain;
     } else {
       u = w.hard.x();
     }

@@ -80,6 +80,7 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   options.window_start = s.window_start;
   options.window_end = s.window_end;
   run.integrator = options.integrator;
+  run.relaxation_unit = spec.law->relaxation_unit();
   try {
     run.result = sim::simulate(*s.plant, *spec.law, s.problem, options, observer);
   } catch (const Cancelled&) {

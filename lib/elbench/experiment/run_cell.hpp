@@ -24,6 +24,7 @@ struct ControllerRun {
   sim::RunResult result;
   metrics::TrackingMetrics metrics;
   std::optional<metrics::TipMetrics> tip;  ///< in a scenario with a task-space box
+  std::string relaxation_unit;  ///< its slack's unit, for a law that may relax its constraints; "" otherwise
   double wall_s = 0.0;  ///< this controller's simulation, wall clock (s)
 };
 

@@ -191,6 +191,14 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
         {"steps", steps(r.result)},
         {"wall_s", r.wall_s},
     };
+    if (!r.relaxation_unit.empty()) {  // a law that may relax its constraints: how often it did, how far
+      const long window = r.metrics.window_samples;
+      row["relaxation"] = {
+          {"unit", r.relaxation_unit},
+          {"share", window ? Json(static_cast<double>(r.metrics.relaxed_samples) / static_cast<double>(window))
+                           : Json(nullptr)},
+          {"peak", window ? Json(r.metrics.peak_relaxation) : Json(nullptr)}};
+    }
     if (r.tip) {  // a task-space box is the true constraint: the joints' bound and the tip's figures beside it
       row["joint_constraint"] = joint_constraint_json(r.result.joint_constraint, r.result, r.metrics);
       row["tip"] = tip_json(*r.tip);

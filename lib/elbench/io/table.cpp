@@ -367,6 +367,15 @@ void print_table(std::ostream& out, const scenario::Scenario& s, const std::vect
   for (const auto& r : runs) {
     if (!r.result.end.detail.empty()) out << r.name << ": " << end_text(r.result.end) << ", " << r.result.end.detail << "\n";
   }
+  for (const auto& r : runs) {  // the laws that relax their constraints where they cannot all hold
+    if (r.relaxation_unit.empty() || r.metrics.window_samples == 0) continue;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s: constraints relaxed at %.2f %% of the window's samples (peak slack %.3g %s)\n",
+                  r.name.c_str(), 100.0 * static_cast<double>(r.metrics.relaxed_samples) /
+                                      static_cast<double>(r.metrics.window_samples),
+                  r.metrics.peak_relaxation, r.relaxation_unit.c_str());
+    out << buf;
+  }
 
   out << '\n';
   solver_footnote(out, across ? metrics_table(out, runs, 2, n, nullptr, checks)

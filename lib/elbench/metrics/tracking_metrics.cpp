@@ -58,7 +58,12 @@ void MetricsAccumulator::on_sample(const sim::Sample& s) {
     // At the limit to round-off: the simulator clamps the command to it.
     if (limit_) saturated_[i] += std::abs(tau) >= (*limit_)[i] * (1.0 - 1e-12) ? 1.0 : 0.0;
   }
-  if (in_window) ++m_.window_samples;
+  if (in_window) {
+    ++m_.window_samples;
+    // peers.md's report of a law's slack: the share of window samples where it relaxed, and how far.
+    if (s.relaxation > kRelaxed) ++m_.relaxed_samples;
+    m_.peak_relaxation = std::max(m_.peak_relaxation, s.relaxation);
+  }
   // Every sample, in the window or not: the running median looks past the window's ends.
   if (bursts_) bursts_->add(s.t, s.tau, ed_);
 }

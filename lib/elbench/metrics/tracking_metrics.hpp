@@ -14,6 +14,10 @@
 
 namespace elbench::metrics {
 
+/// A slack above this counts as relaxed: the QPs solve to ~1e-12, so a
+/// zero slack comes back below it (../spec/peers.md's 1e-9).
+inline constexpr double kRelaxed = 1e-9;
+
 /// Per-joint figures of one run, SI units (rad, rad/s, N·m), indexed by
 /// Metric. Window figures are over log samples with t in [t0, t1]; the
 /// time outside the bound over the whole run's log samples; |e|/b and the
@@ -24,6 +28,11 @@ struct TrackingMetrics {
   long checked_window_points = 0;  ///< points of the continuous constraint check inside the window
   bool bursts_counted = false;     ///< whether the log rate was known, which the burst count needs
   std::array<Vector, kMetricCount> values;  ///< each of dim n
+  /// Window samples whose torque the law got by relaxing its constraints
+  /// (a slack above kRelaxed), and the largest slack there (the law's
+  /// relaxation_unit()); 0 for a law that never relaxes.
+  long relaxed_samples = 0;
+  double peak_relaxation = 0.0;
 
   const Vector& operator[](Metric m) const { return values[m]; }
   /// Whether metric m has a value: its samples exist (for the window's bound

@@ -86,7 +86,7 @@ class ClosedLoop final : public OdeSystem {
   StageFailure hold(const State& x, double t, long tick) {
     load_state(x);
     if (sensors_) sensors_->measure(tick, q_, qd_);
-    const StageFailure f = control(x, t);
+    const StageFailure f = control(x, t, &held_slack_);
     if (f == StageFailure::none && actuators_) actuators_->command(tick, tau_);
     if (f != StageFailure::none) left_ = status_;
     held_ = true;
@@ -107,7 +107,13 @@ class ClosedLoop final : public OdeSystem {
   void sample(const State& x, double t, Sample& s) {
     load_state(x);
     if (held_) load_reference(t);
-    if (held_ || control(x, t) == StageFailure::none) s.tau = tau_;
+    if (held_) {
+      s.tau = tau_;
+      s.relaxation = held_slack_;
+    } else if (control(x, t, &slack_) == StageFailure::none) {
+      s.tau = tau_;
+      s.relaxation = slack_;
+    }
     if (lag_ > 0) s.tau = Eigen::Map<const Vector>(x.data() + 2 * n_ + nz_, n_);
     s.t = t;
     s.q = q_;
@@ -162,12 +168,14 @@ class ClosedLoop final : public OdeSystem {
     problem_.bound.at(t, b_, bd_, bdd_);
   }
 
-  /// τ = κ(t, x) saturated, and ż, into tau_ and z_rate_ (state loaded).
-  StageFailure control(const State& x, double t) {
+  /// τ = κ(t, x) saturated, and ż, into tau_ and z_rate_ (state loaded);
+  /// with `slack`, also the largest slack the law used (samples and ticks only).
+  StageFailure control(const State& x, double t, double* slack = nullptr) {
     load_reference(t);
     const control::ControlInput in{t, q_, qd_, q_ref_, qd_ref_, qdd_ref_, b_, bd_, bdd_};
     const Eigen::Map<const Vector> z(x.data() + 2 * n_, nz_);
-    status_ = controller_.evaluate(in, z, tau_, z_rate_);
+    status_ = slack ? controller_.evaluate_relaxed(in, z, tau_, z_rate_, *slack)
+                    : controller_.evaluate(in, z, tau_, z_rate_);
     if (status_ != control::ControlStatus::ok) return StageFailure::outside_domain;
     if (const auto& limit = problem_.torque_limit) tau_ = tau_.cwiseMax(-*limit).cwiseMin(*limit);
     if (!tau_.allFinite() || !z_rate_.allFinite()) return StageFailure::non_finite;
@@ -181,6 +189,7 @@ class ClosedLoop final : public OdeSystem {
   double payload_ = 0.0;
   double budget_ = std::numeric_limits<double>::infinity();
   bool held_ = false;
+  double slack_ = 0.0, held_slack_ = 0.0;  // the law's slack at the last sample, at the last tick
   control::ControlStatus status_ = control::ControlStatus::ok;  // of the last evaluation
   control::ControlStatus left_ = control::ControlStatus::ok;    // of the failure a run stops on
   AnchoredSinCos phase_;  // the disturbance's w t, per run

@@ -14,6 +14,7 @@ struct Sample {
   Vector b;            ///< error bound b(t) (rad)
   Vector tau;          ///< torque actually applied (N·m)
   Vector z;            ///< adaptive estimates
+  double relaxation = 0.0;  ///< the largest slack the law used for this torque (its relaxation_unit()); 0: none
 };
 
 /// Receives every log sample in time order (metrics, traces). Implementations
