@@ -45,6 +45,7 @@ add_library(elbench_core
   elbench/metrics/npy_trace.cpp
   elbench/scenario/yaml_node.cpp
   elbench/scenario/overrides.cpp
+  elbench/scenario/joint_limits.cpp
   elbench/scenario/read_realism.cpp
   elbench/scenario/read_task_constraint.cpp
   elbench/scenario/yaml_tree_check.cpp

@@ -11,8 +11,11 @@
 #include "elbench/base/units.hpp"
 #include "elbench/model/plant.hpp"
 #include "elbench/model/urdf_plant.hpp"
+#include "elbench/scenario/joint_limits.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_error.hpp"
+#include "elbench/sim/simulate.hpp"
+#include "sim_support.hpp"
 #include "test_support.hpp"
 
 using namespace elbench;
@@ -153,11 +156,53 @@ TEST_CASE("a URDF's position limits reach the scenario: its reference must stay 
     scenario::load_scenario(seven, {"initial.q_deg.1=120.001"});
     FAIL("accepted an initial pose past joint 1's limit");
   } catch (const scenario::ScenarioError& e) {
-    CHECK_THAT(e.what(), Catch::Matchers::Contains("initial.q_deg.1: 120.001 deg is outside the limits of joint 'joint2'"));
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("initial.q_deg: outside the joint limits of the plant's description: "
+                                                   "'joint2' at 120.001 deg, its range [-120, 120] deg"));
+  }
+  // Every joint outside at once, not one per try.
+  try {
+    scenario::load_scenario(seven, {"reference.start_deg=[0, 130, 0, -60, 0, 30, 180]"});
+    FAIL("accepted a start past two joints' limits");
+  } catch (const scenario::ScenarioError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("reference.start_deg: outside the joint limits of the plant's description: "
+                                                   "'joint2' at 130 deg, its range [-120, 120] deg; 'joint7' at 180 deg"));
   }
   // The paper's arm has continuous joints: no limits, nothing to check.
   const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/models/two_link.urdf";
   CHECK_FALSE(make({{"file", text(file)}, {"tip", text("tool")}})->position_limits());
+}
+
+TEST_CASE("a scenario of a plant and controllers only starts inside the arm's limits", "[scenario][urdf]") {
+  // The FR3's zero pose is outside joints 4 and 6's ranges ([-174.3, -8.7]
+  // and [31.2, 258.8] deg): they start at their ranges' middles, the others at 0.
+  const std::string fr3 = std::string(ELBENCH_SOURCE_DIR) + "/models/fr3.urdf";
+  const auto s = scenario::parse_scenario("plant: {model: urdf, file: " + fr3 +
+                                              ", tip: tool, armature: 0.1}\nsimulation: {duration: 0.5}\n"
+                                              "controllers: [{type: computed_torque}]\n",
+                                          "own_arm.yaml");
+  const auto limits = s.plant->position_limits();
+  REQUIRE(limits);
+  const Vector& q0 = s.problem.initial.q;
+  for (int i = 0; i < 7; ++i) {
+    const bool zero_inside = limits->lower[i] <= 0.0 && 0.0 <= limits->upper[i];
+    CHECK(q0[i] == (zero_inside ? 0.0 : 0.5 * (limits->lower[i] + limits->upper[i])));
+    CHECK(q0[i] >= limits->lower[i]);
+    CHECK(q0[i] <= limits->upper[i]);
+  }
+  CHECK(q0[3] != 0.0);
+  CHECK(q0[5] != 0.0);
+  CHECK(s.problem.reference.start() == q0);  // at rest on its reference
+  test::Recorder none;
+  const auto r = sim::simulate(*s.plant, *s.controllers[0].law, s.problem, s.simulation, none);
+  CHECK(r.end.reason == sim::EndReason::completed);
+  CHECK(r.constraint.kept);
+  // A scenario that gives a pose keeps it (and is checked against the limits, above).
+  const auto given = scenario::parse_scenario("plant: {model: urdf, file: " + fr3 +
+                                                  ", tip: tool}\ninitial: {q_deg: [0, 0, 0, -90, 0, 90, 0]}\n"
+                                                  "controllers: [{type: pd_gravity}]\n",
+                                              "given.yaml");
+  CHECK(given.problem.initial.q[3] == Approx(-90.0 / kDegPerRad));
+  CHECK(given.problem.reference.start() == scenario::default_pose(*given.plant));  // the start it does not give
 }
 
 TEST_CASE("an inconsistent inertia is accepted only when the scenario says so", "[model][urdf]") {

@@ -12,11 +12,13 @@
 #include <set>
 #include <sstream>
 
+#include "elbench/base/say_once.hpp"
 #include "elbench/base/units.hpp"
 #include "elbench/base/utf8.hpp"
 #include "elbench/control/controller_types.hpp"
 #include "elbench/model/physical_range.hpp"
 #include "elbench/sim/scheme.hpp"
+#include "elbench/scenario/joint_limits.hpp"
 #include "elbench/scenario/node_rules.hpp"
 #include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/read_realism.hpp"
@@ -150,7 +152,7 @@ void read_initial(const YamlNode& n, Scenario& s) {
 
 void read_reference(const YamlNode& n, Scenario& s) {
   n.expect_keys({"start_deg", "moves"});
-  Vector start = Vector::Zero(s.dofs());
+  Vector start = s.problem.reference.start();  // the default pose, unless the file gives one
   optional(n, "start_deg", [&](const YamlNode& v) { start = per_joint(v, s.dofs(), 1 / kDegPerRad); });
   std::vector<sim::Move> moves;
   optional(n, "moves", [&](const YamlNode& list) {
@@ -171,35 +173,6 @@ void read_reference(const YamlNode& n, Scenario& s) {
     }
   });
   s.problem.reference = sim::ReferenceTrajectory(start, std::move(moves));
-}
-
-/// The reference's poses and the initial pose must lie within the joint
-/// limits of the plant's description: a benchmark on an arm driven past its
-/// stops measures nothing a real arm can do. Each move is a rest-to-rest
-/// quintic, monotone between its ends, so checking the ends is exact.
-void check_position_limits(const YamlNode& top, const Scenario& s) {
-  const auto limits = s.plant->position_limits();
-  if (!limits) return;
-  // A nanoradian of slack: 175 deg converted to radians may land one ulp
-  // past a file's 3.0543261909900763.
-  constexpr double slack = 1e-9;
-  const auto check = [&](const Vector& q, const std::string& path) {
-    for (int i = 0; i < s.dofs(); ++i) {
-      const double lower = limits->lower[i], upper = limits->upper[i];
-      // lower = upper: a <limit> that gives neither (urdfdom reads 0, 0), not a locked joint.
-      if (lower == upper || (q[i] >= lower - slack && q[i] <= upper + slack)) continue;
-      const std::string key = path + "." + std::to_string(i);
-      top.locate(key).renamed(key).fail(describe(q[i] * kDegPerRad) + " deg is outside the limits of joint '" +
-                                        s.plant->joint_names()[i] + "', [" + describe(lower * kDegPerRad) + ", " +
-                                        describe(upper * kDegPerRad) + "] deg in the plant's description");
-    }
-  };
-  check(s.problem.initial.q, "initial.q_deg");
-  const auto& reference = s.problem.reference;
-  check(reference.start(), "reference.start_deg");
-  for (std::size_t k = 0; k < reference.moves().size(); ++k) {
-    check(reference.moves()[k].to, "reference.moves." + std::to_string(k) + ".to_deg");
-  }
 }
 
 void read_payloads(const YamlNode& n, Scenario& s) {
@@ -529,8 +502,18 @@ Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache
   const YamlNode plant = section("plant");
   read_plant(plant, s, plants);
   // Per-joint defaults: at rest at zero, no disturbance.
-  s.problem.initial = {Vector::Zero(s.dofs()), Vector::Zero(s.dofs())};
-  s.problem.reference = sim::ReferenceTrajectory(Vector::Zero(s.dofs()), {});
+  // At rest in the arm's own default pose (zero, or inside its limits where zero is not).
+  const Vector pose = default_pose(*s.plant);
+  s.problem.initial = {pose, Vector::Zero(s.dofs())};
+  s.problem.reference = sim::ReferenceTrajectory(pose, {});
+  const auto gives = [&](const char* section, const char* key) {
+    const auto n = top.find(section);
+    return n && n->is_map() && n->find(key);
+  };
+  const bool gives_pose = gives("initial", "q_deg") || gives("reference", "start_deg");
+  if (!gives_pose) {
+    if (const std::string note = default_pose_note(*s.plant); !note.empty()) say_once(note);
+  }
   s.problem.disturbance = sim::Disturbance(Vector::Zero(s.dofs()), 0.0, Vector::Zero(s.dofs()));
   optional(top, "initial", [&](const YamlNode& n) { read_initial(n, s); });
   optional(top, "reference", [&](const YamlNode& n) { read_reference(n, s); });

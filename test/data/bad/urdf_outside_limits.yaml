@@ -1,4 +1,4 @@
-# expect: urdf_outside_limits.yaml:9:40: reference.moves.1.to_deg.1: 130 deg is outside the limits of joint 'joint2', \[-120, 120\] deg in the plant's description
+# expect: urdf_outside_limits.yaml:9:40: reference.moves.1.to_deg: outside the joint limits of the plant's description: 'joint2' at 130 deg, its range \[-120, 120\] deg
 name: t
 plant: {model: urdf, file: ../urdf/synthetic_7dof.urdf, tip: tool}
 initial: {q_deg: [0, 30, 0, -60, 0, 30, 0]}
