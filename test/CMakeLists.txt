@@ -247,6 +247,14 @@ set_tests_properties(cli.inspect PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.inspect_negative_pose COMMAND elbench inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 10 -20 -.5
                                                 --lock left_finger_joint=0.03)
 set_tests_properties(cli.inspect_negative_pose PROPERTIES PASS_REGULAR_EXPRESSION "at q = \\[ *10, +-20, +-0.5\\] \\(deg, or m\\)")
+# A pose outside the file's limits is shown, with a note naming the joints; the default is inside (issue 33).
+add_test(NAME cli.inspect_pose_outside_limits
+         COMMAND elbench inspect ${PROJECT_SOURCE_DIR}/models/fr3.urdf --tip tool --q-deg 0 0 0 0 0 0 0)
+set_tests_properties(cli.inspect_pose_outside_limits PROPERTIES PASS_REGULAR_EXPRESSION
+  "note: this pose is outside the file's joint limits: joint4 \\(0 outside \\[-174.299, -8.6975\\]\\), joint6")
+add_test(NAME cli.inspect_default_pose_inside_limits COMMAND elbench inspect ${PROJECT_SOURCE_DIR}/models/fr3.urdf --tip tool)
+set_tests_properties(cli.inspect_default_pose_inside_limits PROPERTIES
+  PASS_REGULAR_EXPRESSION "at q = \\[ *0, +0, +0, +-91.5, +0, +145, +0\\]" FAIL_REGULAR_EXPRESSION "outside the file's joint limits")
 # The way past it that a scenario has (plant.allow_inconsistent_inertia), on the command line too (issue 36).
 add_test(NAME cli.inspect_allows_inconsistent_inertia
          COMMAND elbench inspect ${data}/urdf/bad_inertia.urdf --tip tool --allow-inconsistent-inertia)

@@ -14,6 +14,7 @@
 #include "elbench/io/text_cells.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/urdf_plant.hpp"
+#include "elbench/scenario/joint_limits.hpp"
 
 namespace elbench::cli {
 namespace {
@@ -71,28 +72,39 @@ void print_tips(std::ostream& out, const model::UrdfChainRequest& request, const
   out << "possible tips from '" << printable(base) << "' (moving joints): " << (count ? tips.str() : "none") << "\n";
 }
 
-/// A per-joint pose from --q-deg (degrees, or metres for a prismatic joint), or
-/// each joint's zero, or the middle of its limits when zero is outside them.
-Vector pose(const po::variables_map& vm, const model::UrdfChain& chain) {
+/// A per-joint pose from --q-deg (degrees, or metres for a prismatic joint),
+/// or the arm's default pose, a scenario's (scenario/joint_limits.hpp):
+/// each joint's zero, or the middle of its limits where zero is outside them.
+Vector pose(const po::variables_map& vm, const model::UrdfChain& chain, const model::Plant& plant) {
   const auto n = static_cast<Eigen::Index>(chain.joint_names.size());
+  if (!vm.count("q-deg")) return scenario::default_pose(plant);
   Vector q(n);
-  if (vm.count("q-deg")) {
-    const auto given = vm["q-deg"].as<std::vector<double>>();
-    if (given.size() != static_cast<std::size_t>(n)) {
-      throw UsageError("--q-deg: needs " + std::to_string(n) + " values, one per joint, got " + std::to_string(given.size()));
-    }
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double v = given[static_cast<std::size_t>(i)];
-      if (!std::isfinite(v)) throw UsageError("--q-deg: value " + std::to_string(i + 1) + " is not a finite number");
-      q[i] = chain.prismatic[static_cast<std::size_t>(i)] ? v : v / kDegPerRad;
-    }
-    return q;
+  const auto given = vm["q-deg"].as<std::vector<double>>();
+  if (given.size() != static_cast<std::size_t>(n)) {
+    throw UsageError("--q-deg: needs " + std::to_string(n) + " values, one per joint, got " + std::to_string(given.size()));
   }
   for (Eigen::Index i = 0; i < n; ++i) {
-    const bool inside = chain.lower[i] <= 0.0 && chain.upper[i] >= 0.0;
-    q[i] = inside ? 0.0 : 0.5 * (chain.lower[i] + chain.upper[i]);
+    const double v = given[static_cast<std::size_t>(i)];
+    if (!std::isfinite(v)) throw UsageError("--q-deg: value " + std::to_string(i + 1) + " is not a finite number");
+    q[i] = chain.prismatic[static_cast<std::size_t>(i)] ? v : v / kDegPerRad;
   }
   return q;
+}
+
+/// The joints a pose puts outside the file's limits, as a note ("" when none):
+/// M and G are still shown there (a look at the model), but no scenario may start there.
+std::string outside_limits_note(const Vector& q, const model::UrdfChain& chain) {
+  std::string outside;
+  for (std::size_t i = 0; i < chain.joint_names.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    const double lower = chain.lower[k], upper = chain.upper[k];
+    if (lower == upper || (q[k] >= lower - 1e-9 && q[k] <= upper + 1e-9)) continue;  // lower = upper: no <limit> values
+    const double scale = chain.prismatic[i] ? 1.0 : kDegPerRad;
+    outside += (outside.empty() ? "" : ", ") + printable(chain.joint_names[i]) + " (" + describe(q[k] * scale) +
+               " outside [" + describe(lower * scale) + ", " + describe(upper * scale) + "])";
+  }
+  return outside.empty() ? "" : "note: this pose is outside the file's joint limits: " + outside +
+                                    "; a scenario may not start or move there";
 }
 
 std::string limit_text(double v, bool prismatic) {
@@ -118,7 +130,7 @@ void print_chain(std::ostream& out, const po::variables_map& vm, const model::Ur
   model::UrdfPlantOptions o;
   o.payload_link = chain.chain.segments.back().getName();
   const model::UrdfPlant plant(model::UrdfChain(chain), o);
-  const Vector q = pose(vm, chain);
+  const Vector q = pose(vm, chain, plant);
   const auto n = plant.dofs();
   Matrix m(n, n);
   Vector g(n);
@@ -129,6 +141,7 @@ void print_chain(std::ostream& out, const po::variables_map& vm, const model::Ur
   for (Eigen::Index i = 0; i < n; ++i) shown[i] *= chain.prismatic[static_cast<std::size_t>(i)] ? 1.0 : kDegPerRad;
   out << "at q = [" << shown.transpose().format(Eigen::IOFormat(4, 0, ", ", "", "", "")) << "] (deg, or m):\n"
       << "M(q) (kg·m²):\n" << m.format(rows) << "\nG(q) (N·m):\n" << g.transpose().format(rows) << "\n";
+  if (const std::string note = outside_limits_note(q, chain); !note.empty()) out << note << "\n";
 }
 
 }  // namespace
