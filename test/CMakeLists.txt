@@ -182,7 +182,11 @@ add_test(NAME cli.csv_traces
 add_test(NAME cli.run_prints_table COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque
                                            --set simulation.duration=25 --set metrics.window=[20,25])
 set_tests_properties(cli.run_prints_table PROPERTIES PASS_REGULAR_EXPRESSION
-  "RMS error \\(deg\\).*true constraint +run's end.*pd_gravity +kept +completed .*computed_torque +kept +completed .*% improvement")
+  "true constraint +run's end.*pd_gravity +kept +completed.*computed_torque +kept +completed.*RMS error \\(deg\\).*pd_gravity +[0-9.]+ +[0-9.]+.*% improvement +[0-9.—]+")
+# Every line of the paper's study fits 120 columns (issue 36): the verdicts
+# first, then the metrics in sections as wide as the terminal.
+add_test(NAME cli.run_table_fits_120_columns
+         COMMAND sh -c "$<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --set simulation.duration=25 --set metrics.window=[20,25] --quiet --cross-check | /usr/bin/python3 ${data}/widest_line.py 120")
 add_test(NAME cli.cross_check COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque
                                           --set simulation.duration=25 --set metrics.window=[20,25] --cross-check)
 set_tests_properties(cli.cross_check PROPERTIES PASS_REGULAR_EXPRESSION
@@ -199,7 +203,7 @@ set_tests_properties(cli.saturation_in_the_row PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.cross_check_marks_the_table COMMAND elbench run ${configs}/pick_place.yaml --controllers proposed,pd_gravity
                                                       --set simulation.duration=60 --set metrics.window=[20,60] --cross-check)
 set_tests_properties(cli.cross_check_marks_the_table PROPERTIES PASS_REGULAR_EXPRESSION
-  "τ p99.*proposed +kept +completed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+ +[0-9.]+ +[0-9]+ +[0-9]+ +[0-9.]+\\* +[0-9.]+\\*.*\\* moves by more than its tolerance between integrators")
+  "τ RMS.*proposed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\* +[0-9.]+\\*.*τ p99.*proposed +[0-9.]+ +[0-9.]+ +[0-9]+ +[0-9]+ +[0-9.]+\\* +[0-9.]+\\*.*\\* moves by more than its tolerance between integrators")
 expect_exit(bad.cross_check_rk4_lag 2 "^elbench: --cross-check=rk4: actuation.time_constant is shorter than rk4's step"
             $<TARGET_FILE:elbench> run ${configs}/pick_place_realistic.yaml --set simulation.integrator=dopri5
             --set actuation.time_constant=5e-5 --cross-check=rk4)
@@ -209,7 +213,7 @@ add_test(NAME cli.run_prints_three_joint_table COMMAND elbench run ${configs}/th
                                                         --controllers pd_gravity,computed_torque
                                                         --set simulation.duration=22 --set metrics.window=[20,22])
 set_tests_properties(cli.run_prints_three_joint_table PROPERTIES PASS_REGULAR_EXPRESSION
-  "three_link.*RMS error \\(deg\\).*θ1 +θ2 +θ3 +θ̇1 +θ̇2 +θ̇3 .*pd_gravity +kept +completed +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*τ1 +τ2 +τ3")
+  "three_link.*pd_gravity +kept +completed.*RMS error \\(deg\\).*θ1 +θ2 +θ3 +θ̇1 +θ̇2 +θ̇3 .*pd_gravity +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+.*τ1 +τ2 +τ3")
 set_tests_properties(cli.run_prints_three_joint_table PROPERTIES FAIL_REGULAR_EXPRESSION "% improvement")  # no paper figures
 # Progress on stderr: forced live, the count reaches the total; silenced, none.
 add_test(NAME cli.run_shows_progress COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque

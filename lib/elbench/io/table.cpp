@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -37,9 +38,9 @@ const scenario::PublishedRow* published_row(const scenario::Scenario& s, const s
   return nullptr;
 }
 
-void row(std::ostream& out, const std::string& name, const std::string& constraint, const std::string& end,
-         const std::vector<std::string>& cells, int per_group) {
-  out << pad(name, kName, false) << pad(constraint, kConstraint, false) << pad(end, kEnd, false);
+/// A row of an across table: the name, then the cells in groups of `per_group`.
+void row(std::ostream& out, const std::string& name, const std::vector<std::string>& cells, int per_group) {
+  out << pad(name, kName, false);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (i > 0 && i % static_cast<std::size_t>(per_group) == 0) out << std::string(kGap, ' ');
     out << pad(cells[i], kNum);
@@ -51,10 +52,10 @@ void row(std::ostream& out, const std::string& name, const std::string& constrai
 void group_header(std::ostream& out, const std::vector<std::string>& groups, const std::vector<std::string>& labels,
                   int per_group) {
   const int group_w = per_group * kNum;
-  out << std::string(kName + kConstraint + kEnd, ' ');
+  out << std::string(kName, ' ');
   for (std::size_t g = 0; g < groups.size(); ++g) out << (g ? std::string(kGap, ' ') : "") << pad(groups[g], group_w);
   out << '\n';
-  row(out, "controller", "true constraint", "run's end", labels, per_group);
+  row(out, "controller", labels, per_group);
 }
 
 /// The metrics table `table` of the schema shows, in schema order.
@@ -106,27 +107,44 @@ std::string saturation_note(const study::ControllerRun& r) {
   return buf;
 }
 
-/// One of the metrics tables; returns whether a cell was marked.
+/// Metric groups per section of an across table: as many as fit the
+/// terminal beside the controller's name (n = 2: five, n = 3: three).
+int groups_per_section(int n) {
+  const int group = n * kNum + kGap;
+  return std::max(1, (kTerminalWidth - kName + kGap) / group);
+}
+
+/// One of the metrics tables, the verdicts left to the table before it,
+/// its groups in sections that fit the terminal; returns whether a cell
+/// was marked. With `improvement`, the paper's row after the first section.
 bool metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& runs, int table, int n,
-                   const scenario::Scenario* with_published, const std::vector<study::CrossCheck>* checks) {
+                   const scenario::Scenario* with_published, const std::vector<study::CrossCheck>* checks,
+                   const std::function<void(std::ostream&)>& after_first_section = nullptr) {
   const auto ids = table_metrics(table);
-  std::vector<std::string> titles;
-  for (const auto id : ids) titles.push_back(metrics::kMetrics[id].title);
-  group_header(out, titles, labels_of(ids, n), n);
+  const int per = groups_per_section(n);
   bool marked = false;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const study::ControllerRun& r = runs[i];
-    const std::vector<std::string> cells = cells_of(r, ids, checks ? &(*checks)[i] : nullptr);
-    for (const auto& c : cells) marked = marked || (!c.empty() && c.back() == '*');
-    row(out, r.name, constraint_text(r.result) + saturation_note(r), end_text(r.result.end), cells, n);
-    const scenario::PublishedRow* p = with_published ? published_row(*with_published, r.name) : nullptr;
-    if (!p) continue;
-    std::vector<std::string> paper;
-    for (const auto id : ids) {
-      const auto it = p->metrics.find(metrics::kMetrics[id].json_key);
-      for (int j = 0; j < n; ++j) paper.push_back(it == p->metrics.end() ? kMissing : figure(it->second[static_cast<std::size_t>(j)]));
+  for (std::size_t from = 0; from < ids.size(); from += static_cast<std::size_t>(per)) {
+    const std::vector<metrics::Metric> part(ids.begin() + static_cast<std::ptrdiff_t>(from),
+                                            ids.begin() + static_cast<std::ptrdiff_t>(std::min(ids.size(), from + per)));
+    if (from > 0) out << '\n';
+    std::vector<std::string> titles;
+    for (const auto id : part) titles.push_back(metrics::kMetrics[id].title);
+    group_header(out, titles, labels_of(part, n), n);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const study::ControllerRun& r = runs[i];
+      const std::vector<std::string> cells = cells_of(r, part, checks ? &(*checks)[i] : nullptr);
+      for (const auto& c : cells) marked = marked || (!c.empty() && c.back() == '*');
+      row(out, r.name, cells, n);
+      const scenario::PublishedRow* p = with_published ? published_row(*with_published, r.name) : nullptr;
+      if (!p) continue;
+      std::vector<std::string> paper;
+      for (const auto id : part) {
+        const auto it = p->metrics.find(metrics::kMetrics[id].json_key);
+        for (int j = 0; j < n; ++j) paper.push_back(it == p->metrics.end() ? kMissing : figure(it->second[static_cast<std::size_t>(j)]));
+      }
+      row(out, "  paper", paper, n);
     }
-    row(out, "  paper", "", "", paper, n);
+    if (from == 0 && after_first_section) after_first_section(out);
   }
   return marked;
 }
@@ -197,27 +215,31 @@ bool joint_rows_table(std::ostream& out, const std::vector<study::ControllerRun>
   return marked;
 }
 
-/// The verdicts, a row per controller: the row-per-joint tables leave them out.
-void verdicts_table(std::ostream& out, const std::vector<study::ControllerRun>& runs) {
-  out << pad("controller", kName, false) << pad("true constraint", kConstraint, false) << "run's end\n";
+/// The verdicts, a row per controller, before the metrics tables (which
+/// leave them out, so they fit the terminal); in a task-space scenario the
+/// joints' bound beside the tip's box.
+void verdicts_table(std::ostream& out, const std::vector<study::ControllerRun>& runs, bool task_space) {
+  out << pad("controller", kName, false) << pad(task_space ? "tip's box (true constraint)" : "true constraint", kConstraint, false)
+      << (task_space ? pad("run's end", kEnd, false) + "joints' bound" : "run's end") << '\n';
   for (const auto& r : runs) {
+    std::string joints;
+    if (task_space) {
+      sim::RunResult j = r.result;
+      j.constraint = r.result.joint_constraint;
+      joints = constraint_text(j);
+    }
     out << pad(r.name, kName, false) << pad(constraint_text(r.result) + saturation_note(r), kConstraint, false)
-        << end_text(r.result.end) << '\n';
+        << pad(end_text(r.result.end), task_space ? kEnd : 0, false) << joints << '\n';
   }
   out << '\n';
 }
 
-/// In a scenario with a task-space box: per controller the tip's verdict,
-/// the joints' bound beside it, and the tip's figures per base axis.
+/// In a scenario with a task-space box: the tip's figures per base axis.
 void tip_table(std::ostream& out, const std::vector<study::ControllerRun>& runs) {
-  const std::vector<std::string> groups = {"max |e|/b (window)", "RMS tip error (mm)", "peak tip error (mm)"};
-  const int group_w = 3 * kNum;
-  out << std::string(kName + kConstraint + kEnd, ' ');
-  for (std::size_t g = 0; g < groups.size(); ++g) out << (g ? std::string(kGap, ' ') : "") << pad(groups[g], group_w);
-  out << '\n';
+  const std::vector<std::string> groups = {"tip's max |e|/b (window)", "RMS tip error (mm)", "peak tip error (mm)"};
   std::vector<std::string> labels;
   for (int g = 0; g < 3; ++g) labels.insert(labels.end(), {"x", "y", "z"});
-  row(out, "controller", "tip's box (true constraint)", "joints' bound", labels, 3);
+  group_header(out, groups, labels, 3);
   for (const auto& r : runs) {
     if (!r.tip) continue;
     std::vector<std::string> cells;
@@ -226,9 +248,7 @@ void tip_table(std::ostream& out, const std::vector<study::ControllerRun>& runs)
     for (const Eigen::Vector3d* v : {&r.tip->rms, &r.tip->peak}) {
       for (int k = 0; k < 3; ++k) cells.push_back(r.tip->window_samples ? fixed(1e3 * (*v)[k], 2) : kMissing);
     }
-    sim::RunResult joints = r.result;
-    joints.constraint = r.result.joint_constraint;
-    row(out, r.name, constraint_text(r.result), constraint_text(joints), cells, 3);
+    row(out, r.name, cells, 3);
   }
 }
 
@@ -332,40 +352,44 @@ std::string end_text(const sim::RunEnd& end) {
 void print_table(std::ostream& out, const scenario::Scenario& s, const std::vector<study::ControllerRun>& runs,
                  const std::vector<study::CrossCheck>* checks) {
   const int n = s.dofs();
-  out << describe_setup(s, runs) << "\n";
-  if (const std::string conditions = describe_conditions(s.problem); !conditions.empty()) out << conditions << "\n";
+  out << wrapped(describe_setup(s, runs)) << "\n";
+  if (const std::string conditions = describe_conditions(s.problem); !conditions.empty()) out << wrapped(conditions) << "\n";
   out << "\n";
+  verdicts_table(out, runs, s.problem.task_bound.has_value());
   const bool across = n <= kMostJointsAcross;
-  if (!across) verdicts_table(out, runs);
   const auto& joints = s.plant->joint_names();
-  const bool marked = across ? metrics_table(out, runs, 1, n, &s, checks) : joint_rows_table(out, runs, 1, joints, &s, checks);
   // The paper's row, where the scenario carries the paper's figures: RMS
   // columns only, against the better of ablf and asmc.
+  std::vector<std::string> imp, paper;
   if (s.published) {
-    std::vector<std::string> imp;
     for (const auto& v : study::improvement_pct(runs, n)) imp.push_back(cell(v, 2));
-    std::vector<std::string> paper;
     if (s.published->improvement_pct.size() == imp.size()) {
       for (const double v : s.published->improvement_pct) paper.push_back(fixed(v, 2));
     }
-    if (across) {
-      row(out, "% improvement", "vs best of ablf/asmc", "", imp, n);
-      if (!paper.empty()) row(out, "  paper", "", "", paper, n);
-    } else {  // one row per joint: its RMS error and RMS rate error
-      for (int j = 0; j < n; ++j) {
-        out << pad(j == 0 ? "% improvement" : "", kName, false) << pad(joints[static_cast<std::size_t>(j)], 16, false)
-            << pad(imp[static_cast<std::size_t>(j)], kNum) << pad(imp[static_cast<std::size_t>(n + j)], kNum)
-            << (paper.empty() ? "" : "   paper " + paper[static_cast<std::size_t>(j)] + " " +
-                                         paper[static_cast<std::size_t>(n + j)])
-            << '\n';
-      }
+  }
+  const auto improvement_rows = [&](std::ostream& o) {  // under the RMS columns, the first two groups
+    row(o, "% improvement", imp, n);
+    if (!paper.empty()) row(o, "  paper", paper, n);
+  };
+  const std::function<void(std::ostream&)> after_rms = s.published ? std::function<void(std::ostream&)>(improvement_rows)
+                                                                   : nullptr;
+  const bool marked = across ? metrics_table(out, runs, 1, n, &s, checks, after_rms)
+                             : joint_rows_table(out, runs, 1, joints, &s, checks);
+  if (s.published && !across) {  // one row per joint: its RMS error and RMS rate error
+    for (int j = 0; j < n; ++j) {
+      out << pad(j == 0 ? "% improvement" : "", kName, false) << pad(joints[static_cast<std::size_t>(j)], 16, false)
+          << pad(imp[static_cast<std::size_t>(j)], kNum) << pad(imp[static_cast<std::size_t>(n + j)], kNum)
+          << (paper.empty() ? "" : "   paper " + paper[static_cast<std::size_t>(j)] + " " +
+                                       paper[static_cast<std::size_t>(n + j)])
+          << '\n';
     }
   }
-  if (s.published && !s.published->source.empty()) out << "paper: " << s.published->source << "\n";
-  if (s.published && !s.published->note.empty()) out << "       " << s.published->note << "\n";
+  if (s.published) out << "% improvement: the proposed law's RMS figures against the better of ablf and asmc\n";
+  if (s.published && !s.published->source.empty()) out << wrapped("paper: " + s.published->source, kTerminalWidth, 7) << "\n";
+  if (s.published && !s.published->note.empty()) out << wrapped("       " + s.published->note, kTerminalWidth, 7) << "\n";
   solver_footnote(out, marked);
   for (const auto& r : runs) {
-    if (!r.result.end.detail.empty()) out << r.name << ": " << end_text(r.result.end) << ", " << r.result.end.detail << "\n";
+    if (!r.result.end.detail.empty()) out << wrapped(r.name + ": " + end_text(r.result.end) + ", " + r.result.end.detail) << "\n";
   }
   for (const auto& r : runs) {  // the laws that relax their constraints where they cannot all hold
     if (r.relaxation_unit.empty() || r.metrics.window_samples == 0) continue;

@@ -39,4 +39,32 @@ inline std::string figure(double v, int decimals = 3) {
   return buf;
 }
 
+/// The widest a line of the terminal tables and notes is: 120 columns.
+inline constexpr int kTerminalWidth = 120;
+
+/// `text` broken at its "; " and ", " separators into lines of at most
+/// `limit` columns (a single part longer than that stays whole), the lines
+/// after the first indented by `indent` spaces.
+inline std::string wrapped(const std::string& text, int limit = kTerminalWidth, int indent = 2) {
+  std::string out, line;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    // The next part runs to just after its separator ("a; " or "b, ").
+    std::size_t next = text.size();
+    for (const char* sep : {"; ", ", "}) {
+      const std::size_t k = text.find(sep, at);
+      if (k != std::string::npos) next = std::min(next, k + 2);
+    }
+    const std::string part = text.substr(at, next - at);
+    if (!line.empty() && width(line) + width(part) > limit) {
+      while (!line.empty() && line.back() == ' ') line.pop_back();
+      out += line + "\n";
+      line = std::string(static_cast<std::size_t>(indent), ' ');
+    }
+    line += part;
+    at = next;
+  }
+  return out + line;
+}
+
 }  // namespace elbench::io
