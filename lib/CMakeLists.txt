@@ -54,7 +54,7 @@ add_library(elbench_core
   elbench/scenario/marked_tree.cpp
   elbench/scenario/plant_cache.cpp
   elbench/scenario/scenario_template.cpp
-  elbench/scenario/tune_plan.cpp
+  elbench/tune/tune_plan.cpp
   elbench/tune/search.cpp
   elbench/tune/tune_study.cpp
   elbench/tune/tune_output.cpp

@@ -14,7 +14,7 @@
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/sweep_plan.hpp"
-#include "elbench/scenario/tune_plan.hpp"
+#include "elbench/tune/tune_plan.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/sweep/run_sweep.hpp"
 #include "elbench/tune/tune_output.hpp"
@@ -97,7 +97,7 @@ std::string tune_scenario(const std::string& text, const std::string& file, cons
   if (budget < 1 || budget > 10000000) throw py::value_error("budget: must be a whole number from 1 to 10000000");
   if (seed < 0) throw py::value_error("seed: must be >= 0");
   py::gil_scoped_release release;
-  const scenario::TunePlan plan = scenario::TunePlan::parse(text, file, sets);
+  const tune::TunePlan plan = tune::TunePlan::parse(text, file, sets);
   tune::TuneOptions o;
   o.budget = budget;
   o.seed = static_cast<std::uint64_t>(seed);

@@ -284,6 +284,8 @@ add_test(NAME models.puma560_urdf_is_generated_from_its_table
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # golden_compare itself: what it must refuse, and what it must let through.
+# The library's floors import downward only (docs/architecture.md).
+add_test(NAME layers.include_downward_only COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME golden.compare_refuses_what_it_guards
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden_compare_test.py $<TARGET_FILE:golden_compare>
                  ${CMAKE_CURRENT_SOURCE_DIR}/golden/pick_place.json)

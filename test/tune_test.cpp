@@ -110,13 +110,13 @@ TEST_CASE("an RMS torque budget makes runs over it infeasible, as the p99 budget
   // Gains stiff enough to keep tune_small's bound on every draw.
   const std::vector<std::string> stiff{"controllers.pd_gravity.Kp=[1000,1000]", "controllers.pd_gravity.Kd=[100,100]"};
   const auto scored = [&](const std::string& budget) {
-    const auto plan = scenario::TunePlan::parse(text, kSmall, {"tune.torque_p99=none", "tune.torque_rms=" + budget});
+    const auto plan = tune::TunePlan::parse(text, kSmall, {"tune.torque_p99=none", "tune.torque_rms=" + budget});
     return tune::score(plan, plan.train(), "pd_gravity", stiff, 1);
   };
   const tune::DrawScores free = scored("none");
   REQUIRE(free.infeasible == 0);  // else the budgets below prove nothing
   // The largest RMS |τ| over the draws, from the runs themselves.
-  const auto plan = scenario::TunePlan::parse(text, kSmall, {});
+  const auto plan = tune::TunePlan::parse(text, kSmall, {});
   double largest = 0.0;
   for (long i = 0; i < plan.train().runs(); ++i) {
     const auto s = plan.train().scenario(i, 0, stiff);
@@ -156,7 +156,7 @@ TEST_CASE("a one-gain law's best gain, found by bisection, is what tune finds", 
   REQUIRE(p99_at(lo) < 47.0);
   REQUIRE(p99_at(hi) > 47.0);
   for (int i = 0; i < 40; ++i) ((p99_at(0.5 * (lo + hi)) < 47.0) ? lo : hi) = 0.5 * (lo + hi);
-  const auto plan = scenario::TunePlan::parse(text, kSmall, sets);
+  const auto plan = tune::TunePlan::parse(text, kSmall, sets);
   tune::TuneOptions o;
   o.budget = 2 * 40;  // 40 evaluations of 2 draws
   const auto t = tune::tune(plan, o);
@@ -170,7 +170,7 @@ TEST_CASE("a one-gain law's best gain, found by bisection, is what tune finds", 
 
 TEST_CASE("a tune is the same on one thread and two, and resumes from its journal", "[tune]") {
   const std::string text = scenario::read_scenario_file(kSmall);
-  const auto plan = scenario::TunePlan::parse(text, kSmall, {});
+  const auto plan = tune::TunePlan::parse(text, kSmall, {});
   const auto dir = std::filesystem::temp_directory_path() / ("elbench_tune_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -221,7 +221,7 @@ TEST_CASE("a tune is the same on one thread and two, and resumes from its journa
 
 TEST_CASE("a tune whose best point is its start reports the default gains exactly", "[tune]") {
   const std::string text = scenario::read_scenario_file(kSmall);
-  const auto plan = scenario::TunePlan::parse(text, kSmall, {});
+  const auto plan = tune::TunePlan::parse(text, kSmall, {});
   tune::TuneOptions o;
   o.budget = plan.train().runs();  // one evaluation: the start alone
   o.only = {"asmc"};

@@ -10,7 +10,7 @@
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/scenario/tune_plan.hpp"
+#include "elbench/tune/tune_plan.hpp"
 #include "elbench/tune/tune_output.hpp"
 
 namespace elbench::cli {
@@ -65,7 +65,7 @@ int tune_command(const std::vector<std::string>& args) {
   const std::string file = vm["scenario"].as<std::string>();
   const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const std::string text = scenario::read_scenario_file(file);
-  const scenario::TunePlan plan = scenario::TunePlan::parse(text, file, sets);
+  const tune::TunePlan plan = tune::TunePlan::parse(text, file, sets);
 
   tune::TuneOptions o;
   o.budget = budget;

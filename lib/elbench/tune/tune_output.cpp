@@ -63,7 +63,7 @@ std::string global_name(GlobalSearch g) { return g == GlobalSearch::crs2 ? "crs2
 
 }  // namespace
 
-TuneInfo tune_info(const scenario::TunePlan& plan, const std::string& command, long budget, std::uint64_t seed) {
+TuneInfo tune_info(const tune::TunePlan& plan, const std::string& command, long budget, std::uint64_t seed) {
   TuneInfo info;
   info.scenario = plan.train().name();
   info.command = command;

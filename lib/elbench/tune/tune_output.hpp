@@ -24,7 +24,7 @@ struct TuneInfo {
 };
 
 /// The info of a tune of `plan` made by `command`.
-TuneInfo tune_info(const scenario::TunePlan& plan, const std::string& command, long budget, std::uint64_t seed);
+TuneInfo tune_info(const tune::TunePlan& plan, const std::string& command, long budget, std::uint64_t seed);
 
 /// What identifies a tune for its journals: its inputs' identity
 /// (experiment::identity), the budget and the seed; each law's journal

@@ -114,7 +114,7 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
   return out;
 }
 
-DrawScores score(const scenario::TunePlan& plan, const scenario::SweepPlan& draws, const std::string& law,
+DrawScores score(const tune::TunePlan& plan, const scenario::SweepPlan& draws, const std::string& law,
                  const std::vector<std::string>& sets, unsigned threads) {
   const auto n = static_cast<std::size_t>(draws.runs());
   DrawScores out;
@@ -173,7 +173,7 @@ DrawScores score(const scenario::TunePlan& plan, const scenario::SweepPlan& draw
 
 long evaluations_for(long budget, long training_draws) { return std::max(1L, budget / training_draws); }
 
-std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& options) {
+std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& options) {
   const scenario::Scenario base = plan.train().scenario(0, 0);
   std::vector<std::string> laws = options.only;
   if (laws.empty()) {

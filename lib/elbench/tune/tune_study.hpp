@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "elbench/scenario/tune_plan.hpp"
+#include "elbench/tune/tune_plan.hpp"
 #include "elbench/tune/search.hpp"
 
 namespace elbench::tune {
@@ -39,7 +39,7 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
 
 /// Runs `law` with `sets` on every draw of `draws`, on `threads` threads
 /// (the result does not depend on their number).
-DrawScores score(const scenario::TunePlan& plan, const scenario::SweepPlan& draws, const std::string& law,
+DrawScores score(const tune::TunePlan& plan, const scenario::SweepPlan& draws, const std::string& law,
                  const std::vector<std::string>& sets, unsigned threads);
 
 struct LawTuning {
@@ -72,6 +72,6 @@ long evaluations_for(long budget, long training_draws);
 /// Tunes every chosen law in scenario order. Throws std::invalid_argument
 /// for an unknown or untunable law, std::runtime_error for a journal that
 /// belongs to another tune.
-std::vector<LawTuning> tune(const scenario::TunePlan& plan, const TuneOptions& options);
+std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& options);
 
 }  // namespace elbench::tune

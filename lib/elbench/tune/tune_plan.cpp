@@ -1,12 +1,14 @@
-#include "elbench/scenario/tune_plan.hpp"
+#include "elbench/tune/tune_plan.hpp"
 
 #include <cmath>
 
 #include "elbench/scenario/node_rules.hpp"
 #include "elbench/scenario/scenario_template_state.hpp"
 
-namespace elbench::scenario {
+namespace elbench::tune {
 namespace {
+// The block is read with the scenario reader's own rules and nodes.
+using namespace elbench::scenario;
 
 /// A whole number of draws, 1 to 10000.
 long draw_count(const YamlNode& n) {
@@ -100,9 +102,9 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   if (const auto g = block->find("global")) {
     const std::string name = g->text();
     if (name == "crs2") {
-      plan.global_search_ = tune::GlobalSearch::crs2;
+      plan.global_search_ = GlobalSearch::crs2;
     } else if (name == "esch") {
-      plan.global_search_ = tune::GlobalSearch::esch;
+      plan.global_search_ = GlobalSearch::esch;
     } else {
       g->fail("must be crs2 or esch, got '" + name + "'");
     }
@@ -110,4 +112,4 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   return plan;
 }
 
-}  // namespace elbench::scenario
+}  // namespace elbench::tune

@@ -10,7 +10,7 @@
 #include "elbench/scenario/sweep_plan.hpp"
 #include "elbench/tune/global_search.hpp"
 
-namespace elbench::scenario {
+namespace elbench::tune {
 
 class TunePlan {
  public:
@@ -20,8 +20,8 @@ class TunePlan {
 
   /// The draws gains are chosen on, and the draws they are scored on: the
   /// sweep's draws from two different seeds.
-  const SweepPlan& train() const { return train_; }
-  const SweepPlan& test() const { return test_; }
+  const scenario::SweepPlan& train() const { return train_; }
+  const scenario::SweepPlan& test() const { return test_; }
   /// α of the objective CVaR_α over the training draws (tune.cvar, default 0.9).
   double cvar_level() const { return cvar_level_; }
   /// The 99th percentile of |τ_i| each joint must stay under (N·m), or none
@@ -33,14 +33,14 @@ class TunePlan {
   /// this one counts them by their energy.
   const std::optional<Vector>& torque_rms() const { return torque_rms_; }
   /// The search's global stage (tune.global: crs2, the default, or esch).
-  tune::GlobalSearch global_search() const { return global_search_; }
+  GlobalSearch global_search() const { return global_search_; }
 
  private:
-  TunePlan(SweepPlan train, SweepPlan test) : train_(std::move(train)), test_(std::move(test)) {}
-  SweepPlan train_, test_;
+  TunePlan(scenario::SweepPlan train, scenario::SweepPlan test) : train_(std::move(train)), test_(std::move(test)) {}
+  scenario::SweepPlan train_, test_;
   double cvar_level_ = 0.9;
   std::optional<Vector> torque_p99_, torque_rms_;
-  tune::GlobalSearch global_search_ = tune::GlobalSearch::crs2;
+  GlobalSearch global_search_ = GlobalSearch::crs2;
 };
 
-}  // namespace elbench::scenario
+}  // namespace elbench::tune
