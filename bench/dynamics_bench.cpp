@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "elbench/model/kdl_chain.hpp"
 #include "elbench/model/two_link_arm.hpp"
 #include "elbench/model/urdf_plant.hpp"
 #include <kdl/chainfdsolver_recursive_newton_euler.hpp>
@@ -112,8 +113,9 @@ KDL::Chain synthetic_chain(int n) {
 void kernel_forward_dynamics_n(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const KDL::Chain chain = synthetic_chain(n);
-  const elbench::model::ChainDynamics k(chain, chain.getNrOfSegments() - 1, KDL::RigidBodyInertia(1.0),
-                                        Eigen::Vector3d(0, 0, -9.81));
+  const elbench::model::ChainDynamics k(
+      elbench::model::describe_kdl_chain(chain, chain.getNrOfSegments() - 1, KDL::RigidBodyInertia(1.0)),
+      Eigen::Vector3d(0, 0, -9.81));
   elbench::Vector q = elbench::Vector::LinSpaced(n, 0.3, -1.2), qd = elbench::Vector::LinSpaced(n, 0.5, -0.4);
   const elbench::Vector tau = elbench::Vector::LinSpaced(n, 3.0, 1.0), zero = elbench::Vector::Zero(n);
   elbench::Vector qdd(n);

@@ -25,6 +25,7 @@ add_library(elbench_core
   elbench/model/two_link_arm.cpp
   elbench/model/three_link_arm.cpp
   elbench/model/chain_dynamics.cpp
+  elbench/model/kdl_chain.cpp
   elbench/model/xml_shape.cpp
   elbench/model/urdf_branches.cpp
   elbench/model/urdf_chain.cpp

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "elbench/model/chain_dynamics.hpp"
+#include "elbench/model/kdl_chain.hpp"
 #include "elbench/model/urdf_chain.hpp"
 
 using namespace elbench;
@@ -72,7 +73,8 @@ TEST_CASE("the recursive kernel equals KDL's M, C q̇, G and inverse dynamics on
     const model::UrdfChain urdf = read(arm);
     const std::size_t segment = segment_of(urdf.chain, arm.payload_link);
     const KDL::RigidBodyInertia unit(1.0, KDL::Vector(0.02, -0.03, 0.05), KDL::RotationalInertia(1e-3, 2e-3, 2.5e-3));
-    const model::ChainDynamics kernel(urdf.chain, segment, unit, Eigen::Vector3d(g.x(), g.y(), g.z()));
+    const model::ChainDynamics kernel(model::describe_kdl_chain(urdf.chain, segment, unit),
+                                      Eigen::Vector3d(g.x(), g.y(), g.z()));
     const int n = kernel.dofs();
     REQUIRE(n == static_cast<int>(urdf.chain.getNrOfJoints()));
     for (int trial = 0; trial < 20; ++trial) {
@@ -126,8 +128,10 @@ TEST_CASE("the kernel's C makes Ṁ − 2C skew, and its G is the gradient of it
   for (const Arm& arm : kArms) {
     INFO(arm.file);
     const model::UrdfChain urdf = read(arm);
-    const model::ChainDynamics kernel(urdf.chain, segment_of(urdf.chain, arm.payload_link),
-                                      KDL::RigidBodyInertia(1.0, KDL::Vector(0.01, 0.0, 0.02)), {0.0, 0.0, -9.81});
+    const model::ChainDynamics kernel(
+        model::describe_kdl_chain(urdf.chain, segment_of(urdf.chain, arm.payload_link),
+                                  KDL::RigidBodyInertia(1.0, KDL::Vector(0.01, 0.0, 0.02))),
+        {0.0, 0.0, -9.81});
     const int n = kernel.dofs();
     const double mp = 1.2, h = 1e-6;
     Eigen::VectorXd q(n), qd(n);
@@ -167,7 +171,7 @@ TEST_CASE("the kernel's V(q) is KDL's forward kinematics of every mass, base-fix
     INFO("payload on " << link);
     const model::UrdfChain urdf = read({"test/data/urdf/fixed_between.urdf", link});
     const std::size_t segment = segment_of(urdf.chain, link);
-    const model::ChainDynamics kernel(urdf.chain, segment, unit, g);
+    const model::ChainDynamics kernel(model::describe_kdl_chain(urdf.chain, segment, unit), g);
     const double mp = 1.7;
     KDL::Chain loaded = urdf.chain;
     loaded.segments[segment].setInertia(loaded.segments[segment].getInertia() + mp * unit);

@@ -19,27 +19,6 @@ constexpr int kMax = ChainDynamics::kMaxJoints;
 using StackMatrix = LocalMat<Eigen::Dynamic>;
 using StackVector = LocalVec<Eigen::Dynamic>;
 
-V3 v3(const KDL::Vector& v) { return V3(v.x(), v.y(), v.z()); }
-
-M3 m3(const KDL::Rotation& r) {
-  M3 m;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m(i, j) = r(i, j);
-  }
-  return m;
-}
-
-SpatialInertia from_kdl(const KDL::RigidBodyInertia& i) {
-  SpatialInertia s;
-  s.mass = i.getMass();
-  s.first_moment = s.mass * v3(i.getCOG());
-  const KDL::RotationalInertia r = i.getRotationalInertia();  // about the frame's origin
-  for (int a = 0; a < 3; ++a) {
-    for (int b = 0; b < 3; ++b) s.rotational(a, b) = r.data[3 * a + b];
-  }
-  return s;
-}
-
 void add(SpatialInertia& to, const SpatialInertia& i, double scale = 1.0) {
   to.mass += scale * i.mass;
   to.first_moment += scale * i.first_moment;
@@ -88,60 +67,35 @@ struct ChainDynamics::Poses {
   std::array<V3, kMax> translation;
 };
 
-ChainDynamics::ChainDynamics(const KDL::Chain& chain, std::size_t payload_segment,
-                             const KDL::RigidBodyInertia& unit_payload, const Eigen::Vector3d& gravity)
-    : gravity_(gravity) {
-  if (chain.getNrOfJoints() > static_cast<unsigned>(kMax)) {
-    throw std::invalid_argument("the chain has " + std::to_string(chain.getNrOfJoints()) + " joints; at most " +
+ChainDynamics::ChainDynamics(const ChainDescription& chain, const Eigen::Vector3d& gravity) : gravity_(gravity) {
+  if (chain.bodies.size() > static_cast<std::size_t>(kMax)) {
+    throw std::invalid_argument("the chain has " + std::to_string(chain.bodies.size()) + " joints; at most " +
                                 std::to_string(kMax) + " are supported");
   }
-  // Read first in each body's segment-tip frame F (KDL's), then moved to its
-  // joint frame J: x_F = axes x_J + origin, the origin on the joint's axis.
+  for (const SpatialInertia& i : chain.base_links) base_potential_ -= gravity_.dot(i.first_moment);  // m g·c
+  // Read first in each body's segment-tip frame F, then moved to its joint
+  // frame J: x_F = axes x_J + origin, the origin on the joint's axis.
   std::vector<M3> axes;
   std::vector<V3> origin;
-  // `fixed`: the pose of the segment tip just read in the frame F of the body
-  // it is rigidly attached to (or of the base, before the first joint).
-  KDL::Frame fixed = KDL::Frame::Identity();
-  for (std::size_t k = 0; k < chain.getNrOfSegments(); ++k) {
-    const KDL::Segment& seg = chain.getSegment(static_cast<unsigned>(k));
-    const KDL::Joint::JointType type = seg.getJoint().getType();
-    if (type == KDL::Joint::Fixed) {
-      fixed = fixed * seg.pose(0.0);
-      const SpatialInertia i = from_kdl(fixed * seg.getInertia());
-      if (bodies_.empty()) {
-        base_potential_ -= gravity_.dot(i.first_moment);  // m g·c, c in the base frame
-      } else {
-        add(bodies_.back().inertia, i);
-      }
-    } else {
-      ChainBody b;
-      const KDL::Frame at_zero = fixed * seg.pose(0.0);  // F in the previous body's F, at q = 0
-      b.rotation0 = m3(at_zero.M);
-      b.translation0 = v3(at_zero.p);
-      // KDL's unit twist of the segment, moved to its tip and turned into its
-      // tip's frame (as KDL's own RNEA does): the joint's motion in F.
-      const KDL::Twist s = seg.pose(0.0).M.Inverse(seg.twist(0.0, 1.0));
-      const V3 angular = v3(s.rot), linear = v3(s.vel);
-      b.prismatic = type == KDL::Joint::TransAxis || type == KDL::Joint::TransX || type == KDL::Joint::TransY ||
-                    type == KDL::Joint::TransZ;
-      const double length = b.prismatic ? linear.norm() : angular.norm();
-      if (std::abs(length - 1.0) > 1e-12) {
-        throw std::invalid_argument("joint '" + seg.getJoint().getName() + "' moves " + std::to_string(length) +
-                                    " per unit of its coordinate, not 1 (a scaled joint)");
-      }
-      axes.push_back(joint_axes(b.prismatic ? linear : angular));
-      // A revolute axis through p moves F's origin at v = p × ω: ω × v is
-      // the axis' point nearest that origin.
-      origin.push_back(b.prismatic ? V3::Zero() : V3(angular.cross(linear)));
-      b.inertia = from_kdl(seg.getInertia());
-      bodies_.push_back(b);
-      fixed = KDL::Frame::Identity();
+  for (const ChainDescription::Body& d : chain.bodies) {
+    ChainBody b;
+    b.rotation0 = d.rotation0;
+    b.translation0 = d.translation0;
+    b.prismatic = d.prismatic;
+    const double length = b.prismatic ? d.linear.norm() : d.angular.norm();
+    if (std::abs(length - 1.0) > 1e-12) {
+      throw std::invalid_argument("joint '" + d.joint + "' moves " + std::to_string(length) +
+                                  " per unit of its coordinate, not 1 (a scaled joint)");
     }
-    if (k == payload_segment) {
-      payload_body_ = static_cast<int>(bodies_.size()) - 1;
-      unit_payload_ = from_kdl(fixed * unit_payload);
-    }
+    axes.push_back(joint_axes(b.prismatic ? d.linear : d.angular));
+    // A revolute axis through p moves F's origin at v = p × ω: ω × v is
+    // the axis' point nearest that origin.
+    origin.push_back(b.prismatic ? V3::Zero() : V3(d.angular.cross(d.linear)));
+    b.inertia = d.inertia;
+    bodies_.push_back(b);
   }
+  payload_body_ = chain.payload_body;
+  unit_payload_ = chain.unit_payload;
   // F_i at q = 0 is (R, t) in F_{i−1}; so J_i is (A_{i−1}ᵀ R A_i,
   // A_{i−1}ᵀ (t + R o_i − o_{i−1})) in J_{i−1}, with the base's A = 1, o = 0.
   const auto to_joint_frame = [&](const SpatialInertia& i, std::size_t k) {
@@ -156,8 +110,8 @@ ChainDynamics::ChainDynamics(const KDL::Chain& chain, std::size_t payload_segmen
     b.inertia = to_joint_frame(b.inertia, i);
   }
   if (payload_body_ >= 0) unit_payload_ = to_joint_frame(unit_payload_, static_cast<std::size_t>(payload_body_));
-  // `fixed` is now the chain's end in the last body's frame F: into its J.
-  tip_translation_ = v3(fixed.p);
+  // The chain's end in the last body's frame F: into its J.
+  tip_translation_ = chain.tip;
   if (!bodies_.empty()) tip_translation_ = axes.back().transpose() * (tip_translation_ - origin.back());
 }
 

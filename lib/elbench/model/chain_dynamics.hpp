@@ -8,9 +8,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <kdl/chain.hpp>
-#include <kdl/rigidbodyinertia.hpp>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "elbench/model/joint_types.hpp"
@@ -41,19 +40,40 @@ struct ChainBody {
   SpatialInertia inertia;  ///< its links' inertia without a payload, in its frame
 };
 
+/// A serial chain as its description gives it, fixed joints folded into
+/// the body before them: each moving body in its joint's segment-tip frame
+/// F, as a URDF reader (KDL's segments) or an MJCF reader (MuJoCo's bodies)
+/// produces it. ChainDynamics compiles it into joint frames.
+struct ChainDescription {
+  struct Body {
+    std::string joint;  ///< its joint's name, for messages
+    /// F in the previous body's F (the base's for the first) at q = 0.
+    Eigen::Matrix3d rotation0 = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d translation0 = Eigen::Vector3d::Zero();
+    /// The joint's motion per unit of its coordinate, in F: angular ω and the
+    /// velocity v of F's origin (a revolute axis through p has v = p × ω).
+    Eigen::Vector3d angular = Eigen::Vector3d::Zero(), linear = Eigen::Vector3d::Zero();
+    bool prismatic = false;
+    SpatialInertia inertia;  ///< its links' inertia in F, fixed links beyond it folded in
+  };
+  std::vector<Body> bodies;
+  /// The links fixed to the base, in the base frame: they move nothing and count in V only.
+  std::vector<SpatialInertia> base_links;
+  int payload_body = -1;        ///< the body the payload rides on; −1: the base
+  SpatialInertia unit_payload;  ///< 1 kg of payload in that body's F (the base's for −1)
+  Eigen::Vector3d tip = Eigen::Vector3d::Zero();  ///< the chain's end in the last body's F (the base's without a joint)
+};
+
 /// The dynamics of a serial chain of at most kMaxJoints moving bodies.
 class ChainDynamics {
  public:
   static constexpr int kMaxJoints = elbench::kMaxJoints;
 
-  /// From KDL's chain (kdl_parser's reading of a URDF): each segment with a
-  /// joint starts a body, each fixed segment joins the body before it (or
-  /// the base, where it neither moves nor counts but for its potential
-  /// energy). `unit_payload`: 1 kg of payload in the frame of segment
-  /// `payload_segment`. `gravity`: in the base frame (m/s²). Throws
-  /// std::invalid_argument for more than kMaxJoints joints.
-  ChainDynamics(const KDL::Chain& chain, std::size_t payload_segment, const KDL::RigidBodyInertia& unit_payload,
-                const Eigen::Vector3d& gravity);
+  /// From a description (model/kdl_chain.hpp makes one of KDL's chain, a
+  /// URDF's). `gravity`: in the base frame (m/s²). Throws
+  /// std::invalid_argument for more than kMaxJoints joints or a joint whose
+  /// motion per unit is not 1 (a scaled joint).
+  ChainDynamics(const ChainDescription& chain, const Eigen::Vector3d& gravity);
 
   int dofs() const { return static_cast<int>(bodies_.size()); }
   const std::vector<ChainBody>& bodies() const { return bodies_; }

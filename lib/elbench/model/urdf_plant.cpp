@@ -5,6 +5,7 @@
 
 #include "elbench/base/printable.hpp"
 #include "elbench/base/say_once.hpp"
+#include "elbench/model/kdl_chain.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/physical_range.hpp"
 #include "elbench/model/tip_kinematics.hpp"
@@ -32,7 +33,8 @@ KDL::RigidBodyInertia unit_payload(const UrdfPlantOptions& o) {
 /// The chain compiled for the dynamics (the factory has refused a chain
 /// longer than the kernel takes, naming the tip).
 ChainDynamics compile(const UrdfChain& chain, const UrdfPlantOptions& o) {
-  return ChainDynamics(chain.chain, segment_of(chain.chain, o.payload_link), unit_payload(o), o.gravity);
+  return ChainDynamics(describe_kdl_chain(chain.chain, segment_of(chain.chain, o.payload_link), unit_payload(o)),
+                       o.gravity);
 }
 
 /// A joint-space vector on the stack, for the friction torque.

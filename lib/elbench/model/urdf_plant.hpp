@@ -3,7 +3,6 @@
 // elbench's own recursive algorithms (model/chain_dynamics).
 #pragma once
 
-#include <kdl/rigidbodyinertia.hpp>
 #include <memory>
 #include <string>
 #include <vector>
