@@ -259,6 +259,13 @@ set_tests_properties(cli.inspect_pose_outside_limits PROPERTIES PASS_REGULAR_EXP
 add_test(NAME cli.inspect_default_pose_inside_limits COMMAND elbench inspect ${PROJECT_SOURCE_DIR}/models/fr3.urdf --tip tool)
 set_tests_properties(cli.inspect_default_pose_inside_limits PROPERTIES
   PASS_REGULAR_EXPRESSION "at q = \\[ *0, +0, +0, +-91.5, +0, +145, +0\\]" FAIL_REGULAR_EXPRESSION "outside the file's joint limits")
+# Files built to have a near-zero mass and a placeholder inertia: shown, each with its remedy (issue 36).
+add_test(NAME cli.inspect_near_zero_mass COMMAND elbench inspect ${data}/urdf/near_zero_mass.urdf --tip tool)
+set_tests_properties(cli.inspect_near_zero_mass PROPERTIES PASS_REGULAR_EXPRESSION
+  "warning: link 'tool': mass 1e-09 kg is below 1e-06 kg: taken as a massless frame \\(its inertia dropped\\)")
+add_test(NAME cli.inspect_placeholder_inertia COMMAND elbench inspect ${data}/urdf/placeholder_inertia.urdf --tip tool)
+set_tests_properties(cli.inspect_placeholder_inertia PROPERTIES PASS_REGULAR_EXPRESSION
+  "warning: placeholder inertias\\? .*'link2' .*correct the file's <inertia>")
 # The way past it that a scenario has (plant.allow_inconsistent_inertia), on the command line too (issue 36).
 add_test(NAME cli.inspect_allows_inconsistent_inertia
          COMMAND elbench inspect ${data}/urdf/bad_inertia.urdf --tip tool --allow-inconsistent-inertia)

@@ -91,8 +91,8 @@ TEST_CASE("URDF names, joints and links no robot has are refused at file", "[mod
            Case{replaced(text, "lower=\"-2\" upper=\"2\"", "lower=\"2\" upper=\"-2\""),
                 "joint 'pitch': its lower limit 2 is above its upper limit -2"},
            Case{replaced(text, "damping=\"0.1\"", "damping=\"-0.1\""), "joint 'pitch': its damping -0.1 is not >= 0"},
-           Case{replaced(text, "<mass value=\"0.8\"/>", "<mass value=\"1e-300\"/>"),
-                "link 'link3': mass 1e-300 kg is neither 0 (a frame) nor within [1e-06, 10000] kg"},
+           Case{replaced(text, "<mass value=\"0.8\"/>", "<mass value=\"1e5\"/>"),
+                "link 'link3': mass 100000 kg is neither 0 (a frame) nor within [1e-06, 10000] kg"},
            Case{replaced(text, "</robot>",
                          "<joint name=\"c1\" type=\"fixed\"><parent link=\"ca\"/><child link=\"cb\"/></joint>"
                          "<joint name=\"c2\" type=\"fixed\"><parent link=\"cb\"/><child link=\"ca\"/></joint>"

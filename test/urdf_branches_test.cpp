@@ -184,9 +184,11 @@ TEST_CASE("what does not move with the chain cannot refuse it", "[model][urdf]")
     <limit lower="1" upper="-1" effort="1" velocity="1"/></joint>
   <link name="tag"><inertial><mass value="1e-8"/><inertia ixx="1e-12" ixy="0" ixz="0" iyy="1e-12" iyz="0" izz="1e-12"/></inertial></link></robot>)");
   CHECK(model::read_urdf_chain({base, "", "tool"}).joint_names.size() == 3);
-  // The same tag on link 3, which moves, is refused.
-  const ParameterError moving = refusal(variant("</robot>", R"(<joint name="tag_joint" type="fixed">
+  // The same tag on link 3, which moves, is a placeholder mass: taken as a
+  // massless frame, with a warning (issue 36; it used to refuse the file).
+  const model::UrdfChain moving = model::read_urdf_chain({variant("</robot>", R"(<joint name="tag_joint" type="fixed">
     <parent link="link3"/><child link="tag"/></joint>
-  <link name="tag"><inertial><mass value="1e-8"/><inertia ixx="1e-12" ixy="0" ixz="0" iyy="1e-12" iyz="0" izz="1e-12"/></inertial></link></robot>)"), {});
-  CHECK_THAT(moving.what(), Catch::Matchers::Contains("link 'tag': mass 1e-08 kg is neither 0"));
+  <link name="tag"><inertial><mass value="1e-8"/><inertia ixx="1e-12" ixy="0" ixz="0" iyy="1e-12" iyz="0" izz="1e-12"/></inertial></link></robot>)"), "", "tool"});
+  REQUIRE(moving.warnings.size() == 1);
+  CHECK_THAT(moving.warnings[0], Catch::Matchers::Contains("link 'tag': mass 1e-08 kg is below 1e-06 kg: taken as a massless frame"));
 }

@@ -205,6 +205,44 @@ TEST_CASE("a scenario of a plant and controllers only starts inside the arm's li
   CHECK(given.problem.reference.start() == scenario::default_pose(*given.plant));  // the start it does not give
 }
 
+TEST_CASE("a placeholder mass below a milligram is a massless frame, said, not a refused file", "[model][urdf]") {
+  const auto plant = make({{"file", text(data("near_zero_mass.urdf"))}, {"tip", text("tool")}});
+  const auto& d = dynamic_cast<const model::UrdfPlant&>(*plant).description();
+  REQUIRE(d.warnings.size() == 1);
+  CHECK_THAT(d.warnings[0], Catch::Matchers::Contains("link 'tool': mass 1e-09 kg is below 1e-06 kg: taken as a massless frame"));
+  // The same arm without the tool's placeholder: M and G alike (the 1e-9 kg is gone, not rounded in).
+  const auto reference =
+      make({{"file", text(std::string(ELBENCH_SOURCE_DIR) + "/models/two_link.urdf")}, {"tip", text("tool")}});
+  const Vector q = (Vector(2) << 0.4, -1.1).finished();
+  Matrix a(2, 2), b(2, 2);
+  Vector ga(2), gb(2);
+  plant->mass_matrix(q, 0.0, a);
+  reference->mass_matrix(q, 0.0, b);
+  plant->gravity(q, 0.0, ga);
+  reference->gravity(q, 0.0, gb);
+  CHECK(a == b);
+  CHECK(ga == gb);
+}
+
+TEST_CASE("an inertia no link of the arm's size has is taken as given, with a warning naming it", "[model][urdf]") {
+  const auto plant = make({{"file", text(data("placeholder_inertia.urdf"))}, {"tip", text("tool")}});
+  const auto& d = dynamic_cast<const model::UrdfPlant&>(*plant).description();
+  REQUIRE(d.warnings.size() == 1);
+  CHECK_THAT(d.warnings[0], Catch::Matchers::Contains("exceeds the arm's reach (2 m): 'link2' (1 kg·m² on 0.1 kg: k = 3.16228 m)"));
+  // The files the project ships or tests with have none (the PUMA's published
+  // link 3 breaks the triangle inequality, a warning of its own).
+  for (const auto& [file, tip] : std::vector<std::pair<std::string, std::string>>{
+           {"/models/two_link.urdf", "tool"}, {"/models/puma560.urdf", "tool"}, {"/models/fr3.urdf", "tool"},
+           {"/test/data/urdf/synthetic_7dof.urdf", "link7"}, {"/test/data/urdf/spatial_3dof.urdf", "tool"},
+           {"/test/data/urdf/gripper_arm.urdf", "tool"}}) {
+    const auto shipped = make({{"file", text(std::string(ELBENCH_SOURCE_DIR) + file)}, {"tip", text(tip)},
+                               {"allow_inconsistent_inertia", text("true")}});
+    for (const auto& w : dynamic_cast<const model::UrdfPlant&>(*shipped).description().warnings) {
+      CHECK_THAT(w, !Catch::Matchers::Contains("placeholder"));
+    }
+  }
+}
+
 TEST_CASE("an inconsistent inertia is accepted only when the scenario says so", "[model][urdf]") {
   const auto plant = make({{"file", text(data("bad_inertia.urdf"))}, {"tip", text("tool")},
                            {"allow_inconsistent_inertia", text("true")}});

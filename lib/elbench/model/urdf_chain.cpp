@@ -231,6 +231,49 @@ std::string inertia_problem(const urdf::Inertial& in) {
   return "";
 }
 
+/// The arm's reach: the lengths of the chain's joint offsets, the tip's
+/// centre of mass added (m, at least 0.1 m).
+double reach_of(const std::vector<urdf::JointConstSharedPtr>& path, const urdf::ModelInterface& model) {
+  double reach = 0.0;
+  for (const auto& j : path) {
+    const auto& p = j->parent_to_joint_origin_transform.position;
+    reach += std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+  }
+  if (!path.empty()) {
+    const auto tip = model.getLink(path.back()->child_link_name);
+    if (tip && tip->inertial) {
+      const auto& c = tip->inertial->origin.position;
+      reach += std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z);
+    }
+  }
+  return std::max(reach, 0.1);
+}
+
+/// The moving links whose inertia no body of the arm's size has: a radius
+/// of gyration √(I_max/m) about the centre of mass larger than the whole
+/// arm's reach (a link of the arm lies within it, so its k is at most the
+/// reach; the shipped arms' largest is a seventh of theirs). A typical
+/// placeholder: 1 kg·m² on a 0.1 kg link (k = 3.2 m). One warning line, or "".
+std::string placeholder_inertias(const urdf::ModelInterface& model, const std::vector<urdf::JointConstSharedPtr>& path,
+                                 const std::vector<urdf::LinkConstSharedPtr>& moving) {
+  const double reach = reach_of(path, model);
+  std::string found;
+  for (const auto& link : moving) {
+    if (!link->inertial || !(link->inertial->mass > 0.0)) continue;
+    const urdf::Inertial& in = *link->inertial;
+    Eigen::Matrix3d i;
+    i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i, Eigen::EigenvaluesOnly).eigenvalues()[2];
+    const double k = std::sqrt(std::max(largest, 0.0) / in.mass);
+    if (k <= reach) continue;
+    found += (found.empty() ? "" : ", ") + std::string("'") + link->name + "' (" + describe(largest) + " kg·m² on " +
+             describe(in.mass) + " kg: k = " + describe(k) + " m)";
+  }
+  if (found.empty()) return "";
+  return "placeholder inertias? links whose radius of gyration √(I_max/m) exceeds the arm's reach (" + describe(reach) +
+         " m): " + found + "; the dynamics take them as given (correct the file's <inertia> if they are not the links')";
+}
+
 }  // namespace
 
 std::shared_ptr<urdf::ModelInterface> read_urdf_model(const std::string& file) {
@@ -276,14 +319,27 @@ UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
   UrdfChain out;
   for (const auto& link : moving) {
     if (!link->inertial) continue;
+    // A mass below a milligram is a frame written with a placeholder mass
+    // (a tool frame of 1e-9 kg): taken as massless, as MuJoCo's compiler
+    // would drop it, and said, instead of refusing the file outright.
+    if (const double m = link->inertial->mass; m > 0.0 && m < kUrdfLinkMass.low) {
+      out.warnings.push_back("link '" + link->name + "': mass " + describe(m) + " kg is below " +
+                             describe(kUrdfLinkMass.low) + " kg: taken as a massless frame (its inertia dropped)");
+      std::const_pointer_cast<urdf::Link>(link)->inertial.reset();
+      continue;
+    }
     const std::string problem = inertia_problem(*link->inertial);
     if (problem.empty()) continue;
     const std::string what = "link '" + link->name + "': " + problem;
     if (mass_refused(link->inertial->mass)) throw ParameterError("file", what);  // never accepted
     if (!r.allow_inconsistent_inertia) {
-      throw ParameterError("file", what + " (allow_inconsistent_inertia: true accepts it, with a warning)");
+      throw ParameterError("file", what + " (allow_inconsistent_inertia: true accepts it as given, with a warning;"
+                                          " or correct the file's <inertia>)");
     }
     out.warnings.push_back(what);
+  }
+  if (const std::string placeholder = placeholder_inertias(*model, path, moving); !placeholder.empty()) {
+    out.warnings.push_back(placeholder);
   }
 
   // KDL's tree gives its root no inertia, and kdl_parser says so on stderr
