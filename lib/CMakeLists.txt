@@ -49,6 +49,7 @@ add_library(elbench_core
   elbench/scenario/joint_limits.cpp
   elbench/scenario/read_realism.cpp
   elbench/scenario/read_task_constraint.cpp
+  elbench/scenario/stiffness_check.cpp
   elbench/scenario/yaml_tree_check.cpp
   elbench/scenario/load_scenario.cpp
   elbench/scenario/sweep_plan.cpp

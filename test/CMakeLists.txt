@@ -39,6 +39,7 @@ add_executable(elbench_tests
   burst_test.cpp
   chain_dynamics_test.cpp
   model/tip_kinematics_test.cpp
+  stiffness_check_test.cpp
   sim/task_constraint_test.cpp
   qp/dense_qp_test.cpp
   control/cbf_qp_test.cpp

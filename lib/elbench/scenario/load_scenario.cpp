@@ -24,6 +24,7 @@
 #include "elbench/scenario/read_realism.hpp"
 #include "elbench/scenario/read_task_constraint.hpp"
 #include "elbench/scenario/scenario_error.hpp"
+#include "elbench/scenario/stiffness_check.hpp"
 #include "elbench/scenario/scenario_tree.hpp"
 #include "elbench/scenario/yaml_node.hpp"
 #include "elbench/scenario/yaml_tree_check.hpp"
@@ -542,6 +543,7 @@ Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache
                                             describe(s.simulation.work_budget) + ")");
   }
   optional(top, "published", [&](const YamlNode& n) { read_published(n, s); });
+  if (const std::string stiff = stiffness_warning(s); !stiff.empty()) say_once(stiff);  // before the run
   return s;
 }
 

@@ -1,0 +1,46 @@
+#include "elbench/scenario/stiffness_check.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include "elbench/base/printable.hpp"
+#include "elbench/scenario/node_rules.hpp"
+
+namespace elbench::scenario {
+
+std::string stiffness_warning(const Scenario& s) {
+  const int n = s.dofs();
+  Vector smallest = Vector::Constant(n, std::numeric_limits<double>::infinity());
+  Vector q(n), qd(n), qdd(n);
+  Matrix m(n, n);
+  const Matrix identity = Matrix::Identity(n, n);
+  constexpr int kPoses = 100;
+  for (int k = 0; k <= kPoses; ++k) {
+    s.problem.reference.at(s.simulation.duration * k / kPoses, q, qd, qdd);
+    s.plant->mass_matrix(q, 0.0, m);
+    const Eigen::LLT<Matrix> llt(m);
+    if (llt.info() != Eigen::Success) continue;  // the plant refuses such an M itself, at its run
+    const Matrix inverse = llt.solve(identity);
+    for (int i = 0; i < n; ++i) smallest[i] = std::min(smallest[i], 1.0 / inverse(i, i));
+  }
+  std::string stiff;
+  for (int i = 0; i < n; ++i) {
+    if (!(smallest[i] < kStiffInertia)) continue;
+    const double rate = 1.0 / smallest[i];
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "\n  %s: %.3g kg·m², a unit gain's loop rate %.3g 1/s (explicit steps under %.2g s);"
+                  "\n    an armature of %.2g kg·m² lifts it to %g",
+                  printable(s.plant->joint_names()[static_cast<std::size_t>(i)]).c_str(), smallest[i], rate, 3.3 / rate,
+                  kStiffInertia - smallest[i], kStiffInertia);
+    stiff += line;
+  }
+  if (stiff.empty()) return "";
+  return "warning: " + printable(s.name) + ": a stiff arm: effective inertia 1/(M⁻¹)_ii on the reference under " +
+         describe(kStiffInertia) + " kg·m²\n  (every law's loop is stiff there; a run may take minutes):" + stiff +
+         "\n  (plant.armature: a motor's reflected inertia, which a URDF cannot carry)";
+}
+
+}  // namespace elbench::scenario

@@ -1,0 +1,25 @@
+// Said before a run, not after it: an arm whose joint moves almost no
+// inertia makes every law's loop stiff there (one FR3 study took 217 s
+// without its motors' armature and 2.6 s with it, silently).
+#pragma once
+
+#include <string>
+
+#include "elbench/scenario/scenario.hpp"
+
+namespace elbench::scenario {
+
+/// Below this effective inertia (kg·m², or kg for a prismatic joint) a
+/// joint is said to be stiff: a law with a unit gain (1 N·m per rad/s) gives
+/// its loop a rate of 1/m_eff = 1e3 1/s there, which explicit solvers must
+/// resolve with steps under 3.3 ms (dopri5's real stability bound 3.3/rate).
+inline constexpr double kStiffInertia = 1e-3;
+
+/// One warning line naming each joint whose smallest effective inertia
+/// m_eff,i = 1/(M⁻¹)_ii along the reference (101 poses over the run,
+/// without payload) is under kStiffInertia, the loop rate and step that
+/// makes, and the armature that would lift it to kStiffInertia; "" when
+/// none is.
+std::string stiffness_warning(const Scenario& s);
+
+}  // namespace elbench::scenario
