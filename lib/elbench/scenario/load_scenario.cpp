@@ -543,7 +543,6 @@ Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache
                                             describe(s.simulation.work_budget) + ")");
   }
   optional(top, "published", [&](const YamlNode& n) { read_published(n, s); });
-  if (const std::string stiff = stiffness_warning(s); !stiff.empty()) say_once(stiff);  // before the run
   return s;
 }
 
@@ -562,7 +561,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   source.file = file;
   apply_overrides(root, overrides, source);
   PlantCache plants;
-  return build_scenario(root, source, plants);
+  Scenario s = build_scenario(root, source, plants);
+  warn_if_stiff(s);
+  return s;
 }
 
 std::string emitted(const YAML::Node& n) {

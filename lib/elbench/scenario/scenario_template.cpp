@@ -4,6 +4,7 @@
 #include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_template_state.hpp"
 #include "elbench/scenario/scenario_tree.hpp"
+#include "elbench/scenario/stiffness_check.hpp"
 
 namespace elbench::scenario {
 
@@ -27,7 +28,11 @@ Scenario ScenarioTemplate::variant(const std::vector<OverrideSet>& sets) const {
   for (auto& o : source.overrides) o.nodes.clear();
   source.marked = state_->tree;
   for (const OverrideSet& set : sets) apply_overrides(root, set.sets, source, set.origin);
-  return build_scenario(root, source, state_->plants);
+  Scenario s = build_scenario(root, source, state_->plants);
+  // The base as written, which every draw varies: a warning about the arm
+  // is its (said once), not each draw's (a tune loads thousands).
+  if (sets.empty()) warn_if_stiff(s);
+  return s;
 }
 
 }  // namespace elbench::scenario

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "elbench/base/printable.hpp"
+#include "elbench/base/say_once.hpp"
 #include "elbench/scenario/node_rules.hpp"
 
 namespace elbench::scenario {
@@ -41,6 +42,10 @@ std::string stiffness_warning(const Scenario& s) {
   return "warning: " + printable(s.name) + ": a stiff arm: effective inertia 1/(M⁻¹)_ii on the reference under " +
          describe(kStiffInertia) + " kg·m²\n  (every law's loop is stiff there; a run may take minutes):" + stiff +
          "\n  (plant.armature: a motor's reflected inertia, which a URDF cannot carry)";
+}
+
+void warn_if_stiff(const Scenario& s) {
+  if (const std::string warning = stiffness_warning(s); !warning.empty()) say_once(warning);
 }
 
 }  // namespace elbench::scenario

@@ -22,4 +22,9 @@ inline constexpr double kStiffInertia = 1e-3;
 /// none is.
 std::string stiffness_warning(const Scenario& s);
 
+/// Says stiffness_warning(s) on stderr, once per process, where there is one:
+/// for a scenario as its file gives it, before its run (parse_scenario, a
+/// template's base), not for each draw a sweep or a tune varies it into.
+void warn_if_stiff(const Scenario& s);
+
 }  // namespace elbench::scenario

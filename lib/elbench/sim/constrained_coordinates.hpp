@@ -18,6 +18,11 @@ class ConstrainedCoordinates {
   /// The coordinate count m.
   virtual int size() const = 0;
   virtual ConstraintSpace space() const = 0;
+  /// Whether e between two step ends is the solver's cubic in q (the joints:
+  /// e = q − q_d), so the monitor's Hermite screen may skip a step's
+  /// interior; the tip's e = p(q) − p(q_d) is not (p is nonlinear in q), and
+  /// its interior points are always checked.
+  virtual bool error_follows_state_cubic() const = 0;
   /// e, ė at (t, x), x = [q; q̇] the plant's state; b, ḃ at t (each dim m).
   /// Keeps scratch: one object per run.
   virtual void at(double t, const OdeSystem::State& x, VecRef e, VecRef ed, VecRef b, VecRef bd) = 0;
@@ -30,6 +35,7 @@ class JointCoordinates final : public ConstrainedCoordinates {
       : problem_(problem), n_(dofs), q_ref_(dofs), qd_ref_(dofs), qdd_ref_(dofs), bdd_(dofs) {}
   int size() const override { return n_; }
   ConstraintSpace space() const override { return ConstraintSpace::joint; }
+  bool error_follows_state_cubic() const override { return true; }
   void at(double t, const OdeSystem::State& x, VecRef e, VecRef ed, VecRef b, VecRef bd) override {
     problem_.reference.at(t, q_ref_, qd_ref_, qdd_ref_);
     problem_.bound.at(t, b, bd, bdd_);
@@ -55,6 +61,7 @@ class TipCoordinates final : public ConstrainedCoordinates {
         j_ref_(3, dofs) {}
   int size() const override { return 3; }
   ConstraintSpace space() const override { return ConstraintSpace::task; }
+  bool error_follows_state_cubic() const override { return false; }
   void at(double t, const OdeSystem::State& x, VecRef e, VecRef ed, VecRef b, VecRef bd) override {
     problem_.reference.at(t, q_ref_, qd_ref_, qdd_ref_);
     problem_.task_bound->at(t, b, bd, bdd_);

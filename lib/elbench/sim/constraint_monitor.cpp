@@ -68,6 +68,7 @@ bool ConstraintMonitor::interior_is_below(double t0, double t1) const {
   // max(|e0|, |e1|) + 4/27 h (|ė0| + |ė1|), and b's above the same bound
   // from below: if their ratio is below 1 − kScreenMargin and below the
   // figure already recorded, no interior point can cross or raise it.
+  if (!coordinates_.error_follows_state_cubic()) return false;  // the tip's: every interior point checked
   const double h = t1 - t0;
   const bool window = in_window(t0) || in_window(t1) || (t0 < window_start_ && t1 > window_end_);
   const Vector& recorded = window ? verdict_.max_ratio_window : verdict_.max_ratio_run;
