@@ -48,10 +48,7 @@ inline TipError tip_error(const model::TipKinematics& tip, const ControlInput& i
   TipError out;
   out.j.resize(3, n);
   Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints> jd(3, n);
-  tip.jacobian(in.q, out.j);
-  tip.jacobian(in.q_ref, jd);
-  out.e = tip.position(in.q) - tip.position(in.q_ref);
-  out.ed = out.j * in.qd - jd * in.qd_ref;
+  model::tip_error(tip, in.q, in.qd, in.q_ref, in.qd_ref, out.e, out.ed, out.j, jd);
   out.drift = tip.bias_acceleration(in.q, in.qd) - jd * in.qdd_ref - tip.bias_acceleration(in.q_ref, in.qd_ref);
   return out;
 }

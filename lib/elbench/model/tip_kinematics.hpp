@@ -22,6 +22,19 @@ class TipKinematics {
   virtual Eigen::Vector3d bias_acceleration(ConstVecRef q, ConstVecRef qd) const = 0;
 };
 
+/// The tip's error from the reference's tip, e = p(q) − p(q_d), and its
+/// rate ė = J(q) q̇ − J(q_d) q̇_d (m, m/s), with J(q) and J(q_d) left in `j`
+/// and `jd` (3 × n each): what a task-space constraint is judged on and a
+/// task-space law acts on. Does not allocate.
+inline void tip_error(const TipKinematics& tip, ConstVecRef q, ConstVecRef qd, ConstVecRef q_ref, ConstVecRef qd_ref,
+                      VecRef e, VecRef ed, MatRef j, MatRef jd) {
+  tip.jacobian(q, j);
+  tip.jacobian(q_ref, jd);
+  e = tip.position(q) - tip.position(q_ref);
+  ed.noalias() = j * qd;  // noalias: into ed, no temporary
+  ed.noalias() -= jd * qd_ref;
+}
+
 /// A planar serial arm of revolute joints about the base's z axis, angles
 /// from the x axis, y up (the closed-form two- and three-link arms): with
 /// φ_i = q_1 + … + q_i, p = Σ l_i (cos φ_i, sin φ_i, 0).

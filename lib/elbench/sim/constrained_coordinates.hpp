@@ -66,11 +66,7 @@ class TipCoordinates final : public ConstrainedCoordinates {
     problem_.reference.at(t, q_ref_, qd_ref_, qdd_ref_);
     problem_.task_bound->at(t, b, bd, bdd_);
     const Eigen::Map<const Vector> q(x.data(), n_), qd(x.data() + n_, n_);
-    e = tip_.position(q) - tip_.position(q_ref_);
-    tip_.jacobian(q, j_);
-    tip_.jacobian(q_ref_, j_ref_);
-    ed.noalias() = j_ * qd;  // noalias: into ed, no temporary
-    ed.noalias() -= j_ref_ * qd_ref_;
+    model::tip_error(tip_, q, qd, q_ref_, qd_ref_, e, ed, j_, j_ref_);
   }
 
  private:
