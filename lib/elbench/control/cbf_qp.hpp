@@ -6,6 +6,7 @@
 #pragma once
 
 #include "elbench/base/thread_scratch.hpp"
+#include "elbench/control/relaxing_controller.hpp"
 #include "elbench/control/cbf.hpp"
 #include "elbench/qp/dense_qp.hpp"
 
@@ -53,7 +54,7 @@ struct CbfQpWorkspace {
 /// history from one run into the next, and results must not depend on the
 /// thread count.
 template <int N>
-class CbfQp final : public Controller {
+class CbfQp final : public RelaxingController {
  public:
   CbfQp(const CbfQpGains& g, const ControllerContext& ctx)
       : g_(g), kp_(g.barrier.kp), kd_(g.barrier.kd), tau_max_(g.tau_max), model_(ctx.model), payload_(ctx.payload) {}
@@ -69,10 +70,6 @@ class CbfQp final : public Controller {
     return cbf_initial_check(g_.barrier, in0);
   }
 
-  ControlStatus evaluate(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate) const override {
-    double slack = 0.0;
-    return evaluate_relaxed(in, z, tau, z_rate, slack);
-  }
   /// δ's unit: the barriers' accelerations.
   std::string relaxation_unit() const override { return "rad/s²"; }
 
@@ -92,10 +89,7 @@ class CbfQp final : public Controller {
     w.g_hard = -2.0 * nominal;
     w.d_hard.head(n) = lower;  // uᵢ ≥ lᵢ
     w.d_hard.segment(n, n) = -upper;  // −uᵢ ≥ −rᵢ
-    w.c_hard.block(2 * n, 0, n, n) = m;  // M̂ u ≥ −τmax − ĥ
-    w.d_hard.segment(2 * n, n) = -tau_max_ - bias;
-    w.c_hard.block(3 * n, 0, n, n) = -m;  // −M̂ u ≥ −τmax + ĥ
-    w.d_hard.segment(3 * n, n) = -tau_max_ + bias;
+    set_torque_box_rows(m, bias, tau_max_, w.c_hard, w.d_hard, 2 * n);
     const qp::QpStatus hard = w.hard.solve(w.g_hard, w.c_hard, w.d_hard);
     if (hard == qp::QpStatus::iteration_limit) return ControlStatus::unsolved_qp;
     const bool relaxed = hard == qp::QpStatus::infeasible;

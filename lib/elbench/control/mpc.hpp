@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "elbench/base/thread_scratch.hpp"
+#include "elbench/control/relaxing_controller.hpp"
 #include "elbench/control/controller_types.hpp"
 #include "elbench/control/precondition.hpp"
 #include "elbench/qp/dense_qp.hpp"
@@ -68,7 +69,7 @@ struct MpcWorkspace {
 /// model would not know them), so only the applied one is boxed. A QP past
 /// its step limit ends the run (unsolved_qp).
 template <int N>
-class Mpc final : public Controller {
+class Mpc final : public RelaxingController {
  public:
   Mpc(const MpcGains& g, const ControllerContext& ctx)
       : g_(g), plan_(std::make_shared<const MpcPlan>(g, ctx.dofs)), tau_max_(g.tau_max), model_(ctx.model),
@@ -85,10 +86,6 @@ class Mpc final : public Controller {
     return initial_inside_bound(in0);
   }
 
-  ControlStatus evaluate(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate) const override {
-    double slack = 0.0;
-    return evaluate_relaxed(in, z, tau, z_rate, slack);
-  }
   /// σ's unit: the predicted errors' (the bound rows').
   std::string relaxation_unit() const override { return "rad"; }
 

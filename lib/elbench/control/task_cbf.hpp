@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "elbench/base/thread_scratch.hpp"
+#include "elbench/control/relaxing_controller.hpp"
 #include "elbench/control/cbf.hpp"
 #include "elbench/control/cbf_qp.hpp"
 #include "elbench/model/tip_kinematics.hpp"
@@ -67,7 +68,7 @@ inline TipError tip_error(const model::TipKinematics& tip, const ControlInput& i
 /// 0 ≥ −(b̈ + k1 ḃ + k0 b), always met. A solve past its step limit is the
 /// law's end (unsolved_qp); cold starts, as cbf_qp's.
 template <int N>
-class TaskCbf final : public Controller {
+class TaskCbf final : public RelaxingController {
  public:
   TaskCbf(const TaskCbfGains& g, const ControllerContext& ctx)
       : g_(g), kp_(g.qp.barrier.kp), kd_(g.qp.barrier.kd), tau_max_(g.qp.tau_max), model_(ctx.model),
@@ -104,10 +105,6 @@ class TaskCbf final : public Controller {
     return std::nullopt;
   }
 
-  ControlStatus evaluate(const ControlInput& in, ConstVecRef z, VecRef tau, VecRef z_rate) const override {
-    double slack = 0.0;
-    return evaluate_relaxed(in, z, tau, z_rate, slack);
-  }
   /// δ's unit: the tip's barrier accelerations.
   std::string relaxation_unit() const override { return "m/s²"; }
 
@@ -136,10 +133,7 @@ class TaskCbf final : public Controller {
       w.c_hard.row(3 + k) = t.j.row(k);  // h− = b + e
       w.d_hard[3 + k] = -bdd[k] - t.drift[k] - k1 * (bd[k] + t.ed[k]) - k0 * (b[k] + t.e[k]);
     }
-    w.c_hard.block(6, 0, n, n) = m;  // M̂ u ≥ −τmax − ĥ
-    w.d_hard.segment(6, n) = -tau_max_ - bias;
-    w.c_hard.block(6 + n, 0, n, n) = -m;  // −M̂ u ≥ −τmax + ĥ
-    w.d_hard.segment(6 + n, n) = -tau_max_ + bias;
+    set_torque_box_rows(m, bias, tau_max_, w.c_hard, w.d_hard, 6);
     const qp::QpStatus hard = w.hard.solve(w.g_hard, w.c_hard, w.d_hard);
     if (hard == qp::QpStatus::iteration_limit) return ControlStatus::unsolved_qp;
     LocalVec<N> u(n);
