@@ -30,6 +30,7 @@ add_library(elbench_core
   elbench/model/urdf_branches.cpp
   elbench/model/urdf_chain.cpp
   elbench/model/urdf_plant.cpp
+  elbench/model/chain_plant.cpp
   elbench/control/controller_types.cpp
   elbench/sim/constraint_monitor.cpp
   elbench/sim/cvode_bdf.cpp
