@@ -34,6 +34,13 @@ find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
 find_path(URDFDOM_INCLUDE_DIR urdf_parser/urdf_parser.h REQUIRED)
 find_library(URDFDOM_MODEL_LIBRARY urdfdom_model REQUIRED)
 find_library(CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)  # urdfdom's messages
+# MJCF robots: MuJoCo 2.2 reads and compiles them (libmujoco-dev), TinyXML2
+# lists the files a model names before MuJoCo sees it (libtinyxml2-dev).
+# Debian's MuJoCo CMake package names /usr/include/libqhull_r/ (absent
+# without libqhull-dev), so the library is found directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 # Warnings live in one INTERFACE target that every target links.
 add_library(elbench_warnings INTERFACE)

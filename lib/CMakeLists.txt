@@ -27,9 +27,13 @@ add_library(elbench_core
   elbench/model/chain_dynamics.cpp
   elbench/model/kdl_chain.cpp
   elbench/model/xml_shape.cpp
+  elbench/model/xml_file.cpp
   elbench/model/urdf_branches.cpp
   elbench/model/urdf_chain.cpp
   elbench/model/urdf_plant.cpp
+  elbench/model/mjcf_assets.cpp
+  elbench/model/mjcf_chain.cpp
+  elbench/model/mjcf_plant.cpp
   elbench/model/chain_plant.cpp
   elbench/control/controller_types.cpp
   elbench/sim/constraint_monitor.cpp
@@ -109,8 +113,8 @@ target_link_libraries(elbench_core
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto $<BUILD_INTERFACE:elbench_warnings>
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared ${SLEEF_LIBRARY} ${KDL_PARSER_LIBRARY} ${URDFDOM_MODEL_LIBRARY}
-          ${CONSOLE_BRIDGE_LIBRARY} NLopt::nlopt)
-target_include_directories(elbench_core PRIVATE ${SLEEF_INCLUDE_DIR} ${URDFDOM_INCLUDE_DIR})
+          ${CONSOLE_BRIDGE_LIBRARY} NLopt::nlopt ${MUJOCO_LIBRARY} tinyxml2::tinyxml2)
+target_include_directories(elbench_core PRIVATE ${SLEEF_INCLUDE_DIR} ${URDFDOM_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR})
 target_include_directories(elbench_core PUBLIC ${KDL_INCLUDE_DIR})  # urdf_plant.hpp names KDL::Chain
 
 # elbench::plugin_api — what a plugin compiles against: the headers and

@@ -1,9 +1,4 @@
 find_package(Catch2 2 REQUIRED)
-# MuJoCo, the second engine of the URDF cross-check. Debian's CMake package
-# names /usr/include/libqhull_r/ (absent without libqhull-dev), so the
-# library is found directly.
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 include(Catch)
 
 add_executable(elbench_tests
@@ -19,6 +14,7 @@ add_executable(elbench_tests
   urdf_bounds_test.cpp
   table_test.cpp
   mujoco_cross_check_test.cpp
+  model/mjcf_plant_test.cpp
   sim_test.cpp
   scheme_test.cpp
   math_test.cpp
@@ -128,7 +124,7 @@ add_executable(golden_compare golden_compare.cpp)
 target_link_libraries(golden_compare PRIVATE nlohmann_json::nlohmann_json elbench_warnings)
 target_compile_features(golden_compare PRIVATE cxx_std_17)
 foreach(scenario pick_place pick_place_as_printed pick_place_sampled_1khz pick_place_realistic three_link_pick_place
-                 puma560_pick_place fr3_pick_place fr3_task_space)
+                 puma560_pick_place fr3_pick_place fr3_task_space ur5e_pick_place)
   add_test(NAME golden.${scenario}
            COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DCOMPARE=$<TARGET_FILE:golden_compare>
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/${scenario}.yaml

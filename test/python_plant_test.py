@@ -58,7 +58,16 @@ bad_inertia = os.path.join(source, "test/data/urdf/bad_inertia.urdf")
 check(elbench.plant("urdf", file=bad_inertia, tip="tool", allow_inconsistent_inertia=True).dofs == 3,
       "allow_inconsistent_inertia=True accepts the file that breaks the triangle inequality")
 
-for call, says in [(lambda: arm.gravity([1.0, 2.0]), "q: needs 3 values"),
+# An MJCF arm from Python: the same two-link arm as its URDF, by the other reader.
+mjcf = elbench.plant("mjcf", file=os.path.join(source, "test/data/mjcf/two_link.xml"), tip="tool")
+urdf = elbench.plant("urdf", file=os.path.join(source, "models/two_link.urdf"), tip="tool")
+check(mjcf.joint_names == ["shoulder", "elbow"], "the MJCF arm's joints, by name")
+check(np.allclose(mjcf.mass_matrix(q[:2], 1.0), urdf.mass_matrix(q[:2], 1.0), rtol=1e-12, atol=0),
+      "the MJCF two-link arm's M is its URDF's")
+
+for call, says in [(lambda: elbench.plant("mjcf", file=os.path.join(source, "models/two_link.urdf"), tip="tool"),
+                    "a URDF, not an MJCF"),
+                   (lambda: arm.gravity([1.0, 2.0]), "q: needs 3 values"),
                    (lambda: elbench.plant("urdf", file=bad_inertia, tip="tool", allow_inconsistent_inertia=False),
                     "triangle inequality"),
                    (lambda: elbench.plant("two_link", gravity=True), "gravity: must be a finite number"),

@@ -25,22 +25,6 @@ void add(SpatialInertia& to, const SpatialInertia& i, double scale = 1.0) {
   to.rotational += scale * i.rotational;
 }
 
-/// A child's inertia in its parent's frame, the child's frame at rotation R
-/// and origin p there: Ī' = R Ī Rᵀ − [h']×[p]× − [p]×[h']× − m [p]×[p]×
-/// with h' = R h (the parallel-axis theorem for a reference point moved by
-/// −p), written with [a]×[b]× = b aᵀ − (a·b) 1 as rank-one terms:
-/// Ī' = R Ī Rᵀ + (2 h'·p + m p·p) 1 − p h'ᵀ − h' pᵀ − m p pᵀ.
-SpatialInertia in_parent(const SpatialInertia& i, const M3& r, const V3& p) {
-  SpatialInertia out;
-  out.mass = i.mass;
-  const V3 h = r * i.first_moment;
-  out.first_moment = h + i.mass * p;
-  out.rotational.noalias() = r * i.rotational * r.transpose();
-  out.rotational.diagonal().array() += 2.0 * h.dot(p) + i.mass * p.squaredNorm();
-  out.rotational.noalias() -= p * h.transpose() + h * p.transpose() + i.mass * p * p.transpose();
-  return out;
-}
-
 /// A joint frame's axes in its body's frame: the third column is the joint's
 /// unit axis. Where the axis is one of the frame's own, a cyclic turn of the
 /// axes (x → (y, z, x), y → (z, x, y)), so the shipped arms' poses keep
@@ -60,6 +44,22 @@ M3 joint_axes(const V3& axis) {
 V3 cross_z(const V3& a, double rate) { return V3(rate * a.y(), -rate * a.x(), 0.0); }
 
 }  // namespace
+
+/// A child's inertia in its parent's frame, the child's frame at rotation R
+/// and origin p there: Ī' = R Ī Rᵀ − [h']×[p]× − [p]×[h']× − m [p]×[p]×
+/// with h' = R h (the parallel-axis theorem for a reference point moved by
+/// −p), written with [a]×[b]× = b aᵀ − (a·b) 1 as rank-one terms:
+/// Ī' = R Ī Rᵀ + (2 h'·p + m p·p) 1 − p h'ᵀ − h' pᵀ − m p pᵀ.
+SpatialInertia in_parent_frame(const SpatialInertia& i, const M3& r, const V3& p) {
+  SpatialInertia out;
+  out.mass = i.mass;
+  const V3 h = r * i.first_moment;
+  out.first_moment = h + i.mass * p;
+  out.rotational.noalias() = r * i.rotational * r.transpose();
+  out.rotational.diagonal().array() += 2.0 * h.dot(p) + i.mass * p.squaredNorm();
+  out.rotational.noalias() -= p * h.transpose() + h * p.transpose() + i.mass * p * p.transpose();
+  return out;
+}
 
 /// Each body's pose in its parent's frame at the evaluated q.
 struct ChainDynamics::Poses {
@@ -99,7 +99,7 @@ ChainDynamics::ChainDynamics(const ChainDescription& chain, const Eigen::Vector3
   // F_i at q = 0 is (R, t) in F_{i−1}; so J_i is (A_{i−1}ᵀ R A_i,
   // A_{i−1}ᵀ (t + R o_i − o_{i−1})) in J_{i−1}, with the base's A = 1, o = 0.
   const auto to_joint_frame = [&](const SpatialInertia& i, std::size_t k) {
-    return in_parent(i, axes[k].transpose(), -axes[k].transpose() * origin[k]);
+    return in_parent_frame(i, axes[k].transpose(), -axes[k].transpose() * origin[k]);
   };
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     ChainBody& b = bodies_[i];
@@ -324,7 +324,7 @@ void ChainDynamics::crba(const Poses& x, double payload, MatRef m) const {
     mass[i] = own.mass, first[i] = own.first_moment, rotational[i] = own.rotational;
   }
   for (int i = n - 1; i > 0; --i) {
-    const SpatialInertia up = in_parent({mass[i], first[i], rotational[i]}, x.rotation[i], x.translation[i]);
+    const SpatialInertia up = in_parent_frame({mass[i], first[i], rotational[i]}, x.rotation[i], x.translation[i]);
     mass[i - 1] += up.mass, first[i - 1] += up.first_moment, rotational[i - 1] += up.rotational;
   }
   for (int i = 0; i < n; ++i) {

@@ -24,6 +24,9 @@ struct SpatialInertia {
   Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();
 };
 
+/// The inertia `i` of a frame whose pose in its parent is (r, p), in the parent's frame.
+SpatialInertia in_parent_frame(const SpatialInertia& i, const Eigen::Matrix3d& r, const Eigen::Vector3d& p);
+
 /// One moving body: the joint that moves it and everything rigidly attached
 /// beyond that joint up to the next one (fixed URDF joints folded in). Its
 /// frame is the joint's (as Featherstone's joint models have it): the joint moves along

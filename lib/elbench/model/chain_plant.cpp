@@ -77,12 +77,14 @@ ChainPlant::ChainPlant(std::string type, const ChainDescription& chain, ChainJoi
       dynamics_(chain, o.gravity),
       friction_(o.viscous_friction),
       coulomb_(o.coulomb),
-      armature_(o.armature.size() ? o.armature : Vector::Zero(dofs())) {
+      armature_(o.armature.size() ? o.armature : Vector::Zero(dofs())),
+      home_(o.home) {
   if (friction_.size() != dofs()) {
     throw ParameterError("viscous_friction", "needs " + std::to_string(dofs()) + " values, one per joint");
   }
   if (armature_.size() != dofs()) throw ParameterError("armature", "needs " + std::to_string(dofs()) + " values, one per joint");
   check_joints(coulomb_, dofs());
+  if (home_ && home_->size() != dofs()) throw ParameterError("home", "needs " + std::to_string(dofs()) + " values, one per joint");
   // A joint that moves no mass (massless links beyond it, no armature)
   // makes M singular: refused here rather than solved into garbage.
   Matrix m(dofs(), dofs());

@@ -28,6 +28,7 @@ struct ChainPlantOptions {
   Vector viscous_friction;               ///< per joint (N·m·s/rad or N·s/m)
   CoulombFriction coulomb;               ///< F_c,i tanh(q̇_i / w), none by default
   Vector armature;                       ///< per joint, added to M's diagonal (kg·m²); empty: none
+  std::optional<Vector> home{};          ///< the description's home pose, if it names one
 };
 
 class ChainRegressor;
@@ -70,6 +71,8 @@ class ChainPlant : public Plant {
     return JointRange{joints_.lower, joints_.upper};
   }
 
+  std::optional<Vector> home_pose() const override { return home_; }
+
   /// 12 parameters per joint: its body's 10 inertial ones (ChainDynamics::
   /// inertial_parameters, payload-free), then every joint's armature, then
   /// every joint's viscous friction; Coulomb friction stays out.
@@ -88,6 +91,7 @@ class ChainPlant : public Plant {
   Vector friction_;
   CoulombFriction coulomb_;
   Vector armature_;
+  std::optional<Vector> home_;
   std::shared_ptr<const ChainRegressor> regressor_;
   std::shared_ptr<const ChainTip> tip_;
 };

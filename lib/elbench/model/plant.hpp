@@ -68,6 +68,9 @@ class Plant {
   /// URDF's <limit lower upper>); none otherwise. A scenario's reference
   /// and initial pose are checked against them at load.
   virtual std::optional<JointRange> position_limits() const { return std::nullopt; }
+  /// The pose the description calls home (an MJCF keyframe), when it names
+  /// one: a scenario that gives no pose starts there.
+  virtual std::optional<Vector> home_pose() const { return std::nullopt; }
 
   /// The plant's dynamics as linear in its parameters (model/regressor.hpp),
   /// for the laws that adapt them (slotine_li); null when it has none yet.

@@ -19,18 +19,13 @@
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/physical_range.hpp"
 #include "elbench/model/urdf_branches.hpp"
-#include "elbench/model/xml_shape.hpp"
+#include "elbench/model/xml_file.hpp"
 
 namespace elbench::model {
 namespace {
 
 using urdf::Joint;
 
-/// Published arm descriptions are kilobytes (a Panda's is ~40 kB).
-constexpr std::uintmax_t kMaxUrdfBytes = std::uintmax_t{64} << 20;
-/// A URDF nests four or five levels (robot, link, inertial, origin; a
-/// Gazebo plugin a few more); TinyXML2 stops at 100 too.
-constexpr std::size_t kMaxUrdfDepth = 100;
 /// Links or joints in one file: a humanoid with hands has about a hundred.
 constexpr std::size_t kMaxUrdfElements = 1000;
 
@@ -70,40 +65,29 @@ class ParseMessages final : public console_bridge::OutputHandler {
   }
 };
 
-/// The file's text, refused before urdfdom reads it when it is no regular
-/// file (a FIFO or /dev/zero would never end), too large, not UTF-8 (names
-/// end up in JSON), or nested or long enough to exhaust the stack of
-/// urdfdom's recursive parser or of kdl_parser's recursive tree building.
+/// The file's text, refused before urdfdom reads it when it is not safe to
+/// parse (model/xml_file.hpp), has links or joints enough to exhaust the
+/// stack of kdl_parser's recursive tree building, or is another kind of
+/// file urdfdom would answer with a bare "no robot element".
 std::string read_bounded(const std::string& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw ParameterError("file", "no URDF file '" + file + "'");
-  if (std::filesystem::file_size(file, ec) > kMaxUrdfBytes) {
-    throw ParameterError("file", "'" + file + "' is larger than " + std::to_string(kMaxUrdfBytes >> 20) +
-                                     " MiB: not a robot description");
+  XmlFile xml = read_xml_file(file, "URDF");
+  if (xml.shape.root == "mujoco") {
+    throw ParameterError("file", "'" + file + "' is an MJCF (MuJoCo) file, not a URDF: read it with plant: {model: mjcf, "
+                                     "file: ..., tip: BODY or SITE}");
   }
-  std::ifstream in(file, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) throw ParameterError("file", "cannot read '" + file + "'");
-  if (const auto bad = first_invalid_utf8(text)) {
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(*bad), '\n');
-    throw ParameterError("file", "'" + file + "' line " + std::to_string(line) +
-                                     ": a byte that is not UTF-8 (names end up in JSON, which needs UTF-8)");
-  }
-  const XmlShape shape = xml_shape(text);
-  if (shape.depth > kMaxUrdfDepth) {
-    throw ParameterError("file", "'" + file + "' nests elements " + std::to_string(shape.depth) +
-                                     " deep; a robot description needs a few levels, elbench reads at most " +
-                                     std::to_string(kMaxUrdfDepth));
+  if (xml.text.find("xmlns:xacro") != std::string::npos || xml.text.find("<xacro:") != std::string::npos) {
+    throw ParameterError("file", "'" + file + "' is a xacro file, a URDF with macros: expand it first, e.g. `xacro " +
+                                     file + " > arm.urdf` (ROS's xacro package), and read arm.urdf");
   }
   for (const char* element : {"link", "joint"}) {
-    const auto count = shape.root_children.count(element) ? shape.root_children.at(element) : 0;
+    const auto count = xml.shape.root_children.count(element) ? xml.shape.root_children.at(element) : 0;
     if (count > kMaxUrdfElements) {
       throw ParameterError("file", "'" + file + "' has " + std::to_string(count) + " <" + element +
                                        "> elements; elbench reads robot descriptions of at most " +
                                        std::to_string(kMaxUrdfElements));
     }
   }
-  return text;
+  return std::move(xml.text);
 }
 
 /// urdfdom's links own their children: a long chain of them is destroyed

@@ -45,6 +45,7 @@ XmlShape xml_shape(const std::string& text) {
         }
       }
       const bool empty_element = k < text.size() && text[k - 1] == '/';
+      if (depth == 0 && shape.root.empty()) shape.root = name;
       if (depth == 1) ++shape.root_children[name];
       if (!empty_element && ++depth > shape.depth) shape.depth = depth;
       if (empty_element && depth + 1 > shape.depth) shape.depth = depth + 1;

@@ -12,6 +12,7 @@
 namespace elbench::model {
 
 struct XmlShape {
+  std::string root;                               ///< the root element's name ("" for no element)
   std::size_t depth = 0;                          ///< the deepest element's level (the root's is 1)
   std::map<std::string, std::size_t> root_children;  ///< the root's child elements, counted by name
 };

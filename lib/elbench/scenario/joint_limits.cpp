@@ -20,9 +20,22 @@ std::string range_text(double lower, double upper) {
   return "[" + describe(lower * kDegPerRad) + ", " + describe(upper * kDegPerRad) + "] deg";
 }
 
+/// The description's home pose, when it gives one inside its limits.
+std::optional<Vector> home_inside_limits(const model::Plant& plant) {
+  const auto home = plant.home_pose();
+  const auto limits = plant.position_limits();
+  if (!home || !limits) return home;
+  for (int i = 0; i < plant.dofs(); ++i) {
+    const double lower = limits->lower[i], upper = limits->upper[i];
+    if (limited(lower, upper) && !((*home)[i] >= lower - kSlack && (*home)[i] <= upper + kSlack)) return std::nullopt;
+  }
+  return home;
+}
+
 }  // namespace
 
 Vector default_pose(const model::Plant& plant) {
+  if (const auto home = home_inside_limits(plant)) return *home;
   Vector q = Vector::Zero(plant.dofs());
   const auto limits = plant.position_limits();
   if (!limits) return q;
@@ -39,6 +52,9 @@ Vector default_pose(const model::Plant& plant) {
 }
 
 std::string default_pose_note(const model::Plant& plant) {
+  if (home_inside_limits(plant)) {
+    return "note: the scenario gives no initial pose or reference start: they start at the description's home pose";
+  }
   const Vector q = default_pose(plant);
   const auto limits = plant.position_limits();
   std::string moved;

@@ -10,13 +10,14 @@
 
 namespace elbench::scenario {
 
-/// Each joint at 0 where its range holds 0 (or it has none), else at the
-/// middle of its range (at its one finite limit for a half-open range):
-/// initial.q and reference.start when the scenario gives neither.
+/// The description's home pose (an MJCF keyframe) where it gives one inside
+/// its limits; else each joint at 0 where its range holds 0 (or it has
+/// none), else at the middle of its range (at its one finite limit for a
+/// half-open range): initial.q and reference.start when the scenario gives neither.
 Vector default_pose(const model::Plant& plant);
 
-/// One line naming the joints default_pose moved off 0 and where to, or ""
-/// when it moved none (said once, as a note: the user did not choose it).
+/// One line naming the home pose default_pose took, or the joints it moved
+/// off 0 and where to, or "" when it moved none (said once, as a note: the user did not choose it).
 std::string default_pose_note(const model::Plant& plant);
 
 /// Refuses, at the first offending entry, a pose of the reference or the

@@ -502,13 +502,12 @@ Scenario build_scenario(const YAML::Node& root, const Source& source, PlantCache
   s.name = top.find("name") ? top.get("name").text() : default_name(source.file);
   const YamlNode plant = section("plant");
   read_plant(plant, s, plants);
-  // Per-joint defaults: at rest at zero, no disturbance.
   // At rest in the arm's own default pose (zero, or inside its limits where zero is not).
   const Vector pose = default_pose(*s.plant);
   s.problem.initial = {pose, Vector::Zero(s.dofs())};
   s.problem.reference = sim::ReferenceTrajectory(pose, {});
-  const auto gives = [&](const char* section, const char* key) {
-    const auto n = top.find(section);
+  const auto gives = [&](const char* name, const char* key) {
+    const auto n = top.find(name);
     return n && n->is_map() && n->find(key);
   };
   const bool gives_pose = gives("initial", "q_deg") || gives("reference", "start_deg");
