@@ -270,7 +270,7 @@ set_tests_properties(cli.inspect_allows_inconsistent_inertia PROPERTIES PASS_REG
   "chain: 3 moving joints.*M\\(q\\) \\(kg·m²\\)")
 expect_exit(bad.inspect_refused_file 2 "bad_inertia.urdf: file: link 'link2': its principal moments"
             $<TARGET_FILE:elbench> inspect ${data}/urdf/bad_inertia.urdf)
-expect_exit(bad.inspect_missing_file 2 "^elbench: no.urdf: file: no URDF file 'no.urdf'" $<TARGET_FILE:elbench> inspect no.urdf)
+expect_exit(bad.inspect_missing_file 2 "^elbench: no.urdf: file: no URDF or MJCF file 'no.urdf'" $<TARGET_FILE:elbench> inspect no.urdf)
 expect_exit(bad.inspect_pose_size 2 "^elbench: --q-deg: needs 3 values, one per joint, got 2"
             $<TARGET_FILE:elbench> inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 1 2)
 add_test(NAME cli.gains COMMAND elbench gains pd_gravity ppc)
@@ -343,6 +343,9 @@ add_test(NAME docs.commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
                                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 # Its scripts and pip's setup.py each run `cmake --build` on this tree: one at a time.
 set_tests_properties(docs.commands PROPERTIES RESOURCE_LOCK build_tree)
+# docs/own-arm.md as a user follows it: its commands run for real on the Panda (issue 36).
+add_test(NAME docs.own_arm COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/own_arm_test.py
+                                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 # Every shipped sweep runs (shortened: 0.5 s, one run per grid point).
 foreach(sweep sweep_payload sweep_control_rate sweep_noise sweep_delay sweep_torque_limit)
   add_test(NAME sweep.shipped_${sweep}
@@ -544,7 +547,7 @@ expect_exit(bad.perturbation_too_large 2 "--perturbation-deg: must be from 0 to 
 # minute on two cores); golden, slow, python and browser are the expensive
 # sets, each run once by CI (in Release; the sanitizer pass runs quick).
 # slow: over 5 s in Release on the project's two-core machine.
-set(slow_tests plot.figures docs.commands install.custom_controller_out_of_tree)
+set(slow_tests plot.figures docs.commands docs.own_arm install.custom_controller_out_of_tree)
 get_property(defined_tests DIRECTORY PROPERTY TESTS)
 foreach(name IN LISTS defined_tests)
   if(name MATCHES "^golden\\.")

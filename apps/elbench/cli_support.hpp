@@ -28,8 +28,8 @@ inline constexpr const char* kUsage =
     "                                  [--set ...] | elbench tune --list\n"
     "       elbench suite SUITE.yaml [--out DIR] [--threads N] [--shard K/N]\n"
     "       elbench report INPUT... -o REPORT.html [--title TEXT]\n"
-    "       elbench inspect FILE.urdf [--base LINK] [--tip LINK] [--q-deg Q...] [--lock NAME=VALUE ...]\n"
-    "                                 [--allow-inconsistent-inertia]\n"
+    "       elbench inspect FILE.urdf|FILE.xml [--base LINK] [--tip LINK] [--q-deg Q...] [--lock NAME=VALUE ...]\n"
+    "                                          [--allow-inconsistent-inertia]\n"
     "       elbench gains [TYPE ...] [--dofs N]\n"
     "       elbench --help | --version\n";
 

@@ -1,6 +1,7 @@
 // elbench inspect: what elbench makes of a URDF file before a scenario
 // uses it: the tree, the links a chain can end at, and with a tip the
-// chain's joints and limits, what is folded into it, and M(q), G(q) at a pose.
+// chain's joints and limits, what is folded into it, and M(q), G(q) at a
+// pose. An MJCF file goes to inspect_mjcf.cpp.
 #include <cmath>
 #include <functional>
 #include <iomanip>
@@ -14,7 +15,8 @@
 #include "elbench/io/text_cells.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/urdf_plant.hpp"
-#include "elbench/scenario/joint_limits.hpp"
+#include "elbench/model/xml_file.hpp"
+#include "inspect_chain.hpp"
 
 namespace elbench::cli {
 namespace {
@@ -72,84 +74,24 @@ void print_tips(std::ostream& out, const model::UrdfChainRequest& request, const
   out << "possible tips from '" << printable(base) << "' (moving joints): " << (count ? tips.str() : "none") << "\n";
 }
 
-/// A per-joint pose from --q-deg (degrees, or metres for a prismatic joint),
-/// or the arm's default pose, a scenario's (scenario/joint_limits.hpp):
-/// each joint's zero, or the middle of its limits where zero is outside them.
-Vector pose(const po::variables_map& vm, const model::UrdfChain& chain, const model::Plant& plant) {
-  const auto n = static_cast<Eigen::Index>(chain.joint_names.size());
-  if (!vm.count("q-deg")) return scenario::default_pose(plant);
-  Vector q(n);
-  const auto given = vm["q-deg"].as<std::vector<double>>();
-  if (given.size() != static_cast<std::size_t>(n)) {
-    throw UsageError("--q-deg: needs " + std::to_string(n) + " values, one per joint, got " + std::to_string(given.size()));
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double v = given[static_cast<std::size_t>(i)];
-    if (!std::isfinite(v)) throw UsageError("--q-deg: value " + std::to_string(i + 1) + " is not a finite number");
-    q[i] = chain.prismatic[static_cast<std::size_t>(i)] ? v : v / kDegPerRad;
-  }
-  return q;
-}
-
-/// The joints a pose puts outside the file's limits, as a note ("" when none):
-/// M and G are still shown there (a look at the model), but no scenario may start there.
-std::string outside_limits_note(const Vector& q, const model::UrdfChain& chain) {
-  std::string outside;
-  for (std::size_t i = 0; i < chain.joint_names.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    const double lower = chain.lower[k], upper = chain.upper[k];
-    if (lower == upper || (q[k] >= lower - 1e-9 && q[k] <= upper + 1e-9)) continue;  // lower = upper: no <limit> values
-    const double scale = chain.prismatic[i] ? 1.0 : kDegPerRad;
-    outside += (outside.empty() ? "" : ", ") + printable(chain.joint_names[i]) + " (" + describe(q[k] * scale) +
-               " outside [" + describe(lower * scale) + ", " + describe(upper * scale) + "])";
-  }
-  return outside.empty() ? "" : "note: this pose is outside the file's joint limits: " + outside +
-                                    "; a scenario may not start or move there";
-}
-
-std::string limit_text(double v, bool prismatic) {
-  if (std::isinf(v)) return "—";
-  std::ostringstream s;
-  s << std::setprecision(4) << (prismatic ? v : v * kDegPerRad);
-  return s.str();
-}
-
 void print_chain(std::ostream& out, const po::variables_map& vm, const model::UrdfChain& chain) {
-  out << "chain: " << chain.joint_names.size() << " moving joints\n"
-      << "  " << std::left << std::setw(24) << "joint" << std::right << std::setw(10) << "lower" << std::setw(10) << "upper"
-      << std::setw(12) << "effort" << std::setw(12) << "damping" << "   (limits in deg, or m for a prismatic joint)\n";
-  for (std::size_t i = 0; i < chain.joint_names.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    const bool prismatic = chain.prismatic[i];
-    out << "  " << io::pad(printable(chain.joint_names[i]), 24, false) << io::pad(limit_text(chain.lower[k], prismatic), 10)
-        << io::pad(limit_text(chain.upper[k], prismatic), 10) << io::pad(limit_text(chain.effort[k], true), 12)
-        << io::pad(describe(chain.damping[k]), 12) << "\n";
-  }
+  const model::ChainJoints joints{chain.joint_names, chain.lower, chain.upper, chain.effort, chain.prismatic};
+  print_joint_table(out, joints, {{"damping", chain.damping}});
   if (!chain.folded.empty()) out << printable(chain.folded) << "\n";
   for (const auto& w : chain.warnings) out << "warning: " << printable(w) << "\n";
   model::UrdfPlantOptions o;
   o.payload_link = chain.chain.segments.back().getName();
   const model::UrdfPlant plant(model::UrdfChain(chain), o);
-  const Vector q = pose(vm, chain, plant);
-  const auto n = plant.dofs();
-  Matrix m(n, n);
-  Vector g(n);
-  plant.mass_matrix(q, 0.0, m);
-  plant.gravity(q, 0.0, g);
-  const Eigen::IOFormat rows(4, 0, "  ", "\n", "  ", "");
-  Vector shown = q;
-  for (Eigen::Index i = 0; i < n; ++i) shown[i] *= chain.prismatic[static_cast<std::size_t>(i)] ? 1.0 : kDegPerRad;
-  out << "at q = [" << shown.transpose().format(Eigen::IOFormat(4, 0, ", ", "", "", "")) << "] (deg, or m):\n"
-      << "M(q) (kg·m²):\n" << m.format(rows) << "\nG(q) (N·m):\n" << g.transpose().format(rows) << "\n";
-  if (const std::string note = outside_limits_note(q, chain); !note.empty()) out << note << "\n";
+  print_dynamics(out, vm, plant, joints);
 }
 
 }  // namespace
 
 po::options_description inspect_options() {
   po::options_description o("inspect options");
-  o.add_options()("base", po::value<std::string>(), "the chain's base link (default: the file's root)")(
-      "tip", po::value<std::string>(), "the chain's tip link: print its joints, what is folded into it, M(q) and G(q)")(
+  o.add_options()("base", po::value<std::string>(), "the chain's base link or MJCF body (default: the file's root)")(
+      "tip", po::value<std::string>(),
+      "the chain's tip link (MJCF: body or site): print its joints, what is folded into it, M(q) and G(q)")(
       "q-deg", po::value<std::vector<double>>()->multitoken()->composing(),
       "the pose for M(q) and G(q), one value per joint (default: each joint's zero, or its limits' middle)")(
       "lock", po::value<std::vector<std::string>>()->composing(),
@@ -167,27 +109,14 @@ int inspect_command(const std::vector<std::string>& args) {
     std::cout << kUsage << "\n" << opts;
     return 0;
   }
-  if (!vm.count("scenario")) throw UsageError("inspect needs a FILE.urdf");
+  if (!vm.count("scenario")) throw UsageError("inspect needs a FILE.urdf or FILE.xml (MJCF)");
   const std::string file = vm["scenario"].as<std::string>();
   model::UrdfChainRequest request{file, vm.count("base") ? vm["base"].as<std::string>() : "",
                                   vm.count("tip") ? vm["tip"].as<std::string>() : ""};
   request.allow_inconsistent_inertia = vm.count("allow-inconsistent-inertia") > 0;
-  if (vm.count("lock")) {
-    for (const auto& entry : vm["lock"].as<std::vector<std::string>>()) {
-      const auto eq = entry.find('=');
-      std::size_t used = 0;
-      double value = 0.0;
-      try {
-        if (eq == std::string::npos) throw std::invalid_argument("no =");
-        value = std::stod(entry.substr(eq + 1), &used);
-      } catch (const std::exception&) {
-        throw UsageError("--lock: '" + entry + "' is not NAME=VALUE");
-      }
-      if (used != entry.size() - eq - 1 || !std::isfinite(value)) throw UsageError("--lock: '" + entry + "' is not NAME=VALUE");
-      request.locked_joints[entry.substr(0, eq)] = value;
-    }
-  }
+  request.locked_joints = locked_joints(vm);
   try {
+    if (model::read_xml_file(file, "URDF or MJCF").shape.root == "mujoco") return inspect_mjcf(vm, file);
     const auto model = model::read_urdf_model(file);
     std::map<std::string, int> types;
     double mass = 0.0;

@@ -94,14 +94,15 @@ TEST_CASE("an MJCF arm's M, bias, inverse dynamics and tip equal MuJoCo's own", 
   // MuJoCo compiles the file once; its CRBA (mj_fullM, armature included),
   // its RNE (qfrc_bias) and mj_inverse (M q̈ + bias + damping q̇, with the
   // constraints off: joint limits and friction loss are constraints there)
-  // are the reference. Joints off the chain (features.xml's finger, the free
-  // box) sit at their reference at rest: the chain's block of MuJoCo's M and
+  // are the reference. Joints off the chain (the Panda's fingers,
+  // features.xml's finger, the free box) sit at their reference at rest: the chain's block of MuJoCo's M and
   // its entries of the bias are then the welded arm's. Two double-precision
   // recursions over at most eight bodies from the same compiled numbers
   // agree to ~1e-15 of their sizes; 1e-9 flags any modelling difference (a
   // joint's ref dropped moves M by ~1e-2, a misplaced anchor by ~1e-3).
   const auto [file, tip] = GENERATE(table<const char*, const char*>(
-      {{"models/ur5e/ur5e.xml", "wrist_3_link"}, {"test/data/mjcf/features.xml", "tool"}, {"test/data/mjcf/two_link.xml", "tool"}}));
+      {{"models/ur5e/ur5e.xml", "wrist_3_link"}, {"models/panda/panda.xml", "hand"},
+       {"test/data/mjcf/features.xml", "tool"}, {"test/data/mjcf/two_link.xml", "tool"}}));
   INFO(file);
   const auto plant = mjcf_plant(file, tip);
   const std::shared_ptr<mjModel> m = model::compile_mjcf(source(file));
@@ -262,7 +263,7 @@ TEST_CASE("MJCF files that are not what the plant reads are refused, naming why"
   CHECK_THAT(refused("elbench_spring.xml",
                      "<mujoco><worldbody><body name=\"a\"><joint name=\"j\" stiffness=\"5\"/><inertial pos=\"0.1 0 0\" "
                      "mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/></body></worldbody></mujoco>"),
-             Contains("'j' has a spring"));
+             Contains("'j' on the chain has a spring"));
   const std::string two = arm("<body name=\"b\"><joint name=\"k\"/><inertial pos=\"0 0 0\" mass=\"1\" "
                               "diaginertia=\"1 1 1\"/></body>");
   CHECK_THAT(refused("elbench_coupled.xml", two.substr(0, two.size() - 9) + "<equality><joint joint1=\"j\" "

@@ -78,7 +78,7 @@ ChainPlant::ChainPlant(std::string type, const ChainDescription& chain, ChainJoi
       friction_(o.viscous_friction),
       coulomb_(o.coulomb),
       armature_(o.armature.size() ? o.armature : Vector::Zero(dofs())),
-      home_(o.home) {
+      home_(o.home.size() ? std::optional<Vector>(o.home) : std::nullopt) {
   if (friction_.size() != dofs()) {
     throw ParameterError("viscous_friction", "needs " + std::to_string(dofs()) + " values, one per joint");
   }

@@ -28,7 +28,7 @@ struct ChainPlantOptions {
   Vector viscous_friction;               ///< per joint (N·m·s/rad or N·s/m)
   CoulombFriction coulomb;               ///< F_c,i tanh(q̇_i / w), none by default
   Vector armature;                       ///< per joint, added to M's diagonal (kg·m²); empty: none
-  std::optional<Vector> home{};          ///< the description's home pose, if it names one
+  Vector home;                           ///< the description's home pose; empty: it names none
 };
 
 class ChainRegressor;

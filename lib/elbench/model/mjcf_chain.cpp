@@ -340,7 +340,7 @@ class Reader {
       js.prismatic.push_back(m_.jnt_type[j] == mjJNT_SLIDE);
       if (m_.jnt_limited[j]) js.lower[i] = m_.jnt_range[2 * j], js.upper[i] = m_.jnt_range[2 * j + 1];
       if (m_.jnt_stiffness[j] != 0.0) {
-        throw ParameterError("file", "joint '" + printable(js.names.back()) + "' has a spring (stiffness " +
+        throw ParameterError("tip", "joint '" + printable(js.names.back()) + "' on the chain has a spring (stiffness " +
                                          describe(m_.jnt_stiffness[j]) +
                                          "), which elbench does not model: remove it, or model it as a disturbance");
       }
@@ -385,7 +385,7 @@ class Reader {
     std::set<int> on_chain(chain_joints_.begin(), chain_joints_.end());
     std::set<int> chain_bodies(path_.begin(), path_.end());
     const auto refuse = [&](const std::string& what) {
-      throw ParameterError("file", what + " couples joints of the chain; elbench simulates an open chain (remove it, "
+      throw ParameterError("tip", what + " couples joints of the chain; elbench simulates an open chain (remove it, "
                                           "or end the chain before it)");
     };
     for (int e = 0; e < m_.neq; ++e) {
@@ -420,6 +420,20 @@ class Reader {
   std::string folded_, held_, left_out_;
 };
 
+/// The files the model names, refused when the file is no MJCF.
+MjcfAssets mjcf_assets(const std::string& file) {
+  MjcfAssets assets = scan_mjcf_assets(file);
+  if (assets.root == "robot") {
+    throw ParameterError("file", "'" + file + "' is a URDF, not an MJCF file: read it with plant: {model: urdf, "
+                                     "file: ..., tip: LINK}");
+  }
+  if (assets.root != "mujoco") {
+    throw ParameterError("file", "'" + file + "' is not an MJCF file: its root element is <" + printable(assets.root) +
+                                     ">, not <mujoco>");
+  }
+  return assets;
+}
+
 /// The bodies whose mass or inertia moves with the stand-ins' size: MuJoCo
 /// took it from the missing meshes.
 std::string bodies_from_meshes(const mjModel& a, const mjModel& b) {
@@ -435,15 +449,7 @@ std::string bodies_from_meshes(const mjModel& a, const mjModel& b) {
 }  // namespace
 
 MjcfChain read_mjcf_chain(const MjcfChainRequest& request) {
-  const MjcfAssets assets = scan_mjcf_assets(request.file);
-  if (assets.root == "robot") {
-    throw ParameterError("file", "'" + request.file + "' is a URDF, not an MJCF file: read it with plant: {model: urdf, "
-                                     "file: ..., tip: LINK}");
-  }
-  if (assets.root != "mujoco") {
-    throw ParameterError("file", "'" + request.file + "' is not an MJCF file: its root element is <" +
-                                     printable(assets.root) + ">, not <mujoco>");
-  }
+  const MjcfAssets assets = mjcf_assets(request.file);
   std::string warnings;
   const ModelPtr m = load(request.file, assets.missing_meshes, 0.01, warnings);
   MjcfChain chain = Reader(*m, request).read();
@@ -469,9 +475,26 @@ MjcfChain read_mjcf_chain(const MjcfChainRequest& request) {
   return chain;
 }
 
+std::vector<MjcfBody> mjcf_bodies(const std::string& file) {
+  const std::shared_ptr<mjModel> m = compile_mjcf(file);
+  static const char* const types[] = {"free", "ball", "slide", "hinge"};
+  std::vector<MjcfBody> bodies;
+  for (int b = 0; b < m->nbody; ++b) {
+    MjcfBody body{name_of(*m, mjOBJ_BODY, b, "body"), b ? m->body_parentid[b] : -1, {}, m->body_mass[b], {}};
+    for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+      body.joints.push_back(name_of(*m, mjOBJ_JOINT, j, "joint") + " (" + types[m->jnt_type[j]] + ")");
+    }
+    for (int s = 0; s < m->nsite; ++s) {
+      if (m->site_bodyid[s] == b) body.sites.push_back(name_of(*m, mjOBJ_SITE, s, "site"));
+    }
+    bodies.push_back(std::move(body));
+  }
+  return bodies;
+}
+
 std::shared_ptr<mjModel_> compile_mjcf(const std::string& file) {
   std::string warnings;
-  return load(file, scan_mjcf_assets(file).missing_meshes, 0.01, warnings);
+  return load(file, mjcf_assets(file).missing_meshes, 0.01, warnings);
 }
 
 }  // namespace elbench::model

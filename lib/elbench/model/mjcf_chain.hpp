@@ -49,9 +49,23 @@ struct MjcfChain {
 /// a body or site that does not exist; a tip not below the base; a base
 /// that moves; a free or ball joint, a joint with a spring, or a joint
 /// coupled to another (an equality or tendon) between them; more joints
-/// than elbench simulates; a body whose inertia MuJoCo would take from a
-/// mesh the folder does not hold.
+/// than elbench simulates ("tip", as the couplings and springs: another
+/// tip may avoid them); a body whose inertia MuJoCo would take from a mesh
+/// the folder does not hold.
 MjcfChain read_mjcf_chain(const MjcfChainRequest& request);
+
+/// A body of the file as MuJoCo compiled it, for a look at the tree.
+struct MjcfBody {
+  std::string name;
+  int parent = -1;                  ///< its parent's index in the list; −1 for the world
+  std::vector<std::string> joints;  ///< its joints, each "name (type)"
+  double mass = 0.0;                ///< kg
+  std::vector<std::string> sites;   ///< the sites on it, which a chain can end at too
+};
+
+/// Every body of the file, the world first, parents before children.
+/// Throws ParameterError("file") as read_mjcf_chain does.
+std::vector<MjcfBody> mjcf_bodies(const std::string& file);
 
 /// MuJoCo's own compiled model of the file, missing meshes stood in for as
 /// read_mjcf_chain does: for comparing the kernel with MuJoCo's dynamics.

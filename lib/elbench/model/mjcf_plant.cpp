@@ -56,7 +56,7 @@ std::shared_ptr<const Plant> make(ParameterReader& r) {
 
   ChainPlantOptions o;
   o.gravity = chain.gravity;
-  o.home = chain.home;
+  if (chain.home) o.home = *chain.home;
   if (r.has("gravity")) o.gravity = vector3(r.list("gravity", {0.0, 0.0, -9.81}, Rule::finite));
   require_physical(o.gravity.norm(), "gravity", kGravity);
   const auto& names = chain.joints.names;

@@ -39,7 +39,7 @@ ChainJoints joints_of(const UrdfChain& chain) {
 }
 
 ChainPlantOptions chain_options(const UrdfChain& chain, const UrdfPlantOptions& o) {
-  return {o.gravity, o.viscous_friction.size() ? o.viscous_friction : chain.damping, o.coulomb, o.armature};
+  return {o.gravity, o.viscous_friction.size() ? o.viscous_friction : chain.damping, o.coulomb, o.armature, Vector()};
 }
 
 }  // namespace
