@@ -15,6 +15,7 @@ add_executable(elbench_tests
   table_test.cpp
   mujoco_cross_check_test.cpp
   model/mjcf_plant_test.cpp
+  base/wrapped_text_test.cpp
   sim_test.cpp
   scheme_test.cpp
   math_test.cpp

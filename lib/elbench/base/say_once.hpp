@@ -8,15 +8,18 @@
 #include <set>
 #include <string>
 
+#include "elbench/base/wrapped_text.hpp"
+
 namespace elbench {
 
-/// Writes `line` and a newline to stderr the first time this process is
-/// given it; later calls with the same line write nothing. Thread-safe.
+/// Writes `line`, wrapped to the terminal's 120 columns, and a newline to
+/// stderr the first time this process is given it; later calls with the
+/// same line write nothing. Thread-safe.
 inline void say_once(const std::string& line) {
   static std::mutex mutex;
   static std::set<std::string> said;
   const std::lock_guard<std::mutex> lock(mutex);
-  if (said.insert(line).second) std::cerr << line << "\n";
+  if (said.insert(line).second) std::cerr << wrapped(line) << "\n";
 }
 
 }  // namespace elbench
