@@ -73,6 +73,19 @@ TEST_CASE("progress is drawn live, throttled in a log, and cleared when done", "
   }
   CHECK(log_out.str() == "progress: 50/100 cells, 10 cells/s, 5 s elapsed, ETA 5 s\n"
                          "progress: 100/100 cells, 10 cells/s, 10 s elapsed, ETA 0 s\n");
+  // A resumed journal's work counts as done at once, but not in the rate: the ETA
+  // is the remaining work at the rate of the work done here.
+  std::ostringstream resumed;
+  t = 0.0;
+  {
+    io::Progress tune("simulations", 100, io::ProgressStyle::lines, resumed, clock);
+    tune.step(50, true);  // read back at t = 0
+    for (int k = 0; k < 5; ++k) {
+      t = 1.0 * (k + 1);
+      tune.step(2);  // 2 simulations a second
+    }
+  }
+  CHECK(resumed.str() == "progress: 60/100 simulations, 2 simulations/s, 5 s elapsed, ETA 20 s\n");
   std::ostringstream none;
   io::Progress off("runs", 1, io::ProgressStyle::off, none, clock);
   off.step();

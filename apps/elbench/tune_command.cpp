@@ -87,18 +87,14 @@ int tune_command(const std::vector<std::string>& args) {
   o.journal_dir = out_dir;
   // A journal made with another plugin build, plant file or elbench build is another tune's.
   o.fingerprint = tune::tune_fingerprint(experiment::identity(study_inputs(vm, text, file, sets)), budget, o.seed);
-  // One count per law: its evaluations (a resumed journal's come first, at once).
+  // One count over the whole tune, in simulations: every law's search and test scores; a resumed
+  // journal's evaluations count as done without weighing on the rate (issue 36).
   const io::ProgressStyle style = progress_option(vm);
   std::unique_ptr<io::Progress> progress;
-  std::string tuning;
-  o.progress = [&](const std::string& law, long, long total) {
-    if (law != tuning) {
-      if (progress) progress->finish();
-      progress = std::make_unique<io::Progress>("evaluations of " + law, static_cast<std::size_t>(total), style, std::cerr);
-      tuning = law;
-    }
-    progress->step();
+  o.on_start = [&](long total) {
+    progress = std::make_unique<io::Progress>("simulations", static_cast<std::size_t>(total), style, std::cerr);
   };
+  o.on_done = [&](long simulations, bool replayed) { progress->step(static_cast<std::size_t>(simulations), replayed); };
   const auto tunings = tune::tune(plan, o);
   if (progress) progress->finish();
 

@@ -37,10 +37,11 @@ Progress::Progress(std::string unit, std::size_t total, ProgressStyle style, std
   if (style_ == ProgressStyle::lines) shown_ = start_;  // the first line after an interval, not at once
 }
 
-void Progress::step() {
+void Progress::step(std::size_t count, bool replayed) {
   if (style_ == ProgressStyle::off) return;
   const std::lock_guard<std::mutex> lock(mutex_);
-  ++done_;
+  done_ += count;
+  if (replayed) replayed_ += count;
   const double t = now_();
   const double interval = style_ == ProgressStyle::live ? kLiveInterval : kLineInterval;
   if (t - shown_ >= interval || (style_ == ProgressStyle::live && done_ == total_)) show(t);
@@ -49,9 +50,10 @@ void Progress::step() {
 void Progress::show(double t) {
   shown_ = t;
   const double elapsed = t - start_;
-  const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
+  // The rate of the work done here: what was read back took no time.
+  const double rate = elapsed > 0 ? static_cast<double>(done_ - replayed_) / elapsed : 0.0;
   char eta[32] = "—";
-  if (rate > 0) std::snprintf(eta, sizeof eta, "%.0f s", static_cast<double>(total_ - done_) / rate);
+  if (rate > 0) std::snprintf(eta, sizeof eta, "%.0f s", static_cast<double>(total_ > done_ ? total_ - done_ : 0) / rate);
   char line[160];
   std::snprintf(line, sizeof line, "%zu/%zu %s, %.3g %s/s, %.0f s elapsed, ETA %s", done_, total_, unit_.c_str(), rate,
                 unit_.c_str(), elapsed, eta);

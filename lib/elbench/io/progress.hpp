@@ -33,8 +33,9 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
   ~Progress() { finish(); }
 
-  /// One more unit done.
-  void step();
+  /// `count` more units done (one by default); `replayed`: read back, not
+  /// worked (a resumed journal's), so counted in done but not in the rate.
+  void step(std::size_t count = 1, bool replayed = false);
   /// Clears the live line (the table follows on stdout); idempotent.
   void finish();
 
@@ -42,7 +43,7 @@ class Progress {
   void show(double t);
 
   std::string unit_;
-  std::size_t total_, done_ = 0;
+  std::size_t total_, done_ = 0, replayed_ = 0;
   ProgressStyle style_;
   std::ostream& out_;
   std::function<double()> now_;

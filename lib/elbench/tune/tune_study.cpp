@@ -182,6 +182,13 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
     }
   }
   const long evaluations = evaluations_for(options.budget, plan.train().runs());
+  const long train_runs = plan.train().runs(), test_runs = plan.test().runs();
+  if (options.on_start) {
+    options.on_start(static_cast<long>(laws.size()) * (evaluations * train_runs + 2 * test_runs));
+  }
+  const auto done_runs = [&](long simulations, bool replayed) {
+    if (options.on_done) options.on_done(simulations, replayed);
+  };
   std::vector<LawTuning> out;
   for (const std::string& law : laws) {
     const auto spec = study::select_controllers(base, {law}).front();
@@ -203,7 +210,8 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
     const auto cost = [&](const std::vector<double>& unit, const std::string& stage) {
       const std::size_t k = done.size();
       Evaluation e{unit, 0.0, stage};
-      if (k < replay.size()) {
+      const bool replayed = k < replay.size();
+      if (replayed) {
         if (replay[k].unit != unit) {
           throw std::runtime_error(journal.string() + ": evaluation " + std::to_string(k) +
                                    " is not the one this tune asks for; remove the journal or choose another --out");
@@ -220,7 +228,7 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
       if (!journal.empty() && k >= replay.size()) {
         io::write_file_atomically(journal, journal_text(fingerprint, t.space, t.default_gains, done));
       }
-      if (options.progress) options.progress(law, static_cast<long>(done.size()), evaluations);
+      done_runs(train_runs, replayed);
       return e.cost;
     };
     t.evaluations = search(to_unit(t.space, t.default_gains), evaluations, options.seed, plan.global_search(), cost);
@@ -232,7 +240,9 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
     t.train_default = t.evaluations.front().cost;
     t.train_tuned = best.cost;
     t.test_default = score(plan, plan.test(), law, gain_sets(law, t.space, t.default_gains, base.dofs()), options.threads);
+    done_runs(test_runs, false);
     t.test_tuned = score(plan, plan.test(), law, gain_sets(law, t.space, t.tuned_gains, base.dofs()), options.threads);
+    done_runs(test_runs, false);
     out.push_back(std::move(t));
   }
   return out;

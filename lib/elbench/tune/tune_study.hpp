@@ -63,7 +63,12 @@ struct TuneOptions {
   /// rerun; "" journals nothing.
   std::string journal_dir;
   std::string fingerprint;  ///< identifies the tune (scenario, overrides, budget, seed): a journal of another is refused
-  std::function<void(const std::string& law, long done, long total)> progress;  ///< after each evaluation
+  /// Told the whole tune's simulations once, before the first: every law's
+  /// search on the training draws and its two scores on the test draws.
+  std::function<void(long total)> on_start;
+  /// Told after each evaluation and each test score, with its simulations;
+  /// `replayed`: an evaluation read back from the journal, not run.
+  std::function<void(long simulations, bool replayed)> on_done;
 };
 
 /// Evaluations a budget buys: ⌊budget / training draws⌋ (at least 1).
