@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 
 using namespace elbench;
 
@@ -16,7 +16,7 @@ const std::string kConfigs = std::string(ELBENCH_SOURCE_DIR) + "/configs/";
 void sweep_unit_scenario(benchmark::State& state, const char* file, const char* sweep_block) {
   const std::string path = kConfigs + file;
   const std::string text = scenario::read_scenario_file(path) + sweep_block;
-  const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, path, {});
+  const sweep::SweepPlan plan = sweep::SweepPlan::parse(text, path, {});
   long run = 0;
   for (auto _ : state) {
     const scenario::Scenario s = plan.scenario(run++ % plan.runs(), 0);

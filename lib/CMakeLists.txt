@@ -57,7 +57,7 @@ add_library(elbench_core
   elbench/scenario/stiffness_check.cpp
   elbench/scenario/yaml_tree_check.cpp
   elbench/scenario/load_scenario.cpp
-  elbench/scenario/sweep_plan.cpp
+  elbench/sweep/sweep_plan.cpp
   elbench/scenario/marked_tree.cpp
   elbench/scenario/plant_cache.cpp
   elbench/scenario/scenario_template.cpp
@@ -65,7 +65,7 @@ add_library(elbench_core
   elbench/tune/search.cpp
   elbench/tune/tune_study.cpp
   elbench/tune/tune_output.cpp
-  elbench/scenario/suite_plan.cpp
+  elbench/suite/suite_plan.cpp
   elbench/suite/ranking.cpp
   elbench/suite/run_suite.cpp
   elbench/report/html.cpp

@@ -13,7 +13,7 @@
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_error.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/tune/tune_plan.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/sweep/run_sweep.hpp"
@@ -76,7 +76,7 @@ experiment::Inputs study_inputs(const std::string& text, const std::string& file
 std::string sweep_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& sets,
                   const std::string& out_dir, unsigned threads) {
   return python::interruptible([&](const std::atomic<bool>* cancel) {
-    const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, file, sets);
+    const sweep::SweepPlan plan = sweep::SweepPlan::parse(text, file, sets);
     sweep::SweepOptions o;
     o.out_dir = out_dir;
     o.threads = threads_for(scenario::parse_scenario(text, file, sets), {}, threads);

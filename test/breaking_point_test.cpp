@@ -6,9 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "elbench/base/exact_text.hpp"
 #include "elbench/base/units.hpp"
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/sim/simulate.hpp"
 #include "elbench/study/breaking_point.hpp"
 #include "sim_support.hpp"
@@ -21,7 +22,7 @@ std::string scenario_path(const std::string& name) { return std::string(ELBENCH_
 
 scenario::Scenario with_bound(double rho_ss_deg) {
   // The whole 150 s: pd_gravity's errors grow once the heavier payloads ride.
-  return scenario::load_scenario(scenario_path("pick_place.yaml"), {"bounds.rho_ss_deg=" + scenario::exact_text(rho_ss_deg)});
+  return scenario::load_scenario(scenario_path("pick_place.yaml"), {"bounds.rho_ss_deg=" + exact_text(rho_ss_deg)});
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_template.hpp"
 #include "elbench/scenario/scenario_tree.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 
 using namespace elbench;
 
@@ -93,7 +93,7 @@ TEST_CASE("a marked tree finds a node's mark by its key path", "[scenario]") {
 
 TEST_CASE("a sweep reads its URDF once and shares the plant across units", "[scenario][sweep][urdf]") {
   // The PUMA's own sweep block draws its payloads.
-  const auto plan = scenario::SweepPlan::parse(scenario::read_scenario_file(kPuma), kPuma, {"sweep.runs=4"});
+  const auto plan = sweep::SweepPlan::parse(scenario::read_scenario_file(kPuma), kPuma, {"sweep.runs=4"});
   const auto first = plan.scenario(0, 0);
   CHECK(plan.scenario(3, 0).plant == first.plant);  // one object: a URDF plant is constant
   CHECK(plan.scenario(3, 0).problem.payloads[0].mass != first.problem.payloads[0].mass);
@@ -110,7 +110,7 @@ TEST_CASE("units built at once on two threads are those built one by one", "[sce
   const auto own = sweep_text.find("\nsweep:");
   const auto added = sweep_text.rfind("\nsweep:");
   sweep_text = sweep_text.substr(0, own) + sweep_text.substr(added);
-  const auto plan = scenario::SweepPlan::parse(sweep_text, kSmall, {"plant.mass=[1, 1]"});
+  const auto plan = sweep::SweepPlan::parse(sweep_text, kSmall, {"plant.mass=[1, 1]"});
   const auto key = [&](long run) {
     const auto s = plan.scenario(run, 0);
     return std::make_pair(mass_matrix_at_zero(*s.plant)(0, 0), s.problem.payloads[0].mass);

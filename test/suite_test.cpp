@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/scenario/suite_plan.hpp"
+#include "elbench/suite/suite_plan.hpp"
 #include "elbench/suite/ranking.hpp"
 
 using namespace elbench;
@@ -53,7 +53,7 @@ TEST_CASE("the performance profile counts scenarios within tau of the best", "[s
 
 TEST_CASE("a cell's identity is its law's entry and the scenario without the others", "[suite]") {
   const std::string text = scenario::read_scenario_file(kSmall);
-  const auto id = [&](const std::string& t, const std::string& law) { return scenario::cell_identity(t, kSmall, "", law); };
+  const auto id = [&](const std::string& t, const std::string& law) { return suite::cell_identity(t, kSmall, "", law); };
   const std::string asmc = id(text, "asmc"), pd = id(text, "pd_gravity");
   CHECK(asmc != pd);
   const auto edit = [&](const std::string& from, const std::string& to) {

@@ -3,9 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "elbench/base/exact_text.hpp"
 #include "elbench/metrics/metric_schema.hpp"
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/sweep/sweep_summary.hpp"
 
 #include <nlohmann/json.hpp>
@@ -14,9 +15,9 @@ using namespace elbench;
 
 namespace {
 
-scenario::SweepPlan small_plan(const std::vector<std::string>& sets = {}) {
+sweep::SweepPlan small_plan(const std::vector<std::string>& sets = {}) {
   const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/test/data/sweep_small.yaml";
-  return scenario::SweepPlan::parse(scenario::read_scenario_file(file), file, sets);
+  return sweep::SweepPlan::parse(scenario::read_scenario_file(file), file, sets);
 }
 
 }  // namespace
@@ -37,12 +38,12 @@ TEST_CASE("a run's draws depend on (seed, run) only", "[sweep]") {
   CHECK(a.grid_values(1) == std::vector<std::string>{"rk4"});
   // The drawn value reaches the scenario, at every grid point alike.
   const std::string mass = a.drawn_values(0)[0];
-  for (std::size_t g = 0; g < 2; ++g) CHECK(scenario::exact_text(a.scenario(0, g).problem.payloads[0].mass) == mass);
+  for (std::size_t g = 0; g < 2; ++g) CHECK(exact_text(a.scenario(0, g).problem.payloads[0].mass) == mass);
 }
 
 TEST_CASE("run i of a sweep has its own sensor noise, the same at every grid point", "[sweep][realism]") {
   const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/configs/sweep_noise.yaml";
-  const auto plan = scenario::SweepPlan::parse(scenario::read_scenario_file(file), file, {});
+  const auto plan = sweep::SweepPlan::parse(scenario::read_scenario_file(file), file, {});
   REQUIRE(plan.grid_points() == 5);
   for (long run : {0L, 3L, 9L}) {
     for (std::size_t g = 0; g < 5; ++g) {

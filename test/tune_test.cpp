@@ -12,6 +12,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "elbench/base/exact_text.hpp"
 #include "elbench/control/pd_gravity.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/stats/cvar.hpp"
@@ -123,8 +124,8 @@ TEST_CASE("an RMS torque budget makes runs over it infeasible, as the p99 budget
     const auto run = study::run_controller(s, study::select_controllers(s, {"pd_gravity"}).front());
     largest = std::max(largest, run.metrics[metrics::rms_tau].maxCoeff());
   }
-  CHECK(scored(scenario::exact_text(1.01 * largest)).infeasible == 0);
-  const tune::DrawScores over = scored(scenario::exact_text(0.99 * largest));
+  CHECK(scored(exact_text(1.01 * largest)).infeasible == 0);
+  const tune::DrawScores over = scored(exact_text(0.99 * largest));
   CHECK(over.infeasible >= 1);
   // The draw with the largest RMS |τ| is over by 1/0.99 − 1, and no draw by more.
   CHECK(*std::max_element(over.objective_terms.begin(), over.objective_terms.end()) ==
@@ -144,7 +145,7 @@ TEST_CASE("a one-gain law's best gain, found by bisection, is what tune finds", 
                                       "tune={train: {runs: 2, seed: 1}, test: {runs: 2, seed: 2}, torque_p99: [47, 100]}"};
   const std::string text = scenario::read_scenario_file(kSmall);
   const auto p99_at = [&](double kp) {
-    const std::string k = scenario::exact_text(kp);
+    const std::string k = exact_text(kp);
     const auto s = scenario::parse_scenario(text, kSmall,
                                             {"controllers=[{type: one_gain_pd}]", "payloads.0.mass=1",
                                              "controllers.one_gain_pd.Kp=[" + k + "," + k + "]"});

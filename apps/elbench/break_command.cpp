@@ -5,13 +5,14 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "elbench/base/exact_text.hpp"
 #include "elbench/base/units.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/stats_json.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/scenario_template.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/study/breaking_point.hpp"
 #include "elbench/io/build_json.hpp"
 
@@ -147,7 +148,7 @@ int break_command(const std::vector<std::string>& args) {
   // Parsed once, its plant built once: the search builds a scenario per probe.
   const scenario::ScenarioTemplate base(text, file, sets);
   const auto scenario_at = [&](double v) {
-    return base.variant({{"--set", {axis + "=" + scenario::exact_text(v)}}});
+    return base.variant({{"--set", {axis + "=" + exact_text(v)}}});
   };
   // Both ends are checked before the work: a key or value the scenario
   // refuses is exit 2 now, not after minutes of runs.

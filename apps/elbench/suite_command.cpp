@@ -7,7 +7,7 @@
 #include "cli_support.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/scenario/suite_plan.hpp"
+#include "elbench/suite/suite_plan.hpp"
 #include "elbench/suite/run_suite.hpp"
 
 namespace elbench::cli {
@@ -32,7 +32,7 @@ int suite_command(const std::vector<std::string>& args) {
   load_plugin_options(vm);
   if (!vm.count("scenario")) throw UsageError("suite needs a SUITE.yaml");
   const std::string file = vm["scenario"].as<std::string>();
-  const scenario::SuitePlan plan = scenario::SuitePlan::parse(scenario::read_scenario_file(file), file);
+  const suite::SuitePlan plan = suite::SuitePlan::parse(scenario::read_scenario_file(file), file);
   suite::SuiteOptions o;
   o.out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("suite", plan.name);
   o.threads = thread_option(vm);

@@ -7,7 +7,7 @@
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/sweep/run_sweep.hpp"
 #include "elbench/sweep/sweep_memory.hpp"
 
@@ -39,7 +39,7 @@ int sweep_command(const std::vector<std::string>& args) {
   const std::string file = vm["scenario"].as<std::string>();
   const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   const std::string text = scenario::read_scenario_file(file);
-  const scenario::SweepPlan plan = scenario::SweepPlan::parse(text, file, sets);
+  const sweep::SweepPlan plan = sweep::SweepPlan::parse(text, file, sets);
   sweep::SweepOptions o;
   o.out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("sweep", plan.name());
   o.threads = thread_option(vm);

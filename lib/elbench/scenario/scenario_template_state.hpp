@@ -1,5 +1,6 @@
-// What a ScenarioTemplate holds, for code inside scenario/ that reads the
-// tree (a sweep's plan). Sees yaml-cpp; not for use outside scenario/.
+// What a ScenarioTemplate holds, for code that reads the tree itself:
+// scenario/ and a sweep's plan (sweep/sweep_plan.cpp, which expands its
+// draws' paths over it). Sees yaml-cpp; not for use outside the library.
 #pragma once
 
 #include <memory>

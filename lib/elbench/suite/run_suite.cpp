@@ -11,12 +11,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "elbench/base/exact_text.hpp"
 #include "elbench/base/read_file.hpp"
 #include "elbench/base/units.hpp"
 #include "elbench/experiment/run_cells.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
 #include "elbench/io/build_json.hpp"
 
@@ -24,8 +25,8 @@ namespace elbench::suite {
 namespace {
 
 using nlohmann::json;
-constexpr scenario::SuiteMetric kMetrics[] = {scenario::SuiteMetric::rms_e, scenario::SuiteMetric::peak_e,
-                                              scenario::SuiteMetric::rms_tau};
+constexpr suite::SuiteMetric kMetrics[] = {suite::SuiteMetric::rms_e, suite::SuiteMetric::peak_e,
+                                              suite::SuiteMetric::rms_tau};
 
 /// What the ranking reads of a cell's JSON summary (fresh or cached alike).
 void read_cell(const std::string& text, CellResult& cell) {
@@ -33,7 +34,7 @@ void read_cell(const std::string& text, CellResult& cell) {
   const json& c = j.at("controllers").at(0);
   cell.feasible = c.at("constraint").value("kept", false) && c.at("end").value("reason", "") == "completed";
   for (std::size_t m = 0; m < 3; ++m) {
-    const json& v = c.at("metrics").at(scenario::metric_key(kMetrics[m]));
+    const json& v = c.at("metrics").at(suite::metric_key(kMetrics[m]));
     double worst = std::numeric_limits<double>::quiet_NaN();
     if (v.is_array()) {
       for (const auto& x : v) {
@@ -88,7 +89,7 @@ json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 }  // namespace
 
-SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& options) {
+SuiteResult run_suite(const suite::SuitePlan& plan, const SuiteOptions& options) {
   const std::filesystem::path cells_dir = std::filesystem::path(options.out_dir) / "cells";
   std::filesystem::create_directories(cells_dir);
   SuiteResult out;
@@ -97,7 +98,7 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
   for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
     for (std::size_t l = 0; l < plan.controllers.size(); ++l) {
       const std::string identity =
-          scenario::cell_identity(plan.scenarios[s].text, plan.scenarios[s].file, plan.scenarios[s].scenario.plant_file,
+          suite::cell_identity(plan.scenarios[s].text, plan.scenarios[s].file, plan.scenarios[s].scenario.plant_file,
                                   plan.controllers[l]);
       for (int r = 0; r < plan.replicas; ++r) {
         CellResult cell;
@@ -105,7 +106,7 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
         cell.law = l;
         cell.replica = r;
         cell.key = io::sha256_hex(identity + std::string("\0replica\0", 9) + std::to_string(r) +
-                                  std::string("\0perturbation\0", 14) + scenario::exact_text(plan.perturbation_deg) +
+                                  std::string("\0perturbation\0", 14) + exact_text(plan.perturbation_deg) +
                                   std::string("\0elbench\0", 9) + experiment::build_stamp() + registered);
         out.cells.push_back(cell);
       }
@@ -146,7 +147,7 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
       },
       [&](std::size_t k, std::size_t, const experiment::Cell& c, experiment::CellOutcome&& outcome) {
         CellResult& cell = out.cells[pending[k]];
-        const scenario::SuiteScenario& source = plan.scenarios[cell.scenario];
+        const suite::SuiteScenario& source = plan.scenarios[cell.scenario];
         const std::string text = io::json_summary(*c.scenario, {outcome.run},
                                                   {io::sha256_hex(source.text), {}, "",
                                                    "elbench suite, replica " + std::to_string(cell.replica)});
@@ -160,7 +161,7 @@ SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& optio
   return out;
 }
 
-ScoreTable score_table(const scenario::SuitePlan& plan, const SuiteResult& result, scenario::SuiteMetric metric) {
+ScoreTable score_table(const suite::SuitePlan& plan, const SuiteResult& result, suite::SuiteMetric metric) {
   const std::size_t m = static_cast<std::size_t>(std::find(std::begin(kMetrics), std::end(kMetrics), metric) - kMetrics);
   ScoreTable scores(plan.scenarios.size(), std::vector<double>(plan.controllers.size()));
   for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
@@ -182,7 +183,7 @@ std::vector<double> profile_taus() {
   return t;
 }
 
-std::string suite_summary_json(const scenario::SuitePlan& plan, const SuiteResult& result) {
+std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& result) {
   json scenarios = json::array();
   for (const auto& s : plan.scenarios) scenarios.push_back(s.file);
   json scores = json::object(), by_metric = json::object();
@@ -194,8 +195,8 @@ std::string suite_summary_json(const scenario::SuitePlan& plan, const SuiteResul
       for (const double v : row) r.push_back(finite_or_null(v));
       rows.push_back(r);
     }
-    scores[scenario::metric_key(metric)] = rows;
-    by_metric[scenario::metric_key(metric)] = rank_laws(t).mean_rank;
+    scores[suite::metric_key(metric)] = rows;
+    by_metric[suite::metric_key(metric)] = rank_laws(t).mean_rank;
   }
   const ScoreTable t = score_table(plan, result, plan.metric);
   const Ranking r = rank_laws(t);
@@ -206,7 +207,7 @@ std::string suite_summary_json(const scenario::SuitePlan& plan, const SuiteResul
                      {"reused", c.reused}, {"feasible", c.feasible}});
   }
   const json j = {{"suite", plan.name},
-                  {"metric", scenario::metric_key(plan.metric)},
+                  {"metric", suite::metric_key(plan.metric)},
                   {"replicas", plan.replicas},
                   {"scenarios", scenarios},
                   {"laws", plan.controllers},
@@ -221,14 +222,14 @@ std::string suite_summary_json(const scenario::SuitePlan& plan, const SuiteResul
   return j.dump(2) + "\n";
 }
 
-void print_suite_table(std::ostream& out, const scenario::SuitePlan& plan, const SuiteResult& result) {
+void print_suite_table(std::ostream& out, const suite::SuitePlan& plan, const SuiteResult& result) {
   const ScoreTable t = score_table(plan, result, plan.metric);
   const Ranking r = rank_laws(t);
   const auto rho = performance_profile(t, {1.0, 2.0, 10.0});
   std::vector<Ranking> by;
   for (const auto metric : kMetrics) by.push_back(rank_laws(score_table(plan, result, metric)));
   out << plan.name << ": " << plan.controllers.size() << " laws on " << plan.scenarios.size() << " scenarios, "
-      << plan.replicas << " replica(s); ranked by the worst joint's " << scenario::metric_key(plan.metric)
+      << plan.replicas << " replica(s); ranked by the worst joint's " << suite::metric_key(plan.metric)
       << " (a law that left its bound or stopped ranks last)\n"
       << "cells: " << result.ran << " run, " << result.reused << " reused\n\n"
       << std::left << std::setw(18) << "law" << std::setw(22) << "mean rank [95 %]" << std::setw(8) << "best"

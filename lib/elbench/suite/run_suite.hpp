@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "elbench/io/progress.hpp"
-#include "elbench/scenario/suite_plan.hpp"
+#include "elbench/suite/suite_plan.hpp"
 #include "elbench/suite/ranking.hpp"
 
 namespace elbench::suite {
@@ -18,7 +18,7 @@ namespace elbench::suite {
 struct CellResult {
   std::size_t scenario = 0, law = 0;
   int replica = 0;
-  std::string key;      ///< SHA-256 of the cell's identity (scenario::cell_identity, replica, elbench build)
+  std::string key;      ///< SHA-256 of the cell's identity (suite::cell_identity, replica, elbench build)
   bool reused = false;  ///< read from DIR/cells/KEY.json, not run
   bool feasible = false;  ///< the true arm kept its bound and the run completed
   std::array<double, 3> worst{};  ///< the worst joint's rms_e_deg, peak_e_deg, rms_tau (SuiteMetric order)
@@ -43,21 +43,21 @@ struct SuiteResult {
 
 /// Runs (or reads back) every cell; each finished cell is written
 /// atomically as it ends. The result does not depend on the thread count.
-SuiteResult run_suite(const scenario::SuitePlan& plan, const SuiteOptions& options);
+SuiteResult run_suite(const suite::SuitePlan& plan, const SuiteOptions& options);
 
 /// scores[s][l] by `metric`: the median over replicas of the worst joint's
 /// value; +inf when half the replicas or more failed (constraint first).
-ScoreTable score_table(const scenario::SuitePlan& plan, const SuiteResult& result, scenario::SuiteMetric metric);
+ScoreTable score_table(const suite::SuitePlan& plan, const SuiteResult& result, suite::SuiteMetric metric);
 
 /// The ratios a suite's performance profile is drawn at: 1 to 1000, log-spaced.
 std::vector<double> profile_taus();
 
 /// summary.json's text: the suite, every score, the ranking by its metric,
 /// the profile, and the mean ranks by each metric (how the ranking moves with it).
-std::string suite_summary_json(const scenario::SuitePlan& plan, const SuiteResult& result);
+std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& result);
 
 /// The ranking as a table: mean rank [95 %], scenarios won outright,
 /// ρ(1), ρ(2), ρ(10), and the mean rank by each metric.
-void print_suite_table(std::ostream& out, const scenario::SuitePlan& plan, const SuiteResult& result);
+void print_suite_table(std::ostream& out, const suite::SuitePlan& plan, const SuiteResult& result);
 
 }  // namespace elbench::suite

@@ -18,7 +18,7 @@
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/scenario_error.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/io/build_json.hpp"
@@ -73,7 +73,7 @@ SweepRow invalid_row(const SweepRow& base, long replica, const std::string& cont
   return row;
 }
 
-SweepRow base_row(const scenario::SweepPlan& plan, long run, long grid) {
+SweepRow base_row(const sweep::SweepPlan& plan, long run, long grid) {
   SweepRow base;
   base.run = run;
   base.grid = grid;
@@ -84,7 +84,7 @@ SweepRow base_row(const scenario::SweepPlan& plan, long run, long grid) {
 
 /// A unit's cells: its scenario variant's replicas × the controllers. A
 /// variant the scenario refuses has none; its rows are invalid, naming why.
-std::vector<experiment::Cell> cells_of_unit(const scenario::SweepPlan& plan, const std::vector<std::string>& controllers,
+std::vector<experiment::Cell> cells_of_unit(const sweep::SweepPlan& plan, const std::vector<std::string>& controllers,
                                             long run, long grid, int dofs, std::vector<SweepRow>& rows) {
   std::vector<experiment::Cell> cells;
   try {
@@ -147,7 +147,7 @@ SweepInfo info_from(const Json& j) {
   if (i.dofs < 1 || i.dofs > kMaxJoints || i.runs < 1 || i.runs > 1000000 || i.replicas < 1 || i.replicas > 1000 ||
       i.grid_points < 1 ||
       static_cast<double>(i.grid_points) * static_cast<double>(i.runs) * static_cast<double>(i.replicas) >
-          scenario::kMaxUnits ||
+          sweep::kMaxUnits ||
       i.controllers.empty() ||
       i.controllers.size() > 1000) {
     throw std::runtime_error("a shard marker with impossible sizes (joints, runs, grid points or controllers)");
@@ -231,7 +231,7 @@ void write_outputs(const fs::path& dir, SweepResult& r, Json meta) {
 
 }  // namespace
 
-SweepInfo sweep_info(const scenario::SweepPlan& plan, const SweepOptions& o) {
+SweepInfo sweep_info(const sweep::SweepPlan& plan, const SweepOptions& o) {
   SweepInfo info;
   info.scenario = plan.name();
   info.runs = plan.runs();
@@ -247,7 +247,7 @@ SweepInfo sweep_info(const scenario::SweepPlan& plan, const SweepOptions& o) {
   return info;
 }
 
-SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& o) {
+SweepResult run_sweep(const sweep::SweepPlan& plan, const SweepOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   SweepResult result;
   result.info = sweep_info(plan, o);

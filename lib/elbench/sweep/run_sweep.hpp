@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "elbench/io/progress.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/sweep/sweep_summary.hpp"
 
 namespace elbench::sweep {
@@ -32,14 +32,14 @@ struct SweepResult {
 
 /// What the sweep of `plan` with these options is (its controllers,
 /// reference, counts), as its outputs record it.
-SweepInfo sweep_info(const scenario::SweepPlan& plan, const SweepOptions& options);
+SweepInfo sweep_info(const sweep::SweepPlan& plan, const SweepOptions& options);
 
 /// Runs every (run, grid point) of the plan that belongs to this shard, each
 /// controller in turn, on `threads` threads. With shards == 1 writes
 /// DIR/runs.csv, DIR/summary.json and DIR/meta.json; otherwise
 /// DIR/shard-K-of-N.csv and its marker DIR/shard-K-of-N.json (last, so a
 /// shard is complete exactly when its marker exists; a rerun skips it).
-SweepResult run_sweep(const scenario::SweepPlan& plan, const SweepOptions& options);
+SweepResult run_sweep(const sweep::SweepPlan& plan, const SweepOptions& options);
 
 /// Combines the complete shards found in `dirs` into OUT/runs.csv and
 /// OUT/summary.json, byte for byte what an unsharded run writes. Throws

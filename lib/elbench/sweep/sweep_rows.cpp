@@ -5,8 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "elbench/base/exact_text.hpp"
 #include "elbench/metrics/metric_schema.hpp"
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 
 namespace elbench::sweep {
 namespace {
@@ -18,7 +19,7 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-std::string number(double v) { return std::isnan(v) ? "" : scenario::exact_text(v); }
+std::string number(double v) { return std::isnan(v) ? "" : exact_text(v); }
 
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out(1);

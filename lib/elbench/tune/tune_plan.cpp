@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "elbench/base/exact_text.hpp"
 #include "elbench/scenario/node_rules.hpp"
 #include "elbench/scenario/scenario_template_state.hpp"
 
@@ -88,7 +89,7 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
     sets.insert(sets.end(), work.begin(), work.end());
     sets.push_back("sweep.runs=" + std::to_string(d.runs));
     sets.push_back("sweep.seed=" + std::to_string(d.seed));
-    return SweepPlan::parse(text, file, sets);
+    return sweep::SweepPlan::parse(text, file, sets);
   };
   TunePlan plan(plan_for(train), plan_for(test));
   if (const auto c = block->find("cvar")) {

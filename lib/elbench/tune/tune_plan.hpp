@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/tune/global_search.hpp"
 
 namespace elbench::tune {
@@ -20,8 +20,8 @@ class TunePlan {
 
   /// The draws gains are chosen on, and the draws they are scored on: the
   /// sweep's draws from two different seeds.
-  const scenario::SweepPlan& train() const { return train_; }
-  const scenario::SweepPlan& test() const { return test_; }
+  const sweep::SweepPlan& train() const { return train_; }
+  const sweep::SweepPlan& test() const { return test_; }
   /// α of the objective CVaR_α over the training draws (tune.cvar, default 0.9).
   double cvar_level() const { return cvar_level_; }
   /// The 99th percentile of |τ_i| each joint must stay under (N·m), or none
@@ -36,8 +36,8 @@ class TunePlan {
   GlobalSearch global_search() const { return global_search_; }
 
  private:
-  TunePlan(scenario::SweepPlan train, scenario::SweepPlan test) : train_(std::move(train)), test_(std::move(test)) {}
-  scenario::SweepPlan train_, test_;
+  TunePlan(sweep::SweepPlan train, sweep::SweepPlan test) : train_(std::move(train)), test_(std::move(test)) {}
+  sweep::SweepPlan train_, test_;
   double cvar_level_ = 0.9;
   std::optional<Vector> torque_p99_, torque_rms_;
   GlobalSearch global_search_ = GlobalSearch::crs2;

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "elbench/base/exact_text.hpp"
 #include "elbench/experiment/run_cells.hpp"
 #include "elbench/base/read_file.hpp"
 #include "elbench/base/units.hpp"
@@ -43,9 +44,9 @@ std::string journal_text(const std::string& fingerprint, const std::vector<contr
   for (std::size_t i = 0; i < evaluations.size(); ++i) {
     const Evaluation& e = evaluations[i];
     std::ostringstream row;
-    row << i << "," << e.stage << "," << scenario::exact_text(e.cost);
-    for (const double u : e.unit) row << "," << scenario::exact_text(u);
-    for (const double g : i == 0 ? start_gains : to_gains(space, e.unit)) row << "," << scenario::exact_text(g);
+    row << i << "," << e.stage << "," << exact_text(e.cost);
+    for (const double u : e.unit) row << "," << exact_text(u);
+    for (const double g : i == 0 ? start_gains : to_gains(space, e.unit)) row << "," << exact_text(g);
     out << row.str() << "," << row_check(fingerprint, row.str()) << "\n";
   }
   return out.str();
@@ -103,7 +104,7 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
                                    const std::vector<double>& gains, int dofs) {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < space.size(); ++i) {
-    std::string value = scenario::exact_text(gains[i]);
+    std::string value = exact_text(gains[i]);
     if (space[i].per_joint) {
       std::string list = "[";
       for (int j = 0; j < dofs; ++j) list += (j ? "," : "") + value;  // no space: one shell word
@@ -114,7 +115,7 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
   return out;
 }
 
-DrawScores score(const tune::TunePlan& plan, const scenario::SweepPlan& draws, const std::string& law,
+DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, const std::string& law,
                  const std::vector<std::string>& sets, unsigned threads) {
   const auto n = static_cast<std::size_t>(draws.runs());
   DrawScores out;

@@ -39,7 +39,7 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
 
 /// Runs `law` with `sets` on every draw of `draws`, on `threads` threads
 /// (the result does not depend on their number).
-DrawScores score(const tune::TunePlan& plan, const scenario::SweepPlan& draws, const std::string& law,
+DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, const std::string& law,
                  const std::vector<std::string>& sets, unsigned threads);
 
 struct LawTuning {

@@ -1,4 +1,4 @@
-#include "elbench/scenario/suite_plan.hpp"
+#include "elbench/suite/suite_plan.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -12,7 +12,10 @@
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_tree.hpp"
 
-namespace elbench::scenario {
+namespace elbench::suite {
+
+// The plan reads the suite file with the scenario's reader.
+using namespace elbench::scenario;
 namespace {
 
 /// What a scenario's results depend on of its plant's file: its bytes,
@@ -120,4 +123,4 @@ std::string cell_identity(const std::string& text, const std::string& file, cons
   return emitted(root) + std::string("\0controller\0", 12) + law + plant_bytes(plant_file);
 }
 
-}  // namespace elbench::scenario
+}  // namespace elbench::suite

@@ -1,16 +1,21 @@
-#include "elbench/scenario/sweep_plan.hpp"
+#include "elbench/sweep/sweep_plan.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <random>
 #include <sstream>
 
+#include "elbench/base/exact_text.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/scenario/overrides.hpp"
 #include "elbench/scenario/scenario_error.hpp"
 #include "elbench/scenario/scenario_template_state.hpp"
+#include "elbench/scenario/yaml_node.hpp"
 
-namespace elbench::scenario {
+namespace elbench::sweep {
+
+// The plan reads the scenario file's own `sweep:` block with the scenario's reader.
+using namespace elbench::scenario;
 
 namespace {
 
@@ -45,14 +50,14 @@ std::vector<std::string> expand(const YAML::Node& root, const std::string& patte
   return out;
 }
 
-Distribution distribution(const YamlNode& spec, std::string& name) {
+DrawKind distribution(const YamlNode& spec, std::string& name) {
   const auto keys = spec.keys();
   if (keys.size() != 1) spec.fail("must name one distribution: uniform, normal, loguniform or choice");
   name = keys[0];
-  if (name == "uniform") return Distribution::uniform;
-  if (name == "normal") return Distribution::normal;
-  if (name == "loguniform") return Distribution::loguniform;
-  if (name == "choice") return Distribution::choice;
+  if (name == "uniform") return DrawKind::uniform;
+  if (name == "normal") return DrawKind::normal;
+  if (name == "loguniform") return DrawKind::loguniform;
+  if (name == "choice") return DrawKind::choice;
   spec.get(name).fail("unknown distribution '" + name + "'; valid distributions: uniform, normal, loguniform, choice");
 }
 
@@ -70,12 +75,6 @@ std::vector<std::string> scalar_texts(const YamlNode& list) {
 double unit_uniform(std::mt19937_64& gen) { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }  // [0, 1)
 
 }  // namespace
-
-std::string exact_text(double v) {
-  char buf[64];
-  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;  // shortest text that reads back exactly
-  return std::string(buf, end);
-}
 
 SweepPlan::SweepPlan(ScenarioTemplate base) : base_(std::move(base)) {}
 SweepPlan::~SweepPlan() = default;
@@ -125,14 +124,14 @@ SweepPlan SweepPlan::parse(const std::string& text, const std::string& file, con
       Draw d;
       d.kind = distribution(spec, name);
       const YamlNode args = spec.get(name);
-      if (d.kind == Distribution::choice) {
+      if (d.kind == DrawKind::choice) {
         d.choices = scalar_texts(args);
       } else {
         d.params = args.numbers(2);
         const double a = d.params[0], b = d.params[1];
-        if (d.kind == Distribution::normal && b < 0) args.fail("standard deviation must be >= 0, got " + describe(b));
-        if (d.kind != Distribution::normal && a > b) args.fail("low must be <= high, got [" + describe(a) + ", " + describe(b) + "]");
-        if (d.kind == Distribution::loguniform && a <= 0) args.fail("loguniform bounds must be > 0, got " + describe(a));
+        if (d.kind == DrawKind::normal && b < 0) args.fail("standard deviation must be >= 0, got " + describe(b));
+        if (d.kind != DrawKind::normal && a > b) args.fail("low must be <= high, got [" + describe(a) + ", " + describe(b) + "]");
+        if (d.kind == DrawKind::loguniform && a <= 0) args.fail("loguniform bounds must be > 0, got " + describe(a));
       }
       for (const std::string& path : resolve(spec, pattern)) {
         d.path = path;
@@ -188,20 +187,20 @@ std::vector<std::string> SweepPlan::drawn_values(long run) const {
   std::vector<std::string> out;
   for (const Draw& d : draws_) {
     switch (d.kind) {
-      case Distribution::uniform:
+      case DrawKind::uniform:
         out.push_back(exact_text(d.params[0] + (d.params[1] - d.params[0]) * unit_uniform(gen)));
         break;
-      case Distribution::loguniform: {
+      case DrawKind::loguniform: {
         const double la = std::log(d.params[0]), lb = std::log(d.params[1]);
         out.push_back(exact_text(std::exp(la + (lb - la) * unit_uniform(gen))));
         break;
       }
-      case Distribution::normal: {  // Box–Muller
+      case DrawKind::normal: {  // Box–Muller
         const double u1 = 1.0 - unit_uniform(gen), u2 = unit_uniform(gen);
         out.push_back(exact_text(d.params[0] + d.params[1] * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2)));
         break;
       }
-      case Distribution::choice: {
+      case DrawKind::choice: {
         const auto k = static_cast<std::size_t>(unit_uniform(gen) * static_cast<double>(d.choices.size()));
         out.push_back(d.choices[std::min(k, d.choices.size() - 1)]);
         break;
@@ -225,4 +224,4 @@ Scenario SweepPlan::scenario(long run, std::size_t g, const std::vector<std::str
   return s;
 }
 
-}  // namespace elbench::scenario
+}  // namespace elbench::sweep

@@ -7,7 +7,7 @@
 
 #include "elbench/scenario/scenario.hpp"
 
-namespace elbench::scenario {
+namespace elbench::suite {
 
 /// The metric a suite ranks by: the worst joint's value over the window.
 enum class SuiteMetric { rms_e, peak_e, rms_tau };
@@ -18,7 +18,7 @@ const char* metric_key(SuiteMetric m);
 struct SuiteScenario {
   std::string file;   ///< as the suite names it, resolved against the suite file's folder
   std::string text;   ///< the file's text, read once
-  Scenario scenario;  ///< loaded once, when the suite is checked; its cells run on it
+  scenario::Scenario scenario;  ///< loaded once, when the suite is checked; its cells run on it
 };
 
 struct SuitePlan {
@@ -43,4 +43,4 @@ struct SuitePlan {
 std::string cell_identity(const std::string& text, const std::string& file, const std::string& plant_file,
                           const std::string& name);
 
-}  // namespace elbench::scenario
+}  // namespace elbench::suite

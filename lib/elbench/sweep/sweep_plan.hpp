@@ -10,16 +10,16 @@
 #include "elbench/scenario/scenario.hpp"
 #include "elbench/scenario/scenario_template.hpp"
 
-namespace elbench::scenario {
+namespace elbench::sweep {
 
-enum class Distribution { uniform, normal, loguniform, choice };
+enum class DrawKind { uniform, normal, loguniform, choice };
 
 /// One random draw at a concrete path (a `*` in the file expands to one
 /// Draw per list element). Parameters: uniform/loguniform [low, high],
 /// normal [mean, standard deviation], choice: the values (as YAML text).
 struct Draw {
   std::string path;
-  Distribution kind = Distribution::uniform;
+  DrawKind kind = DrawKind::uniform;
   std::vector<double> params;
   std::vector<std::string> choices;
 };
@@ -64,14 +64,14 @@ class SweepPlan {
   /// drawn scenario is invalid (the sweep records that and goes on).
   /// `extra` ("key.path=value", said to come from `extra_origin`) is applied
   /// after the draws: a tuner's gains.
-  Scenario scenario(long run, std::size_t g, const std::vector<std::string>& extra = {},
+  scenario::Scenario scenario(long run, std::size_t g, const std::vector<std::string>& extra = {},
                     const std::string& extra_origin = "tune") const;
   /// The controller names of the base scenario, in order.
   const std::vector<std::string>& controller_names() const { return controllers_; }
 
  private:
-  explicit SweepPlan(ScenarioTemplate base);
-  ScenarioTemplate base_;
+  explicit SweepPlan(scenario::ScenarioTemplate base);
+  scenario::ScenarioTemplate base_;
   std::string name_;
   int dofs_ = 0;
   long runs_ = 1;
@@ -82,7 +82,4 @@ class SweepPlan {
   std::vector<std::string> controllers_;
 };
 
-/// "%.17g"-exact shortest text of a double, as the sweep writes values.
-std::string exact_text(double v);
-
-}  // namespace elbench::scenario
+}  // namespace elbench::sweep
