@@ -53,7 +53,7 @@ std::string run_scenario(const std::string& text, const std::string& file, const
     study::StudyOptions options;
     options.only = only;
     options.csv_dir = csv_dir;
-    options.trace_format = metrics::TraceFormat::npy;  // exact, and read without parsing
+    options.trace.format = metrics::TraceFormat::npy;  // exact, every logged sample, read without parsing
     options.threads = threads_for(s, only, threads);
     options.cancel = cancel;
     const auto runs = study::run_study(s, options);

@@ -177,6 +177,14 @@ add_test(NAME golden.pick_place_on_urdf_plant
 add_test(NAME cli.csv_traces
          COMMAND ${CMAKE_COMMAND} -DELBENCH=$<TARGET_FILE:elbench> -DSCENARIO=${configs}/pick_place.yaml
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/csv_out -P ${data}/check_csv.cmake)
+# Traces past 100 MB are said before the run (a dry run: nothing is written), with the options that shrink them.
+add_test(NAME cli.trace_size_said_before_the_run
+         COMMAND ${CMAKE_COMMAND} -E env ELBENCH_DRY_RUN=1 $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml
+                 --csv ${CMAKE_CURRENT_BINARY_DIR}/trace_size_out)
+set_tests_properties(cli.trace_size_said_before_the_run PROPERTIES PASS_REGULAR_EXPRESSION
+  "the traces will take about 2[0-9][0-9] MB \\(150001 rows for each of 12 laws at 1000 Hz\\);.*--trace-rate 100 writes about 2[0-9] MB")
+expect_exit(bad.trace_rate 2 "--trace-rate: 'fast' is neither a number of Hz > 0 nor 'log'"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --csv ${CMAKE_CURRENT_BINARY_DIR}/trace_rate_out --trace-rate fast)
 add_test(NAME cli.run_prints_table COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque
                                            --set simulation.duration=25 --set metrics.window=[20,25])
 set_tests_properties(cli.run_prints_table PROPERTIES PASS_REGULAR_EXPRESSION

@@ -1,5 +1,6 @@
 // elbench run: one scenario, every controller, the table and its files.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "elbench/sim/scheme.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/base/units.hpp"
+#include "elbench/base/wrapped_text.hpp"
 #include "elbench/io/ensemble_table.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/table.hpp"
@@ -56,6 +58,42 @@ void check_trace_folder(const std::filesystem::path& dir, const std::string& opt
   }
 }
 
+/// Traces past 100 MB are said before the run, with the option that shrinks
+/// them (one two-link study at 1 kHz writes 196 MB of CSV).
+void say_trace_size(const scenario::Scenario& s, const std::vector<scenario::ControllerSpec>& laws,
+                    const metrics::TraceSpec& trace) {
+  const double rate = trace.rate > 0 ? std::min(trace.rate, s.simulation.log_rate) : s.simulation.log_rate;
+  const double rows = std::floor(s.simulation.duration * rate) + 1;
+  // A CSV value takes about 11 bytes (9 significant digits, a sign or point, a comma), an .npy one 8.
+  const double bytes_per_value = trace.format == metrics::TraceFormat::csv ? 11.0 : 8.0;
+  double bytes = 0;
+  for (const auto& law : laws) bytes += rows * (1 + 6 * s.dofs() + law.law->adaptive_size()) * bytes_per_value;
+  if (bytes < 100e6) return;
+  const auto mb = [](double b) { return std::to_string(std::lround(b / 1e6)) + " MB"; };
+  std::string note = "note: the traces will take about " + mb(bytes) + " (" + std::to_string(std::lround(rows)) +
+                     " rows for each of " + std::to_string(laws.size()) + " laws at " + describe(rate) + " Hz)";
+  if (rate > 100) note += "; --trace-rate 100 writes about " + mb(bytes * 100 / rate);
+  if (trace.format == metrics::TraceFormat::csv) note += "; --npy writes about three quarters of it";
+  std::cerr << wrapped(note) << "\n";
+}
+
+/// --trace-rate: a positive number of Hz, or `log` (0: every logged sample).
+double trace_rate(const po::variables_map& vm) {
+  const std::string text = vm["trace-rate"].as<std::string>();
+  if (text == "log") return 0.0;
+  std::size_t used = 0;
+  double rate = 0.0;
+  try {
+    rate = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(rate > 0.0) || !std::isfinite(rate)) {
+    throw UsageError("--trace-rate: '" + text + "' is neither a number of Hz > 0 nor 'log'");
+  }
+  return rate;
+}
+
 }  // namespace
 
 po::options_description run_options() {
@@ -64,9 +102,11 @@ po::options_description run_options() {
       "set", po::value<std::vector<std::string>>()->composing(),
       "override a scenario value: --set key.path=value (YAML flow syntax; list indices from 0; "
       "controllers by name), repeatable")("json", po::value<std::string>(), "write the JSON summary to FILE")(
-      "csv", po::value<std::string>(), "write DIR/NAME.csv traces at the log rate")(
+      "csv", po::value<std::string>(), "write DIR/NAME.csv traces (at --trace-rate)")(
       "npy", po::value<std::string>(),
       "write DIR/NAME.npy traces instead (NumPy structured arrays with the CSV's columns: np.load(f)[\"e1\"])")(
+      "trace-rate", po::value<std::string>()->default_value("log"),
+      "samples per second of the traces (Hz), at most the log rate; `log` (the default): every logged sample")(
       "threads", threads_value(), "worker threads (0: one per core)")(
       "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)(
       "cross-check", po::value<std::string>()->implicit_value(""),
@@ -134,9 +174,14 @@ int run_command(const std::vector<std::string>& args) {
   std::unique_ptr<io::StagedFolder> traces;  // --csv or --npy DIR, swapped in whole when complete
   std::filesystem::path trace_dir;
   if (vm.count("csv") && vm.count("npy")) throw UsageError("--csv and --npy: one trace format per run");
+  if (!vm["trace-rate"].defaulted() && !vm.count("csv") && !vm.count("npy")) {
+    throw UsageError("--trace-rate: sets the rate of --csv or --npy traces; give one of them");
+  }
   if (vm.count("csv") || vm.count("npy")) {
     const char* option = vm.count("csv") ? "csv" : "npy";
-    options.trace_format = vm.count("csv") ? metrics::TraceFormat::csv : metrics::TraceFormat::npy;
+    options.trace.format = vm.count("csv") ? metrics::TraceFormat::csv : metrics::TraceFormat::npy;
+    options.trace.rate = trace_rate(vm);
+    say_trace_size(s, study::select_controllers(s, options.only), options.trace);
     trace_dir = std::filesystem::absolute(path_option(vm, option)).lexically_normal();
     if (trace_dir.filename().empty()) trace_dir = trace_dir.parent_path();  // "out/" is "out"
     check_trace_folder(trace_dir, std::string("--") + option);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "elbench/metrics/csv_trace.hpp"
@@ -51,7 +53,7 @@ std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenari
 
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
                              const std::string& csv_dir, const std::atomic<bool>* cancel,
-                             metrics::TraceFormat format) {
+                             const metrics::TraceSpec& trace_spec) {
   const auto start = std::chrono::steady_clock::now();
   metrics::MetricsPlan plan;
   plan.t0 = s.window_start;
@@ -65,12 +67,15 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   }
   metrics::MetricsAccumulator metrics(s.dofs(), std::move(plan));
   std::unique_ptr<metrics::TraceFile> trace;
+  std::optional<metrics::DecimatedSamples> traced;
   if (!csv_dir.empty()) {
-    trace = metrics::make_trace(format, csv_dir + "/" + spec.name, s.dofs(), spec.law->adaptive_size());
+    trace = metrics::make_trace(trace_spec.format, csv_dir + "/" + spec.name, s.dofs(), spec.law->adaptive_size());
+    const double rate = trace_spec.rate > 0 ? std::min(trace_spec.rate, s.simulation.log_rate) : s.simulation.log_rate;
+    traced.emplace(*trace, std::lround(s.simulation.log_rate / rate));
   }
   std::optional<metrics::TipMetricsAccumulator> tip;
   if (s.problem.task_bound) tip.emplace(*s.plant->tip(), s.window_start, s.window_end);
-  FanOut observer({&metrics, tip ? &*tip : nullptr, trace.get()}, cancel);
+  FanOut observer({&metrics, tip ? &*tip : nullptr, traced ? &*traced : nullptr}, cancel);
   ControllerRun run;
   run.name = spec.name;
   run.type = spec.type;

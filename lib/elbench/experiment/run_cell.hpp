@@ -38,11 +38,11 @@ struct Cancelled : std::runtime_error {
 std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenario& s,
                                                          const std::vector<std::string>& only);
 
-/// Runs law `spec` of `s`; traces to CSV_DIR/NAME.csv (or .npy) when
-/// `csv_dir` is set; throws Cancelled once `cancel` is set, and a law's
-/// own exception (a plugin's) with the controller named.
+/// Runs law `spec` of `s`; traces to CSV_DIR/NAME.csv (or .npy, at the
+/// spec's rate) when `csv_dir` is set; throws Cancelled once `cancel` is
+/// set, and a law's own exception (a plugin's) with the controller named.
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
                              const std::string& csv_dir = "", const std::atomic<bool>* cancel = nullptr,
-                             metrics::TraceFormat format = metrics::TraceFormat::csv);
+                             const metrics::TraceSpec& trace = {});
 
 }  // namespace elbench::experiment

@@ -45,7 +45,7 @@ struct CellLoop {
   /// and the loop throws Cancelled. Null: never.
   const std::atomic<bool>* cancel = nullptr;
   std::function<void()> on_group_done{};  ///< after each group, from its thread (progress)
-  metrics::TraceFormat trace_format = metrics::TraceFormat::csv;
+  metrics::TraceSpec trace{};  ///< the traces' format and rate, where a cell writes one
   /// false: a law's exception ends the loop, rethrown once every thread
   /// has joined; true: it is that cell's outcome and the others go on.
   bool record_law_errors = false;
@@ -66,7 +66,7 @@ void run_cells(std::size_t groups, CellsOf&& cells_of, Keep&& keep, const CellLo
       const Cell& cell = cells[k];
       CellOutcome out;
       try {
-        out.run = run_controller(*cell.scenario, cell.law, cell.trace_dir, loop.cancel, loop.trace_format);
+        out.run = run_controller(*cell.scenario, cell.law, cell.trace_dir, loop.cancel, loop.trace);
       } catch (const Cancelled&) {
         throw;  // the whole loop stops; no outcome is made of it
       } catch (const std::exception& e) {

@@ -18,6 +18,29 @@ class TraceFile : public sim::SampleObserver {
 
 enum class TraceFormat { csv, npy };
 
+/// How a run's trace is written: its format, and its rate (Hz; 0: every
+/// logged sample). A rate below the log rate keeps every k-th logged
+/// sample, k = round(log rate / rate), the first (t = 0) included: the
+/// figures need far fewer points than the metrics (150 s of twelve laws at
+/// 1 kHz are 196 MB of CSV; at 100 Hz, a tenth).
+struct TraceSpec {
+  TraceFormat format = TraceFormat::csv;
+  double rate = 0.0;
+};
+
+/// Every `stride`-th sample of what it is given, from the first, to `to`.
+class DecimatedSamples final : public sim::SampleObserver {
+ public:
+  DecimatedSamples(sim::SampleObserver& to, long stride) : to_(to), stride_(stride < 1 ? 1 : stride) {}
+  void on_sample(const sim::Sample& s) override {
+    if (count_++ % stride_ == 0) to_.on_sample(s);
+  }
+
+ private:
+  sim::SampleObserver& to_;
+  long stride_, count_ = 0;
+};
+
 /// The file extension of a format, with its dot: ".csv", ".npy".
 inline const char* extension(TraceFormat f) { return f == TraceFormat::csv ? ".csv" : ".npy"; }
 

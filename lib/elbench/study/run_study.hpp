@@ -26,7 +26,7 @@ struct StudyOptions {
   /// Set from another thread to stop every run at its next logged sample
   /// (Ctrl-C in Python): they throw Cancelled. Null: never.
   const std::atomic<bool>* cancel = nullptr;
-  metrics::TraceFormat trace_format = metrics::TraceFormat::csv;  ///< the traces' format
+  metrics::TraceSpec trace{};  ///< the traces' format and rate
 };
 
 /// The kernel's loop as these options ask for it.
@@ -35,7 +35,7 @@ inline experiment::CellLoop loop_of(const StudyOptions& o) {
   loop.threads = o.threads;
   loop.cancel = o.cancel;
   loop.on_group_done = o.on_run_done;
-  loop.trace_format = o.trace_format;
+  loop.trace = o.trace;
   return loop;
 }
 
