@@ -72,6 +72,7 @@ add_library(elbench_core
   elbench/report/svg_chart.cpp
   elbench/report/report_inputs.cpp
   elbench/report/report_sections.cpp
+  elbench/report/motion_view.cpp
   elbench/report/report.cpp
   elbench/stats/intervals.cpp
   elbench/stats/paired.cpp

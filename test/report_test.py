@@ -101,11 +101,13 @@ try:
     page = parse(text)
     # run: verdicts, metrics; each sweep: its groups; tune: its table; suite: ranking, scores, wins;
     # the ensemble run: verdicts, metrics, replicas; provenance: the files.
-    check(page.tables == 12, f"twelve tables ({page.tables})")
+    # ... and each run's margin heatmap (the run and the ensemble run).
+    check(page.tables == 14, f"fourteen tables ({page.tables})")
     check("Over 3 replicas" in text, "the ensemble's replicas table")
     # run: |e| and τ per joint (2 + 2) and one adaptive-estimate figure per adaptive law (asmc);
     # the grid sweep: one per joint; the draws sweep: one per joint; the tune: one; the suite: its profile.
-    check(len(page.figures) == 5 + 2 + 2 + 1 + 1, f"eleven figures ({len(page.figures)})")
+    # and each run's arm moving, one drawing per law (two laws, the run and the ensemble run).
+    check(len(page.figures) == 5 + 2 + 2 + 1 + 1 + 4, f"fifteen figures ({len(page.figures)})")
     check(all(f["svg"] and f["title"] and f["desc"] for f in page.figures), "every figure is an SVG with a title and a description")
     addresses = [a for a in re.findall(r"(?:https?|ftp)://[^\s\"'<>]+", text) if a != "http://www.w3.org/2000/svg"]
     check(not addresses and not page.links, f"no address outside the file ({addresses[:3]}, {page.links[:3]})")
@@ -113,6 +115,17 @@ try:
     import json
     with open(os.path.join(d, "run", "summary.json")) as f:
         summary = json.load(f)
+    # The motion view: per law a drawing of its summary's frames, the first shown, the others hidden.
+    motion = re.search(r'<h3>The arm moving</h3>.*?<div class="motion">(.*?)</div>', text, re.S)
+    drawings = re.findall(r"<svg.*?</svg>", motion.group(1), re.S) if motion else []
+    laws = summary["controllers"]
+    frames_ok = len(drawings) == len(laws) and all(
+        d.count('<g class="frame"') == len(c["motion"]["t"]) and d.count('style="display:none"') == len(c["motion"]["t"]) - 1
+        for d, c in zip(drawings, laws))
+    check(bool(motion) and frames_ok, f"the motion view draws every law's frames, the first alone shown ({len(drawings)} drawings)")
+    joints = len(summary["joints"])
+    check(all(len(c["motion"]["skeleton_m"][0]) == 3 * (joints + 2) for c in laws),
+          "each frame is the base, every joint and the tip")
     rms = summary["controllers"][0]["metrics"]["rms_e_deg"][0]
     check(any(float(v) == rms for v in page.cells), f"the run's RMS e1 of {summary['controllers'][0]['name']} ({rms}) is a cell, exactly")
 
@@ -134,7 +147,7 @@ try:
                        stdout=subprocess.DEVNULL)
     figures = [re.findall(r"<svg.*?</svg>", open(os.path.join(d, name + ".html"), encoding="utf-8").read(), re.S)
                for name in ("csv", "npy")]
-    check(len(figures[1]) == 5 and figures[0] == figures[1],
+    check(len(figures[1]) == 7 and figures[0] == figures[1],
           f"a report from an --npy folder draws the --csv folder's figures ({len(figures[1])} figures)")
     damaged = os.path.join(d, "run_npy", "asmc.npy")
     with open(damaged, "r+b") as f:
@@ -183,6 +196,23 @@ try:
             f.write(text.replace(own, throwing).replace(digest(own), digest(throwing)))
         _, caught = render(broken, "--dump-dom")
         check(bool(caught), "a page with a script error is caught (the check can fail)")
+        # The slider moves every law to its frame: the page's script, followed by a move of the slider to its
+        # end (the hash updated so the policy runs it), leaves each drawing's last frame shown and the time said.
+        slid = os.path.join(d, "slid.html")
+        move = own + ("var r = document.querySelector('input[type=range]'); r.value = r.max;"
+                      "r.dispatchEvent(new Event('input'));")
+        with open(slid, "w", encoding="utf-8") as f:
+            f.write(text.replace(own, move).replace(digest(own), digest(move)))
+        r, errors = render(slid, "--dump-dom")
+        moved = re.search(r'<div class="motion">(.*?)</div>', r.stdout, re.S)
+        shown = []
+        for svg in re.findall(r"<svg.*?</svg>", moved.group(1), re.S) if moved else []:
+            groups = re.findall(r'<g class="frame"([^>]*)>', svg)
+            shown.append([k for k, attrs in enumerate(groups) if "display: none" not in attrs and "display:none" not in attrs])
+        last_t = summary["controllers"][0]["motion"]["t"][-1]
+        check(not errors and shown and all(s == [len(laws[i]["motion"]["t"]) - 1] for i, s in enumerate(shown))
+              and f"t = {last_t:g} s" in r.stdout.replace(f"t = {last_t} s", f"t = {last_t:g} s"),
+              f"the slider at its end shows each law's last frame alone and its time ({shown[:2]}, t = {last_t})")
         shot = os.path.join(work, "report_screenshot.png")
         r, _ = render(report, "--window-size=1280,3000", f"--screenshot={shot}")
         check(r.returncode == 0 and os.path.getsize(shot) > 50000, f"a screenshot is kept: {shot}")

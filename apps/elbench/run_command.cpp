@@ -150,6 +150,7 @@ int run_command(const std::vector<std::string>& args) {
     throw UsageError("--cross-check=" + check_integrator + ": actuation.time_constant " + why);
   }
   study::StudyOptions options;
+  options.trace.motion = true;  // the summary draws each law's arm moving (the report's motion view)
   if (vm.count("controllers")) options.only = controller_list(vm);
   options.threads = thread_option(vm);
   std::vector<std::string> chosen;

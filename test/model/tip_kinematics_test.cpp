@@ -137,5 +137,45 @@ TEST_CASE("the planar arms' tips: finite differences, and the two-link closed fo
     const Eigen::Vector3d da = closed.tip()->bias_acceleration(q, qd), db = urdf.tip()->bias_acceleration(q, qd);
     CHECK(std::abs(da.x() - db.x()) < 1e-11);
     CHECK(std::abs(da.y() - db.z()) < 1e-11);
+    // Their stick figures too: base, shoulder, elbow, tip, point by point.
+    const auto sa = closed.tip()->skeleton(q), sb = urdf.tip()->skeleton(q);
+    REQUIRE(sa.size() == 4);
+    REQUIRE(sb.size() == 4);
+    for (std::size_t i = 0; i < 4; ++i) {
+      CHECK(std::abs(sa[i].x() - sb[i].x()) < 1e-12);
+      CHECK(std::abs(sa[i].y() - sb[i].z()) < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("a stick figure is rigid: the base, every joint and the tip, its segments the same at every pose",
+          "[model][task]") {
+  // What the report draws moving: the base's origin first, the tip last, n + 2 points, and the
+  // distance between consecutive points (a link's length between its joints' axes) independent of q.
+  std::mt19937 rng(39);
+  std::vector<std::pair<std::string, std::shared_ptr<const model::Plant>>> plants;
+  for (const char* name : {"pick_place.yaml", "three_link_pick_place.yaml", "fr3_pick_place.yaml", "ur5e_pick_place.yaml"}) {
+    plants.emplace_back(name, scenario::load_scenario(std::string(ELBENCH_SOURCE_DIR) + "/configs/" + name).plant);
+  }
+  for (const auto& [name, plant] : plants) {
+    INFO(name);
+    const model::TipKinematics* tip = plant->tip();
+    REQUIRE(tip != nullptr);
+    const int n = plant->dofs();
+    const Vector zero = Vector::Zero(n);
+    const auto rest = tip->skeleton(zero);
+    REQUIRE(rest.size() == static_cast<std::size_t>(n + 2));
+    for (int k = 0; k < 10; ++k) {
+      const Vector q = random_vector(rng, n, 3.0);
+      const auto points = tip->skeleton(q);
+      REQUIRE(points.size() == rest.size());
+      CHECK(points.front().norm() == 0.0);
+      CHECK((points.back() - tip->position(q)).norm() < 1e-12);
+      // The first joint's origin is fixed to the base; every later segment keeps its length.
+      CHECK((points[1] - rest[1]).norm() < 1e-12);
+      for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+        CHECK(std::abs((points[i + 1] - points[i]).norm() - (rest[i + 1] - rest[i]).norm()) < 1e-12);
+      }
+    }
   }
 }

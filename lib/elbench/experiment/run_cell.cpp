@@ -19,7 +19,7 @@ namespace {
 /// CVODE's callbacks).
 class FanOut final : public sim::SampleObserver {
  public:
-  FanOut(std::array<sim::SampleObserver*, 3> to, const std::atomic<bool>* cancel) : to_(to), cancel_(cancel) {}
+  FanOut(std::array<sim::SampleObserver*, 4> to, const std::atomic<bool>* cancel) : to_(to), cancel_(cancel) {}
   void on_sample(const sim::Sample& s) override {
     if (cancel_ && cancel_->load(std::memory_order_relaxed)) throw Cancelled();
     for (sim::SampleObserver* o : to_) {
@@ -28,8 +28,27 @@ class FanOut final : public sim::SampleObserver {
   }
 
  private:
-  std::array<sim::SampleObserver*, 3> to_;
+  std::array<sim::SampleObserver*, 4> to_;
   const std::atomic<bool>* cancel_;
+};
+
+/// The first logged sample at or after each of kMotionFrames + 1 evenly
+/// spaced times of the run.
+class MotionRecorder final : public sim::SampleObserver {
+ public:
+  MotionRecorder(MotionFrames& frames, double duration) : frames_(frames), step_(duration / kMotionFrames) {}
+  void on_sample(const sim::Sample& s) override {
+    if (s.t + 1e-12 < next_ * step_) return;
+    frames_.t.push_back(s.t);
+    frames_.q.push_back(s.q);
+    frames_.q_ref.push_back(s.q_ref);
+    while (next_ * step_ <= s.t + 1e-12) ++next_;
+  }
+
+ private:
+  MotionFrames& frames_;
+  double step_;
+  long next_ = 0;
 };
 
 }  // namespace
@@ -75,8 +94,10 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   }
   std::optional<metrics::TipMetricsAccumulator> tip;
   if (s.problem.task_bound) tip.emplace(*s.plant->tip(), s.window_start, s.window_end);
-  FanOut observer({&metrics, tip ? &*tip : nullptr, traced ? &*traced : nullptr}, cancel);
   ControllerRun run;
+  MotionRecorder motion(run.motion, s.simulation.duration);
+  FanOut observer({&metrics, tip ? &*tip : nullptr, traced ? &*traced : nullptr, trace_spec.motion ? &motion : nullptr},
+                  cancel);
   run.name = spec.name;
   run.type = spec.type;
   run.model_payload = spec.model_payload;

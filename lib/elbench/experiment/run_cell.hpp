@@ -16,6 +16,13 @@
 
 namespace elbench::experiment {
 
+/// The arm's pose at evenly spaced times of a run, for the report's drawing
+/// of it moving: q and the reference's q_d at each frame.
+struct MotionFrames {
+  std::vector<double> t;       ///< s
+  std::vector<Vector> q, q_ref;  ///< rad (or m)
+};
+
 struct ControllerRun {
   std::string name;
   std::string type;
@@ -25,8 +32,12 @@ struct ControllerRun {
   metrics::TrackingMetrics metrics;
   std::optional<metrics::TipMetrics> tip;  ///< in a scenario with a task-space box
   std::string relaxation_unit;  ///< its slack's unit, for a law that may relax its constraints; "" otherwise
+  MotionFrames motion;          ///< the pose at up to kMotionFrames + 1 times, t = 0 first
   double wall_s = 0.0;  ///< this controller's simulation, wall clock (s)
 };
+
+/// Frames of a run's motion kept for the report (a 150 s run: one per 1.25 s).
+inline constexpr int kMotionFrames = 120;
 
 /// A run stopped because its cancel flag was set (Ctrl-C in Python).
 struct Cancelled : std::runtime_error {

@@ -1,11 +1,13 @@
 #include "elbench/io/json_summary.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <openssl/evp.h>
 
 #include "elbench/base/units.hpp"
 #include "elbench/io/stats_json.hpp"
+#include "elbench/model/tip_kinematics.hpp"
 #include "elbench/study/improvement.hpp"
 #include "elbench/io/build_json.hpp"
 
@@ -79,6 +81,27 @@ Json tip_json(const metrics::TipMetrics& t) {
 }
 
 /// The single status and failure time of earlier outputs, kept one more release.
+/// The arm as a stick figure at each kept frame, flat (x, y, z of the base,
+/// each joint, the tip, in the base frame, m, to 1 mm), and the
+/// reference's tip: what the report draws moving. Null without frames or a
+/// plant without a tip.
+Json motion_json(const study::ControllerRun& r, const model::Plant& plant) {
+  const model::TipKinematics* tip = plant.tip();
+  if (!tip || r.motion.t.empty()) return nullptr;
+  const auto mm = [](double v) { return std::round(v * 1e3) / 1e3; };
+  Json frames = Json::array(), reference = Json::array();
+  for (std::size_t k = 0; k < r.motion.t.size(); ++k) {
+    Json points = Json::array();
+    for (const Eigen::Vector3d& p : tip->skeleton(r.motion.q[k])) {
+      for (const double v : {p.x(), p.y(), p.z()}) points.push_back(mm(v));
+    }
+    frames.push_back(std::move(points));
+    const Eigen::Vector3d d = tip->position(r.motion.q_ref[k]);
+    reference.push_back({mm(d.x()), mm(d.y()), mm(d.z())});
+  }
+  return {{"t", r.motion.t}, {"skeleton_m", frames}, {"reference_tip_m", reference}};
+}
+
 Json legacy_t_fail(const sim::RunEnd& e) { return e.reason == sim::EndReason::completed ? Json(nullptr) : Json(e.t); }
 
 Json cross_check_json(const std::vector<study::ControllerRun>& runs, const std::vector<study::CrossCheck>& checks) {
@@ -158,6 +181,45 @@ Json ensemble_json(const EnsembleReport& e) {
           {"controllers", controllers}};
 }
 
+/// `text` (nlohmann's dump with an indent) with every list of numbers on one
+/// line: a per-joint figure reads [0.1, 0.2], and a drawing's thousands of
+/// coordinates take kilobytes, not a line each.
+std::string compact_number_lists(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const auto is_number = [](const std::string& line) {
+    const std::size_t a = line.find_first_not_of(' ');
+    if (a == std::string::npos) return false;
+    std::string v = line.substr(a);
+    if (!v.empty() && v.back() == ',') v.pop_back();
+    if (v.empty() || v == "null") return v == "null";
+    return v.find_first_not_of("0123456789+-.eE") == std::string::npos;
+  };
+  std::string out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
+    std::size_t k = i + 1;
+    if (!line.empty() && line.back() == '[') {
+      while (k < lines.size() && is_number(lines[k])) ++k;
+      const std::size_t b = k < lines.size() ? lines[k].find_first_not_of(' ') : std::string::npos;
+      if (k > i + 1 && b != std::string::npos && lines[k][b] == ']') {
+        out += line;
+        for (std::size_t m = i + 1; m < k; ++m) {
+          out += lines[m].substr(lines[m].find_first_not_of(' '));
+          if (m + 1 < k) out += " ";
+        }
+        out += lines[k].substr(b) + "\n";
+        i = k;
+        continue;
+      }
+    }
+    out += line + "\n";
+  }
+  if (!out.empty()) out.pop_back();
+  return out;
+}
+
 }  // namespace
 
 std::string sha256_hex(const std::string& bytes) {
@@ -199,6 +261,7 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
                            : Json(nullptr)},
           {"peak", window ? Json(r.metrics.peak_relaxation) : Json(nullptr)}};
     }
+    if (Json motion = motion_json(r, *s.plant); !motion.is_null()) row["motion"] = std::move(motion);
     if (r.tip) {  // a task-space box is the true constraint: the joints' bound and the tip's figures beside it
       row["joint_constraint"] = joint_constraint_json(r.result.joint_constraint, r.result, r.metrics);
       row["tip"] = tip_json(*r.tip);
@@ -232,7 +295,7 @@ std::string json_summary(const scenario::Scenario& s, const std::vector<study::C
   }
   if (checks) doc["cross_check"] = cross_check_json(runs, *checks);
   if (ensemble) doc["ensemble"] = ensemble_json(*ensemble);
-  return doc.dump(2) + "\n";
+  return compact_number_lists(doc.dump(2)) + "\n";
 }
 
 }  // namespace elbench::io

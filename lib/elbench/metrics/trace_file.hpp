@@ -18,7 +18,7 @@ class TraceFile : public sim::SampleObserver {
 
 enum class TraceFormat { csv, npy };
 
-/// How a run's trace is written: its format, and its rate (Hz; 0: every
+/// What a run keeps besides its metrics. How its trace is written: its format, and its rate (Hz; 0: every
 /// logged sample). A rate below the log rate keeps every k-th logged
 /// sample, k = round(log rate / rate), the first (t = 0) included: the
 /// figures need far fewer points than the metrics (150 s of twelve laws at
@@ -26,6 +26,10 @@ enum class TraceFormat { csv, npy };
 struct TraceSpec {
   TraceFormat format = TraceFormat::csv;
   double rate = 0.0;
+  /// Keep the run's pose at evenly spaced times (experiment::MotionFrames),
+  /// for the report's drawing of the arm moving; a study of thousands of
+  /// runs that reports none leaves it off.
+  bool motion = false;
 };
 
 /// Every `stride`-th sample of what it is given, from the first, to `to`.

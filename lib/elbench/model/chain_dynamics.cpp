@@ -137,6 +137,21 @@ Eigen::Vector3d ChainDynamics::tip_position(ConstVecRef q) const {
   return p + r * tip_translation_;
 }
 
+std::vector<Eigen::Vector3d> ChainDynamics::skeleton(ConstVecRef q) const {
+  Poses x;
+  poses(q, x);
+  std::vector<Eigen::Vector3d> points{V3::Zero()};
+  M3 r = M3::Identity();
+  V3 p = V3::Zero();
+  for (int i = 0; i < dofs(); ++i) {
+    p += r * x.translation[i];
+    r = r * x.rotation[i];
+    points.push_back(p);
+  }
+  points.push_back(p + r * tip_translation_);
+  return points;
+}
+
 void ChainDynamics::tip_jacobian(ConstVecRef q, MatRef j) const {
   Poses x;
   poses(q, x);

@@ -109,6 +109,9 @@ class ChainDynamics {
   /// ∂p/∂q of that point (3 × n): z_i × (p − o_i) for a revolute joint i
   /// (axis z_i through o_i), z_i for a prismatic one.
   void tip_jacobian(ConstVecRef q, MatRef j) const;
+  /// The base's origin, each joint frame's origin (on its axis) and the
+  /// chain's end, in the base frame (m): the arm as a stick figure.
+  std::vector<Eigen::Vector3d> skeleton(ConstVecRef q) const;
   /// J̇ q̇ of that point: its classical acceleration at q̈ = 0 without
   /// gravity, from the RNEA's forward pass (m/s²).
   Eigen::Vector3d tip_bias_acceleration(ConstVecRef q, ConstVecRef qd) const;

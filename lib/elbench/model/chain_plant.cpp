@@ -23,6 +23,7 @@ class ChainTip final : public TipKinematics {
   Eigen::Vector3d bias_acceleration(ConstVecRef q, ConstVecRef qd) const override {
     return dynamics_.tip_bias_acceleration(q, qd);
   }
+  std::vector<Eigen::Vector3d> skeleton(ConstVecRef q) const override { return dynamics_.skeleton(q); }
 
  private:
   ChainDynamics dynamics_;

@@ -20,6 +20,9 @@ class TipKinematics {
   virtual void jacobian(ConstVecRef q, MatRef j) const = 0;
   /// J̇(q, q̇) q̇: the tip's acceleration at q̈ = 0 (m/s²).
   virtual Eigen::Vector3d bias_acceleration(ConstVecRef q, ConstVecRef qd) const = 0;
+  /// The arm as a stick figure in the base frame (m): the base's origin,
+  /// each joint's origin in order, then the tip. Allocates: for drawings.
+  virtual std::vector<Eigen::Vector3d> skeleton(ConstVecRef q) const = 0;
 };
 
 /// The tip's error from the reference's tip, e = p(q) − p(q_d), and its
@@ -64,6 +67,16 @@ class PlanarTip final : public TipKinematics {
       y += lengths_[static_cast<std::size_t>(i)] * std::cos(phi[i]);
       j(0, i) = x, j(1, i) = y, j(2, i) = 0.0;
     }
+  }
+  /// The base, each joint (each link's start: the first at the base) and the tip.
+  std::vector<Eigen::Vector3d> skeleton(ConstVecRef q) const override {
+    std::vector<Eigen::Vector3d> points{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    double phi = 0.0;
+    for (std::size_t i = 0; i < lengths_.size(); ++i) {
+      phi += q[static_cast<Eigen::Index>(i)];
+      points.push_back(points.back() + lengths_[i] * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.0));
+    }
+    return points;
   }
   /// Σ l_i φ̇_i² (−cos φ_i, −sin φ_i, 0): each link's centripetal term.
   Eigen::Vector3d bias_acceleration(ConstVecRef q, ConstVecRef qd) const override {

@@ -34,12 +34,27 @@ figcaption{font-size:.9em}.legend{display:block;margin-top:.2em}
 pre{background:#f4f4f4;padding:.6em;overflow-x:auto;font-size:.85em;white-space:pre-wrap}
 dl{display:grid;grid-template-columns:max-content auto;gap:.15em 1em}dt{font-weight:600}dd{margin:0}
 .bad{color:#a00000;font-weight:600}.good{color:#006400}
+.motion{display:grid;grid-template-columns:repeat(auto-fill,minmax(230px,1fr));gap:.6em}
+.motion figure{margin:0}.motion svg{border:1px solid #ddd}input[type=range]{width:60%;vertical-align:middle}
+table.heat td{text-align:center}
 @media print{body{max-width:none;font-size:11pt}th{cursor:auto}nav{display:none}.scroll{overflow:visible}}
 )";
 
-// Sorting by a click, the page's only script; without it the tables read
-// as written.
+// Sorting by a click, and the motion view's slider: the page's only script;
+// without it the tables read as written and each arm shows its first frame.
 constexpr const char* kScript = R"(
+document.querySelectorAll("input[type=range]").forEach(function (range) {
+  var section = range.closest("section"), out = range.parentNode.querySelector("output");
+  range.addEventListener("input", function () {
+    var k = Number(range.value), t = null;
+    section.querySelectorAll("div.motion svg").forEach(function (svg) {
+      var frames = svg.querySelectorAll("g.frame"), shown = Math.min(k, frames.length - 1);
+      frames.forEach(function (g, i) { g.style.display = i === shown ? "" : "none"; });
+      if (frames.length === Number(range.max) + 1) t = frames[k].dataset.t;
+    });
+    if (out && t !== null) out.textContent = "t = " + t + " s";
+  });
+});
 document.querySelectorAll("table").forEach(function (table) {
   table.querySelectorAll("th").forEach(function (th, column) {
     th.setAttribute("aria-sort", "none");

@@ -16,6 +16,7 @@
 
 #include "elbench/experiment/build.hpp"
 #include "elbench/report/html.hpp"
+#include "elbench/report/motion_view.hpp"
 #include "elbench/report/svg_chart.hpp"
 
 namespace elbench::report {
@@ -148,6 +149,8 @@ Markup run_section(const Input& input, std::vector<ReadFile>& files) {
     }
   }
   h << table_html(metrics);
+  h << margin_heatmap(s);
+  h << motion_section(s, input.path);
 
   // Replicas (run --repeat R): each figure's median with its interval.
   if (s.contains("ensemble") && s["ensemble"].is_object()) {
