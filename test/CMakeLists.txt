@@ -185,6 +185,8 @@ set_tests_properties(cli.trace_size_said_before_the_run PROPERTIES PASS_REGULAR_
   "the traces will take about 2[0-9][0-9] MB \\(150001 rows for each of 12 laws at 1000 Hz\\);.*--trace-rate 100 writes about 2[0-9] MB")
 expect_exit(bad.trace_rate 2 "--trace-rate: 'fast' is neither a number of Hz > 0 nor 'log'"
             $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --csv ${CMAKE_CURRENT_BINARY_DIR}/trace_rate_out --trace-rate fast)
+expect_exit(bad.trace_rate_without_traces 2 "--trace-rate: sets the rate of --csv or --npy traces; give one of them"
+            $<TARGET_FILE:elbench> run ${configs}/pick_place.yaml --trace-rate 100)
 add_test(NAME cli.run_prints_table COMMAND elbench run ${configs}/pick_place.yaml --controllers pd_gravity,computed_torque
                                            --set simulation.duration=25 --set metrics.window=[20,25])
 set_tests_properties(cli.run_prints_table PROPERTIES PASS_REGULAR_EXPRESSION
