@@ -63,6 +63,17 @@ TEST_CASE("one replica is the study itself, and replicas do not depend on thread
   for (std::size_t k = 0; k < 3; ++k) {
     for (std::size_t c = 0; c < 2; ++c) CHECK(a[k][c].metrics[metrics::rms_e] == b[k][c].metrics[metrics::rms_e]);
   }
+  // Replica 0 alone keeps the motion the report draws, as it alone writes traces; the study keeps it
+  // at 121 times, t = 0 first, and none without asking.
+  study::StudyOptions drawn = options;
+  drawn.trace.motion = true;
+  const auto c = study::run_replicas(s, drawn, {3, study::kDefaultPerturbation});
+  CHECK(c[0][0].motion.t.size() == static_cast<std::size_t>(experiment::kMotionFrames + 1));
+  CHECK(c[0][0].motion.t.front() == 0.0);
+  CHECK(c[0][0].motion.q.size() == c[0][0].motion.t.size());
+  CHECK(c[1][0].motion.t.empty());
+  CHECK(c[2][1].motion.t.empty());
+  CHECK(a[0][0].motion.t.empty());
   // A perturbation of 1e-6 deg moves the figures, a little.
   CHECK(a[1][0].metrics[metrics::rms_e] != a[0][0].metrics[metrics::rms_e]);
   CHECK(a[1][0].metrics[metrics::rms_e][0] == Approx(a[0][0].metrics[metrics::rms_e][0]).epsilon(1e-4));

@@ -66,7 +66,11 @@ void run_cells(std::size_t groups, CellsOf&& cells_of, Keep&& keep, const CellLo
       const Cell& cell = cells[k];
       CellOutcome out;
       try {
-        out.run = run_controller(*cell.scenario, cell.law, cell.trace_dir, loop.cancel, loop.trace);
+        // Replica 0 alone keeps its motion, as it alone writes traces: an ensemble of
+        // thousands of replicas would otherwise hold thousands of drawings.
+        metrics::TraceSpec trace = loop.trace;
+        trace.motion = trace.motion && cell.replica == 0;
+        out.run = run_controller(*cell.scenario, cell.law, cell.trace_dir, loop.cancel, trace);
       } catch (const Cancelled&) {
         throw;  // the whole loop stops; no outcome is made of it
       } catch (const std::exception& e) {
