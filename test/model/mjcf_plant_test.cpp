@@ -281,6 +281,15 @@ TEST_CASE("MJCF files that are not what the plant reads are refused, naming why"
              Contains("outside the model's folder"));
   CHECK_THAT(refused("elbench_absolute.xml", arm("", "<asset><mesh file=\"/etc/passwd.stl\"/></asset>")),
              Contains("outside the model's folder"));
+  {  // A link beside the model that leads out of its folder counts where it leads.
+    const auto folder = std::filesystem::temp_directory_path() / "elbench_mjcf_link";
+    std::filesystem::remove_all(folder);
+    std::filesystem::create_directories(folder);
+    std::filesystem::create_directory_symlink("/etc", folder / "inside");
+    std::ofstream(folder / "arm.xml") << arm("", "<include file=\"inside/hostname\"/>");
+    CHECK_THAT(refusal((folder / "arm.xml").string(), "a"), Contains("outside the model's folder"));
+    std::filesystem::remove_all(folder);
+  }
   // An attribute MuJoCo 2.2 does not know (a later release's) names itself and the version.
   CHECK_THAT(refused("elbench_later.xml",
                      "<mujoco><worldbody><body name=\"a\"><joint name=\"j\" actuatorfrcrange=\"-1 1\"/><geom "

@@ -28,11 +28,17 @@ struct Scan {
 fs::path inside(const Scan& s, const std::string& dir, const std::string& name, const std::string& what) {
   const fs::path relative = fs::path(dir) / name;
   const fs::path normal = relative.lexically_normal();
-  if (relative.is_absolute() || normal.empty() || *normal.begin() == "..") {
+  const auto outside = [&] {
     throw ParameterError("file", what + " '" + printable(relative.string()) +
                                      "' is outside the model's folder; elbench reads only files beside the model "
                                      "(copy it there and name it relatively)");
-  }
+  };
+  if (relative.is_absolute() || normal.empty() || *normal.begin() == "..") outside();
+  // A link inside the folder may point out of it: where the path leads counts, not how it is spelt.
+  std::error_code ec;
+  const fs::path real = fs::weakly_canonical(s.folder / normal, ec), home = fs::weakly_canonical(s.folder, ec);
+  const fs::path within = real.lexically_relative(home);
+  if (ec || within.empty() || *within.begin() == "..") outside();
   return s.folder / normal;
 }
 
@@ -96,6 +102,7 @@ void scan_element(Scan& s, const tinyxml2::XMLElement& e, int depth) {
 MjcfAssets scan_mjcf_assets(const std::string& file) {
   Scan s;
   s.folder = fs::path(file).parent_path();
+  if (s.folder.empty()) s.folder = ".";
   scan_file(s, file, 0);
   return s.out;
 }

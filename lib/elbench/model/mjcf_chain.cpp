@@ -30,6 +30,9 @@ struct Pose {
 V3 v3(const mjtNum* a) { return V3(a[0], a[1], a[2]); }
 M3 rotation(const mjtNum* quat) { return Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix(); }
 
+/// Bodies in one file, as for a URDF's links: a humanoid with hands has about a hundred.
+constexpr int kMaxBodies = 1000;
+
 /// MuJoCo 2.2's loader keeps process-wide state (the last parsed model,
 /// the user handlers): one reading at a time.
 std::mutex& loader_mutex() {
@@ -107,6 +110,10 @@ ModelPtr load(const std::string& file, const std::vector<std::string>& missing, 
   mju_user_warning = nullptr;
   load_warnings = nullptr;
   if (!m) throw ParameterError("file", loader_message(file, error));
+  if (m->nbody > kMaxBodies + 1) {  // the world is a body too
+    throw ParameterError("file", "'" + file + "' has " + std::to_string(m->nbody - 1) +
+                                     " bodies; elbench reads robot descriptions of at most " + std::to_string(kMaxBodies));
+  }
   return m;
 }
 
@@ -143,7 +150,9 @@ Pose local_pose(const mjModel& m, int b) { return {rotation(m.body_quat + 4 * b)
 
 class Reader {
  public:
-  Reader(const mjModel& m, const MjcfChainRequest& r) : m_(m), request_(r) {}
+  Reader(const mjModel& m, const MjcfChainRequest& r) : m_(m), request_(r), children_(static_cast<std::size_t>(m.nbody)) {
+    for (int b = 1; b < m.nbody; ++b) children_[static_cast<std::size_t>(m.body_parentid[b])].push_back(b);
+  }
 
   MjcfChain read() {
     find_ends();
@@ -215,8 +224,8 @@ class Reader {
   /// folded into the body b rides on.
   void fold_branches(int b, int next_on_path) {
     std::vector<std::pair<int, Pose>> open;
-    for (int c = 1; c < m_.nbody; ++c) {
-      if (m_.body_parentid[c] == b && c != next_on_path) open.push_back({c, frames_[b].pose});
+    for (const int c : children_[static_cast<std::size_t>(b)]) {
+      if (c != next_on_path) open.push_back({c, frames_[b].pose});
     }
     while (!open.empty()) {
       const auto [c, parent] = open.back();
@@ -240,9 +249,7 @@ class Reader {
       }
       fold(c, {frames_[b].body, pose});  // the body's frame, where its children hang
       folded_ += (folded_.empty() ? "" : ", ") + printable(name_of(m_, mjOBJ_BODY, c, "body"));
-      for (int g = 1; g < m_.nbody; ++g) {
-        if (m_.body_parentid[g] == c) open.push_back({g, pose});
-      }
+      for (const int g : children_[static_cast<std::size_t>(c)]) open.push_back({g, pose});
     }
   }
 
@@ -415,6 +422,7 @@ class Reader {
   V3 tip_point_ = V3::Zero();
   std::vector<int> path_;          ///< the bodies from below the base to the tip's
   std::vector<int> chain_joints_;  ///< MuJoCo's joint ids, base to tip
+  std::vector<std::vector<int>> children_;  ///< each body's children, by id
   std::map<int, Frame> frames_;
   std::set<std::string> used_locks_;
   std::string folded_, held_, left_out_;
@@ -482,13 +490,11 @@ std::vector<MjcfBody> mjcf_bodies(const std::string& file) {
   for (int b = 0; b < m->nbody; ++b) {
     MjcfBody body{name_of(*m, mjOBJ_BODY, b, "body"), b ? m->body_parentid[b] : -1, {}, m->body_mass[b], {}};
     for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
-      body.joints.push_back(name_of(*m, mjOBJ_JOINT, j, "joint") + " (" + types[m->jnt_type[j]] + ")");
-    }
-    for (int s = 0; s < m->nsite; ++s) {
-      if (m->site_bodyid[s] == b) body.sites.push_back(name_of(*m, mjOBJ_SITE, s, "site"));
+      body.joints.push_back({name_of(*m, mjOBJ_JOINT, j, "joint"), types[m->jnt_type[j]]});
     }
     bodies.push_back(std::move(body));
   }
+  for (int s = 0; s < m->nsite; ++s) bodies[static_cast<std::size_t>(m->site_bodyid[s])].sites.push_back(name_of(*m, mjOBJ_SITE, s, "site"));
   return bodies;
 }
 

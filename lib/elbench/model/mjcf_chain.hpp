@@ -56,11 +56,14 @@ MjcfChain read_mjcf_chain(const MjcfChainRequest& request);
 
 /// A body of the file as MuJoCo compiled it, for a look at the tree.
 struct MjcfBody {
+  struct Joint {
+    std::string name, type;  ///< type: "hinge", "slide", "ball" or "free"
+  };
   std::string name;
-  int parent = -1;                  ///< its parent's index in the list; −1 for the world
-  std::vector<std::string> joints;  ///< its joints, each "name (type)"
-  double mass = 0.0;                ///< kg
-  std::vector<std::string> sites;   ///< the sites on it, which a chain can end at too
+  int parent = -1;                 ///< its parent's index in the list; −1 for the world
+  std::vector<Joint> joints;       ///< its joints, in MuJoCo's order
+  double mass = 0.0;               ///< kg
+  std::vector<std::string> sites;  ///< the sites on it, which a chain can end at too
 };
 
 /// Every body of the file, the world first, parents before children.
