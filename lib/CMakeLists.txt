@@ -32,6 +32,7 @@ add_library(elbench_core
   elbench/model/urdf_chain.cpp
   elbench/model/urdf_plant.cpp
   elbench/model/mjcf_assets.cpp
+  elbench/model/description_bytes.cpp
   elbench/model/mjcf_chain.cpp
   elbench/model/mjcf_plant.cpp
   elbench/model/chain_plant.cpp

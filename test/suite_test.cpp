@@ -2,11 +2,15 @@
 // cache key depends on.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
+#include "elbench/base/read_file.hpp"
+#include "elbench/model/description_bytes.hpp"
 #include "elbench/scenario/load_scenario.hpp"
-#include "elbench/suite/suite_plan.hpp"
 #include "elbench/suite/ranking.hpp"
+#include "elbench/suite/suite_plan.hpp"
 
 using namespace elbench;
 
@@ -72,4 +76,28 @@ TEST_CASE("a cell's identity is its law's entry and the scenario without the oth
   const std::string plant = edit("simulation: {duration: 2,", "simulation: {duration: 1.5,");
   CHECK(id(plant, "asmc") != asmc);         // what every law runs on
   CHECK(id(plant, "pd_gravity") != pd);
+}
+
+TEST_CASE("a cell's identity follows an MJCF model's included files, a URDF's bytes as before", "[suite][mjcf]") {
+  // MuJoCo reads what the model includes: an edit there must rerun the cell, not reuse it.
+  const auto folder = std::filesystem::temp_directory_path() / "elbench_identity_mjcf";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const auto model = folder / "arm.xml";
+  std::ofstream(model) << "<mujoco><include file=\"body.xml\"/></mujoco>";
+  const auto write_body = [&](double mass) {
+    std::ofstream(folder / "body.xml") << "<mujoco><worldbody><body name=\"a\"><joint name=\"j\"/><inertial "
+                                          "pos=\"0.1 0 0\" mass=\"" << mass << "\" diaginertia=\"0.01 0.01 0.01\"/>"
+                                          "</body></worldbody></mujoco>";
+  };
+  const std::string text = scenario::read_scenario_file(kSmall);
+  write_body(1.0);
+  const std::string before = suite::cell_identity(text, kSmall, model.string(), "asmc");
+  CHECK(suite::cell_identity(text, kSmall, model.string(), "asmc") == before);
+  write_body(2.0);  // the included file alone changes
+  CHECK(suite::cell_identity(text, kSmall, model.string(), "asmc") != before);
+  std::filesystem::remove_all(folder);
+  // A URDF's part of the key is its bytes alone, as in earlier builds' caches.
+  const std::string urdf = std::string(ELBENCH_SOURCE_DIR) + "/models/two_link.urdf";
+  CHECK(model::description_bytes(urdf) == read_regular_file(urdf));
 }

@@ -1,6 +1,6 @@
 #include "elbench/experiment/inputs.hpp"
 
-#include "elbench/base/read_file.hpp"
+#include "elbench/model/description_bytes.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/experiment/build.hpp"
@@ -21,7 +21,7 @@ std::string identity(const Inputs& in) {
   std::string text;
   field(text, "scenario", scenario::effective_text(in.scenario_text, in.scenario_file, in.sets));
   // The run reads the plant's file when it loads the scenario: what it read then is hashed now.
-  if (!s.plant_file.empty()) field(text, "plant file", io::sha256_hex(read_regular_file(s.plant_file)));
+  if (!s.plant_file.empty()) field(text, "plant file", io::sha256_hex(model::description_bytes(s.plant_file)));
   for (const std::string& part : in.registered) field(text, "registered", part);
   field(text, "elbench", build_stamp());
   return io::sha256_hex(text);

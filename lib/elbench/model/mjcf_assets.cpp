@@ -76,6 +76,7 @@ void scan_element(Scan& s, const tinyxml2::XMLElement& e, int depth) {
     }
     const fs::path path = inside(s, "", file, "included file");
     if (!exists_as_file(path)) throw ParameterError("file", "included file '" + printable(file) + "' is missing");
+    s.out.included.push_back(path.lexically_relative(s.folder).string());
     scan_file(s, path, depth + 1);
   } else if (file && (name == "mesh" || name == "texture" || name == "hfield" || name == "skin")) {
     const fs::path path = inside(s, name == "mesh" || name == "skin" ? s.meshdir : s.texturedir, file, name + " file");

@@ -14,6 +14,8 @@ struct MjcfAssets {
   /// Mesh files the model names and its folder does not hold, by the name
   /// MuJoCo's virtual file system looks them up by (the file name, no folder).
   std::vector<std::string> missing_meshes;
+  /// Every file it includes, as read (relative to the model's folder), in reading order.
+  std::vector<std::string> included;
 };
 
 /// Scans `file` and the files it includes. Throws ParameterError("file")

@@ -5,7 +5,7 @@
 #include <optional>
 #include <sstream>
 
-#include "elbench/base/read_file.hpp"
+#include "elbench/model/description_bytes.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/node_rules.hpp"
 #include "elbench/scenario/overrides.hpp"
@@ -18,11 +18,12 @@ namespace elbench::suite {
 using namespace elbench::scenario;
 namespace {
 
-/// What a scenario's results depend on of its plant's file: its bytes,
-/// tagged (none for a closed-form plant). The tag is always there, so cell
-/// keys are those of earlier builds' caches.
+/// What a scenario's results depend on of its plant's file: its bytes and
+/// an MJCF model's included files' (model/description_bytes.hpp), tagged
+/// (none for a closed-form plant). The tag is always there, so cell keys
+/// are those of earlier builds' caches.
 std::string plant_bytes(const std::string& plant_file) {
-  return std::string("\0plant file\0", 12) + (plant_file.empty() ? "" : read_regular_file(plant_file));
+  return std::string("\0plant file\0", 12) + (plant_file.empty() ? "" : model::description_bytes(plant_file));
 }
 
 }  // namespace
