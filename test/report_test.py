@@ -109,6 +109,9 @@ try:
     # and each run's arm moving, one drawing per law (two laws, the run and the ensemble run).
     check(len(page.figures) == 5 + 2 + 2 + 1 + 1 + 4, f"fifteen figures ({len(page.figures)})")
     check(all(f["svg"] and f["title"] and f["desc"] for f in page.figures), "every figure is an SVG with a title and a description")
+    bound_swatches = re.findall(r'<span><i style="([^"]*)"></i>bound b1</span>', text)
+    check(bound_swatches and all("dashed" in style for style in bound_swatches),
+          f"the bound's legend swatch is dashed, as its line is ({bound_swatches[:1]})")
     addresses = [a for a in re.findall(r"(?:https?|ftp)://[^\s\"'<>]+", text) if a != "http://www.w3.org/2000/svg"]
     check(not addresses and not page.links, f"no address outside the file ({addresses[:3]}, {page.links[:3]})")
 

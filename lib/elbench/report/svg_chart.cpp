@@ -220,9 +220,12 @@ Markup figure(const Chart& c) {
     s << "<span class=\"legend\">";
     for (const Line& l : c.lines) {
       if (l.label.empty()) continue;
-      s << "<span><i style=\"background:" << color(l.color);
-      if (l.dashed) s << ";opacity:.6";
-      s << "\"></i>" << l.label << "</span>";
+      // A dashed line's swatch is dashed too (it was a solid block, unlike the line it names).
+      if (l.dashed) {
+        s << "<span><i style=\"height:0;border-top:.22em dashed " << color(l.color) << "\"></i>" << l.label << "</span>";
+      } else {
+        s << "<span><i style=\"background:" << color(l.color) << "\"></i>" << l.label << "</span>";
+      }
     }
     s << "</span>";
   }
