@@ -36,4 +36,13 @@ with tempfile.TemporaryDirectory() as here:
     ablf = laws["ablf"]["end"]
     check(ablf["reason"] == "step_floor" and abs(ablf["t"] - 0.21) < 0.005,
           f"ablf stops at its step floor at 0.21 s, as the page says (at {ablf['t']:.4g} s)")
+    # The page's last step, its report: a 7-joint arm's metrics fold to a row per law, the joints on
+    # demand, and each law's arm is drawn moving.
+    page = os.path.join(here, "panda.html")
+    done = subprocess.run([elbench, "report", os.path.join(here, "panda.json"), "-o", page], capture_output=True, text=True)
+    text = open(page, encoding="utf-8").read() if done.returncode == 0 else ""
+    check("each figure its worst joint" in text and "<details><summary>Every joint (7 per controller)</summary>" in text,
+          "the report folds the 7-joint metrics to a row per law, the joints on demand")
+    check(text.count("<g class=\"frame\"") == sum(len(c["motion"]["t"]) for c in summary["controllers"]),
+          "the report draws every law's frames")
 finish()

@@ -86,6 +86,9 @@ struct MetricColumn {
   const char* title;
   const char* key;
 };
+/// From this many joints on, the run's metrics fold to a row per law.
+constexpr std::size_t kFoldFromJoints = 4;
+
 constexpr MetricColumn kRunMetrics[] = {{"RMS e (deg)", "rms_e_deg"},         {"peak e (deg)", "peak_e_deg"},
                                         {"RMS ė (deg/s)", "rms_ed_deg"},      {"max |e|/b", "max_bound_ratio"},
                                         {"time outside (%)", "outside_share"}, {"τ RMS (N·m)", "rms_tau"},
@@ -148,7 +151,32 @@ Markup run_section(const Input& input, std::vector<ReadFile>& files) {
       metrics.add(std::move(row));
     }
   }
-  h << table_html(metrics);
+  // From four joints on, a row per law and joint is a long table (72 rows for twelve laws on six
+  // joints): one row per law with its worst joint shown, the joints on demand (<details>).
+  if (n >= kFoldFromJoints) {
+    Table worst{"Metrics over the window, one row per controller: each figure its worst joint's (the largest over "
+                    "the joints; the joints below)",
+                {"controller"},
+                {}};
+    for (auto& m : kRunMetrics) worst.headers.push_back(m.title);
+    for (auto& c : s["controllers"]) {
+      std::vector<Cell> row{text_cell(str(c["name"]))};
+      for (auto& m : kRunMetrics) {
+        const double scale = std::string(m.key) == "outside_share" ? 100.0 : 1.0;
+        double largest = kNaN;
+        for (std::size_t j = 0; j < n; ++j) {
+          const double v = at(c["metrics"][m.key], j);
+          if (std::isfinite(v) && !(largest >= v)) largest = v;  // NaN-safe: the first finite, then larger ones
+        }
+        row.push_back(number_cell(scale * largest, 4));
+      }
+      worst.add(std::move(row));
+    }
+    h << table_html(worst) << "<details><summary>Every joint (" << static_cast<double>(n) << " per controller)</summary>\n"
+      << table_html(metrics) << "</details>\n";
+  } else {
+    h << table_html(metrics);
+  }
   h << margin_heatmap(s);
   h << motion_section(s, input.path);
 
