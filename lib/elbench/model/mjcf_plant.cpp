@@ -5,6 +5,7 @@
 #include "elbench/model/chain_plant.hpp"
 #include "elbench/model/mjcf_chain.hpp"
 #include "elbench/model/parameter_error.hpp"
+#include "elbench/model/payload_gyration.hpp"
 #include "elbench/model/physical_range.hpp"
 
 namespace elbench::model {
@@ -42,15 +43,7 @@ std::shared_ptr<const Plant> make(ParameterReader& r) {
   request.locked_joints = r.scalars_under("locked_joints", Rule::finite);
   request.payload_body = r.text("payload_body", "");
   if (r.has("payload_offset")) request.payload_offset = vector3(r.list("payload_offset", {0.0, 0.0, 0.0}, Rule::finite));
-  const auto k = r.list("payload_gyration", {0.0, 0.0, 0.0}, Rule::nonnegative);
-  for (int a = 0; a < 3; ++a) require_physical(k[a], "payload_gyration." + std::to_string(a), kGyrationRadius);
-  request.payload_gyration = vector3(k);
-  const Eigen::Vector3d moments = request.payload_gyration.cwiseProduct(request.payload_gyration);
-  if (2 * moments.maxCoeff() > moments.sum() * (1 + 1e-12)) {
-    throw ParameterError("payload_gyration",
-                         "no body has these radii: the largest squared radius must be at most the sum of the other two "
-                         "(the triangle inequality of its principal moments)");
-  }
+  request.payload_gyration = read_payload_gyration(r);
   MjcfChain chain = read_mjcf_chain(request);
   for (const auto& note : chain.notes) say_once("note: " + request.file + ": " + note);
 

@@ -6,6 +6,7 @@
 #include "elbench/base/say_once.hpp"
 #include "elbench/model/kdl_chain.hpp"
 #include "elbench/model/parameter_error.hpp"
+#include "elbench/model/payload_gyration.hpp"
 #include "elbench/model/physical_range.hpp"
 
 namespace elbench::model {
@@ -72,18 +73,7 @@ PlantType urdf_plant_type() {
             o.payload_link = r.text("payload_link", request.tip);
             const auto offset = r.list("payload_offset", {0.0, 0.0, 0.0}, Rule::finite);
             o.payload_offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
-            const auto k = r.list("payload_gyration", {0.0, 0.0, 0.0}, Rule::nonnegative);
-            for (int a = 0; a < 3; ++a) require_physical(k[a], "payload_gyration." + std::to_string(a), kGyrationRadius);
-            o.payload_gyration = Eigen::Vector3d(k[0], k[1], k[2]);
-            // Principal moments k_x², k_y², k_z² (per kg): a body has them
-            // only if each is at most the sum of the other two.
-            const Eigen::Vector3d moments = o.payload_gyration.cwiseProduct(o.payload_gyration);
-            if (2 * moments.maxCoeff() > moments.sum() * (1 + 1e-12)) {
-              throw ParameterError("payload_gyration",
-                                   "no body has these radii: the largest squared radius must be at most the sum of the "
-                                   "other two (the triangle inequality of its principal moments), got " +
-                                       describe(k[0]) + ", " + describe(k[1]) + ", " + describe(k[2]) + " m");
-            }
+            o.payload_gyration = read_payload_gyration(r);
             const auto g = r.list("gravity", {0.0, 0.0, -9.81}, Rule::finite);
             o.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
             require_physical(o.gravity.norm(), "gravity", kGravity);
