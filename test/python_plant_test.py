@@ -57,6 +57,12 @@ check(np.allclose(got, expected, rtol=1e-12, atol=0), f"two-link M is the closed
 bad_inertia = os.path.join(source, "test/data/urdf/bad_inertia.urdf")
 check(elbench.plant("urdf", file=bad_inertia, tip="tool", allow_inconsistent_inertia=True).dofs == 3,
       "allow_inconsistent_inertia=True accepts the file that breaks the triangle inequality")
+balanced = elbench.plant("urdf", file=bad_inertia, tip="tool", balance_inertia=True)
+as_given = elbench.plant("urdf", file=bad_inertia, tip="tool", allow_inconsistent_inertia=True)
+qb = np.array([0.3, -0.4, 0.5])
+check(np.abs(balanced.mass_matrix(qb) - as_given.mass_matrix(qb)).max() > 1e-3
+      and np.linalg.eigvalsh(balanced.mass_matrix(qb)).min() > 0,
+      "balance_inertia=True mends the file's link instead (another M, positive definite)")
 
 # An MJCF arm from Python: the same two-link arm as its URDF, by the other reader.
 mjcf = elbench.plant("mjcf", file=os.path.join(source, "test/data/mjcf/two_link.xml"), tip="tool")

@@ -3,6 +3,7 @@
 // the file.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -249,6 +250,30 @@ TEST_CASE("an inconsistent inertia is accepted only when the scenario says so", 
   const auto& d = dynamic_cast<const model::UrdfPlant&>(*plant).description();
   REQUIRE(d.warnings.size() == 1);
   CHECK_THAT(d.warnings[0], Catch::Matchers::Contains("link 'link2'"));
+}
+
+TEST_CASE("balance_inertia mends a triangle-inequality violation as MuJoCo's balanceinertia does", "[model][urdf]") {
+  // link2's principal moments 0.01, 0.01, 0.04 break A + B >= C: balanced, all three become their mean
+  // 0.02 kg·m² about the centre of mass, and the link is a body that exists (M positive definite).
+  const auto plant = make({{"file", text(data("bad_inertia.urdf"))}, {"tip", text("tool")},
+                           {"balance_inertia", text("true")}});
+  const auto& urdf = dynamic_cast<const model::UrdfPlant&>(*plant);
+  REQUIRE(urdf.description().warnings.size() == 1);
+  CHECK_THAT(urdf.description().warnings[0], Catch::Matchers::Contains("link 'link2'") &&
+                                                 Catch::Matchers::Contains("balanced") &&
+                                                 Catch::Matchers::Contains("0.02 kg·m²"));
+  KDL::RigidBodyInertia link2 = urdf.description().chain.getSegment(1).getInertia();
+  const KDL::RotationalInertia about_com = link2.RefPoint(link2.getCOG()).getRotationalInertia();
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) CHECK(about_com.data[3 * a + b] == Approx(a == b ? 0.02 : 0.0).margin(1e-12));
+  }
+  // The same file accepted as given is another arm: its M differs.
+  const auto as_given = make({{"file", text(data("bad_inertia.urdf"))}, {"tip", text("tool")},
+                              {"allow_inconsistent_inertia", text("true")}});
+  const Vector q = (Vector(3) << 0.3, -0.4, 0.5).finished();
+  CHECK((test::mass_matrix(*plant, q, 0.0) - test::mass_matrix(*as_given, q, 0.0)).norm() > 1e-3);
+  const Eigen::LLT<Matrix> llt(test::mass_matrix(*plant, q, 0.0));
+  CHECK(llt.info() == Eigen::Success);
 }
 
 TEST_CASE("torque_limit: effort saturates at the URDF's effort limits, where the file gives them", "[scenario][urdf]") {

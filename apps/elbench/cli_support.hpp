@@ -29,7 +29,7 @@ inline constexpr const char* kUsage =
     "       elbench suite SUITE.yaml [--out DIR] [--threads N] [--shard K/N]\n"
     "       elbench report INPUT... -o REPORT.html [--title TEXT]\n"
     "       elbench inspect FILE.urdf|FILE.xml [--base LINK] [--tip LINK] [--q-deg Q...] [--lock NAME=VALUE ...]\n"
-    "                                          [--allow-inconsistent-inertia]\n"
+    "                                          [--allow-inconsistent-inertia] [--balance-inertia]\n"
     "       elbench gains [TYPE ...] [--dofs N]\n"
     "       elbench --help | --version\n";
 

@@ -98,6 +98,9 @@ po::options_description inspect_options() {
       "hold a joint off the chain at a position: --lock NAME=VALUE (rad or m), as plant.locked_joints")(
       "allow-inconsistent-inertia",
       "accept a link whose inertia no rigid body has, with a warning, as plant.allow_inconsistent_inertia")(
+      "balance-inertia",
+      "set the principal moments of a link that breaks the triangle inequality to their mean, with a warning, as "
+      "plant.balance_inertia (MuJoCo's balanceinertia)")(
       "help,h", "print this help");
   return o;
 }
@@ -114,6 +117,7 @@ int inspect_command(const std::vector<std::string>& args) {
   model::UrdfChainRequest request{file, vm.count("base") ? vm["base"].as<std::string>() : "",
                                   vm.count("tip") ? vm["tip"].as<std::string>() : ""};
   request.allow_inconsistent_inertia = vm.count("allow-inconsistent-inertia") > 0;
+  request.balance_inertia = vm.count("balance-inertia") > 0;
   request.locked_joints = locked_joints(vm);
   try {
     if (model::read_xml_file(file, "URDF or MJCF").shape.root == "mujoco") return inspect_mjcf(vm, file);

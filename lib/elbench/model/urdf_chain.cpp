@@ -188,10 +188,19 @@ void check_joint(const Joint& j) {
   if (j.type != Joint::FIXED && !(a.x * a.x + a.y * a.y + a.z * a.z > 0.0)) refuse("has no axis (xyz=\"0 0 0\")");
 }
 
+/// What is wrong with a link's inertia, "" when nothing; `triangle`: only
+/// its principal moments' triangle inequality (what balancing mends).
+struct InertiaProblem {
+  InertiaProblem(std::string w = "", bool t = false) : why(std::move(w)), triangle(t) {}
+  InertiaProblem(const char* w) : why(w) {}
+  std::string why;
+  bool triangle = false;
+};
+
 /// Positive mass with a positive-definite inertia whose principal moments
 /// meet the triangle inequality (each at most the sum of the other two), or
 /// a massless frame; returns what is wrong, or "".
-std::string inertia_problem(const urdf::Inertial& in) {
+InertiaProblem inertia_problem(const urdf::Inertial& in) {
   if (!(in.mass >= 0.0) || !std::isfinite(in.mass)) return "mass " + describe(in.mass) + " kg is not >= 0";
   if (in.mass != 0.0 && !(in.mass >= kUrdfLinkMass.low && in.mass <= kUrdfLinkMass.high)) {
     return "mass " + describe(in.mass) + " kg is neither 0 (a frame) nor within [" + describe(kUrdfLinkMass.low) + ", " +
@@ -208,11 +217,12 @@ std::string inertia_problem(const urdf::Inertial& in) {
   // slack of 1e-9 lets a thin rod through (p0 tiny but > 0, p1 = p2); an
   // ideal rod (p0 = 0) is not positive definite and is refused above.
   if (p[0] + p[1] < p[2] * (1.0 - 1e-9)) {
-    return "its principal moments " + describe(p[0]) + ", " + describe(p[1]) + ", " + describe(p[2]) +
-           " kg·m² break the triangle inequality (" + describe(p[0]) + " + " + describe(p[1]) + " < " + describe(p[2]) +
-           "): no rigid body has this inertia";
+    return {"its principal moments " + describe(p[0]) + ", " + describe(p[1]) + ", " + describe(p[2]) +
+                " kg·m² break the triangle inequality (" + describe(p[0]) + " + " + describe(p[1]) + " < " +
+                describe(p[2]) + "): no rigid body has this inertia",
+            true};
   }
-  return "";
+  return {};
 }
 
 /// The arm's reach: the lengths of the chain's joint offsets, the tip's
@@ -312,13 +322,25 @@ UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
       std::const_pointer_cast<urdf::Link>(link)->inertial.reset();
       continue;
     }
-    const std::string problem = inertia_problem(*link->inertial);
-    if (problem.empty()) continue;
-    const std::string what = "link '" + link->name + "': " + problem;
+    const InertiaProblem problem = inertia_problem(*link->inertial);
+    if (problem.why.empty()) continue;
+    const std::string what = "link '" + link->name + "': " + problem.why;
     if (mass_refused(link->inertial->mass)) throw ParameterError("file", what);  // never accepted
+    if (r.balance_inertia && problem.triangle) {
+      // MuJoCo's balanceinertia: the three principal moments set to their mean, so the
+      // inertia about the centre of mass is isotropic, tr(I)/3 · 1, whatever its axes were.
+      urdf::Inertial& in = *std::const_pointer_cast<urdf::Link>(link)->inertial;
+      const double mean = (in.ixx + in.iyy + in.izz) / 3.0;
+      in.ixx = in.iyy = in.izz = mean;
+      in.ixy = in.ixz = in.iyz = 0.0;
+      out.warnings.push_back(what + "; balanced: its principal moments set to their mean, " + describe(mean) +
+                             " kg·m² (balance_inertia)");
+      continue;
+    }
     if (!r.allow_inconsistent_inertia) {
-      throw ParameterError("file", what + " (allow_inconsistent_inertia: true accepts it as given, with a warning;"
-                                          " or correct the file's <inertia>)");
+      throw ParameterError("file", what + " (balance_inertia: true sets its principal moments to their mean, as "
+                                          "MuJoCo's balanceinertia does; allow_inconsistent_inertia: true accepts it as "
+                                          "given, with a warning; or correct the file's <inertia>)");
     }
     out.warnings.push_back(what);
   }

@@ -20,6 +20,10 @@ struct UrdfChainRequest {
   std::string base;  ///< empty: the URDF's root link
   std::string tip;
   bool allow_inconsistent_inertia = false;
+  /// A link whose positive-definite inertia breaks the triangle inequality
+  /// gets its principal moments set to their mean, with a warning (MuJoCo's
+  /// compiler flag balanceinertia): a body that exists, near the file's.
+  bool balance_inertia = false;
   /// Where joints off the chain are held (rad or m, by joint name); the
   /// others at their zero (urdf_branches.hpp).
   std::map<std::string, double> locked_joints{};

@@ -49,7 +49,7 @@ UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
     : ChainPlant("urdf", description_of(chain, o), joints_of(chain), chain_options(chain, o)), chain_(std::move(chain)) {}
 
 PlantType urdf_plant_type() {
-  return {"urdf", "a serial arm from a URDF file (Orocos KDL): file, base, tip, locked_joints, payload_link, payload_offset, payload_gyration, gravity",
+  return {"urdf", "a serial arm from a URDF file (Orocos KDL): file, base, tip, locked_joints, payload_link, payload_offset, payload_gyration, gravity, allow_inconsistent_inertia, balance_inertia",
           [](ParameterReader& r) -> std::shared_ptr<const Plant> {
             UrdfChainRequest request;
             request.file = r.text("file", "");
@@ -59,6 +59,7 @@ PlantType urdf_plant_type() {
             if (request.tip.empty()) throw ParameterError("tip", "a urdf plant needs the tip link's name");
             request.allow_inconsistent_inertia =
                 r.choice("allow_inconsistent_inertia", "false", {"false", "true"}, "value") == "true";
+            request.balance_inertia = r.choice("balance_inertia", "false", {"false", "true"}, "value") == "true";
             request.locked_joints = r.scalars_under("locked_joints", Rule::finite);
             UrdfChain chain = read_urdf_chain(request);
             // The file's names, control characters escaped: a name may hold terminal escape codes.
