@@ -2,17 +2,13 @@
 // uses it: the tree, the links a chain can end at, and with a tip the
 // chain's joints and limits, what is folded into it, and M(q), G(q) at a
 // pose. An MJCF file goes to inspect_mjcf.cpp.
-#include <cmath>
 #include <functional>
-#include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
 
 #include "cli_support.hpp"
 #include "elbench/base/printable.hpp"
-#include "elbench/base/units.hpp"
-#include "elbench/io/text_cells.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/urdf_plant.hpp"
 #include "elbench/model/xml_file.hpp"

@@ -81,8 +81,6 @@ class ChainPlant : public Plant {
   const TipKinematics* tip() const override;
   /// The compiled chain the dynamics run on.
   const ChainDynamics& dynamics() const { return dynamics_; }
-  const ChainJoints& joints() const { return joints_; }
-  const Vector& armature() const { return armature_; }
 
  private:
   std::string type_;

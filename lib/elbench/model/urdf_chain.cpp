@@ -4,9 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <console_bridge/console.h>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <mutex>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
@@ -15,7 +12,6 @@
 #include <set>
 #include <urdf_parser/urdf_parser.h>
 
-#include "elbench/base/utf8.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/physical_range.hpp"
 #include "elbench/model/urdf_branches.hpp"
