@@ -19,7 +19,7 @@ inline void say_once(const std::string& line) {
   static std::mutex mutex;
   static std::set<std::string> said;
   const std::lock_guard<std::mutex> lock(mutex);
-  if (said.insert(line).second) std::cerr << wrapped(line) << "\n";
+  if (said.insert(line).second) std::cerr << wrapped(line, kTerminalWidth, 2, false) << "\n";
 }
 
 }  // namespace elbench

@@ -23,11 +23,17 @@ inline int display_width(const std::string& s) {
   return w;
 }
 
-/// `text` broken at its "; " and ", " separators into lines of at most
-/// `limit` columns, the lines after the first indented by `indent` spaces;
-/// a part longer than a line is broken at its spaces (a word longer than
-/// that, a long path, stays whole).
-inline std::string wrapped(const std::string& text, int limit = kTerminalWidth, int indent = 2) {
+/// `text` broken at its "; " and (`at_commas`) ", " separators into lines
+/// of at most `limit` columns, the lines after the first indented by
+/// `indent` spaces; a part longer than a line is broken at its spaces (a
+/// word longer than that, a long path, stays whole). Prose reads better
+/// without `at_commas`; lists of items, with. Line breaks in `text` stay.
+inline std::string wrapped(const std::string& text, int limit = kTerminalWidth, int indent = 2, bool at_commas = true) {
+  // A line break the text has is kept, and each of its lines wrapped on its own.
+  if (const std::size_t nl = text.find('\n'); nl != std::string::npos) {
+    return wrapped(text.substr(0, nl), limit, indent, at_commas) + "\n" +
+           wrapped(text.substr(nl + 1), limit, indent, at_commas);
+  }
   std::string out, line;
   const auto flush = [&] {
     while (!line.empty() && line.back() == ' ') line.pop_back();
@@ -44,6 +50,7 @@ inline std::string wrapped(const std::string& text, int limit = kTerminalWidth, 
     // The next part runs to just after its separator ("a; " or "b, ").
     std::size_t next = text.size();
     for (const char* sep : {"; ", ", "}) {
+      if (!at_commas && sep[0] == ',') continue;
       const std::size_t k = text.find(sep, at);
       if (k != std::string::npos) next = std::min(next, k + 2);
     }
