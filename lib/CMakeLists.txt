@@ -29,6 +29,7 @@ add_library(elbench_core
   elbench/model/xml_shape.cpp
   elbench/model/xml_file.cpp
   elbench/model/urdf_branches.cpp
+  elbench/model/link_inertia.cpp
   elbench/model/urdf_chain.cpp
   elbench/model/urdf_plant.cpp
   elbench/model/mjcf_assets.cpp
@@ -55,6 +56,7 @@ add_library(elbench_core
   elbench/scenario/joint_limits.cpp
   elbench/scenario/read_realism.cpp
   elbench/scenario/read_task_constraint.cpp
+  elbench/scenario/loop_stiffness.cpp
   elbench/scenario/stiffness_check.cpp
   elbench/scenario/yaml_tree_check.cpp
   elbench/scenario/load_scenario.cpp

@@ -35,6 +35,7 @@ add_executable(elbench_tests
   breaking_point_test.cpp
   burst_test.cpp
   chain_dynamics_test.cpp
+  model/link_inertia_test.cpp
   model/tip_kinematics_test.cpp
   stiffness_check_test.cpp
   sim/task_constraint_test.cpp
@@ -270,10 +271,10 @@ set_tests_properties(cli.inspect_default_pose_inside_limits PROPERTIES
 # Files built to have a near-zero mass and a placeholder inertia: shown, each with its remedy (issue 36).
 add_test(NAME cli.inspect_near_zero_mass COMMAND elbench inspect ${data}/urdf/near_zero_mass.urdf --tip tool)
 set_tests_properties(cli.inspect_near_zero_mass PROPERTIES PASS_REGULAR_EXPRESSION
-  "warning: link 'tool': mass 1e-09 kg is below 1e-06 kg: taken as a massless frame \\(its inertia dropped\\)")
+  "warning: link 'tool': mass 1e-09 kg is below 1e-06 kg; taken as a massless frame \\(its inertia dropped\\) \\(bound_mass")
 add_test(NAME cli.inspect_placeholder_inertia COMMAND elbench inspect ${data}/urdf/placeholder_inertia.urdf --tip tool)
 set_tests_properties(cli.inspect_placeholder_inertia PROPERTIES PASS_REGULAR_EXPRESSION
-  "warning: placeholder inertias\\? .*'link2' .*correct the file's <inertia>")
+  "warning: link 'link2': a placeholder inertia\\? .*\\(link_inertia: .*correct the file's <inertia>\\)")
 # The way past it that a scenario has (plant.allow_inconsistent_inertia), on the command line too (issue 36).
 add_test(NAME cli.inspect_allows_inconsistent_inertia
          COMMAND elbench inspect ${data}/urdf/bad_inertia.urdf --tip tool --allow-inconsistent-inertia)

@@ -42,7 +42,7 @@ model::UrdfChain read(const Arm& arm) {
   model::UrdfChainRequest r;
   r.file = std::string(ELBENCH_SOURCE_DIR) + "/" + arm.file;
   r.tip = arm.payload_link == std::string("link7") ? "link7" : "tool";
-  r.allow_inconsistent_inertia = true;  // the PUMA's published link 3 breaks the triangle inequality
+  r.remedies.allow_inconsistent_inertia = true;  // the PUMA's published link 3 breaks the triangle inequality
   return model::read_urdf_chain(r);
 }
 

@@ -64,6 +64,20 @@ check(np.abs(balanced.mass_matrix(qb) - as_given.mass_matrix(qb)).max() > 1e-3
       and np.linalg.eigvalsh(balanced.mass_matrix(qb)).min() > 0,
       "balance_inertia=True mends the file's link instead (another M, positive definite)")
 
+# The other remedies as keywords: a placeholder inertia replaced (a dict of lists), and a
+# sub-milligram mass kept as a body. link2's inertia enters every entry of M once (the joints
+# turn about y), so M moves by exactly the change of its iyy.
+placeholder = os.path.join(source, "test/data/urdf/placeholder_inertia.urdf")
+rod = elbench.plant("urdf", file=placeholder, tip="tool", link_inertia={"link2": [1e-5, 0.1 / 12, 0.1 / 12, 0, 0, 0]})
+given = elbench.plant("urdf", file=placeholder, tip="tool")
+check(np.allclose(given.mass_matrix(qb[:2]) - rod.mass_matrix(qb[:2]), 1 - 0.1 / 12, rtol=0, atol=1e-12),
+      "link_inertia={...} replaces link2's inertia by exactly its change in M")
+near_zero = os.path.join(source, "test/data/urdf/near_zero_mass.urdf")
+kept = elbench.plant("urdf", file=near_zero, tip="tool", bound_mass=0.5)
+dropped = elbench.plant("urdf", file=near_zero, tip="tool")
+check(abs(kept.gravity([0.0, 0.0])[1] - dropped.gravity([0.0, 0.0])[1]) > 1.0,
+      "bound_mass=0.5 keeps the tool frame as a 0.5 kg body: gravity moves by half a kilogram at 2 m")
+
 # An MJCF arm from Python: the same two-link arm as its URDF, by the other reader.
 mjcf = elbench.plant("mjcf", file=os.path.join(source, "test/data/mjcf/two_link.xml"), tip="tool")
 urdf = elbench.plant("urdf", file=os.path.join(source, "models/two_link.urdf"), tip="tool")

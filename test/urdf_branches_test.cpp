@@ -190,5 +190,5 @@ TEST_CASE("what does not move with the chain cannot refuse it", "[model][urdf]")
     <parent link="link3"/><child link="tag"/></joint>
   <link name="tag"><inertial><mass value="1e-8"/><inertia ixx="1e-12" ixy="0" ixz="0" iyy="1e-12" iyz="0" izz="1e-12"/></inertial></link></robot>)"), "", "tool"});
   REQUIRE(moving.warnings.size() == 1);
-  CHECK_THAT(moving.warnings[0], Catch::Matchers::Contains("link 'tag': mass 1e-08 kg is below 1e-06 kg: taken as a massless frame"));
+  CHECK_THAT(moving.warnings[0], Catch::Matchers::Contains("link 'tag': mass 1e-08 kg is below 1e-06 kg; taken as a massless frame"));
 }

@@ -210,7 +210,7 @@ TEST_CASE("a placeholder mass below a milligram is a massless frame, said, not a
   const auto plant = make({{"file", text(data("near_zero_mass.urdf"))}, {"tip", text("tool")}});
   const auto& d = dynamic_cast<const model::UrdfPlant&>(*plant).description();
   REQUIRE(d.warnings.size() == 1);
-  CHECK_THAT(d.warnings[0], Catch::Matchers::Contains("link 'tool': mass 1e-09 kg is below 1e-06 kg: taken as a massless frame"));
+  CHECK_THAT(d.warnings[0], Catch::Matchers::Contains("link 'tool': mass 1e-09 kg is below 1e-06 kg; taken as a massless frame"));
   // The same arm without the tool's placeholder: M and G alike (the 1e-9 kg is gone, not rounded in).
   const auto reference =
       make({{"file", text(std::string(ELBENCH_SOURCE_DIR) + "/models/two_link.urdf")}, {"tip", text("tool")}});
@@ -229,7 +229,8 @@ TEST_CASE("an inertia no link of the arm's size has is taken as given, with a wa
   const auto plant = make({{"file", text(data("placeholder_inertia.urdf"))}, {"tip", text("tool")}});
   const auto& d = dynamic_cast<const model::UrdfPlant&>(*plant).description();
   REQUIRE(d.warnings.size() == 1);
-  CHECK_THAT(d.warnings[0], Catch::Matchers::Contains("exceeds the arm's reach (2 m): 'link2' (1 kg·m² on 0.1 kg: k = 3.16228 m)"));
+  CHECK_THAT(d.warnings[0], Catch::Matchers::Contains("link 'link2': a placeholder inertia? 1 kg·m² on 0.1 kg: its radius of gyration √(I_max/m) = 3.16228 m "
+                                             "exceeds the arm's reach (2 m)"));
   // The files the project ships or tests with have none (the PUMA's published
   // link 3 breaks the triangle inequality, a warning of its own).
   for (const auto& [file, tip] : std::vector<std::pair<std::string, std::string>>{

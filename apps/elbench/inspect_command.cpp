@@ -12,6 +12,7 @@
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/urdf_plant.hpp"
 #include "elbench/model/xml_file.hpp"
+#include "inertia_flags.hpp"
 #include "inspect_chain.hpp"
 
 namespace elbench::cli {
@@ -92,12 +93,8 @@ po::options_description inspect_options() {
       "the pose for M(q) and G(q), one value per joint (default: each joint's zero, or its limits' middle)")(
       "lock", po::value<std::vector<std::string>>()->composing(),
       "hold a joint off the chain at a position: --lock NAME=VALUE (rad or m), as plant.locked_joints")(
-      "allow-inconsistent-inertia",
-      "accept a link whose inertia no rigid body has, with a warning, as plant.allow_inconsistent_inertia")(
-      "balance-inertia",
-      "set the principal moments of a link that breaks the triangle inequality to their mean, with a warning, as "
-      "plant.balance_inertia (MuJoCo's balanceinertia)")(
       "help,h", "print this help");
+  o.add(inertia_options());
   return o;
 }
 
@@ -112,8 +109,7 @@ int inspect_command(const std::vector<std::string>& args) {
   const std::string file = vm["scenario"].as<std::string>();
   model::UrdfChainRequest request{file, vm.count("base") ? vm["base"].as<std::string>() : "",
                                   vm.count("tip") ? vm["tip"].as<std::string>() : ""};
-  request.allow_inconsistent_inertia = vm.count("allow-inconsistent-inertia") > 0;
-  request.balance_inertia = vm.count("balance-inertia") > 0;
+  request.remedies = inertia_remedies(vm);
   request.locked_joints = locked_joints(vm);
   try {
     if (model::read_xml_file(file, "URDF or MJCF").shape.root == "mujoco") return inspect_mjcf(vm, file);

@@ -37,7 +37,7 @@ model::UrdfChain read(const Arm& arm) {
   model::UrdfChainRequest r;
   r.file = std::string(ELBENCH_SOURCE_DIR) + "/" + arm.file;
   r.tip = arm.tip;
-  r.allow_inconsistent_inertia = true;  // the PUMA's published link 3
+  r.remedies.allow_inconsistent_inertia = true;  // the PUMA's published link 3
   return model::read_urdf_chain(r);
 }
 

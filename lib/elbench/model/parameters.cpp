@@ -38,22 +38,38 @@ double ParameterReader::scalar(const std::string& key, double fallback, Rule rul
   return v->numbers[0];
 }
 
-std::map<std::string, double> ParameterReader::scalars_under(const std::string& key, Rule rule) {
+std::vector<std::string> ParameterReader::names_under(const std::string& key, const std::string& what) {
   if (values_.count(key)) {
     known_.insert(key);
-    throw ParameterError(key, "must be a mapping of names to numbers ({name: value, ...})");
+    throw ParameterError(key, "must be a mapping of names to " + what + " ({name: value, ...})");
   }
-  asked_.push_back({key, "{} (a mapping of names to numbers)"});
-  std::map<std::string, double> out;
+  std::vector<std::string> names;
   const std::string prefix = key + ".";
   for (auto it = values_.lower_bound(prefix); it != values_.end() && it->first.compare(0, prefix.size(), prefix) == 0;
        ++it) {
-    out[it->first.substr(prefix.size())] = 0.0;
+    names.push_back(it->first.substr(prefix.size()));
   }
-  for (auto& [name, value] : out) {
-    value = scalar(prefix + name, 0.0, rule);
+  return names;
+}
+
+std::map<std::string, double> ParameterReader::scalars_under(const std::string& key, Rule rule) {
+  std::map<std::string, double> out;
+  for (const std::string& name : names_under(key, "numbers")) {
+    out[name] = scalar(key + "." + name, 0.0, rule);
     asked_.pop_back();  // the mapping's entries are the user's, not defaults
   }
+  asked_.push_back({key, "{} (a mapping of names to numbers)"});
+  return out;
+}
+
+std::map<std::string, std::vector<double>> ParameterReader::lists_under(const std::string& key, std::size_t size,
+                                                                        Rule rule) {
+  std::map<std::string, std::vector<double>> out;
+  for (const std::string& name : names_under(key, "lists of " + std::to_string(size) + " numbers")) {
+    out[name] = list(key + "." + name, std::vector<double>(size, 0.0), rule);
+    asked_.pop_back();
+  }
+  asked_.push_back({key, "{} (a mapping of names to lists of " + std::to_string(size) + " numbers)"});
   return out;
 }
 

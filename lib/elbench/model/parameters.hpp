@@ -58,6 +58,8 @@ class ParameterReader {
   /// Every number of a mapping `key` ({NAME: value, ...}, read as the keys
   /// "key.NAME"), by NAME; empty when absent.
   std::map<std::string, double> scalars_under(const std::string& key, Rule rule);
+  /// The same for lists of exactly `size` numbers ({NAME: [a, b, ...]}).
+  std::map<std::string, std::vector<double>> lists_under(const std::string& key, std::size_t size, Rule rule);
   /// Whether the user gave `key` (it then counts as known).
   bool has(const std::string& key);
   /// Every value given, each then counting as known: for a part that
@@ -77,6 +79,9 @@ class ParameterReader {
 
  private:
   const ParameterValue* numeric(const std::string& key);
+  /// The NAMEs of the keys "key.NAME"; a value at `key` itself is refused
+  /// as not a mapping of names to `what`.
+  std::vector<std::string> names_under(const std::string& key, const std::string& what);
 
   ParameterValues values_;
   std::set<std::string> known_;

@@ -1,6 +1,5 @@
 #include "elbench/model/urdf_chain.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <console_bridge/console.h>
@@ -12,6 +11,7 @@
 #include <set>
 #include <urdf_parser/urdf_parser.h>
 
+#include "elbench/model/link_inertia.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/physical_range.hpp"
 #include "elbench/model/urdf_branches.hpp"
@@ -24,12 +24,6 @@ using urdf::Joint;
 
 /// Links or joints in one file: a humanoid with hands has about a hundred.
 constexpr std::size_t kMaxUrdfElements = 1000;
-
-/// A mass no inertia option accepts: negative, not finite, or outside the
-/// range of real links.
-bool mass_refused(double m) {
-  return !(m >= 0.0 && std::isfinite(m)) || (m != 0.0 && !(m >= kUrdfLinkMass.low && m <= kUrdfLinkMass.high));
-}
 
 /// urdfdom and kdl_parser report through console_bridge, whose handler is
 /// process-wide: one handler, installed once, keeps each thread's errors
@@ -184,43 +178,6 @@ void check_joint(const Joint& j) {
   if (j.type != Joint::FIXED && !(a.x * a.x + a.y * a.y + a.z * a.z > 0.0)) refuse("has no axis (xyz=\"0 0 0\")");
 }
 
-/// What is wrong with a link's inertia, "" when nothing; `triangle`: only
-/// its principal moments' triangle inequality (what balancing mends).
-struct InertiaProblem {
-  InertiaProblem(std::string w = "", bool t = false) : why(std::move(w)), triangle(t) {}
-  InertiaProblem(const char* w) : why(w) {}
-  std::string why;
-  bool triangle = false;
-};
-
-/// Positive mass with a positive-definite inertia whose principal moments
-/// meet the triangle inequality (each at most the sum of the other two), or
-/// a massless frame; returns what is wrong, or "".
-InertiaProblem inertia_problem(const urdf::Inertial& in) {
-  if (!(in.mass >= 0.0) || !std::isfinite(in.mass)) return "mass " + describe(in.mass) + " kg is not >= 0";
-  if (in.mass != 0.0 && !(in.mass >= kUrdfLinkMass.low && in.mass <= kUrdfLinkMass.high)) {
-    return "mass " + describe(in.mass) + " kg is neither 0 (a frame) nor within [" + describe(kUrdfLinkMass.low) + ", " +
-           describe(kUrdfLinkMass.high) + "] kg (" + kUrdfLinkMass.why + ")";
-  }
-  Eigen::Matrix3d i;
-  i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  if (!i.allFinite()) return "its inertia is not finite";
-  if (in.mass == 0.0) return i.isZero(0.0) ? "" : "it has inertia but no mass";
-  const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i, Eigen::EigenvaluesOnly).eigenvalues();
-  if (!(p.minCoeff() > 0.0)) return "its inertia is not positive definite (principal moments " + describe(p[0]) + ", " +
-                                    describe(p[1]) + ", " + describe(p[2]) + " kg·m²)";
-  // Sorted ascending: the binding inequality is p0 + p1 ≥ p2. A relative
-  // slack of 1e-9 lets a thin rod through (p0 tiny but > 0, p1 = p2); an
-  // ideal rod (p0 = 0) is not positive definite and is refused above.
-  if (p[0] + p[1] < p[2] * (1.0 - 1e-9)) {
-    return {"its principal moments " + describe(p[0]) + ", " + describe(p[1]) + ", " + describe(p[2]) +
-                " kg·m² break the triangle inequality (" + describe(p[0]) + " + " + describe(p[1]) + " < " +
-                describe(p[2]) + "): no rigid body has this inertia",
-            true};
-  }
-  return {};
-}
-
 /// The arm's reach: the lengths of the chain's joint offsets, the tip's
 /// centre of mass added (m, at least 0.1 m).
 double reach_of(const std::vector<urdf::JointConstSharedPtr>& path, const urdf::ModelInterface& model) {
@@ -237,31 +194,6 @@ double reach_of(const std::vector<urdf::JointConstSharedPtr>& path, const urdf::
     }
   }
   return std::max(reach, 0.1);
-}
-
-/// The moving links whose inertia no body of the arm's size has: a radius
-/// of gyration √(I_max/m) about the centre of mass larger than the whole
-/// arm's reach (a link of the arm lies within it, so its k is at most the
-/// reach; the shipped arms' largest is a seventh of theirs). A typical
-/// placeholder: 1 kg·m² on a 0.1 kg link (k = 3.2 m). One warning line, or "".
-std::string placeholder_inertias(const urdf::ModelInterface& model, const std::vector<urdf::JointConstSharedPtr>& path,
-                                 const std::vector<urdf::LinkConstSharedPtr>& moving) {
-  const double reach = reach_of(path, model);
-  std::string found;
-  for (const auto& link : moving) {
-    if (!link->inertial || !(link->inertial->mass > 0.0)) continue;
-    const urdf::Inertial& in = *link->inertial;
-    Eigen::Matrix3d i;
-    i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i, Eigen::EigenvaluesOnly).eigenvalues()[2];
-    const double k = std::sqrt(std::max(largest, 0.0) / in.mass);
-    if (k <= reach) continue;
-    found += (found.empty() ? "" : ", ") + std::string("'") + link->name + "' (" + describe(largest) + " kg·m² on " +
-             describe(in.mass) + " kg: k = " + describe(k) + " m)";
-  }
-  if (found.empty()) return "";
-  return "placeholder inertias? links whose radius of gyration √(I_max/m) exceeds the arm's reach (" + describe(reach) +
-         " m): " + found + "; the dynamics take them as given (correct the file's <inertia> if they are not the links')";
 }
 
 }  // namespace
@@ -289,60 +221,84 @@ std::shared_ptr<urdf::ModelInterface> read_urdf_model(const std::string& file) {
 
 std::vector<std::string> parse_warnings() { return ParseMessages::warnings(); }
 
+namespace {
+
+/// The chain's joints from base to tip, and what moves: the first chain
+/// link and everything below it, branches included (links off the base
+/// never move, and a flaw there is not this chain's to refuse), checked.
+struct ChainLinks {
+  std::vector<urdf::JointConstSharedPtr> path;
+  std::vector<urdf::LinkConstSharedPtr> moving;
+};
+
+ChainLinks chain_links(const urdf::ModelInterface& model, const UrdfChainRequest& r, const std::string& base) {
+  if (!model.getLink(base)) throw ParameterError("base", "no link '" + base + "' in " + r.file);
+  if (r.tip.empty() || !model.getLink(r.tip)) throw ParameterError("tip", "no link '" + r.tip + "' in " + r.file);
+  ChainLinks out;
+  out.path = path_joints(model, base, r.tip);
+  for (const auto& j : out.path) check_joint(*j);
+  if (!out.path.empty()) {
+    out.moving = links_below(model, out.path.front()->child_link_name);
+    out.moving.push_back(model.getLink(out.path.front()->child_link_name));
+  }
+  for (const auto& link : out.moving) check_limits(*link->parent_joint);
+  return out;
+}
+
+/// Each moving link's findings with the remedies applied (links mended in
+/// place): with `refuse`, the first refusal is raised; the rest go to
+/// `found`. A link_inertia entry must name a moving link.
+void treat_inertials(const std::vector<urdf::LinkConstSharedPtr>& moving, const InertiaRemedies& remedies,
+                     double reach, bool refuse, std::vector<LinkFinding>& found) {
+  for (const auto& [name, entries] : remedies.link_inertia) {
+    if (std::none_of(moving.begin(), moving.end(), [&](const auto& link) { return link->name == name; })) {
+      throw ParameterError("link_inertia." + name, "no link '" + name + "' moves on this chain");
+    }
+  }
+  for (const auto& link : moving) {
+    // The model is this reading's own copy: mending its links is what the remedies ask.
+    for (LinkFinding& f : treat_inertial(const_cast<urdf::Link&>(*link), remedies, reach)) {
+      if (refuse && f.refused) {
+        throw ParameterError(remedies.link_inertia.count(f.link) ? "link_inertia." + f.link : "file", f.line());
+      }
+      found.push_back(std::move(f));
+    }
+  }
+}
+
+}  // namespace
+
+InertialCheck check_urdf_inertials(const UrdfChainRequest& r) {
+  const std::shared_ptr<urdf::ModelInterface> model = read_urdf_model(r.file);
+  const std::string base = r.base.empty() ? model->getRoot()->name : r.base;
+  InertialCheck out;
+  std::vector<urdf::LinkConstSharedPtr> links;
+  if (!r.tip.empty()) {
+    const ChainLinks chain = chain_links(*model, r, base);
+    links = chain.moving;
+    out.reach = reach_of(chain.path, *model);
+  } else {
+    // No chain named: every link below the base, as if all of it moved, and
+    // the reach of its farthest link.
+    if (!model->getLink(base)) throw ParameterError("base", "no link '" + base + "' in " + r.file);
+    links = links_below(*model, base);
+    out.reach = 0.1;
+    for (const auto& link : links) out.reach = std::max(out.reach, reach_of(path_joints(*model, base, link->name), *model));
+  }
+  out.links = links.size();
+  treat_inertials(links, r.remedies, out.reach, false, out.findings);
+  return out;
+}
+
 UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
   const std::shared_ptr<urdf::ModelInterface> model = read_urdf_model(r.file);
   const std::string base = r.base.empty() ? model->getRoot()->name : r.base;
-  if (!model->getLink(base)) throw ParameterError("base", "no link '" + base + "' in " + r.file);
-  if (r.tip.empty() || !model->getLink(r.tip)) throw ParameterError("tip", "no link '" + r.tip + "' in " + r.file);
-  const auto path = path_joints(*model, base, r.tip);
-  for (const auto& j : path) check_joint(*j);
-  // What moves: the first chain link and everything below it, branches
-  // included. Links off the base never move, and a flaw there is not this
-  // chain's to refuse.
-  std::vector<urdf::LinkConstSharedPtr> moving;
-  if (!path.empty()) {
-    moving = links_below(*model, path.front()->child_link_name);
-    moving.push_back(model->getLink(path.front()->child_link_name));
-  }
-  for (const auto& link : moving) check_limits(*link->parent_joint);
+  const auto [path, moving] = chain_links(*model, r, base);
 
   UrdfChain out;
-  for (const auto& link : moving) {
-    if (!link->inertial) continue;
-    // A mass below a milligram is a frame written with a placeholder mass
-    // (a tool frame of 1e-9 kg): taken as massless, as MuJoCo's compiler
-    // would drop it, and said, instead of refusing the file outright.
-    if (const double m = link->inertial->mass; m > 0.0 && m < kUrdfLinkMass.low) {
-      out.warnings.push_back("link '" + link->name + "': mass " + describe(m) + " kg is below " +
-                             describe(kUrdfLinkMass.low) + " kg: taken as a massless frame (its inertia dropped)");
-      std::const_pointer_cast<urdf::Link>(link)->inertial.reset();
-      continue;
-    }
-    const InertiaProblem problem = inertia_problem(*link->inertial);
-    if (problem.why.empty()) continue;
-    const std::string what = "link '" + link->name + "': " + problem.why;
-    if (mass_refused(link->inertial->mass)) throw ParameterError("file", what);  // never accepted
-    if (r.balance_inertia && problem.triangle) {
-      // MuJoCo's balanceinertia: the three principal moments set to their mean, so the
-      // inertia about the centre of mass is isotropic, tr(I)/3 · 1, whatever its axes were.
-      urdf::Inertial& in = *std::const_pointer_cast<urdf::Link>(link)->inertial;
-      const double mean = (in.ixx + in.iyy + in.izz) / 3.0;
-      in.ixx = in.iyy = in.izz = mean;
-      in.ixy = in.ixz = in.iyz = 0.0;
-      out.warnings.push_back(what + "; balanced: its principal moments set to their mean, " + describe(mean) +
-                             " kg·m² (balance_inertia)");
-      continue;
-    }
-    if (!r.allow_inconsistent_inertia) {
-      throw ParameterError("file", what + " (balance_inertia: true sets its principal moments to their mean, as "
-                                          "MuJoCo's balanceinertia does; allow_inconsistent_inertia: true accepts it as "
-                                          "given, with a warning; or correct the file's <inertia>)");
-    }
-    out.warnings.push_back(what);
-  }
-  if (const std::string placeholder = placeholder_inertias(*model, path, moving); !placeholder.empty()) {
-    out.warnings.push_back(placeholder);
-  }
+  std::vector<LinkFinding> found;
+  treat_inertials(moving, r.remedies, reach_of(path, *model), true, found);
+  for (const LinkFinding& f : found) out.warnings.push_back(f.line());
 
   // KDL's tree gives its root no inertia, and kdl_parser says so on stderr
   // past console_bridge (the Panda's and the Jaco's roots have some): the

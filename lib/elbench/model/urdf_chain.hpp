@@ -10,20 +10,17 @@
 #include <vector>
 
 #include "elbench/model/joint_types.hpp"
+#include "elbench/model/link_inertia.hpp"
 
 namespace elbench::model {
 
-/// What to read: the file, the chain's ends, and whether to accept links
-/// whose inertia is not physical (with a warning instead of an error).
+/// What to read: the file, the chain's ends, and what to do with links
+/// whose inertial is implausible (link_inertia.hpp).
 struct UrdfChainRequest {
   std::string file;
   std::string base;  ///< empty: the URDF's root link
   std::string tip;
-  bool allow_inconsistent_inertia = false;
-  /// A link whose positive-definite inertia breaks the triangle inequality
-  /// gets its principal moments set to their mean, with a warning (MuJoCo's
-  /// compiler flag balanceinertia): a body that exists, near the file's.
-  bool balance_inertia = false;
+  InertiaRemedies remedies{};
   /// Where joints off the chain are held (rad or m, by joint name); the
   /// others at their zero (urdf_branches.hpp).
   std::map<std::string, double> locked_joints{};
@@ -62,7 +59,22 @@ std::vector<std::string> parse_warnings();
 /// moves (the first chain link and everything below it): inverted limits,
 /// negative damping, a link whose mass is negative or outside [1e-6, 1e4]
 /// kg, or whose inertia is not positive definite or breaks the triangle
-/// inequality of its principal moments (unless allowed).
+/// inequality of its principal moments, unless a remedy passes or mends it
+/// (link_inertia.hpp; each said in `warnings`).
 UrdfChain read_urdf_chain(const UrdfChainRequest& request);
+
+/// What check_urdf_inertials found, in how many links, and the reach (m)
+/// the placeholder rule held them to.
+struct InertialCheck {
+  std::vector<LinkFinding> findings;
+  std::size_t links = 0;
+  double reach = 0.0;
+};
+
+/// What the request's remedies find in the inertials of the links its chain
+/// moves, or without a tip of every link below the base, refusals included
+/// instead of raised: what `elbench check` lists. Throws ParameterError
+/// only for the file itself, the base, the tip or a link_inertia entry.
+InertialCheck check_urdf_inertials(const UrdfChainRequest& request);
 
 }  // namespace elbench::model

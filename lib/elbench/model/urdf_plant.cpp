@@ -1,5 +1,6 @@
 #include "elbench/model/urdf_plant.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "elbench/base/printable.hpp"
@@ -39,6 +40,20 @@ ChainJoints joints_of(const UrdfChain& chain) {
   return {chain.joint_names, chain.lower, chain.upper, chain.effort, chain.prismatic};
 }
 
+/// The inertia remedies a scenario's plant section asks for (link_inertia.hpp).
+InertiaRemedies read_inertia_remedies(ParameterReader& r) {
+  InertiaRemedies out;
+  out.allow_inconsistent_inertia = r.choice("allow_inconsistent_inertia", "false", {"false", "true"}, "value") == "true";
+  out.balance_inertia = r.choice("balance_inertia", "false", {"false", "true"}, "value") == "true";
+  out.bound_mass = r.scalar("bound_mass", 0.0, Rule::nonnegative);
+  if (out.bound_mass != 0.0) require_physical(out.bound_mass, "bound_mass", kUrdfLinkMass);
+  out.bound_inertia = r.scalar("bound_inertia", 0.0, Rule::nonnegative);
+  for (const auto& [link, entries] : r.lists_under("link_inertia", 6, Rule::finite)) {
+    std::copy(entries.begin(), entries.end(), out.link_inertia[link].begin());
+  }
+  return out;
+}
+
 ChainPlantOptions chain_options(const UrdfChain& chain, const UrdfPlantOptions& o) {
   return {o.gravity, o.viscous_friction.size() ? o.viscous_friction : chain.damping, o.coulomb, o.armature, Vector()};
 }
@@ -49,7 +64,7 @@ UrdfPlant::UrdfPlant(UrdfChain chain, const UrdfPlantOptions& o)
     : ChainPlant("urdf", description_of(chain, o), joints_of(chain), chain_options(chain, o)), chain_(std::move(chain)) {}
 
 PlantType urdf_plant_type() {
-  return {"urdf", "a serial arm from a URDF file (Orocos KDL): file, base, tip, locked_joints, payload_link, payload_offset, payload_gyration, gravity, allow_inconsistent_inertia, balance_inertia",
+  return {"urdf", "a serial arm from a URDF file (Orocos KDL): file, base, tip, locked_joints, payload_link, payload_offset, payload_gyration, gravity, allow_inconsistent_inertia, balance_inertia, bound_mass, bound_inertia, link_inertia",
           [](ParameterReader& r) -> std::shared_ptr<const Plant> {
             UrdfChainRequest request;
             request.file = r.text("file", "");
@@ -57,9 +72,7 @@ PlantType urdf_plant_type() {
             request.base = r.text("base", "");
             request.tip = r.text("tip", "");
             if (request.tip.empty()) throw ParameterError("tip", "a urdf plant needs the tip link's name");
-            request.allow_inconsistent_inertia =
-                r.choice("allow_inconsistent_inertia", "false", {"false", "true"}, "value") == "true";
-            request.balance_inertia = r.choice("balance_inertia", "false", {"false", "true"}, "value") == "true";
+            request.remedies = read_inertia_remedies(r);
             request.locked_joints = r.scalars_under("locked_joints", Rule::finite);
             UrdfChain chain = read_urdf_chain(request);
             // The file's names, control characters escaped: a name may hold terminal escape codes.
