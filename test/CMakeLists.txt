@@ -285,6 +285,46 @@ expect_exit(bad.inspect_refused_file 2 "bad_inertia.urdf: file: link 'link2': it
 expect_exit(bad.inspect_missing_file 2 "^elbench: no.urdf: file: no URDF or MJCF file 'no.urdf'" $<TARGET_FILE:elbench> inspect no.urdf)
 expect_exit(bad.inspect_pose_size 2 "^elbench: --q-deg: needs 3 values, one per joint, got 2"
             $<TARGET_FILE:elbench> inspect ${data}/urdf/gripper_arm.urdf --tip tool --q-deg 1 2)
+# elbench check lists every implausible link with what a run does with it and its remedy, and exits 0;
+# on a scenario, the stiffness along the reference (issue 36).
+add_test(NAME cli.check_triangle COMMAND elbench check ${data}/urdf/bad_inertia.urdf)
+set_tests_properties(cli.check_triangle PROPERTIES PASS_REGULAR_EXPRESSION
+  "refused  link 'link2': its principal moments 0.01, 0.01, 0.04 kg·m² break the triangle.*remedy: balance_inertia: true.*1 finding\\(s\\), 1 refused")
+add_test(NAME cli.check_balanced COMMAND elbench check ${data}/urdf/bad_inertia.urdf --tip tool --balance-inertia)
+set_tests_properties(cli.check_balanced PROPERTIES PASS_REGULAR_EXPRESSION
+  "mended   link 'link2': .*balanced: its principal moments set to their mean, 0.02 kg·m².*1 finding\\(s\\), 0 refused")
+add_test(NAME cli.check_near_zero_mass COMMAND elbench check ${data}/urdf/near_zero_mass.urdf)
+set_tests_properties(cli.check_near_zero_mass PROPERTIES PASS_REGULAR_EXPRESSION
+  "note     link 'tool': mass 1e-09 kg is below 1e-06 kg; taken as a massless frame.*remedy: bound_mass: X keeps it")
+add_test(NAME cli.check_bound_mass COMMAND elbench check ${data}/urdf/near_zero_mass.urdf --bound-mass 0.001)
+set_tests_properties(cli.check_bound_mass PROPERTIES PASS_REGULAR_EXPRESSION
+  "mended   link 'tool': mass 1e-09 kg is below bound_mass 0.001 kg; raised to it")
+add_test(NAME cli.check_placeholder COMMAND elbench check ${data}/urdf/placeholder_inertia.urdf --tip tool)
+set_tests_properties(cli.check_placeholder PROPERTIES PASS_REGULAR_EXPRESSION
+  "note     link 'link2': a placeholder inertia\\? 1 kg·m² on 0.1 kg.*remedy: link_inertia: {link2: ")
+add_test(NAME cli.check_link_inertia
+         COMMAND elbench check ${data}/urdf/placeholder_inertia.urdf --link-inertia link2=1e-5,0.0083,0.0083,0,0,0)
+set_tests_properties(cli.check_link_inertia PROPERTIES PASS_REGULAR_EXPRESSION
+  "mended   link 'link2': the file's inertia .*replaced by link_inertia's\n1 finding\\(s\\), 0 refused")
+add_test(NAME cli.check_stiff_arm
+         COMMAND elbench check ${configs}/fr3_pick_place.yaml --set "plant.armature=[0, 0, 0, 0, 0, 0, 0]")
+set_tests_properties(cli.check_stiff_arm PROPERTIES PASS_REGULAR_EXPRESSION
+  "joint7 +0.000111 .* 0.000889  stiff.*law +rate \\(1/s\\).*a stiff arm: its warning is said on stderr")
+foreach(shipped fr3_pick_place puma560_pick_place)  # the shipped arms give no stiffness or placeholder warning
+  add_test(NAME cli.check_shipped_${shipped} COMMAND elbench check ${configs}/${shipped}.yaml)
+  set_tests_properties(cli.check_shipped_${shipped} PROPERTIES PASS_REGULAR_EXPRESSION "no joint is stiff"
+                       FAIL_REGULAR_EXPRESSION "a stiff arm|placeholder|  stiff")
+endforeach()
+add_test(NAME cli.check_mjcf COMMAND elbench check ${PROJECT_SOURCE_DIR}/models/ur5e/ur5e.xml)
+set_tests_properties(cli.check_mjcf PROPERTIES PASS_REGULAR_EXPRESSION "7 bodies, compiled by MuJoCo 2.2")
+add_test(NAME cli.check_fits_120_columns
+         COMMAND sh -c "($<TARGET_FILE:elbench> check ${data}/urdf/bad_inertia.urdf && $<TARGET_FILE:elbench> check ${data}/urdf/placeholder_inertia.urdf && $<TARGET_FILE:elbench> check ${configs}/fr3_pick_place.yaml --set plant.armature=0) 2>&1 | /usr/bin/python3 ${data}/widest_line.py 120")
+expect_exit(bad.check_link_inertia_entry 2 "--link-inertia: 'link2=1,2' is not LINK=ixx,iyy,izz,ixy,ixz,iyz"
+            $<TARGET_FILE:elbench> check ${data}/urdf/placeholder_inertia.urdf --link-inertia link2=1,2)
+expect_exit(bad.check_set_on_a_file 2 "--set changes a scenario: a URDF or MJCF file takes none"
+            $<TARGET_FILE:elbench> check ${data}/urdf/placeholder_inertia.urdf --set plant.armature=0)
+expect_exit(bad.check_link_inertia_name 2 "link_inertia.nope: no link 'nope' moves on this chain"
+            $<TARGET_FILE:elbench> check ${data}/urdf/placeholder_inertia.urdf --link-inertia nope=1,1,1,0,0,0)
 add_test(NAME cli.gains COMMAND elbench gains pd_gravity ppc)
 set_tests_properties(cli.gains PROPERTIES PASS_REGULAR_EXPRESSION
   "pd_gravity: .*\n  Kp +100 per joint +tune searches \\[10, 10000\\], log\n.*model_payload +none.*ppc: .*rho_v0 +20 per joint\n")

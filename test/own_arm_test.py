@@ -28,6 +28,11 @@ with tempfile.TemporaryDirectory() as here:
         if argv[1] == "inspect" and "--tip" in argv:
             check("chain: 7 moving joints" in done.stdout and "folded" in done.stdout and "stood in for" in done.stdout,
                   "inspect --tip names the chain, the folded fingers and the stood-in meshes")
+        if argv[1] == "check":
+            rows = [line.split()[0] for line in done.stdout.splitlines() if re.match(r"  \w+ +[0-9.e+-]+ ", line)]
+            check("no joint is stiff" in done.stdout and all(law in rows for law in
+                                                             ("computed_torque", "pd_gravity", "proposed", "ablf")),
+                  "check finds no stiff joint and lists every law's loop")
     summary = json.load(open(os.path.join(here, "panda.json")))
     laws = {c["name"]: c for c in summary["controllers"]}
     for name in ("computed_torque", "pd_gravity", "proposed"):

@@ -3,7 +3,7 @@
 # the elbench executable is that library and a one-line main.
 add_library(elbench_cli break_command.cpp cli_main.cpp cli_support.cpp plugins.cpp run_command.cpp sweep_command.cpp
                         tune_command.cpp report_command.cpp suite_command.cpp
-                        inspect_command.cpp inspect_chain.cpp inspect_mjcf.cpp inertia_flags.cpp
+                        inspect_command.cpp inspect_chain.cpp inspect_mjcf.cpp inertia_flags.cpp check_command.cpp
                         gains_command.cpp)
 add_library(elbench::cli ALIAS elbench_cli)
 set_target_properties(elbench_cli PROPERTIES EXPORT_NAME cli OUTPUT_NAME elbench_cli)

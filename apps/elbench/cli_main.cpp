@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     if (!args.empty() && args[0] == "report") return report_command({args.begin() + 1, args.end()});
     if (!args.empty() && args[0] == "suite") return suite_command({args.begin() + 1, args.end()});
     if (!args.empty() && args[0] == "inspect") return inspect_command({args.begin() + 1, args.end()});
+    if (!args.empty() && args[0] == "check") return check_command({args.begin() + 1, args.end()});
     if (!args.empty() && args[0] == "gains") return gains_command({args.begin() + 1, args.end()});
     po::options_description global("Options");
     global.add_options()("help,h", "print this help and exit")("version", "print the version and exit");
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
       std::cout << "elbench — benchmark controllers of Euler–Lagrange systems\n\n"
                 << kUsage << "\n" << global << "\n" << run_options() << "\n" << sweep_options() << "\n"
                 << break_options() << "\n" << tune_options() << "\n" << suite_options() << "\n" << report_options() << "\n"
-                << inspect_options() << "\n" << gains_options();
+                << inspect_options() << "\n" << check_options() << "\n" << gains_options();
       return 0;
     }
     if (vm.count("version")) {

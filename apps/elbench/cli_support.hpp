@@ -29,7 +29,8 @@ inline constexpr const char* kUsage =
     "       elbench suite SUITE.yaml [--out DIR] [--threads N] [--shard K/N]\n"
     "       elbench report INPUT... -o REPORT.html [--title TEXT]\n"
     "       elbench inspect FILE.urdf|FILE.xml [--base LINK] [--tip LINK] [--q-deg Q...] [--lock NAME=VALUE ...]\n"
-    "                                          [--allow-inconsistent-inertia] [--balance-inertia]\n"
+    "                                          [inertia remedies: --balance-inertia, --bound-mass KG, ...]\n"
+    "       elbench check FILE.urdf|FILE.xml|SCENARIO.yaml [--tip LINK] [--set ...] [inertia remedies]\n"
     "       elbench gains [TYPE ...] [--dofs N]\n"
     "       elbench --help | --version\n";
 
@@ -124,6 +125,7 @@ int tune_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
 int suite_command(const std::vector<std::string>& args);
 int inspect_command(const std::vector<std::string>& args);
+int check_command(const std::vector<std::string>& args);
 int gains_command(const std::vector<std::string>& args);
 po::options_description run_options();
 po::options_description sweep_options();
@@ -132,6 +134,7 @@ po::options_description tune_options();
 po::options_description report_options();
 po::options_description suite_options();
 po::options_description inspect_options();
+po::options_description check_options();
 po::options_description gains_options();
 
 }  // namespace elbench::cli

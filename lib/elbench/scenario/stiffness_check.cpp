@@ -11,31 +11,47 @@
 
 namespace elbench::scenario {
 
-std::string stiffness_warning(const Scenario& s) {
+std::vector<JointStiffness> joint_stiffness(const Scenario& s) {
   const int n = s.dofs();
-  Vector smallest = Vector::Constant(n, std::numeric_limits<double>::infinity());
+  std::vector<JointStiffness> out(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    out[static_cast<std::size_t>(i)].joint = s.plant->joint_names()[static_cast<std::size_t>(i)];
+    out[static_cast<std::size_t>(i)].inertia = std::numeric_limits<double>::infinity();
+  }
   Vector q(n), qd(n), qdd(n);
   Matrix m(n, n);
   const Matrix identity = Matrix::Identity(n, n);
   constexpr int kPoses = 100;
   for (int k = 0; k <= kPoses; ++k) {
-    s.problem.reference.at(s.simulation.duration * k / kPoses, q, qd, qdd);
+    const double t = s.simulation.duration * k / kPoses;
+    s.problem.reference.at(t, q, qd, qdd);
     s.plant->mass_matrix(q, 0.0, m);
     const Eigen::LLT<Matrix> llt(m);
     if (llt.info() != Eigen::Success) continue;  // the plant refuses such an M itself, at its run
     const Matrix inverse = llt.solve(identity);
-    for (int i = 0; i < n; ++i) smallest[i] = std::min(smallest[i], 1.0 / inverse(i, i));
+    for (int i = 0; i < n; ++i) {
+      auto& joint = out[static_cast<std::size_t>(i)];
+      if (1.0 / inverse(i, i) < joint.inertia) joint.inertia = 1.0 / inverse(i, i), joint.time = t;
+    }
   }
-  std::string stiff;
+  const Vector amplitude = s.problem.disturbance.amplitude(n);
   for (int i = 0; i < n; ++i) {
-    if (!(smallest[i] < kStiffInertia)) continue;
-    const double rate = 1.0 / smallest[i];
+    auto& joint = out[static_cast<std::size_t>(i)];
+    joint.acceleration = amplitude[i] / joint.inertia;
+  }
+  return out;
+}
+
+std::string stiffness_warning(const Scenario& s) {
+  std::string stiff;
+  for (const JointStiffness& joint : joint_stiffness(s)) {
+    if (!joint.stiff()) continue;
     char line[240];
     std::snprintf(line, sizeof line,
                   "\n  %s: %.3g kg·m², a unit gain's loop rate %.3g 1/s (explicit steps under %.2g s);"
                   "\n    an armature of %.2g kg·m² lifts it to %g",
-                  printable(s.plant->joint_names()[static_cast<std::size_t>(i)]).c_str(), smallest[i], rate, 3.3 / rate,
-                  kStiffInertia - smallest[i], kStiffInertia);
+                  printable(joint.joint).c_str(), joint.inertia, joint.rate(), joint.explicit_step(),
+                  joint.armature_to_lift(), kStiffInertia);
     stiff += line;
   }
   if (stiff.empty()) return "";

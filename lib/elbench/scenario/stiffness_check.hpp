@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "elbench/scenario/scenario.hpp"
 
@@ -14,6 +15,26 @@ namespace elbench::scenario {
 /// its loop a rate of 1/m_eff = 1e3 1/s there, which explicit solvers must
 /// resolve with steps under 3.3 ms (dopri5's real stability bound 3.3/rate).
 inline constexpr double kStiffInertia = 1e-3;
+
+/// One joint's smallest effective inertia along the reference, and what it
+/// means for a loop there.
+struct JointStiffness {
+  std::string joint;
+  double inertia = 0.0;       ///< m_eff = 1/(M⁻¹)_ii, its smallest (kg·m², or kg)
+  double time = 0.0;          ///< where on the reference (s)
+  double acceleration = 0.0;  ///< the disturbance's amplitude over m_eff (rad/s², or m/s²); 0 without one
+  bool stiff() const { return inertia < kStiffInertia; }
+  /// A unit gain's (1 N·m per rad/s) loop rate there (1/s).
+  double rate() const { return 1.0 / inertia; }
+  /// The explicit step that rate allows (dopri5's real stability bound 3.3/rate, s).
+  double explicit_step() const { return 3.3 / rate(); }
+  /// The armature that lifts it to kStiffInertia (0 when not stiff).
+  double armature_to_lift() const { return stiff() ? kStiffInertia - inertia : 0.0; }
+};
+
+/// Every joint's, over 101 poses of the reference over the run, without
+/// payload.
+std::vector<JointStiffness> joint_stiffness(const Scenario& s);
 
 /// One warning line naming each joint whose smallest effective inertia
 /// m_eff,i = 1/(M⁻¹)_ii along the reference (101 poses over the run,

@@ -47,6 +47,12 @@ class Disturbance {
     for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = a_sin_[i] * s + a_cos_[i] * c;
   }
 
+  /// Each joint's amplitude |A_i| (N·m) for an n-joint run: zeros when built without.
+  Vector amplitude(Eigen::Index n) const {
+    if (a_sin_.size() == 0) return Vector::Zero(n);
+    return (a_sin_.array().square() + a_cos_.array().square()).sqrt();
+  }
+
   /// Joint count it was built for (0: none given, d = 0 for any n).
   Eigen::Index dofs() const { return a_sin_.size(); }
 

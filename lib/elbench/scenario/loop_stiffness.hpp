@@ -1,0 +1,33 @@
+// How stiff each law makes the closed loop, said before a run: the loop
+// linearised where it should be (on the reference, e = 0, the law's z(0)),
+// whose fastest eigenvalue bounds an explicit scheme's step. One FR3 study
+// took 217 s without its motors' armature, and nothing said why before it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "elbench/scenario/scenario.hpp"
+
+namespace elbench::scenario {
+
+/// One law's loop: its largest rate over the run and what that costs.
+struct LoopStiffness {
+  std::string law;
+  bool evaluated = false;  ///< false: the law could not be evaluated on the reference (its status, or non-finite)
+  double rate = 0.0;       ///< the largest |λ| of the linearised closed loop (1/s)
+  double time = 0.0;       ///< where on the reference (s)
+  double rhs_cost = 0.0;   ///< one right-hand side's measured time here: the law and the plant's dynamics (s)
+
+  /// The explicit step that rate allows (dopri5's real stability bound, 3.3/rate, s).
+  double explicit_step() const { return 3.3 / rate; }
+};
+
+/// Each law's, at 11 times over the run: the Jacobian of (q̇, q̈) over
+/// (q, q̇) by central differences of the law's torque through the plant's
+/// forward dynamics with the payload the schedule has then, the adaptive
+/// state held at z(0), without disturbance or saturation. The cost is
+/// measured on this machine.
+std::vector<LoopStiffness> loop_stiffness(const Scenario& s);
+
+}  // namespace elbench::scenario
