@@ -104,10 +104,21 @@ try:
     # ... and each run's margin heatmap (the run and the ensemble run).
     check(page.tables == 14, f"fourteen tables ({page.tables})")
     check("Over 3 replicas" in text, "the ensemble's replicas table")
-    # run: |e| and τ per joint (2 + 2) and one adaptive-estimate figure per adaptive law (asmc);
-    # the grid sweep: one per joint; the draws sweep: one per joint; the tune: one; the suite: its profile.
-    # and each run's arm moving, one drawing per law (two laws, the run and the ensemble run).
-    check(len(page.figures) == 5 + 2 + 2 + 1 + 1 + 4, f"fifteen figures ({len(page.figures)})")
+    # run: |e| per joint and law (2 × 2 small multiples), τ per joint (2) and one adaptive-estimate figure
+    # per adaptive law (asmc); the grid sweep: one per joint; the draws sweep: one per joint; the tune: one;
+    # the suite: its profile; and each run's arm moving, one drawing per law (two laws, the run and the
+    # ensemble run).
+    check(len(page.figures) == 7 + 2 + 2 + 1 + 1 + 4, f"seventeen figures ({len(page.figures)})")
+    # The small multiples: each law on its own axes (one solid curve and its dashed bound per chart), and a
+    # joint's charts on the same axes (the same y ticks), so they read against each other.
+    for joint in ("1", "2"):
+        charts = re.findall(r"<figure>\n<svg[^>]*>\n<title[^>]*>[^<]*: \|e" + joint + r"\|.*?</svg>", text, re.S)
+        solid = [len(re.findall(r'<path d="[^"]*" fill="none" stroke="[^"]*" stroke-width="1.3"/>', c)) for c in charts]
+        dashed = [c.count('stroke-dasharray="5 3"') for c in charts]
+        ticks = {tuple(re.findall(r'text-anchor="end">([^<]+)</text>', c)) for c in charts}
+        check(len(charts) >= 2 and solid == [1] * len(charts) and dashed == [1] * len(charts) and len(ticks) == 1,
+              f"joint {joint}: one law per chart with its bound, every chart on the same axes "
+              f"({len(charts)} charts, {solid}, {dashed}, {len(ticks)} tick sets)")
     check(all(f["svg"] and f["title"] and f["desc"] for f in page.figures), "every figure is an SVG with a title and a description")
     bound_swatches = re.findall(r'<span><i style="([^"]*)"></i>bound b1</span>', text)
     check(bound_swatches and all("dashed" in style for style in bound_swatches),
@@ -150,7 +161,7 @@ try:
                        stdout=subprocess.DEVNULL)
     figures = [re.findall(r"<svg.*?</svg>", open(os.path.join(d, name + ".html"), encoding="utf-8").read(), re.S)
                for name in ("csv", "npy")]
-    check(len(figures[1]) == 7 and figures[0] == figures[1],
+    check(len(figures[1]) == 9 and figures[0] == figures[1],
           f"a report from an --npy folder draws the --csv folder's figures ({len(figures[1])} figures)")
     damaged = os.path.join(d, "run_npy", "asmc.npy")
     with open(damaged, "r+b") as f:

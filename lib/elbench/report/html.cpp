@@ -28,7 +28,8 @@ td.n{text-align:right;font-variant-numeric:tabular-nums}
 th{background:#eef1f5;cursor:pointer}th[aria-sort]::after{content:" \2195";color:#555}
 tr:nth-child(even) td{background:#f7f7f7}
 figure{margin:1em 0 1.6em;break-inside:avoid}svg{width:100%;height:auto;font-size:12px}
-figcaption{font-size:.9em}.legend{display:block;margin-top:.2em}
+figcaption{font-size:.9em}.multiples{display:grid;grid-template-columns:repeat(auto-fill,minmax(320px,1fr));gap:0 1.5em}
+.multiples figure{margin:.3em 0 1em}.legend{display:block;margin-top:.2em}
 .legend span{display:inline-block;margin-right:1em}.legend i{display:inline-block;width:1.6em;height:.35em;
   vertical-align:middle;margin-right:.35em}
 pre{background:#f4f4f4;padding:.6em;overflow-x:auto;font-size:.85em;white-space:pre-wrap}

@@ -95,6 +95,21 @@ constexpr MetricColumn kRunMetrics[] = {{"RMS e (deg)", "rms_e_deg"},         {"
                                         {"τ p99 (N·m)", "p99_tau"},           {"τ peak (N·m)", "peak_tau"},
                                         {"τ bursts", "bursts"}};
 
+/// One y range for a row of small multiples (log axes: positive values
+/// only), so a law's chart reads against its neighbours'.
+void share_y_range(std::vector<Chart>& row) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (const Chart& c : row) {
+    for (const Line& l : c.lines) {
+      for (const double v : l.y) {
+        if (std::isfinite(v) && v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+    }
+  }
+  if (!(hi > lo)) return;
+  for (Chart& c : row) c.y_min = lo, c.y_max = hi;
+}
+
 }  // namespace
 
 Markup run_section(const Input& input, std::vector<ReadFile>& files) {
@@ -207,7 +222,9 @@ Markup run_section(const Input& input, std::vector<ReadFile>& files) {
   }
 
   // The traces: one controller's file at a time, thinned as it is read.
-  std::vector<Chart> errors(n), torques(n);
+  // errors[j]: joint j's small multiples, one chart per law, each with its own axes.
+  std::vector<std::vector<Chart>> errors(n);
+  std::vector<Chart> torques(n);
   std::vector<std::vector<double>> torque_values(n);
   std::vector<Chart> estimates;
   bool any_trace = false;
@@ -222,17 +239,25 @@ Markup run_section(const Input& input, std::vector<ReadFile>& files) {
     for (std::size_t j = 0; j < n; ++j) {
       const std::string J = std::to_string(j + 1);
       if (const auto* e = trace.find("e" + J)) {
+        Chart c;
+        c.small = true;
+        c.title = law + ": |e" + J + "| (" + str(joints[j]) + ")";
+        c.description = "The absolute tracking error of joint " + J + " (" + str(joints[j]) + ") of " + law +
+                        " against time, log scale, with its time-varying bound dashed; where the curve is above the "
+                        "dashed one it has left the bound. Every law's chart of this joint has the same axes.";
+        c.x_label = "t (s)";
+        c.y_label = "|e| (deg)";
+        c.log_y = true;
         Line l{law, *t, *e, color};
         for (double& v : l.y) v = std::abs(v);
         thin(l.x, l.y, kBuckets);
-        errors[j].lines.push_back(std::move(l));
-      }
-      if (errors[j].lines.size() == 1) {  // the bound, once: the same for every law
+        c.lines.push_back(std::move(l));
         if (const auto* b = trace.find("b" + J)) {
-          Line l{"bound b" + J, *t, *b, -1, true};
-          thin(l.x, l.y, kBuckets);
-          errors[j].lines.push_back(std::move(l));
+          Line bound{"bound b" + J, *t, *b, -1, true};
+          thin(bound.x, bound.y, kBuckets);
+          c.lines.push_back(std::move(bound));
         }
+        errors[j].push_back(std::move(c));
       }
       if (const auto* tau = trace.find("tau" + J)) {
         torque_values[j].insert(torque_values[j].end(), tau->begin(), tau->end());
@@ -269,16 +294,19 @@ Markup run_section(const Input& input, std::vector<ReadFile>& files) {
     }
   }
   if (any_trace) {
-    h << "<h3>Tracking errors against their bounds</h3>\n";
+    h << "<h3>Tracking errors against their bounds, one law per chart</h3>\n";
     for (std::size_t j = 0; j < n; ++j) {
-      Chart& c = errors[j];
-      c.title = "|e" + std::to_string(j + 1) + "| (" + str(joints[j]) + ") and its bound, log scale";
-      c.description = "The absolute tracking error of joint " + std::to_string(j + 1) + " of every controller against "
-                      "time, with the time-varying bound dashed; a curve above the dashed one has left the bound.";
-      c.x_label = "t (s)";
-      c.y_label = "|e| (deg)";
-      c.log_y = true;
-      h << figure(c);
+      share_y_range(errors[j]);
+      // From four joints on, a joint's row folds, as the metrics do; the first stays open.
+      const std::string title = "Joint " + std::to_string(j + 1) + " (" + str(joints[j]) + "): |e| and its bound, log scale";
+      if (n >= kFoldFromJoints) {
+        h << (j == 0 ? "<details open>" : "<details>") << "<summary>" << title << "</summary>\n";
+      } else {
+        h << "<h4>" << title << "</h4>\n";
+      }
+      h << "<div class=\"multiples\">\n";
+      for (const Chart& c : errors[j]) h << figure(c);
+      h << "</div>\n" << (n >= kFoldFromJoints ? "</details>\n" : "");
     }
     h << "<h3>Torques</h3>\n";
     for (std::size_t j = 0; j < n; ++j) {

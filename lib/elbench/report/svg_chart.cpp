@@ -15,8 +15,15 @@ constexpr const char* kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", 
                                     "#E69F00", "#000000", "#999999", "#882255", "#44AA99"};
 constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 
-// The plot's frame in the SVG's own units (it scales to the page's width).
-constexpr double kWidth = 720, kHeight = 320, kLeft = 70, kRight = 20, kTop = 12, kBottom = 46;
+// The plot's frame in the SVG's own units (it scales to its box's width):
+// a full chart's, and a small multiple's, drawn at about half the width
+// with the same text size.
+struct Frame {
+  double width, height, left, right, top, bottom;
+  int x_ticks;
+};
+constexpr Frame kFull{720, 320, 70, 20, 12, 46, 8};
+constexpr Frame kSmall{360, 230, 58, 12, 10, 42, 4};
 
 std::string color(int i) { return i < 0 ? "#333333" : kPalette[i % kPaletteSize]; }
 
@@ -52,10 +59,11 @@ struct Range {
 struct Axes {
   Range x, y;
   bool log_y;
-  double px(double v) const { return kLeft + (v - x.lo) / (x.hi - x.lo) * (kWidth - kLeft - kRight); }
+  Frame f;
+  double px(double v) const { return f.left + (v - x.lo) / (x.hi - x.lo) * (f.width - f.left - f.right); }
   double py(double v) const {
     const double u = log_y ? std::log10(v) : v;
-    return kTop + (y.hi - u) / (y.hi - y.lo) * (kHeight - kTop - kBottom);
+    return f.top + (y.hi - u) / (y.hi - y.lo) * (f.height - f.top - f.bottom);
   }
   bool shows(double v) const { return std::isfinite(v) && (!log_y || v > 0.0); }
 };
@@ -77,7 +85,7 @@ std::string path_of(const Axes& a, const std::vector<double>& x, const std::vect
       continue;
     }
     // Clamp to the frame: a point past a quantile-limited range is drawn at its edge.
-    const double yy = std::clamp(a.py(y[i]), kTop, kHeight - kBottom);
+    const double yy = std::clamp(a.py(y[i]), a.f.top, a.f.height - a.f.bottom);
     d << (pen ? 'L' : 'M') << num(a.px(x[i])) << ' ' << num(yy) << ' ';
     pen = true;
   }
@@ -122,7 +130,8 @@ void thin(std::vector<double>& x, std::vector<double>& y, std::size_t buckets) {
 }
 
 Markup figure(const Chart& c) {
-  Axes a{{}, {}, c.log_y};
+  const Frame f = c.small ? kSmall : kFull;
+  Axes a{{}, {}, c.log_y, f};
   for (const Line& l : c.lines) {
     for (std::size_t i = 0; i < l.x.size() && i < l.y.size(); ++i) {
       if (!a.shows(l.y[i])) continue;
@@ -146,16 +155,16 @@ Markup figure(const Chart& c) {
 
   Html s;
   const std::string id = "fig" + std::to_string(std::hash<std::string>{}(c.title + c.description) % 1000000007);
-  s << "<figure>\n<svg viewBox=\"0 0 " << kWidth << ' ' << kHeight << "\" role=\"img\" aria-labelledby=\"" << id
+  s << "<figure>\n<svg viewBox=\"0 0 " << f.width << ' ' << f.height << "\" role=\"img\" aria-labelledby=\"" << id
     << "t " << id << "d\" xmlns=\"http://www.w3.org/2000/svg\">\n<title id=\"" << id << "t\">" << c.title
     << "</title>\n<desc id=\"" << id << "d\">" << c.description << "</desc>\n";
-  s << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << kWidth - kLeft - kRight << "\" height=\""
-    << kHeight - kTop - kBottom << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  s << "<rect x=\"" << f.left << "\" y=\"" << f.top << "\" width=\"" << f.width - f.left - f.right << "\" height=\""
+    << f.height - f.top - f.bottom << "\" fill=\"none\" stroke=\"#444\"/>\n";
   // Ticks and grid.
-  for (const double t : nice_ticks(a.x.lo, a.x.hi, 8)) {
+  for (const double t : nice_ticks(a.x.lo, a.x.hi, f.x_ticks)) {
     const double x = a.px(t);
-    s << "<line x1=\"" << num(x) << "\" y1=\"" << kTop << "\" x2=\"" << num(x) << "\" y2=\"" << kHeight - kBottom
-      << "\" stroke=\"#e4e4e4\"/><text x=\"" << num(x) << "\" y=\"" << kHeight - kBottom + 16
+    s << "<line x1=\"" << num(x) << "\" y1=\"" << f.top << "\" x2=\"" << num(x) << "\" y2=\"" << f.height - f.bottom
+      << "\" stroke=\"#e4e4e4\"/><text x=\"" << num(x) << "\" y=\"" << f.height - f.bottom + 16
       << "\" text-anchor=\"middle\">" << tick_label(t) << "</text>\n";
   }
   std::vector<double> yt;
@@ -179,13 +188,13 @@ Markup figure(const Chart& c) {
   for (const double t : yt) {
     const double v = c.log_y ? std::pow(10.0, t) : t;
     const double y = a.py(v);
-    s << "<line x1=\"" << kLeft << "\" y1=\"" << num(y) << "\" x2=\"" << kWidth - kRight << "\" y2=\"" << num(y)
-      << "\" stroke=\"#e4e4e4\"/><text x=\"" << kLeft - 6 << "\" y=\"" << num(y + 4) << "\" text-anchor=\"end\">"
+    s << "<line x1=\"" << f.left << "\" y1=\"" << num(y) << "\" x2=\"" << f.width - f.right << "\" y2=\"" << num(y)
+      << "\" stroke=\"#e4e4e4\"/><text x=\"" << f.left - 6 << "\" y=\"" << num(y + 4) << "\" text-anchor=\"end\">"
       << tick_label(v) << "</text>\n";
   }
-  s << "<text x=\"" << num((kLeft + kWidth - kRight) / 2) << "\" y=\"" << kHeight - 8
+  s << "<text x=\"" << num((f.left + f.width - f.right) / 2) << "\" y=\"" << f.height - 8
     << "\" text-anchor=\"middle\">" << c.x_label << "</text>\n"
-    << "<text transform=\"translate(16 " << num((kTop + kHeight - kBottom) / 2)
+    << "<text transform=\"translate(16 " << num((f.top + f.height - f.bottom) / 2)
     << ") rotate(-90)\" text-anchor=\"middle\">" << c.y_label << "</text>\n";
   // Bands under the lines.
   for (const Band& b : c.bands) {
@@ -202,7 +211,7 @@ Markup figure(const Chart& c) {
       for (std::size_t i = 0; i < l.x.size() && i < l.y.size(); ++i) {
         if (!std::isfinite(l.x[i]) || !a.shows(l.y[i])) continue;
         s << "<circle cx=\"" << num(a.px(l.x[i])) << "\" cy=\""
-          << num(std::clamp(a.py(l.y[i]), kTop, kHeight - kBottom)) << "\" r=\"2.5\" fill=\"" << color(l.color)
+          << num(std::clamp(a.py(l.y[i]), f.top, f.height - f.bottom)) << "\" r=\"2.5\" fill=\"" << color(l.color)
           << "\"/>";
       }
       s << "\n";

@@ -33,6 +33,7 @@ struct Chart {
   std::vector<Line> lines;
   std::vector<Band> bands;
   bool log_y = false;  ///< a log axis (values ≤ 0 are left out)
+  bool small = false;  ///< a small multiple: half the width, the same text size, for a grid of them
   /// The y range drawn, when not all of the data: a quantile range, so that
   /// a burst of one sample does not flatten every curve (its value is in
   /// the tables). Both NaN: the data's range.
