@@ -8,6 +8,9 @@ import subprocess
 import sys
 import tempfile
 
+import matplotlib.image
+import numpy as np
+
 elbench, root = sys.argv[1], sys.argv[2]
 plot = os.path.join(root, "scripts", "plot")
 FIGURES = ["angles", "errors", "velocity_errors", "torques", "adaptive_estimates"]
@@ -36,6 +39,11 @@ def check_figures(figs, svg=True, height=650, adaptive_laws=4):
             # One panel per adaptive law (proposed, ablf, asmc, slotine_li), not per joint: 160 px each past three.
             want = 650 + 160 * max(0, adaptive_laws - 3) if name == "adaptive_estimates" else height
             check(png_size(png) == (1000, want), f"{name}.png is 1000x{want} (got {png_size(png)})")
+            # Nothing drawn at the picture's left and right edges: a legend wider than the figure was
+            # clipped there (long verdicts in seven columns).
+            pixels = matplotlib.image.imread(png)[:, :, :3]
+            edges = np.concatenate([pixels[:, :3], pixels[:, -3:]], axis=1)
+            check(edges.min() > 0.95, f"{name}.png: nothing clipped at its left or right edge")
         if svg:
             check(os.path.exists(os.path.join(figs, name + ".svg")), f"{name}.svg exists")
 
@@ -69,6 +77,15 @@ with tempfile.TemporaryDirectory() as tmp:
         f.truncate(200)
     r = subprocess.run([plot, npyi, os.path.join(tmp, "figsni")], capture_output=True, text=True)
     check(r.returncode == 2 and "proposed.npy" in r.stderr, f"a damaged .npy: exit 2, named ({r.stderr.strip()[-200:]})")
+
+    # Long legend entries (laws that leave the bound carry their verdict, "cbf_qp (violated at 28.57 s (j2))"):
+    # the legend takes the rows it needs inside the picture (seven columns of them ran off both edges).
+    csvl, figsl = os.path.join(tmp, "csvl"), os.path.join(tmp, "figsl")
+    subprocess.run([elbench, "run", os.path.join(root, "configs", "pick_place.yaml"), "--quiet", "--csv", csvl,
+                    "--set", "simulation.duration=30", "--set", "metrics.window=[20,30]"], check=True)
+    r = subprocess.run([plot, csvl, figsl], capture_output=True, text=True)
+    check(r.returncode == 0, f"plot exits 0 on a run whose laws leave the bound ({r.stderr.strip()})")
+    check_figures(figsl, svg=False)
 
     # Three joints: one row per joint, from the same script.
     csv3, figs3 = os.path.join(tmp, "csv3"), os.path.join(tmp, "figs3")
