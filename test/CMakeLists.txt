@@ -233,6 +233,9 @@ add_test(NAME cli.suite_shows_progress COMMAND sh -c "rm -rf suite_progress && $
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.suite_shows_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live
   PASS_REGULAR_EXPRESSION "[0-9]+/[0-9]+ cells, [0-9.e+]+ cells/s")
+# The study commands' tables within 120 columns, one number format per column (issue 36).
+add_test(NAME cli.study_tables_fit_120_columns
+         COMMAND sh -c "rm -rf width_sweep width_suite && $<TARGET_FILE:elbench> sweep ${data}/sweep_small.yaml --out width_sweep --no-progress > width.txt 2>&1 && $<TARGET_FILE:elbench> suite ${data}/suite_small.yaml --out width_suite --no-progress >> width.txt 2>&1 && /usr/bin/python3 ${data}/widest_line.py 120 < width.txt")
 add_test(NAME cli.no_progress COMMAND elbench sweep ${data}/sweep_small.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/no_progress
                                        --quiet --no-progress)
 set_tests_properties(cli.no_progress PROPERTIES ENVIRONMENT ELBENCH_PROGRESS=live FAIL_REGULAR_EXPRESSION "runs/s")

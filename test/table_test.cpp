@@ -3,6 +3,11 @@
 // errors in significant digits; and progress shown, throttled and cleared.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -22,6 +27,66 @@ TEST_CASE("a figure keeps three significant digits where three decimals would hi
   CHECK(io::figure(1.98e-6) == "1.98e-06");
   CHECK(io::figure(0.0499, 2) == "0.0499");  // two decimals: below 0.1
   CHECK(io::figure(136.0, 0) == "136");
+}
+
+TEST_CASE("a column of figures has one format: decimals for its smallest, room for its widest", "[io]") {
+  // Two significant digits of the smallest nonzero value, the widest within 7 columns.
+  const io::ColumnFormat ratio({0.00798, 10.056, 0.6262, 0.0}, 3, 7);
+  CHECK(ratio.decimals() == 4);
+  CHECK(ratio(0.00798) == "0.0080");
+  CHECK(ratio(10.056) == "10.0560");
+  CHECK(ratio(0.0) == "0.0000");
+  // At most three more decimals; a value still below the last digit is said to be, never shown as 0.
+  const io::ColumnFormat tiny({1e-9, 1.0}, 3, 8);
+  CHECK(tiny.decimals() == 6);
+  CHECK(tiny(1e-9) == "<0.000001");
+  CHECK(tiny(-1e-9) == ">-0.000001");
+  // A count stays whole; a wide value takes decimals away (its sign counted).
+  CHECK(io::ColumnFormat({136, 4, 0}, 0, 7)(4) == "4");
+  CHECK(io::ColumnFormat({2602.39, 33.07}, 2, 7)(33.07) == "33.07");
+  CHECK(io::ColumnFormat({28916.7}, 1, 7)(28916.7) == "28916.7");
+  CHECK(io::ColumnFormat({-28916.7, 1.0}, 1, 7)(1.0) == "1");
+  CHECK(io::ColumnFormat({std::nan(""), 0.5}, 3, 7)(0.5) == "0.500");  // a missing figure does not count
+}
+
+TEST_CASE("every column of the paper's study table has one number format", "[io]") {
+  const std::string file = std::string(ELBENCH_SOURCE_DIR) + "/configs/pick_place.yaml";
+  const scenario::Scenario s =
+      scenario::parse_scenario(scenario::read_scenario_file(file), file, {"simulation.duration=25", "metrics.window=[20,25]"});
+  study::StudyOptions options;
+  options.threads = 1;
+  const auto runs = study::run_study(s, options);
+  std::ostringstream out;
+  io::print_table(out, s, runs);
+  // The metrics rows: a controller's name (or "  paper") then numbers; per table section and column,
+  // every number has the same count of decimals.
+  std::istringstream lines(out.str());
+  std::string line;
+  std::map<std::pair<int, std::size_t>, std::set<std::size_t>> decimals;  // (section, column) → decimals seen
+  int section = 0;
+  while (std::getline(lines, line)) {
+    if (line.rfind("controller", 0) == 0) ++section;
+    if (line.rfind("% improvement", 0) == 0) {  // another quantity (a percentage), and the paper's under it
+      std::getline(lines, line);
+      continue;
+    }
+    std::istringstream words(line.size() > 17 ? line.substr(17) : "");
+    std::vector<std::string> cells{std::istream_iterator<std::string>(words), {}};
+    if (cells.empty() || !std::all_of(cells.begin(), cells.end(), [](const std::string& c) {
+          return c.find_first_not_of("0123456789.-<>*") == std::string::npos && c.find_first_of("0123456789") != std::string::npos;
+        })) {
+      continue;
+    }
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const auto dot = cells[c].find('.');
+      decimals[{section, c}].insert(dot == std::string::npos ? 0 : cells[c].size() - dot - 1 - (cells[c].back() == '*'));
+    }
+  }
+  CHECK(decimals.size() > 20);
+  for (const auto& [column, seen] : decimals) {
+    INFO("section " << column.first << ", column " << column.second);
+    CHECK(seen.size() == 1);
+  }
 }
 
 TEST_CASE("a 7-joint arm's tables fit 120 columns, a row per controller and joint", "[io][urdf]") {

@@ -36,8 +36,16 @@ endif()
 # the objective: "eta 0.1->0.001891.06e+06").
 execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 48 --threads 2 --out ${out}/t1 --no-progress
                 RESULT_VARIABLE rc OUTPUT_VARIABLE table)
-if(NOT rc EQUAL 0 OR NOT table MATCHES "\nasmc +lambda [^ ]+, K [^ ]+, gamma [0-9.e+-]+->[0-9.e+-]+  +[0-9.e+-]+ -> ")
+# A table wider than the terminal comes in two sections, the gains, then the scores.
+if(NOT rc EQUAL 0 OR NOT table MATCHES "\nasmc +lambda [^ ]+, K [^ ]+, gamma [0-9.e+-]+->[0-9.e+-]+(  +([0-9.]+|infeasible) -> |\n)"
+   OR NOT table MATCHES "\nasmc +[^\n]*([0-9.]+|infeasible) -> ([0-9.]+|infeasible)  +[0-9]+/[0-9]+  ")
   message(FATAL_ERROR "the tune table's gains and objective are not two spaces apart (exit ${rc}):\n${table}")
+endif()
+file(WRITE ${out}/table.txt "${table}")
+execute_process(COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/widest_line.py 120 INPUT_FILE ${out}/table.txt
+                RESULT_VARIABLE wide OUTPUT_VARIABLE why ERROR_VARIABLE why)
+if(NOT wide EQUAL 0)
+  message(FATAL_ERROR "the tune table is wider than the terminal: ${why}")
 endif()
 file(READ ${out}/t1/tuned_sets.txt sets)
 if(NOT sets MATCHES "controllers.asmc.K=\\[[0-9.e+-]+,[0-9.e+-]+\\]")

@@ -79,18 +79,85 @@ std::vector<std::string> labels_of(const std::vector<metrics::Metric>& ids, int 
   return out;
 }
 
-/// One controller's cells of a table, in the units the table shows; a
-/// figure its cross-check found solver-dependent is marked `*`.
-std::vector<std::string> cells_of(const study::ControllerRun& r, const std::vector<metrics::Metric>& ids,
-                                  const study::CrossCheck* check) {
-  std::vector<std::string> out;
+/// One controller's figures of a table, metric by metric, each over the
+/// joints, in the units the table shows (NaN: not available); `marked`:
+/// those its cross-check found solver-dependent.
+struct Figures {
+  std::vector<double> values;
+  std::vector<bool> marked;
+};
+
+Figures figures_of(const study::ControllerRun& r, const std::vector<metrics::Metric>& ids,
+                   const study::CrossCheck* check) {
+  Figures out;
   for (const auto id : ids) {
     const metrics::MetricInfo& info = metrics::kMetrics[id];
     const double scale = info.unit == metrics::Unit::share ? 100.0 : metrics::file_scale(info.unit);
     const bool marked = check && std::find(check->dependent.begin(), check->dependent.end(), id) != check->dependent.end();
     for (const double v : r.metrics[id]) {
-      out.push_back(r.metrics.available(id) ? figure(v * scale, info.decimals) + (marked ? "*" : "") : kMissing);
+      out.values.push_back(r.metrics.available(id) ? v * scale : std::nan(""));
+      out.marked.push_back(marked);
     }
+  }
+  return out;
+}
+
+/// The paper's figures of `ids` for a row, as figures_of lays them out; NaN where it gives none.
+std::vector<double> paper_figures(const scenario::PublishedRow& p, const std::vector<metrics::Metric>& ids, int n) {
+  std::vector<double> out;
+  for (const auto id : ids) {
+    const auto it = p.metrics.find(metrics::kMetrics[id].json_key);
+    for (int j = 0; j < n; ++j) out.push_back(it == p.metrics.end() ? std::nan("") : it->second[static_cast<std::size_t>(j)]);
+  }
+  return out;
+}
+
+/// The rows of one table, each controller's figures and under it the
+/// paper's where the scenario has them, with one format per printed column:
+/// a metric's joint (`joints_across`, the paper's layout) or the metric.
+struct FigureRows {
+  std::vector<std::string> names;            ///< the controller's name, or "  paper"
+  std::vector<std::vector<std::string>> cells;
+  bool marked = false;                       ///< some cell is marked solver-dependent
+};
+
+FigureRows figure_rows(const std::vector<study::ControllerRun>& runs, const std::vector<metrics::Metric>& ids, int n,
+                       bool joints_across, const scenario::Scenario* with_published,
+                       const std::vector<study::CrossCheck>* checks) {
+  std::vector<Figures> rows;
+  FigureRows out;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    rows.push_back(figures_of(runs[i], ids, checks ? &(*checks)[i] : nullptr));
+    out.names.push_back(runs[i].name);
+    const scenario::PublishedRow* p = with_published ? published_row(*with_published, runs[i].name) : nullptr;
+    if (!p) continue;
+    const std::vector<double> paper = paper_figures(*p, ids, n);
+    rows.push_back({paper, std::vector<bool>(paper.size(), false)});
+    out.names.push_back("  paper");
+  }
+  const std::size_t columns = ids.size() * static_cast<std::size_t>(n);
+  const auto printed = [&](std::size_t c) { return joints_across ? c : c / static_cast<std::size_t>(n); };
+  std::vector<std::vector<double>> column(joints_across ? columns : ids.size());
+  for (const auto& r : rows) {
+    for (std::size_t c = 0; c < columns; ++c) column[printed(c)].push_back(r.values[c]);
+  }
+  std::vector<ColumnFormat> formats;
+  for (std::size_t k = 0; k < column.size(); ++k) {
+    // Room for a cross-check's mark and a space before the next column.
+    const int decimals = metrics::kMetrics[ids[joints_across ? k / static_cast<std::size_t>(n) : k]].decimals;
+    formats.emplace_back(column[k], decimals, kNum - 2);
+  }
+  for (const auto& r : rows) {
+    std::vector<std::string> cells;
+    for (std::size_t c = 0; c < columns; ++c) {
+      if (std::isnan(r.values[c])) {
+        cells.push_back(kMissing);
+        continue;
+      }
+      cells.push_back(formats[printed(c)](r.values[c]) + (r.marked[c] ? "*" : ""));
+      out.marked = out.marked || r.marked[c];
+    }
+    out.cells.push_back(std::move(cells));
   }
   return out;
 }
@@ -130,20 +197,9 @@ bool metrics_table(std::ostream& out, const std::vector<study::ControllerRun>& r
     std::vector<std::string> titles;
     for (const auto id : part) titles.push_back(metrics::kMetrics[id].title);
     group_header(out, titles, labels_of(part, n), n);
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      const study::ControllerRun& r = runs[i];
-      const std::vector<std::string> cells = cells_of(r, part, checks ? &(*checks)[i] : nullptr);
-      for (const auto& c : cells) marked = marked || (!c.empty() && c.back() == '*');
-      row(out, r.name, cells, n);
-      const scenario::PublishedRow* p = with_published ? published_row(*with_published, r.name) : nullptr;
-      if (!p) continue;
-      std::vector<std::string> paper;
-      for (const auto id : part) {
-        const auto it = p->metrics.find(metrics::kMetrics[id].json_key);
-        for (int j = 0; j < n; ++j) paper.push_back(it == p->metrics.end() ? kMissing : figure(it->second[static_cast<std::size_t>(j)]));
-      }
-      row(out, "  paper", paper, n);
-    }
+    const FigureRows rows = figure_rows(runs, part, n, true, with_published, checks);
+    for (std::size_t r = 0; r < rows.names.size(); ++r) row(out, rows.names[r], rows.cells[r], n);
+    marked = marked || rows.marked;
     if (from == 0 && after_first_section) after_first_section(out);
   }
   return marked;
@@ -189,30 +245,22 @@ bool joint_rows_table(std::ostream& out, const std::vector<study::ControllerRun>
   for (const auto& c : columns) heads.push_back(c.head), units.push_back(c.unit);
   line("", "", heads);
   line("controller", "joint", units);
-  bool marked = false;
-  // cells_of lists metric by metric, each over the joints: joint j of metric c is cells[c n + j].
-  const auto joint_cells = [&](const std::vector<std::string>& cells, int j) {
-    std::vector<std::string> row_cells;
-    for (std::size_t c = 0; c < ids.size(); ++c) row_cells.push_back(cells[c * static_cast<std::size_t>(n) + j]);
-    return row_cells;
+  // figure_rows lists metric by metric, each over the joints: joint j of metric c is cells[c n + j].
+  const FigureRows rows = figure_rows(runs, ids, n, false, with_published, checks);
+  const auto joint_cells = [&](std::size_t r, int j) {
+    std::vector<std::string> cells;
+    for (std::size_t c = 0; c < ids.size(); ++c) cells.push_back(rows.cells[r][c * static_cast<std::size_t>(n) + j]);
+    return cells;
   };
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const study::ControllerRun& r = runs[i];
-    const std::vector<std::string> cells = cells_of(r, ids, checks ? &(*checks)[i] : nullptr);
-    for (const auto& c : cells) marked = marked || (!c.empty() && c.back() == '*');
-    const scenario::PublishedRow* p = with_published ? published_row(*with_published, r.name) : nullptr;
+  for (std::size_t r = 0; r < rows.names.size(); ++r) {
+    if (rows.names[r] == "  paper") continue;  // under its controller's joints, below
+    const bool paper = r + 1 < rows.names.size() && rows.names[r + 1] == "  paper";
     for (int j = 0; j < n; ++j) {
-      line(j == 0 ? r.name : "", joints[static_cast<std::size_t>(j)], joint_cells(cells, j));
-      if (!p) continue;
-      std::vector<std::string> paper;
-      for (const auto id : ids) {
-        const auto it = p->metrics.find(metrics::kMetrics[id].json_key);
-        paper.push_back(it == p->metrics.end() ? kMissing : figure(it->second[static_cast<std::size_t>(j)]));
-      }
-      line("  paper", "", paper);
+      line(j == 0 ? rows.names[r] : "", joints[static_cast<std::size_t>(j)], joint_cells(r, j));
+      if (paper) line("  paper", "", joint_cells(r + 1, j));
     }
   }
-  return marked;
+  return rows.marked;
 }
 
 /// The verdicts, a row per controller, before the metrics tables (which

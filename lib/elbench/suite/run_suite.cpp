@@ -1,5 +1,7 @@
 #include "elbench/suite/run_suite.hpp"
 
+#include "elbench/io/text_cells.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include "elbench/base/units.hpp"
 #include "elbench/experiment/run_cells.hpp"
 #include "elbench/io/atomic_output.hpp"
+#include "elbench/io/text_cells.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/study/ensemble.hpp"
@@ -228,10 +231,12 @@ void print_suite_table(std::ostream& out, const suite::SuitePlan& plan, const Su
   const auto rho = performance_profile(t, {1.0, 2.0, 10.0});
   std::vector<Ranking> by;
   for (const auto metric : kMetrics) by.push_back(rank_laws(score_table(plan, result, metric)));
-  out << plan.name << ": " << plan.controllers.size() << " laws on " << plan.scenarios.size() << " scenarios, "
-      << plan.replicas << " replica(s); ranked by the worst joint's " << suite::metric_key(plan.metric)
-      << " (a law that left its bound or stopped ranks last)\n"
-      << "cells: " << result.ran << " run, " << result.reused << " reused\n\n"
+  out << io::wrapped(plan.name + ": " + std::to_string(plan.controllers.size()) + " laws on " +
+                         std::to_string(plan.scenarios.size()) + " scenarios, " + std::to_string(plan.replicas) +
+                         " replica(s); ranked by the worst joint's " + suite::metric_key(plan.metric) +
+                         " (a law that left its bound or stopped ranks last)",
+                     io::kTerminalWidth, 2, false)
+      << "\ncells: " << result.ran << " run, " << result.reused << " reused\n\n"
       << std::left << std::setw(18) << "law" << std::setw(22) << "mean rank [95 %]" << std::setw(8) << "best"
       << std::setw(8) << "rho(2)" << std::setw(9) << "rho(10)" << "mean rank by rms_e / peak_e / rms_tau\n";
   std::vector<std::size_t> order(plan.controllers.size());

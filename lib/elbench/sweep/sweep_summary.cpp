@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -233,10 +234,10 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
   std::snprintf(buf, sizeof buf,
                 "%s — sweep of %ld runs (seed %llu) × %ld replica(s) × %ld grid point(s); errors over runs that completed;\n"
                 "[95 %% intervals]: the share kept by Clopper-Pearson (with replicas, each run counted once), the "
-                "median by percentile bootstrap over runs\n\n",
+                "median by percentile bootstrap over runs",
                 info.scenario.c_str(), info.runs, static_cast<unsigned long long>(info.seed), info.replicas,
                 info.grid_points);
-  out << buf;
+  out << io::wrapped(buf, io::kTerminalWidth, 2, false) << "\n\n";
   // A number, or a dash where there is none (no run finished ok, no failure).
   const auto num = [](double v, int width, int decimals) {
     char b[32];
@@ -247,11 +248,12 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
     }
     return std::string(b);
   };
-  // Three decimals, or three significant digits below 0.01 (io::figure).
-  const auto dist = [](const Distribution& d, double v) {
+  // One format per quantity of a grid point's table (the RMS errors, the
+  // peaks, the paired differences), set by all its rows: 7 columns each.
+  std::optional<io::ColumnFormat> rms_format, peak_format, difference_format;
+  const auto dist = [](const Distribution& d, double v, const io::ColumnFormat& format) {
     if (!d.n || std::isnan(v)) return std::string("      —");
-    const std::string text = io::figure(v);
-    return std::string(static_cast<std::size_t>(std::max(0, 7 - static_cast<int>(text.size()))), ' ') + text;
+    return io::pad(format(v), 7);
   };
   // "100 [69,100]": a share in percent with its interval, 13 columns.
   const auto percent = [](const stats::Interval& i) {
@@ -261,11 +263,9 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
     return std::string(13 - std::min<std::size_t>(13, std::strlen(b)), ' ') + b;
   };
   // "[0.119, 0.121]": a median's interval, 17 columns.
-  const auto around = [](const Distribution& d) {
-    char b[48];
+  const auto around = [](const Distribution& d, const io::ColumnFormat& format) {
     if (d.n == 0) return std::string("                —");
-    std::snprintf(b, sizeof b, "[%s, %s]", io::figure(d.median_lo).c_str(), io::figure(d.median_hi).c_str());
-    return std::string(17 - std::min<std::size_t>(17, std::strlen(b)), ' ') + b;
+    return io::pad("[" + format(d.median_lo) + ", " + format(d.median_hi) + "]", 17);
   };
   for (long g = 0; g < info.grid_points; ++g) {
     // The groups of grid point g, in controller order.
@@ -274,6 +274,21 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
       if (s.grid == g) here.push_back(&s);
     }
     if (here.empty()) continue;
+    std::vector<double> rms_values, peak_values, differences;
+    for (const GroupSummary* group : here) {
+      for (int j = 0; j < info.dofs; ++j) {
+        const auto& rms = group->rms[static_cast<std::size_t>(j)];
+        const auto& peak = group->peak[static_cast<std::size_t>(j)];
+        if (rms.n) rms_values.insert(rms_values.end(), {rms.median, rms.median_lo, rms.median_hi, rms.p95, rms.worst, rms.cvar90});
+        if (peak.n) peak_values.insert(peak_values.end(), {peak.median, peak.p95});
+      }
+      for (const auto& p : group->against) {
+        if (p.pairs) differences.insert(differences.end(), {p.difference.estimate, p.difference.lo, p.difference.hi});
+      }
+    }
+    rms_format.emplace(rms_values, 3, 7);
+    peak_format.emplace(peak_values, 3, 7);
+    difference_format.emplace(differences, 3, 7);
     const auto& values = here.front()->grid_values;
     if (!info.grid_paths.empty()) {
       out << "grid point " << g << ":";
@@ -302,9 +317,10 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
         const auto& peak = s.peak[static_cast<std::size_t>(j)];
         const auto& tau = s.peak_tau[static_cast<std::size_t>(j)];
         std::snprintf(buf, sizeof buf, "%-16s %5d ", j == 0 ? s.controller.c_str() : "", j + 1);
-        out << buf << dist(rms, rms.median) << " " << around(rms) << " " << dist(rms, rms.p95) << " "
-            << dist(rms, rms.worst) << " " << dist(rms, rms.cvar90) << "  " << dist(peak, peak.median) << " "
-            << dist(peak, peak.p95) << " " << num(tau.n ? tau.median : NAN, 7, 1) << "\n";
+        out << buf << dist(rms, rms.median, *rms_format) << " " << around(rms, *rms_format) << " "
+            << dist(rms, rms.p95, *rms_format) << " " << dist(rms, rms.worst, *rms_format) << " "
+            << dist(rms, rms.cvar90, *rms_format) << "  " << dist(peak, peak.median, *peak_format) << " "
+            << dist(peak, peak.p95, *peak_format) << " " << num(tau.n ? tau.median : NAN, 7, 1) << "\n";
       }
     }
     // Each law against the reference, paired by run, joint by joint.
@@ -319,8 +335,11 @@ void print_summary(std::ostream& out, const SweepInfo& info, const std::vector<G
         if (p.pairs == 0) {
           std::snprintf(buf, sizeof buf, "  %-16s %5zu  no run both completed\n", name, j + 1);
         } else {
-          std::snprintf(buf, sizeof buf, "  %-16s %5zu  %+.4g [%.4g, %.4g]  %ld/%ld  p %.2g\n", name, j + 1,
-                        p.difference.estimate, p.difference.lo, p.difference.hi, p.wins, p.pairs, p.test.p);
+          const io::ColumnFormat& f = *difference_format;
+          const auto signed_text = [&](double v) { return (v > 0 ? "+" : "") + f(v); };
+          const std::string interval = "[" + signed_text(p.difference.lo) + ", " + signed_text(p.difference.hi) + "]";
+          std::snprintf(buf, sizeof buf, "  %-16s %5zu  %8s %20s  %ld/%ld  p %.2g\n", name, j + 1,
+                        signed_text(p.difference.estimate).c_str(), interval.c_str(), p.wins, p.pairs, p.test.p);
         }
         out << buf;
       }

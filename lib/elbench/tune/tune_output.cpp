@@ -1,5 +1,6 @@
 #include "elbench/tune/tune_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -16,10 +17,6 @@
 namespace elbench::tune {
 namespace {
 
-/// Three decimals, or three significant digits below 0.01 (a tuned error
-/// of 1e-4° printed "0.000" before).
-std::string fixed(double v, int digits) { return std::isfinite(v) ? io::figure(v, digits) : "—"; }
-
 /// Three significant digits: gains span decades.
 std::string gain_text(double v) {
   std::ostringstream s;
@@ -35,11 +32,41 @@ std::vector<double> feasible(const DrawScores& s) {
   return out;
 }
 
-std::string test_cell(const DrawScores& s) {
+/// An objective of 360 or more holds an infeasible draw's penalty (1e6 and
+/// up): every feasible draw's error is below 360°.
+constexpr double kPenalised = 360.0;
+
+std::string objective_text(double v, const io::ColumnFormat& format) {
+  return v >= kPenalised ? "infeasible" : format(v);
+}
+
+std::string test_cell(const DrawScores& s, const io::ColumnFormat& format) {
   const auto f = feasible(s);
   const stats::Interval m = stats::bootstrap_median(f);
   return std::to_string(f.size()) + "/" + std::to_string(s.costs.size()) + "  " +
-         (m.n ? fixed(m.estimate, 3) + " [" + fixed(m.lo, 3) + ", " + fixed(m.hi, 3) + "]" : std::string("—"));
+         (m.n ? format(m.estimate) + " [" + format(m.lo) + ", " + format(m.hi) + "]" : std::string("—"));
+}
+
+/// One format for the training objectives of every law, one for every test figure.
+io::ColumnFormat train_format(const std::vector<LawTuning>& tunings) {
+  std::vector<double> values;
+  for (const LawTuning& t : tunings) {
+    for (const double v : {t.train_default, t.train_tuned}) {
+      if (v < kPenalised) values.push_back(v);
+    }
+  }
+  return io::ColumnFormat(values, 3, 10);
+}
+
+io::ColumnFormat test_format(const std::vector<LawTuning>& tunings) {
+  std::vector<double> values;
+  for (const LawTuning& t : tunings) {
+    for (const DrawScores* s : {&t.test_default, &t.test_tuned}) {
+      const stats::Interval m = stats::bootstrap_median(feasible(*s));
+      if (m.n) values.insert(values.end(), {m.estimate, m.lo, m.hi});
+    }
+  }
+  return io::ColumnFormat(values, 3, 10);
 }
 
 nlohmann::json scores_json(const DrawScores& s) {
@@ -57,6 +84,38 @@ nlohmann::json scores_json(const DrawScores& s) {
 nlohmann::json budget_json(const std::optional<Vector>& budget) {
   if (!budget) return nullptr;
   return std::vector<double>(budget->data(), budget->data() + budget->size());
+}
+
+/// A table's width with `columns` of `rows`, each as wide as its widest
+/// cell and two spaces apart.
+int text_table_width(const std::vector<std::vector<std::string>>& rows, const std::vector<std::size_t>& columns) {
+  int total = 0;
+  for (const std::size_t c : columns) {
+    int w = 0;
+    for (const auto& row : rows) w = std::max(w, io::width(row[c]));
+    total += w + 2;
+  }
+  return total - 2;
+}
+
+/// Prints `columns` of `rows` so: columns as wide as their widest cell and
+/// two spaces apart (a long gain list once ran into the objective), a last
+/// column past the terminal's width wrapped at its ", " under itself.
+void print_text_table(std::ostream& out, const std::vector<std::vector<std::string>>& rows,
+                      const std::vector<std::size_t>& columns) {
+  std::vector<int> widths;
+  for (const std::size_t c : columns) {
+    int w = 0;
+    for (const auto& row : rows) w = std::max(w, io::width(row[c]));
+    widths.push_back(w);
+  }
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t k = 0; k + 1 < columns.size(); ++k) line += io::pad(row[columns[k]], widths[k] + 2, false);
+    const int indent = io::width(line);
+    const std::string last = io::wrapped(line + row[columns.back()], io::kTerminalWidth, indent);
+    out << last << "\n";
+  }
 }
 
 std::string global_name(GlobalSearch g) { return g == GlobalSearch::crs2 ? "crs2" : "esch"; }
@@ -91,37 +150,35 @@ void write_tune_outputs(const std::string& dir, const TuneInfo& info, const std:
 }
 
 void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings) {
-  out << info.scenario << ": every law tuned with " << info.budget << " simulations (" << info.train_draws
-      << " training draws, seed " << info.train_seed << "), scored on " << info.test_draws
-      << " test draws (seed " << info.test_seed << ")\n"
-      << "objective: CVaR_" << info.cvar_level
-      << " over the draws of the worst joint's RMS e (deg); an infeasible draw (bound left, run stopped"
-      << (info.torque_p99 ? ", p99 |tau| over budget" : "") << (info.torque_rms ? ", RMS |tau| over budget" : "")
-      << ") costs 1e6 to 2e6 by how far; search: " << global_name(info.global_search) << ", then local\n"
-      << "test: feasible draws and the median worst-joint RMS e (deg) [95 % bootstrap]\n\n";
-  // Columns as wide as their widest cell and two spaces apart: a long
-  // gain list (three gains of 1e-6 precision) ran into the objective.
+  std::ostringstream head;
+  head << info.scenario << ": every law tuned with " << info.budget << " simulations (" << info.train_draws
+       << " training draws, seed " << info.train_seed << "), scored on " << info.test_draws << " test draws (seed "
+       << info.test_seed << ")\nobjective: CVaR_" << info.cvar_level
+       << " over the draws of the worst joint's RMS e (deg); an infeasible draw (bound left, run stopped"
+       << (info.torque_p99 ? ", p99 |tau| over budget" : "") << (info.torque_rms ? ", RMS |tau| over budget" : "")
+       << ") costs 1e6 to 2e6 by how far (\"infeasible\" below; summary.json has each value); search: "
+       << global_name(info.global_search) << ", then local\n"
+       << "test: feasible draws and the median worst-joint RMS e (deg) [95 % bootstrap]";
+  out << io::wrapped(head.str(), io::kTerminalWidth, 2, false) << "\n\n";
   std::vector<std::vector<std::string>> rows{
       {"law", "gains: default -> tuned", "train objective", "test, default", "test, tuned"}};
+  const io::ColumnFormat train = train_format(tunings), test = test_format(tunings);
   for (const LawTuning& t : tunings) {
     std::string gains;
     for (std::size_t i = 0; i < t.space.size(); ++i) {
       gains += (i ? ", " : "") + t.space[i].key + " " + gain_text(t.default_gains[i]) + "->" + gain_text(t.tuned_gains[i]);
     }
-    rows.push_back({t.law, gains, gain_text(t.train_default) + " -> " + gain_text(t.train_tuned), test_cell(t.test_default),
-                    test_cell(t.test_tuned)});
+    rows.push_back({t.law, gains, objective_text(t.train_default, train) + " -> " + objective_text(t.train_tuned, train),
+                    test_cell(t.test_default, test), test_cell(t.test_tuned, test)});
   }
-  std::vector<int> widths(rows.front().size(), 0);
-  for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], io::width(row[c]));
+  if (text_table_width(rows, {0, 1, 2, 3, 4}) <= io::kTerminalWidth) {
+    print_text_table(out, rows, {0, 1, 2, 3, 4});
+    return;
   }
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      line += c + 1 < row.size() ? io::pad(row[c], widths[c] + 2, false) : row[c];
-    }
-    out << line << "\n";
-  }
+  // Too wide for the terminal: the gains first, wrapped in their column, then the scores.
+  print_text_table(out, rows, {0, 1});
+  out << "\n";
+  print_text_table(out, rows, {0, 2, 3, 4});
 }
 
 std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>& tunings) {
