@@ -132,7 +132,7 @@ std::vector<LinkFinding> treat_inertial(urdf::Link& link, const InertiaRemedies&
       set_matrix(in, Eigen::Matrix3d::Identity() * mean);
       find(problem.why, "balanced: its principal moments set to their mean, " + describe(mean) + " kg·m² (balance_inertia)");
     } else if (r.allow_inconsistent_inertia && in.mass <= kUrdfLinkMass.high && std::isfinite(in.mass) && in.mass >= 0) {
-      find(problem.why, "taken as given (allow_inconsistent_inertia)");
+      find(problem.why, kTakenAsGiven);
     } else {
       find(problem.why, "refused", remedies_for(problem, link), true);
     }

@@ -34,6 +34,9 @@ struct InertiaRemedies {
   std::map<std::string, InertiaEntries> link_inertia{};
 };
 
+/// The outcome of an inconsistent inertia that allow_inconsistent_inertia accepted.
+inline const std::string kTakenAsGiven = "taken as given (allow_inconsistent_inertia)";
+
 /// One thing found in a link's inertial and what became of it.
 struct LinkFinding {
   std::string link;

@@ -298,7 +298,10 @@ UrdfChain read_urdf_chain(const UrdfChainRequest& r) {
   UrdfChain out;
   std::vector<LinkFinding> found;
   treat_inertials(moving, r.remedies, reach_of(path, *model), true, found);
-  for (const LinkFinding& f : found) out.warnings.push_back(f.line());
+  for (const LinkFinding& f : found) {
+    out.warnings.push_back(f.line());
+    if (f.outcome == kTakenAsGiven) out.accepted.push_back(f);
+  }
 
   // KDL's tree gives its root no inertia, and kdl_parser says so on stderr
   // past console_bridge (the Panda's and the Jaco's roots have some): the

@@ -36,7 +36,10 @@ struct UrdfChain {
   Vector effort;        ///< effort limits (N·m or N); +inf when the file gives none
   Vector damping;       ///< viscous friction (N·m·s/rad or N·s/m); 0 when none
   std::vector<bool> prismatic;  ///< per joint: moves along its axis (m), not about it (rad)
-  std::vector<std::string> warnings;  ///< accepted inconsistencies, one line each
+  std::vector<std::string> warnings;  ///< what the reading found and did, urdfdom's notes too, one line each
+  /// Of those, the inconsistent inertias the request accepted as given
+  /// (allow_inconsistent_inertia): asked for, so a run says them in one note.
+  std::vector<LinkFinding> accepted;
   std::string folded;  ///< what was folded into the chain and which joints were held, one line; "" when nothing was
 };
 

@@ -40,6 +40,24 @@ ChainJoints joints_of(const UrdfChain& chain) {
   return {chain.joint_names, chain.lower, chain.upper, chain.effort, chain.prismatic};
 }
 
+/// What the reading found, said once per process: a warning a finding, and
+/// the inconsistencies the scenario accepted as given in one note (its
+/// author's choice, not news at every run). The file's names are escaped:
+/// a name may hold terminal escape codes.
+void say_findings(const std::string& file, const UrdfChain& chain) {
+  std::string accepted;
+  for (const auto& f : chain.accepted) accepted += (accepted.empty() ? "" : ", ") + f.link;
+  for (const auto& w : chain.warnings) {
+    const bool asked = std::any_of(chain.accepted.begin(), chain.accepted.end(),
+                                   [&](const LinkFinding& f) { return f.line() == w; });
+    if (!asked) say_once("warning: " + file + ": " + printable(w));
+  }
+  if (!accepted.empty()) {
+    say_once("note: " + file + ": inertia taken as given (allow_inconsistent_inertia) for " + printable(accepted) +
+             "; elbench check says why");
+  }
+}
+
 /// The inertia remedies a scenario's plant section asks for (link_inertia.hpp).
 InertiaRemedies read_inertia_remedies(ParameterReader& r) {
   InertiaRemedies out;
@@ -75,8 +93,7 @@ PlantType urdf_plant_type() {
             request.remedies = read_inertia_remedies(r);
             request.locked_joints = r.scalars_under("locked_joints", Rule::finite);
             UrdfChain chain = read_urdf_chain(request);
-            // The file's names, control characters escaped: a name may hold terminal escape codes.
-            for (const auto& w : chain.warnings) say_once("warning: " + request.file + ": " + printable(w));
+            say_findings(request.file, chain);
             if (!chain.folded.empty()) say_once("note: " + request.file + ": " + printable(chain.folded));
             if (chain.joint_names.size() > static_cast<std::size_t>(kMaxJoints)) {
               throw ParameterError("tip", "the chain to '" + request.tip + "' has " +
