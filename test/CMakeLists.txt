@@ -318,6 +318,15 @@ foreach(shipped fr3_pick_place puma560_pick_place)  # the shipped arms give no s
   set_tests_properties(cli.check_shipped_${shipped} PROPERTIES PASS_REGULAR_EXPRESSION "no joint is stiff"
                        FAIL_REGULAR_EXPRESSION "a stiff arm|placeholder|  stiff")
 endforeach()
+# run says before it starts which laws' loops make it slow (a dry run: the note comes first), and says
+# nothing of the shipped FR3 scenario (issue 36).
+add_test(NAME cli.run_says_slow_loops
+         COMMAND elbench run ${configs}/fr3_pick_place.yaml --set "plant.armature=[0, 0, 0, 0, 0, 0, 0]")
+set_tests_properties(cli.run_says_slow_loops PROPERTIES ENVIRONMENT ELBENCH_DRY_RUN=1 PASS_REGULAR_EXPRESSION
+  "note: fr3_pick_place: slow runs ahead.*ppc \\(loop rate [0-9.e+]+ 1/s: at least [0-9]+ s\\).*elbench check says why")
+add_test(NAME cli.run_shipped_fr3_not_slow COMMAND elbench run ${configs}/fr3_pick_place.yaml)
+set_tests_properties(cli.run_shipped_fr3_not_slow PROPERTIES ENVIRONMENT ELBENCH_DRY_RUN=1
+                     PASS_REGULAR_EXPRESSION "checked" FAIL_REGULAR_EXPRESSION "slow runs ahead|stiff")
 add_test(NAME cli.check_mjcf COMMAND elbench check ${PROJECT_SOURCE_DIR}/models/ur5e/ur5e.xml)
 set_tests_properties(cli.check_mjcf PROPERTIES PASS_REGULAR_EXPRESSION "7 bodies, compiled by MuJoCo 2.2")
 add_test(NAME cli.check_fits_120_columns

@@ -17,6 +17,7 @@
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/table.hpp"
 #include "elbench/scenario/load_scenario.hpp"
+#include "elbench/scenario/loop_stiffness.hpp"
 #include "elbench/study/ensemble.hpp"
 #include "elbench/study/ensemble_summary.hpp"
 #include "elbench/study/run_study.hpp"
@@ -170,6 +171,9 @@ int run_command(const std::vector<std::string>& args) {
   if (!against.empty() && repeat.replicas < 2) throw UsageError("--against: compares replicas; it needs --repeat 2 or more");
   if (!against.empty() && std::find(chosen.begin(), chosen.end(), against) == chosen.end()) {
     throw UsageError("--against: '" + against + "' is not one of the controllers run");
+  }
+  if (const std::string note = scenario::slow_loop_note(s, study::select_controllers(s, options.only)); !note.empty()) {
+    std::cerr << wrapped(note, kTerminalWidth, 2, false) << "\n";
   }
   // Output places are checked before the work, not after it.
   std::unique_ptr<io::StagedFolder> traces;  // --csv or --npy DIR, swapped in whole when complete

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
+#include "elbench/base/printable.hpp"
 #include "elbench/model/payload_schedule.hpp"
 
 namespace elbench::scenario {
@@ -80,10 +82,10 @@ double rhs_cost(LoopAcceleration& acc, int n) {
 
 }  // namespace
 
-std::vector<LoopStiffness> loop_stiffness(const Scenario& s) {
+std::vector<LoopStiffness> loop_stiffness(const Scenario& s, const std::vector<ControllerSpec>& laws) {
   const int n = s.dofs();
   std::vector<LoopStiffness> out;
-  for (const ControllerSpec& spec : s.controllers) {
+  for (const ControllerSpec& spec : laws) {
     LoopStiffness loop{spec.name};
     LoopAcceleration acc(s, *spec.law);
     constexpr int kTimes = 10;
@@ -99,6 +101,30 @@ std::vector<LoopStiffness> loop_stiffness(const Scenario& s) {
     out.push_back(loop);
   }
   return out;
+}
+
+double least_run_time(const Scenario& s, const LoopStiffness& loop) {
+  const double step = std::min(s.simulation.max_step, loop.explicit_step());
+  return std::ceil(s.simulation.duration / step) * 6 * loop.rhs_cost;
+}
+
+std::string slow_loop_note(const Scenario& s, const std::vector<ControllerSpec>& laws) {
+  std::vector<ControllerSpec> explicit_laws;
+  for (const ControllerSpec& spec : laws) {
+    if ((spec.integrator.empty() ? s.simulation.integrator : spec.integrator) == "dopri5") explicit_laws.push_back(spec);
+  }
+  std::string slow;
+  for (const LoopStiffness& loop : loop_stiffness(s, explicit_laws)) {
+    if (!loop.evaluated || least_run_time(s, loop) < kSlowRun) continue;
+    char text[160];
+    std::snprintf(text, sizeof text, "%s%s (loop rate %.3g 1/s: at least %.0f s)", slow.empty() ? "" : ", ",
+                  printable(loop.law).c_str(), loop.rate, least_run_time(s, loop));
+    slow += text;
+  }
+  if (slow.empty()) return "";
+  return "note: " + printable(s.name) + ": slow runs ahead, each law's loop linearised on the reference: " + slow +
+         "; elbench check says why (a stiff joint's armature, high gains, or an implicit integrator: "
+         "controllers.NAME.integrator=cvode_bdf)";
 }
 
 }  // namespace elbench::scenario

@@ -28,6 +28,23 @@ struct LoopStiffness {
 /// forward dynamics with the payload the schedule has then, the adaptive
 /// state held at z(0), without disturbance or saturation. The cost is
 /// measured on this machine.
-std::vector<LoopStiffness> loop_stiffness(const Scenario& s);
+std::vector<LoopStiffness> loop_stiffness(const Scenario& s, const std::vector<ControllerSpec>& laws);
+inline std::vector<LoopStiffness> loop_stiffness(const Scenario& s) { return loop_stiffness(s, s.controllers); }
+
+/// The least time (s) a run of `loop`'s law takes under dopri5: its steps
+/// (3.3/rate, at most simulation.max_step, over the run) at 6 right-hand
+/// sides each.
+double least_run_time(const Scenario& s, const LoopStiffness& loop);
+
+/// A run whose least time is this long (s) or more is said before it
+/// starts: the actual time is that and more (adaptive states, rejected
+/// steps; an FR3 without armature: 2.7 s predicted, 34 s taken).
+inline constexpr double kSlowRun = 10.0;
+
+/// One note naming each of `laws` integrated by dopri5 (the explicit
+/// adaptive scheme; rk4's step is fixed, cvode_bdf is not held to the
+/// rate) whose least run time is kSlowRun or more, with its rate and that
+/// time; "" when none is.
+std::string slow_loop_note(const Scenario& s, const std::vector<ControllerSpec>& laws);
 
 }  // namespace elbench::scenario
