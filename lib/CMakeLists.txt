@@ -90,7 +90,7 @@ add_library(elbench_core
   elbench/study/improvement.cpp
   elbench/study/cross_check.cpp
   elbench/sweep/run_sweep.cpp
-  elbench/sweep/sweep_rows.cpp
+  elbench/experiment/result_table.cpp
   elbench/sweep/sweep_memory.cpp
   elbench/sweep/sweep_summary.cpp
   elbench/io/ensemble_table.cpp

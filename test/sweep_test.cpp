@@ -114,9 +114,9 @@ TEST_CASE("a sweep's summary pairs each law with the first by run, replicas aver
   info.runs = 3;
   info.replicas = 2;
   info.controllers = {"a", "b"};
-  std::vector<sweep::SweepRow> rows;
+  std::vector<experiment::Row> rows;
   const auto row = [&](long run, long replica, const std::string& law, double rms, bool completed) {
-    sweep::SweepRow r;
+    experiment::Row r;
     r.run = run;
     r.replica = replica;
     r.controller = law;
@@ -124,7 +124,7 @@ TEST_CASE("a sweep's summary pairs each law with the first by run, replicas aver
     r.end_t = 1.0;
     r.constraint = "kept";
     r.metrics.assign(metrics::kMetricCount, 0.0);
-    r.metrics[sweep::metric_column(metrics::rms_e, 0, 1)] = rms;
+    r.metrics[experiment::metric_column(metrics::rms_e, 0, 1)] = rms;
     rows.push_back(r);
   };
   for (long run = 0; run < 3; ++run) {

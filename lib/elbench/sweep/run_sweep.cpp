@@ -30,51 +30,16 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 
-/// A run's metrics in runs.csv order and file units, NaN where unavailable.
-std::vector<double> metric_values(const study::ControllerRun& run, int dofs) {
-  std::vector<double> out(static_cast<std::size_t>(metrics::kMetricCount * dofs));
-  for (int id = 0; id < metrics::kMetricCount; ++id) {
-    const auto m = static_cast<metrics::Metric>(id);
-    const double scale = metrics::file_scale(metrics::kMetrics[id].unit);
-    for (int j = 0; j < dofs; ++j) {
-      out[metric_column(id, j, dofs)] = run.metrics.available(m) ? run.metrics[m][j] * scale : NAN;
-    }
-  }
-  return out;
+using experiment::Row;
+
+/// `base` at replica `k`.
+Row at_replica(Row base, long k) {
+  base.replica = k;
+  return base;
 }
 
-/// The row of one controller's run in a unit.
-SweepRow row_of(const SweepRow& base, long replica, const study::ControllerRun& r, int dofs) {
-  SweepRow row = base;
-  row.replica = replica;
-  row.controller = r.name;
-  row.end = sim::to_string(r.result.end.reason);
-  row.end_t = r.result.end.t;
-  const sim::ConstraintVerdict& c = r.result.constraint;
-  row.constraint = c.kept ? kKept : kViolated;
-  row.violated_at = c.violated_at;
-  row.violated_joint = c.kept ? 0 : c.joint + 1;
-  row.message = r.result.end.detail;
-  row.metrics = metric_values(r, dofs);
-  return row;
-}
-
-/// Every replica of every controller of one (run, grid point), replica by
-/// replica, or one `invalid` row each.
-/// A row with no result: its drawn scenario failed validation, or its law raised.
-SweepRow invalid_row(const SweepRow& base, long replica, const std::string& controller, const std::string& why,
-                     int dofs) {
-  SweepRow row = base;
-  row.replica = replica;
-  row.controller = controller;
-  row.end = kInvalid;
-  row.metrics.assign(static_cast<std::size_t>(metrics::kMetricCount * dofs), NAN);
-  row.message = why;
-  return row;
-}
-
-SweepRow base_row(const sweep::SweepPlan& plan, long run, long grid) {
-  SweepRow base;
+Row base_row(const sweep::SweepPlan& plan, long run, long grid) {
+  Row base;
   base.run = run;
   base.grid = grid;
   base.grid_values = plan.grid_values(static_cast<std::size_t>(grid));
@@ -85,7 +50,7 @@ SweepRow base_row(const sweep::SweepPlan& plan, long run, long grid) {
 /// A unit's cells: its scenario variant's replicas × the controllers. A
 /// variant the scenario refuses has none; its rows are invalid, naming why.
 std::vector<experiment::Cell> cells_of_unit(const sweep::SweepPlan& plan, const std::vector<std::string>& controllers,
-                                            long run, long grid, int dofs, std::vector<SweepRow>& rows) {
+                                            long run, long grid, int dofs, std::vector<Row>& rows) {
   std::vector<experiment::Cell> cells;
   try {
     const scenario::Scenario s = plan.scenario(run, static_cast<std::size_t>(grid));
@@ -101,9 +66,9 @@ std::vector<experiment::Cell> cells_of_unit(const sweep::SweepPlan& plan, const 
       }
     }
   } catch (const scenario::ScenarioError& e) {
-    const SweepRow base = base_row(plan, run, grid);
+    const Row base = base_row(plan, run, grid);
     for (long k = 0; k < plan.replicas(); ++k) {
-      for (const auto& name : controllers) rows.push_back(invalid_row(base, k, name, e.what(), dofs));
+      for (const auto& name : controllers) rows.push_back(experiment::invalid_row(at_replica(base, k), name, e.what(), dofs));
     }
     cells.clear();
   }
@@ -158,28 +123,25 @@ SweepInfo info_from(const Json& j) {
   return i;
 }
 
-std::string rows_csv(const SweepInfo& info, const std::vector<SweepRow>& rows) {
-  std::string text = csv_header(info.grid_paths, info.draw_paths, info.dofs);
-  for (const auto& r : rows) text += csv_line(r);
-  return text;
-}
+/// An empty result table with the sweep's columns: its CSV is runs.csv.
+experiment::ResultTable table_of(const SweepInfo& info) { return {info.grid_paths, info.draw_paths, info.dofs, {}}; }
 
 /// A shard's rows are exactly the units it owns, once each, with known
 /// verdicts: a merge must not turn a damaged file into a valid-looking result.
-void check_shard_rows(const std::vector<SweepRow>& rows, const SweepInfo& info, long shard, long shards,
+void check_shard_rows(const std::vector<Row>& rows, const SweepInfo& info, long shard, long shards,
                       const std::string& file) {
   std::set<std::tuple<long, long, long, std::string>> seen;
-  const auto known = [](const SweepRow& r) {
-    if (r.end == kInvalid) return r.constraint.empty();
-    const bool verdict = (r.constraint == kKept && r.violated_joint == 0 && std::isnan(r.violated_at)) ||
-                         (r.constraint == kViolated && r.violated_joint > 0 && !std::isnan(r.violated_at));
+  const auto known = [](const Row& r) {
+    if (r.end == experiment::kInvalid) return r.constraint.empty();
+    const bool verdict = (r.constraint == experiment::kKept && r.violated_joint == 0 && std::isnan(r.violated_at)) ||
+                         (r.constraint == experiment::kViolated && r.violated_joint > 0 && !std::isnan(r.violated_at));
     for (const auto e : sim::kEndReasons) {
       if (r.end == sim::to_string(e)) return verdict && !std::isnan(r.end_t);
     }
     return false;
   };
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const SweepRow& r = rows[i];
+    const Row& r = rows[i];
     const std::string at = file + ":" + std::to_string(i + 2) + ": ";
     if (r.run < 0 || r.run >= info.runs || r.run % shards != shard) {
       throw std::runtime_error(at + "run " + std::to_string(r.run) + " is not one of shard " + std::to_string(shard) +
@@ -221,8 +183,8 @@ std::string shard_stem(long k, long n) { return "shard-" + std::to_string(k) + "
 /// the completion marker. A crash between the renames leaves a meta.json
 /// whose checksums do not match, which readers (scripts/plot) refuse.
 void write_outputs(const fs::path& dir, SweepResult& r, Json meta) {
-  r.summary = summarize(r.info, r.rows);
-  const std::string runs = rows_csv(r.info, r.rows), summary = summary_json(r.info, r.summary);
+  r.summary = summarize(r.info, r.table.rows);
+  const std::string runs = r.table.csv(), summary = summary_json(r.info, r.summary);
   io::write_file_atomically(dir / "runs.csv", runs);
   io::write_file_atomically(dir / "summary.json", summary);
   meta["sha256"] = {{"runs.csv", io::sha256_hex(runs)}, {"summary.json", io::sha256_hex(summary)}};
@@ -251,6 +213,7 @@ SweepResult run_sweep(const sweep::SweepPlan& plan, const SweepOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   SweepResult result;
   result.info = sweep_info(plan, o);
+  result.table = table_of(result.info);
   const SweepInfo& info = result.info;
   // The whole sweep's rows, a shard's too: its merge will hold them all.
   check_sweep_memory(info);
@@ -284,7 +247,7 @@ SweepResult run_sweep(const sweep::SweepPlan& plan, const SweepOptions& o) {
   for (long i = o.shard; i < plan.runs(); i += o.shards) {
     for (long g = 0; g < info.grid_points; ++g) units.emplace_back(i, g);
   }
-  std::vector<std::vector<SweepRow>> out(units.size());
+  std::vector<std::vector<Row>> out(units.size());
   io::Progress progress("runs", units.size(), o.progress, std::cerr);
   const std::size_t n_threads = thread_count(o.threads, units.size());
   experiment::CellLoop loop;
@@ -300,24 +263,25 @@ SweepResult run_sweep(const sweep::SweepPlan& plan, const SweepOptions& o) {
         return cells_of_unit(plan, info.controllers, units[u].first, units[u].second, info.dofs, out[u]);
       },
       [&](std::size_t u, std::size_t, const experiment::Cell& cell, experiment::CellOutcome&& outcome) {
-        const SweepRow base = base_row(plan, units[u].first, units[u].second);
+        const Row base = base_row(plan, units[u].first, units[u].second);
         if (outcome.law_error.empty()) {
-          out[u].push_back(row_of(base, cell.replica, outcome.run, info.dofs));
+          out[u].push_back(experiment::row_of(at_replica(base, cell.replica), outcome.run, info.dofs));
         } else {
           const std::string named = "controller '" + cell.law.name + "'";
           const std::string& what = outcome.law_error;
           out[u].push_back(
-              invalid_row(base, cell.replica, cell.law.name, what.rfind(named, 0) == 0 ? what : named + ": " + what, info.dofs));
+              experiment::invalid_row(at_replica(base, cell.replica), cell.law.name,
+                                  what.rfind(named, 0) == 0 ? what : named + ": " + what, info.dofs));
         }
       },
       loop);
   progress.finish();
   std::size_t total = 0;
   for (const auto& rows : out) total += rows.size();
-  result.rows.reserve(total);
+  result.table.rows.reserve(total);
   for (auto& rows : out) {
-    for (auto& r : rows) result.rows.push_back(std::move(r));
-    std::vector<SweepRow>().swap(rows);  // its moved-from shells, freed as they go: the peak is one copy
+    for (auto& r : rows) result.table.rows.push_back(std::move(r));
+    std::vector<Row>().swap(rows);  // its moved-from shells, freed as they go: the peak is one copy
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -326,10 +290,10 @@ SweepResult run_sweep(const sweep::SweepPlan& plan, const SweepOptions& o) {
   if (!sharded) {
     write_outputs(dir, result, meta);
   } else {
-    const std::string csv = rows_csv(info, result.rows);
+    const std::string csv = result.table.csv();
     io::write_file_atomically(dir / (shard_stem(o.shard, o.shards) + ".csv"), csv);
     // The marker binds the data: a changed, emptied or deleted CSV no longer matches.
-    meta["rows"] = result.rows.size();
+    meta["rows"] = result.table.rows.size();
     meta["sha256"] = io::sha256_hex(csv);
     meta["shard"] = o.shard;
     meta["shards"] = o.shards;
@@ -370,6 +334,7 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
         count = of;
         fingerprint = m.value("fingerprint", "");
         result.info = info;
+        result.table = table_of(info);
       } else if (m.value("fingerprint", "") != fingerprint || m.at("shards") != count ||
                  info.controllers != result.info.controllers || info.reference != result.info.reference) {
         throw std::runtime_error(entry.path().string() +
@@ -395,14 +360,13 @@ SweepResult merge_sweep(const std::vector<std::string>& dirs, const std::string&
     }
   }
   for (const auto& [k, csv] : shards) {
-    auto rows = parse_rows(read_regular_file(csv), csv.string(), result.info.grid_paths.size(), result.info.draw_paths.size(),
-                           result.info.dofs);
+    auto rows = result.table.parse(read_regular_file(csv), csv.string());
     check_shard_rows(rows, result.info, k, count, csv.string());
-    for (auto& r : rows) result.rows.push_back(std::move(r));
+    for (auto& r : rows) result.table.rows.push_back(std::move(r));
   }
   // The order an unsharded run writes: run, grid point, replica, then
   // controller order (stable: each unit's rows are already in that order).
-  std::stable_sort(result.rows.begin(), result.rows.end(), [](const SweepRow& a, const SweepRow& b) {
+  std::stable_sort(result.table.rows.begin(), result.table.rows.end(), [](const Row& a, const Row& b) {
     return std::tie(a.run, a.grid, a.replica) < std::tie(b.run, b.grid, b.replica);
   });
   io::make_output_folder(out_dir, "sweep");

@@ -24,7 +24,7 @@ struct SweepOptions {
 
 struct SweepResult {
   SweepInfo info;
-  std::vector<SweepRow> rows;  ///< sorted by run, grid point, controller order
+  experiment::ResultTable table;  ///< its rows sorted by run, grid point, controller order
   std::vector<GroupSummary> summary;  ///< of the rows; empty for a shard, which has no summary
   bool skipped = false;        ///< a complete shard file was already there
   double wall_s = 0.0;

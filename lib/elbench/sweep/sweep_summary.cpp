@@ -31,17 +31,17 @@ Json json_of(const Distribution& d) {
           {"cvar90", d.cvar90}};
 }
 
-GroupSummary stats_of(const std::vector<const SweepRow*>& rows, int n, long replicas) {
+GroupSummary stats_of(const std::vector<const experiment::Row*>& rows, int n, long replicas) {
   GroupSummary g;
-  const auto at = [n](const SweepRow* r, int metric, int j) { return r->metrics[metric_column(metric, j, n)]; };
+  const auto at = [n](const experiment::Row* r, int metric, int j) { return r->metrics[experiment::metric_column(metric, j, n)]; };
   // Per joint, one cluster per run: its completed replicas' values.
   std::vector<std::vector<std::vector<double>>> rms(n), peak(n), tau(n);
   std::vector<std::pair<long, long>> kept_of_run, completed_of_run;  // (count, valid rows) per run
   std::map<long, std::size_t> cluster_of;  // run index -> its cluster, in file order
   const std::string completed = sim::to_string(sim::EndReason::completed);
-  for (const SweepRow* r : rows) {
+  for (const experiment::Row* r : rows) {
     ++g.runs;
-    if (r->end == kInvalid) { ++g.invalid; continue; }
+    if (r->end == experiment::kInvalid) { ++g.invalid; continue; }
     const auto [it, fresh] = cluster_of.emplace(r->run, kept_of_run.size());
     if (fresh) {
       kept_of_run.emplace_back(0, 0);
@@ -53,7 +53,7 @@ GroupSummary stats_of(const std::vector<const SweepRow*>& rows, int n, long repl
     ++completed_of_run[c].second;
     ++g.ends[r->end];
     // An infeasible row never ran: it kept nothing (docs/sweeps.md).
-    const bool kept = r->constraint == kKept && r->end != sim::to_string(sim::EndReason::infeasible);
+    const bool kept = r->constraint == experiment::kKept && r->end != sim::to_string(sim::EndReason::infeasible);
     g.kept += kept;
     if (!kept) g.violated_at.push_back(r->violated_at);
     if (r->end == sim::to_string(sim::EndReason::infeasible)) continue;  // never ran: no end time to count
@@ -85,15 +85,15 @@ GroupSummary stats_of(const std::vector<const SweepRow*>& rows, int n, long repl
 }
 
 /// Rows of (controller, grid point), in file order.
-std::vector<const SweepRow*> select(const std::vector<SweepRow>& rows, const std::string& controller, long grid) {
-  std::vector<const SweepRow*> out;
+std::vector<const experiment::Row*> select(const std::vector<experiment::Row>& rows, const std::string& controller, long grid) {
+  std::vector<const experiment::Row*> out;
   for (const auto& r : rows) {
     if (r.controller == controller && r.grid == grid) out.push_back(&r);
   }
   return out;
 }
 
-std::vector<std::string> grid_values_of(const std::vector<SweepRow>& rows, long grid) {
+std::vector<std::string> grid_values_of(const std::vector<experiment::Row>& rows, long grid) {
   for (const auto& r : rows) {
     if (r.grid == grid) return r.grid_values;
   }
@@ -105,20 +105,20 @@ double share(long part, long whole) { return whole ? static_cast<double>(part) /
 /// law against reference on RMS e_j at grid point g, paired by run: each
 /// run's mean over the replicas both laws completed (replicas of a run are
 /// one draw), then the paired difference, wins and signed-rank test over runs.
-stats::PairedComparison against(const std::vector<SweepRow>& rows, const std::string& law,
+stats::PairedComparison against(const std::vector<experiment::Row>& rows, const std::string& law,
                                 const std::string& reference, long g, int j, int n) {
   const std::string completed = sim::to_string(sim::EndReason::completed);
   std::map<std::pair<long, long>, double> ref;  // (run, replica) -> the reference's value
   for (const auto& r : rows) {
     if (r.controller == reference && r.grid == g && r.end == completed) {
-      ref[{r.run, r.replica}] = r.metrics[metric_column(metrics::rms_e, j, n)];
+      ref[{r.run, r.replica}] = r.metrics[experiment::metric_column(metrics::rms_e, j, n)];
     }
   }
   std::map<long, std::array<double, 3>> runs;  // run -> {Σ law, Σ reference, count}
   for (const auto& r : rows) {
     if (r.controller != law || r.grid != g || r.end != completed) continue;
     const auto it = ref.find({r.run, r.replica});
-    const double v = r.metrics[metric_column(metrics::rms_e, j, n)];
+    const double v = r.metrics[experiment::metric_column(metrics::rms_e, j, n)];
     if (it == ref.end() || std::isnan(v) || std::isnan(it->second)) continue;
     auto& sums = runs[r.run];
     sums[0] += v, sums[1] += it->second, sums[2] += 1.0;
@@ -164,7 +164,7 @@ Distribution distribution_of(const std::vector<std::vector<double>>& clusters) {
   return d;
 }
 
-std::vector<GroupSummary> summarize(const SweepInfo& info, const std::vector<SweepRow>& rows) {
+std::vector<GroupSummary> summarize(const SweepInfo& info, const std::vector<experiment::Row>& rows) {
   std::vector<GroupSummary> groups;
   const std::string& reference = info.reference_law();
   for (const auto& c : info.controllers) {

@@ -12,7 +12,7 @@
 #include "elbench/sim/run_result.hpp"
 #include "elbench/stats/intervals.hpp"
 #include "elbench/stats/paired.hpp"
-#include "elbench/sweep/sweep_rows.hpp"
+#include "elbench/experiment/result_table.hpp"
 
 namespace elbench::sweep {
 
@@ -76,7 +76,7 @@ struct GroupSummary {
 
 /// One group per controller and grid point, in the order of
 /// `info.controllers` then grid point. Rows must be sorted.
-std::vector<GroupSummary> summarize(const SweepInfo& info, const std::vector<SweepRow>& rows);
+std::vector<GroupSummary> summarize(const SweepInfo& info, const std::vector<experiment::Row>& rows);
 
 /// summary.json text of `groups` (summarize's).
 std::string summary_json(const SweepInfo& info, const std::vector<GroupSummary>& groups);

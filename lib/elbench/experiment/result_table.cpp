@@ -1,4 +1,4 @@
-#include "elbench/sweep/sweep_rows.hpp"
+#include "elbench/experiment/result_table.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -7,9 +7,8 @@
 
 #include "elbench/base/exact_text.hpp"
 #include "elbench/metrics/metric_schema.hpp"
-#include "elbench/sweep/sweep_plan.hpp"
 
-namespace elbench::sweep {
+namespace elbench::experiment {
 namespace {
 
 std::string quoted(const std::string& s) {
@@ -64,8 +63,7 @@ double parse_number(const std::string& s) {
 
 }  // namespace
 
-std::string csv_header(const std::vector<std::string>& grid_paths, const std::vector<std::string>& draw_paths,
-                       int dofs) {
+std::string ResultTable::csv_header() const {
   std::string h = "run,grid,replica";
   for (const auto& p : grid_paths) h += "," + quoted(p);
   for (const auto& p : draw_paths) h += "," + quoted(p);
@@ -76,7 +74,13 @@ std::string csv_header(const std::vector<std::string>& grid_paths, const std::ve
   return h + ",message\n";
 }
 
-std::string csv_line(const SweepRow& r) {
+std::string ResultTable::csv() const {
+  std::string text = csv_header();
+  for (const Row& r : rows) text += csv_line(r);
+  return text;
+}
+
+std::string csv_line(const Row& r) {
   std::string l = std::to_string(r.run) + "," + std::to_string(r.grid) + "," + std::to_string(r.replica);
   for (const auto& v : r.grid_values) l += "," + quoted(v);
   for (const auto& v : r.drawn) l += "," + quoted(v);
@@ -86,9 +90,9 @@ std::string csv_line(const SweepRow& r) {
   return l + "," + quoted(r.message) + "\n";
 }
 
-std::vector<SweepRow> parse_rows(const std::string& text, const std::string& file, std::size_t grid_axes,
-                                 std::size_t draws, int dofs) {
-  std::vector<SweepRow> rows;
+std::vector<Row> ResultTable::parse(const std::string& text, const std::string& file) const {
+  const std::size_t grid_axes = grid_paths.size(), draws = draw_paths.size();
+  std::vector<Row> parsed;
   std::istringstream in(text);
   std::string line;
   std::getline(in, line);  // header
@@ -98,7 +102,7 @@ std::vector<SweepRow> parse_rows(const std::string& text, const std::string& fil
     const auto f = split_csv(line);
     try {
       if (f.size() != width) throw std::invalid_argument(std::to_string(f.size()) + " fields, expected " + std::to_string(width));
-      SweepRow r;
+      Row r;
       std::size_t k = 0;
       r.run = parse_index(f[k++]);
       r.grid = parse_index(f[k++]);
@@ -118,12 +122,41 @@ std::vector<SweepRow> parse_rows(const std::string& text, const std::string& fil
       r.metrics.resize(n_metrics);
       for (double& m : r.metrics) m = parse_number(f[k++]);
       r.message = f[k++];
-      rows.push_back(std::move(r));
+      parsed.push_back(std::move(r));
     } catch (const std::exception& e) {
       throw std::runtime_error(file + ":" + std::to_string(n) + ": malformed sweep row (" + e.what() + ")");
     }
   }
-  return rows;
+  return parsed;
 }
 
-}  // namespace elbench::sweep
+Row row_of(const Row& where, const ControllerRun& run, int dofs) {
+  Row row = where;
+  row.controller = run.name;
+  row.end = sim::to_string(run.result.end.reason);
+  row.end_t = run.result.end.t;
+  const sim::ConstraintVerdict& c = run.result.constraint;
+  row.constraint = c.kept ? kKept : kViolated;
+  row.violated_at = c.violated_at;
+  row.violated_joint = c.kept ? 0 : c.joint + 1;
+  row.message = run.result.end.detail;
+  row.metrics.assign(static_cast<std::size_t>(metrics::kMetricCount * dofs), NAN);
+  for (int id = 0; id < metrics::kMetricCount; ++id) {
+    const auto m = static_cast<metrics::Metric>(id);
+    if (!run.metrics.available(m)) continue;
+    const double scale = metrics::file_scale(metrics::kMetrics[id].unit);
+    for (int j = 0; j < dofs; ++j) row.metrics[metric_column(id, j, dofs)] = run.metrics[m][j] * scale;
+  }
+  return row;
+}
+
+Row invalid_row(const Row& where, const std::string& controller, const std::string& why, int dofs) {
+  Row row = where;
+  row.controller = controller;
+  row.end = kInvalid;
+  row.metrics.assign(static_cast<std::size_t>(metrics::kMetricCount * dofs), NAN);
+  row.message = why;
+  return row;
+}
+
+}  // namespace elbench::experiment
