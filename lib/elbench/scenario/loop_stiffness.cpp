@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 
 #include "elbench/base/printable.hpp"
 #include "elbench/model/payload_schedule.hpp"
@@ -30,7 +31,11 @@ class LoopAcceleration {
   /// q̈ at (q, q̇); false where the law cannot be evaluated.
   bool operator()(ConstVecRef q, ConstVecRef qd, Vector& qdd) {
     const control::ControlInput in{t_, q, qd, q_ref_, qd_ref_, qdd_ref_, b_, bd_, bdd_};
-    if (law_.evaluate(in, z_, tau_, z_rate_) != control::ControlStatus::ok || !tau_.allFinite()) return false;
+    try {
+      if (law_.evaluate(in, z_, tau_, z_rate_) != control::ControlStatus::ok || !tau_.allFinite()) return false;
+    } catch (const std::exception&) {
+      return false;  // a law that raises (a plugin's bug) is its run's to report, with its name
+    }
     s_.plant->forward_dynamics(q, qd, tau_, payload_, qdd);
     return qdd.allFinite();
   }

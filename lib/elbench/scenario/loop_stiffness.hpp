@@ -14,7 +14,7 @@ namespace elbench::scenario {
 /// One law's loop: its largest rate over the run and what that costs.
 struct LoopStiffness {
   std::string law;
-  bool evaluated = false;  ///< false: the law could not be evaluated on the reference (its status, or non-finite)
+  bool evaluated = false;  ///< false: the law could not be evaluated on the reference (its status, non-finite, it raised)
   double rate = 0.0;       ///< the largest |λ| of the linearised closed loop (1/s)
   double time = 0.0;       ///< where on the reference (s)
   double rhs_cost = 0.0;   ///< one right-hand side's measured time here: the law and the plant's dynamics (s)
