@@ -95,6 +95,7 @@ add_library(elbench_core
   elbench/sweep/sweep_summary.cpp
   elbench/io/ensemble_table.cpp
   elbench/experiment/inputs.cpp
+  elbench/experiment/objective.cpp
   elbench/experiment/run_cell.cpp
   elbench/experiment/build.cpp
   elbench/io/table.cpp

@@ -44,6 +44,7 @@ add_executable(elbench_tests
   control/slotine_li_test.cpp
   control/task_cbf_test.cpp
   control/mpc_test.cpp
+  experiment/objective_test.cpp
   experiment/result_table_test.cpp
   experiment/run_cells_test.cpp
   sim/stop_rule_test.cpp

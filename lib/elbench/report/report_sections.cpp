@@ -462,16 +462,18 @@ Markup tune_section(const Input& input, std::vector<ReadFile>& files) {
     for (std::size_t i = 0; i < b.size(); ++i) out += (i ? ", " : "") + sig(number(b[i]));
     return out + " N·m";
   };
+  // The metric tuned by (summary.json's "objective"; before it had one, RMS e).
+  const std::string objective = s["objective"].is_string() ? str(s["objective"]) : std::string("rms_e_deg");
   h << "<section id=\"tune-" << id_of(name) << "\">\n<h2>Tune: " << name << "</h2>\n<dl><dt>input</dt><dd>"
     << input.path << "</dd><dt>command</dt><dd><code>" << str(s["command"]) << "</code></dd>"
     << "<dt>budget</dt><dd>" << str(s["budget_simulations"]) << " closed-loop simulations per law</dd>"
     << "<dt>draws</dt><dd>" << str(s["train"]["draws"]) << " training (seed " << str(s["train"]["seed"]) << "), "
     << str(s["test"]["draws"]) << " test (seed " << str(s["test"]["seed"]) << ")</dd><dt>objective</dt><dd>CVaR at "
-    << sig(number(s["cvar_level"])) << " of the worst joint's RMS e; infeasible: bound left, run stopped, p99 |τ| over "
+    << sig(number(s["cvar_level"])) << " of the worst joint's " << objective << "; infeasible: bound left, run stopped, p99 |τ| over "
     << budget_text("torque_p99") << ", RMS |τ| over " << budget_text("torque_rms") << "</dd><dt>search</dt><dd>"
     << (s.contains("global_search") ? str(s["global_search"]) : std::string("crs2")) << ", then a local stage</dd></dl>\n";
-  Table t{"Default against tuned gains; test: feasible draws, and the median worst-joint RMS e (deg) over the feasible "
-          "ones with its 95 % bootstrap interval",
+  Table t{"Default against tuned gains; test: feasible draws, and the median worst joint's " + objective +
+              " over the feasible ones with its 95 % bootstrap interval",
           {"law", "gains: default → tuned", "evaluations", "train objective, default", "train objective, tuned",
            "test feasible, default", "test median, default", "95 %, default", "test feasible, tuned",
            "test median, tuned", "95 %, tuned"},
@@ -487,7 +489,7 @@ Markup tune_section(const Input& input, std::vector<ReadFile>& files) {
     for (const char* which : {"default", "tuned"}) {
       json& score = law["test"][which];
       row.push_back(text_cell(str(score["feasible"]) + "/" + str(score["draws"])));
-      row.push_back(number_cell(number(score["median_rms_e_deg"])));
+      row.push_back(number_cell(number(score["median_" + objective])));
       row.push_back(text_cell(score["median_interval_95"].is_array()
                                   ? "[" + sig(at(score["median_interval_95"], 0)) + ", " + sig(at(score["median_interval_95"], 1)) + "]"
                                   : "—"));

@@ -28,23 +28,20 @@ namespace elbench::suite {
 namespace {
 
 using nlohmann::json;
-constexpr suite::SuiteMetric kMetrics[] = {suite::SuiteMetric::rms_e, suite::SuiteMetric::peak_e,
-                                              suite::SuiteMetric::rms_tau};
 
-/// What the ranking reads of a cell's JSON summary (fresh or cached alike).
+/// What the ranking reads of a cell's JSON summary (fresh or cached alike):
+/// its verdicts, and the worst joint's value of every metric of the schema.
 void read_cell(const std::string& text, CellResult& cell) {
   const json j = json::parse(text);
   const json& c = j.at("controllers").at(0);
   cell.feasible = c.at("constraint").value("kept", false) && c.at("end").value("reason", "") == "completed";
-  for (std::size_t m = 0; m < 3; ++m) {
-    const json& v = c.at("metrics").at(suite::metric_key(kMetrics[m]));
-    double worst = std::numeric_limits<double>::quiet_NaN();
-    if (v.is_array()) {
-      for (const auto& x : v) {
-        if (x.is_number()) worst = std::isnan(worst) ? x.get<double>() : std::max(worst, x.get<double>());
-      }
-    }
-    cell.worst[m] = worst;
+  cell.worst.assign(metrics::kMetricCount, std::numeric_limits<double>::quiet_NaN());
+  for (int m = 0; m < metrics::kMetricCount; ++m) {
+    const auto v = c.at("metrics").find(metrics::kMetrics[m].json_key);
+    if (v == c.at("metrics").end() || !v->is_array()) continue;
+    std::vector<double> joints;
+    for (const auto& x : *v) joints.push_back(x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN());
+    cell.worst[static_cast<std::size_t>(m)] = experiment::Objective::worst_of(joints);
   }
 }
 
@@ -164,8 +161,16 @@ SuiteResult run_suite(const suite::SuitePlan& plan, const SuiteOptions& options)
   return out;
 }
 
-ScoreTable score_table(const suite::SuitePlan& plan, const SuiteResult& result, suite::SuiteMetric metric) {
-  const std::size_t m = static_cast<std::size_t>(std::find(std::begin(kMetrics), std::end(kMetrics), metric) - kMetrics);
+std::vector<experiment::Objective> compared_metrics(const suite::SuitePlan& plan) {
+  std::vector<experiment::Objective> out{{metrics::rms_e}, {metrics::peak_e}, {metrics::rms_tau}};
+  if (std::none_of(out.begin(), out.end(), [&](const auto& o) { return o.metric == plan.metric.metric; })) {
+    out.push_back(plan.metric);
+  }
+  return out;
+}
+
+ScoreTable score_table(const suite::SuitePlan& plan, const SuiteResult& result, const experiment::Objective& metric) {
+  const auto m = static_cast<std::size_t>(metric.metric);
   ScoreTable scores(plan.scenarios.size(), std::vector<double>(plan.controllers.size()));
   for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
     for (std::size_t l = 0; l < plan.controllers.size(); ++l) {
@@ -190,7 +195,7 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
   json scenarios = json::array();
   for (const auto& s : plan.scenarios) scenarios.push_back(s.file);
   json scores = json::object(), by_metric = json::object();
-  for (const auto metric : kMetrics) {
+  for (const auto& metric : compared_metrics(plan)) {
     const ScoreTable t = score_table(plan, result, metric);
     json rows = json::array();
     for (const auto& row : t) {
@@ -198,8 +203,8 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
       for (const double v : row) r.push_back(finite_or_null(v));
       rows.push_back(r);
     }
-    scores[suite::metric_key(metric)] = rows;
-    by_metric[suite::metric_key(metric)] = rank_laws(t).mean_rank;
+    scores[metric.key()] = rows;
+    by_metric[metric.key()] = rank_laws(t).mean_rank;
   }
   const ScoreTable t = score_table(plan, result, plan.metric);
   const Ranking r = rank_laws(t);
@@ -210,7 +215,7 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
                      {"reused", c.reused}, {"feasible", c.feasible}});
   }
   const json j = {{"suite", plan.name},
-                  {"metric", suite::metric_key(plan.metric)},
+                  {"metric", plan.metric.key()},
                   {"replicas", plan.replicas},
                   {"scenarios", scenarios},
                   {"laws", plan.controllers},
@@ -229,16 +234,21 @@ void print_suite_table(std::ostream& out, const suite::SuitePlan& plan, const Su
   const ScoreTable t = score_table(plan, result, plan.metric);
   const Ranking r = rank_laws(t);
   const auto rho = performance_profile(t, {1.0, 2.0, 10.0});
+  const std::vector<experiment::Objective> compared = compared_metrics(plan);
   std::vector<Ranking> by;
-  for (const auto metric : kMetrics) by.push_back(rank_laws(score_table(plan, result, metric)));
+  std::string by_names;
+  for (const auto& metric : compared) {
+    by.push_back(rank_laws(score_table(plan, result, metric)));
+    by_names += (by_names.empty() ? "" : " / ") + metric.key();
+  }
   out << io::wrapped(plan.name + ": " + std::to_string(plan.controllers.size()) + " laws on " +
                          std::to_string(plan.scenarios.size()) + " scenarios, " + std::to_string(plan.replicas) +
-                         " replica(s); ranked by the worst joint's " + suite::metric_key(plan.metric) +
+                         " replica(s); ranked by the worst joint's " + plan.metric.key() +
                          " (a law that left its bound or stopped ranks last)",
                      io::kTerminalWidth, 2, false)
       << "\ncells: " << result.ran << " run, " << result.reused << " reused\n\n"
       << std::left << std::setw(18) << "law" << std::setw(22) << "mean rank [95 %]" << std::setw(8) << "best"
-      << std::setw(8) << "rho(2)" << std::setw(9) << "rho(10)" << "mean rank by rms_e / peak_e / rms_tau\n";
+      << std::setw(8) << "rho(2)" << std::setw(9) << "rho(10)" << "mean rank by " << by_names << "\n";
   std::vector<std::size_t> order(plan.controllers.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r.mean_rank[a] < r.mean_rank[b]; });
@@ -250,8 +260,9 @@ void print_suite_table(std::ostream& out, const suite::SuitePlan& plan, const Su
   for (const std::size_t l : order) {
     out << std::setw(18) << plan.controllers[l]
         << std::setw(22) << (f(r.mean_rank[l], 2) + " [" + f(r.lo[l], 2) + ", " + f(r.hi[l], 2) + "]")
-        << std::setw(8) << f(rho[l][0], 2) << std::setw(8) << f(rho[l][1], 2) << std::setw(9) << f(rho[l][2], 2)
-        << f(by[0].mean_rank[l], 2) << " / " << f(by[1].mean_rank[l], 2) << " / " << f(by[2].mean_rank[l], 2) << "\n";
+        << std::setw(8) << f(rho[l][0], 2) << std::setw(8) << f(rho[l][1], 2) << std::setw(9) << f(rho[l][2], 2);
+    for (std::size_t k = 0; k < by.size(); ++k) out << (k ? " / " : "") << f(by[k].mean_rank[l], 2);
+    out << "\n";
   }
 }
 

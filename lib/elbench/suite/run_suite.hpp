@@ -21,7 +21,7 @@ struct CellResult {
   std::string key;      ///< SHA-256 of the cell's identity (suite::cell_identity, replica, elbench build)
   bool reused = false;  ///< read from DIR/cells/KEY.json, not run
   bool feasible = false;  ///< the true arm kept its bound and the run completed
-  std::array<double, 3> worst{};  ///< the worst joint's rms_e_deg, peak_e_deg, rms_tau (SuiteMetric order)
+  std::vector<double> worst;  ///< per metric of the schema (its order), the worst joint's value; NaN: none
 };
 
 struct SuiteOptions {
@@ -47,7 +47,12 @@ SuiteResult run_suite(const suite::SuitePlan& plan, const SuiteOptions& options)
 
 /// scores[s][l] by `metric`: the median over replicas of the worst joint's
 /// value; +inf when half the replicas or more failed (constraint first).
-ScoreTable score_table(const suite::SuitePlan& plan, const SuiteResult& result, suite::SuiteMetric metric);
+ScoreTable score_table(const suite::SuitePlan& plan, const SuiteResult& result, const experiment::Objective& metric);
+
+/// The metrics a suite's summary scores and ranks by besides its own, to
+/// show how the ranking moves with the metric: RMS and peak error, RMS
+/// torque, then the plan's where it is none of them.
+std::vector<experiment::Objective> compared_metrics(const suite::SuitePlan& plan);
 
 /// The ratios a suite's performance profile is drawn at: 1 to 1000, log-spaced.
 std::vector<double> profile_taus();

@@ -27,15 +27,6 @@ std::string plant_bytes(const std::string& plant_file) {
 }
 
 }  // namespace
-const char* metric_key(SuiteMetric m) {
-  switch (m) {
-    case SuiteMetric::rms_e: return "rms_e_deg";
-    case SuiteMetric::peak_e: return "peak_e_deg";
-    case SuiteMetric::rms_tau: return "rms_tau";
-  }
-  return "rms_e_deg";
-}
-
 SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
   const YAML::Node root = parse_yaml_document(text, file);
   const Source source{file, {}, nullptr};
@@ -95,15 +86,10 @@ SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
     plan.perturbation_deg = v;
   }
   if (const auto m = top.find("metric")) {
-    const std::string name = m->text();
-    if (name == "rms_e_deg") {
-      plan.metric = SuiteMetric::rms_e;
-    } else if (name == "peak_e_deg") {
-      plan.metric = SuiteMetric::peak_e;
-    } else if (name == "rms_tau") {
-      plan.metric = SuiteMetric::rms_tau;
-    } else {
-      m->fail("must be rms_e_deg, peak_e_deg or rms_tau, got '" + name + "'");
+    try {
+      plan.metric = experiment::objective_named(m->text());
+    } catch (const std::invalid_argument& e) {
+      m->fail(e.what());
     }
   }
   return plan;

@@ -5,15 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "elbench/experiment/objective.hpp"
 #include "elbench/scenario/scenario.hpp"
 
 namespace elbench::suite {
-
-/// The metric a suite ranks by: the worst joint's value over the window.
-enum class SuiteMetric { rms_e, peak_e, rms_tau };
-
-/// "rms_e_deg", "peak_e_deg", "rms_tau": the JSON metric each names.
-const char* metric_key(SuiteMetric m);
 
 struct SuiteScenario {
   std::string file;   ///< as the suite names it, resolved against the suite file's folder
@@ -27,7 +22,9 @@ struct SuitePlan {
   std::vector<std::string> controllers;  ///< by name; each must be in every scenario
   int replicas = 1;                      ///< runs per cell, q(0) moved as `run --repeat` moves it
   double perturbation_deg = 1e-6;        ///< the replicas' half-width (deg)
-  SuiteMetric metric = SuiteMetric::rms_e;
+  /// What the ranking is by (`metric:`, any cost of the metric schema): the
+  /// worst joint's value over the window, its median over replicas.
+  experiment::Objective metric{};
 
   /// Reads the suite file `text` (at `file`); every scenario must load and
   /// hold every controller. Throws ScenarioError (FILE:LINE:COL, the key).

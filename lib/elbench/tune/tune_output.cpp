@@ -32,12 +32,10 @@ std::vector<double> feasible(const DrawScores& s) {
   return out;
 }
 
-/// An objective of 360 or more holds an infeasible draw's penalty (1e6 and
-/// up): every feasible draw's error is below 360°.
-constexpr double kPenalised = 360.0;
-
-std::string objective_text(double v, const io::ColumnFormat& format) {
-  return v >= kPenalised ? "infeasible" : format(v);
+/// An objective at or above the penalised floor holds an infeasible draw's
+/// penalty: said so, not as a number (summary.json keeps it).
+std::string objective_text(double v, double floor, const io::ColumnFormat& format) {
+  return v >= floor ? "infeasible" : format(v);
 }
 
 std::string test_cell(const DrawScores& s, const io::ColumnFormat& format) {
@@ -48,11 +46,11 @@ std::string test_cell(const DrawScores& s, const io::ColumnFormat& format) {
 }
 
 /// One format for the training objectives of every law, one for every test figure.
-io::ColumnFormat train_format(const std::vector<LawTuning>& tunings) {
+io::ColumnFormat train_format(const std::vector<LawTuning>& tunings, double floor) {
   std::vector<double> values;
   for (const LawTuning& t : tunings) {
     for (const double v : {t.train_default, t.train_tuned}) {
-      if (v < kPenalised) values.push_back(v);
+      if (v < floor) values.push_back(v);
     }
   }
   return io::ColumnFormat(values, 3, 10);
@@ -69,16 +67,18 @@ io::ColumnFormat test_format(const std::vector<LawTuning>& tunings) {
   return io::ColumnFormat(values, 3, 10);
 }
 
-nlohmann::json scores_json(const DrawScores& s) {
+/// A score's figures, named after the objective: median_rms_e_deg and
+/// worst_joint_rms_e_deg for the default one.
+nlohmann::json scores_json(const DrawScores& s, const std::string& objective) {
   const auto f = feasible(s);
   const stats::Interval m = stats::bootstrap_median(f);
   nlohmann::json costs = nlohmann::json::array();
   for (const double c : s.costs) costs.push_back(std::isfinite(c) ? nlohmann::json(c) : nlohmann::json(nullptr));
   return {{"feasible", f.size()},
           {"draws", s.costs.size()},
-          {"median_rms_e_deg", m.n ? nlohmann::json(m.estimate) : nlohmann::json(nullptr)},
+          {"median_" + objective, m.n ? nlohmann::json(m.estimate) : nlohmann::json(nullptr)},
           {"median_interval_95", m.n ? nlohmann::json::array({m.lo, m.hi}) : nlohmann::json(nullptr)},
-          {"worst_joint_rms_e_deg", costs}};
+          {"worst_joint_" + objective, costs}};
 }
 
 nlohmann::json budget_json(const std::optional<Vector>& budget) {
@@ -133,6 +133,7 @@ TuneInfo tune_info(const tune::TunePlan& plan, const std::string& command, long 
   info.test_seed = plan.test().seed();
   info.seed = seed;
   info.cvar_level = plan.cvar_level();
+  info.objective = plan.objective().key();
   info.torque_p99 = plan.torque_p99();
   info.torque_rms = plan.torque_rms();
   info.global_search = plan.global_search();
@@ -154,21 +155,22 @@ void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector
   head << info.scenario << ": every law tuned with " << info.budget << " simulations (" << info.train_draws
        << " training draws, seed " << info.train_seed << "), scored on " << info.test_draws << " test draws (seed "
        << info.test_seed << ")\nobjective: CVaR_" << info.cvar_level
-       << " over the draws of the worst joint's RMS e (deg); an infeasible draw (bound left, run stopped"
+       << " over the draws of the worst joint's " << info.objective << "; an infeasible draw (bound left, run stopped"
        << (info.torque_p99 ? ", p99 |tau| over budget" : "") << (info.torque_rms ? ", RMS |tau| over budget" : "")
        << ") costs 1e6 to 2e6 by how far (\"infeasible\" below; summary.json has each value); search: "
        << global_name(info.global_search) << ", then local\n"
-       << "test: feasible draws and the median worst-joint RMS e (deg) [95 % bootstrap]";
+       << "test: feasible draws and the median worst joint's " << info.objective << " [95 % bootstrap]";
   out << io::wrapped(head.str(), io::kTerminalWidth, 2, false) << "\n\n";
   std::vector<std::vector<std::string>> rows{
       {"law", "gains: default -> tuned", "train objective", "test, default", "test, tuned"}};
-  const io::ColumnFormat train = train_format(tunings), test = test_format(tunings);
+  const double floor = penalised_floor(info.cvar_level, info.train_draws);
+  const io::ColumnFormat train = train_format(tunings, floor), test = test_format(tunings);
   for (const LawTuning& t : tunings) {
     std::string gains;
     for (std::size_t i = 0; i < t.space.size(); ++i) {
       gains += (i ? ", " : "") + t.space[i].key + " " + gain_text(t.default_gains[i]) + "->" + gain_text(t.tuned_gains[i]);
     }
-    rows.push_back({t.law, gains, objective_text(t.train_default, train) + " -> " + objective_text(t.train_tuned, train),
+    rows.push_back({t.law, gains, objective_text(t.train_default, floor, train) + " -> " + objective_text(t.train_tuned, floor, train),
                     test_cell(t.test_default, test), test_cell(t.test_tuned, test)});
   }
   if (text_table_width(rows, {0, 1, 2, 3, 4}) <= io::kTerminalWidth) {
@@ -196,7 +198,8 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                     {"evaluations", t.evaluations.size()},
                     {"simulations", t.simulations},
                     {"train_objective", {{"default", t.train_default}, {"tuned", t.train_tuned}}},
-                    {"test", {{"default", scores_json(t.test_default)}, {"tuned", scores_json(t.test_tuned)}}}});
+                    {"test", {{"default", scores_json(t.test_default, info.objective)},
+                              {"tuned", scores_json(t.test_tuned, info.objective)}}}});
   }
   const nlohmann::json j = {{"scenario", info.scenario},
                             {"command", info.command},
@@ -204,6 +207,7 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                             {"train", {{"draws", info.train_draws}, {"seed", info.train_seed}}},
                             {"test", {{"draws", info.test_draws}, {"seed", info.test_seed}}},
                             {"seed", info.seed},
+                            {"objective", info.objective},
                             {"cvar_level", info.cvar_level},
                             {"torque_p99", budget_json(info.torque_p99)},
                             {"torque_rms", budget_json(info.torque_rms)},

@@ -19,6 +19,7 @@ struct TuneInfo {
   long train_draws = 0, test_draws = 0;
   std::uint64_t train_seed = 0, test_seed = 0, seed = 0;
   double cvar_level = 0.9;
+  std::string objective = "rms_e_deg";  ///< the objective's metric (experiment::Objective::key)
   std::optional<Vector> torque_p99, torque_rms;  ///< the torque budgets (N·m per joint), where set
   GlobalSearch global_search = GlobalSearch::crs2;
 };

@@ -1,5 +1,7 @@
 #include "elbench/tune/tune_plan.hpp"
 
+#include <stdexcept>
+
 #include <cmath>
 
 #include "elbench/base/exact_text.hpp"
@@ -59,7 +61,7 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   const YamlNode top(root, "", base.state().source, root.Mark());
   const auto block = top.find("tune");
   if (!block || block->is_null()) top.fail("no 'tune:' block: elbench tune needs one (see docs/fairness.md)");
-  block->expect_keys({"train", "test", "cvar", "torque_p99", "torque_rms", "global", "work_budget"});
+  block->expect_keys({"train", "test", "objective", "cvar", "torque_p99", "torque_rms", "global", "work_budget"});
   const auto sweep = top.find("sweep");
   if (!sweep || sweep->is_null() || !sweep->find("draws")) {
     block->fail("tuning draws its training and test scenarios from the 'sweep:' block's draws: it has none");
@@ -92,6 +94,13 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
     return sweep::SweepPlan::parse(text, file, sets);
   };
   TunePlan plan(plan_for(train), plan_for(test));
+  if (const auto o = block->find("objective")) {
+    try {
+      plan.objective_ = experiment::objective_named(o->text());
+    } catch (const std::invalid_argument& e) {
+      o->fail(e.what());
+    }
+  }
   if (const auto c = block->find("cvar")) {
     const double a = c->number();
     if (!(a >= 0.0 && a < 1.0)) c->fail("must be from 0 (the mean) to below 1, got " + describe(a));

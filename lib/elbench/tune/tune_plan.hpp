@@ -1,5 +1,5 @@
 // What `elbench tune` reads from a scenario: its `tune:` block (how many
-// training and test draws, from which seeds; the CVaR level; the torque
+// training and test draws, from which seeds; the objective; the CVaR level; the torque
 // budgets; the search's global stage) and the draws of its `sweep:` block, which both sets come from.
 #pragma once
 
@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "elbench/experiment/objective.hpp"
 #include "elbench/sweep/sweep_plan.hpp"
 #include "elbench/tune/global_search.hpp"
 
@@ -22,6 +23,9 @@ class TunePlan {
   /// sweep's draws from two different seeds.
   const sweep::SweepPlan& train() const { return train_; }
   const sweep::SweepPlan& test() const { return test_; }
+  /// What a draw costs (tune.objective, a cost of the metric schema;
+  /// default rms_e_deg): the worst joint's value.
+  const experiment::Objective& objective() const { return objective_; }
   /// α of the objective CVaR_α over the training draws (tune.cvar, default 0.9).
   double cvar_level() const { return cvar_level_; }
   /// The 99th percentile of |τ_i| each joint must stay under (N·m), or none
@@ -38,6 +42,7 @@ class TunePlan {
  private:
   TunePlan(sweep::SweepPlan train, sweep::SweepPlan test) : train_(std::move(train)), test_(std::move(test)) {}
   sweep::SweepPlan train_, test_;
+  experiment::Objective objective_{};
   double cvar_level_ = 0.9;
   std::optional<Vector> torque_p99_, torque_rms_;
   GlobalSearch global_search_ = GlobalSearch::crs2;

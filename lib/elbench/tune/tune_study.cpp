@@ -100,6 +100,10 @@ std::vector<Evaluation> read_journal(const std::filesystem::path& path, const st
 
 double objective(const DrawScores& scores, double alpha) { return stats::cvar(scores.objective_terms, alpha); }
 
+double penalised_floor(double alpha, long draws) {
+  return kInfeasiblePenalty * std::min(1.0, 1.0 / ((1.0 - alpha) * static_cast<double>(draws)));
+}
+
 std::vector<std::string> gain_sets(const std::string& law, const std::vector<control::TunableGain>& space,
                                    const std::vector<double>& gains, int dofs) {
   std::vector<std::string> out;
@@ -148,7 +152,7 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
           const double held = r.constraint.kept ? r.end.t : std::min(r.constraint.violated_at, r.end.t);
           excess = std::clamp(1.0 - held / s.simulation.duration, 0.0, 1.0);
           if (excess == 0.0) excess = 1e-9;  // left at the very end: infeasible still
-        } else if (!run.metrics.available(metrics::rms_e)) {
+        } else if (std::isnan(plan.objective().worst_joint(run.metrics))) {
           excess = 1.0;
         } else {
           // The larger relative excess of the two torque budgets.
@@ -165,7 +169,14 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
           out.objective_terms[i] = kInfeasiblePenalty * (1.0 + excess);
           return;
         }
-        out.costs[i] = out.objective_terms[i] = run.metrics[metrics::rms_e].maxCoeff() * kDegPerRad;
+        const double cost = plan.objective().worst_joint(run.metrics);
+        if (!(cost < penalised_floor(plan.cvar_level(), draws.runs()))) {
+          throw std::runtime_error("tune.objective " + plan.objective().key() + ": a feasible draw's value " +
+                                   describe(cost) + " is as large as the penalty of an infeasible one (" +
+                                   describe(penalised_floor(plan.cvar_level(), draws.runs())) +
+                                   "): a search could not tell them apart; tune by another metric");
+        }
+        out.costs[i] = out.objective_terms[i] = cost;
       },
       loop);
   out.infeasible = std::count_if(out.costs.begin(), out.costs.end(), [](double c) { return !std::isfinite(c); });

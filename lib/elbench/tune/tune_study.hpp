@@ -15,8 +15,8 @@ namespace elbench::tune {
 
 /// One gain vector's runs over a set of draws.
 struct DrawScores {
-  /// Per draw: its worst joint's RMS tracking error over the metrics window
-  /// (deg); +inf where the run is infeasible: the true arm left its bound,
+  /// Per draw: its objective (the plan's, in file units: the worst joint's
+  /// RMS tracking error in deg by default); +inf where the run is infeasible: the true arm left its bound,
   /// the run ended before its end (any reason), a joint's 99th-percentile
   /// or RMS |τ| passed its torque budget, or the drawn scenario was refused.
   std::vector<double> costs;
@@ -24,7 +24,7 @@ struct DrawScores {
   /// 1e6 (1 + s), s ∈ [0, 1] how far from feasible: the share of the run
   /// after the bound was left or the run stopped, or the torque budgets'
   /// larger relative excess (capped at 1); 2e6 for a refused draw. Every
-  /// infeasible draw outweighs every feasible one (errors are below 360°),
+  /// infeasible draw outweighs every feasible one (penalised_floor),
   /// and among infeasible gains the search still sees which are nearer.
   std::vector<double> objective_terms;
   long infeasible = 0;
@@ -32,6 +32,12 @@ struct DrawScores {
 
 /// Constraint first: CVaR_α of the draws' objective terms.
 double objective(const DrawScores& scores, double alpha);
+
+/// The least objective of `draws` draws with an infeasible one among them:
+/// its penalty (1e6 and up) at the worst draw's CVaR_α weight. Below it, an
+/// objective is every draw's feasible cost; a feasible cost at or above it
+/// could not be told from infeasibility, and scoring refuses it.
+double penalised_floor(double alpha, long draws);
 
 /// "controllers.LAW.KEY=VALUE" for each gain (a per-joint gain as n equal values).
 std::vector<std::string> gain_sets(const std::string& law, const std::vector<control::TunableGain>& space,
