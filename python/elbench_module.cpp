@@ -96,21 +96,26 @@ std::string tune_scenario(const std::string& text, const std::string& file, cons
                           unsigned threads, long seed) {
   if (budget < 1 || budget > 10000000) throw py::value_error("budget: must be a whole number from 1 to 10000000");
   if (seed < 0) throw py::value_error("seed: must be >= 0");
-  py::gil_scoped_release release;
-  const tune::TunePlan plan = tune::TunePlan::parse(text, file, sets);
-  tune::TuneOptions o;
-  o.budget = budget;
-  o.seed = static_cast<std::uint64_t>(seed);
-  o.threads = threads;
-  o.only = only;
-  io::make_output_folder(out_dir, "tune");  // made before the work, as a sweep's
-  o.journal_dir = out_dir;
-  o.fingerprint = tune::tune_fingerprint(experiment::identity(study_inputs(text, file, sets)), budget, o.seed);
-  const auto tunings = tune::tune(plan, o);
-  std::string command = "elbench.tune(" + file + ", budget=" + std::to_string(budget) + ", seed=" + std::to_string(seed) + ")";
-  const tune::TuneInfo info = tune::tune_info(plan, command, budget, o.seed);
-  tune::write_tune_outputs(out_dir, info, tunings, plan.train().dofs());
-  return tune::tune_summary_json(info, tunings);
+  const std::string fingerprint =
+      tune::tune_fingerprint(experiment::identity(study_inputs(text, file, sets)), budget, static_cast<std::uint64_t>(seed));
+  return python::interruptible([&](const std::atomic<bool>* cancel) {
+    const tune::TunePlan plan = tune::TunePlan::parse(text, file, sets);
+    tune::TuneOptions o;
+    o.budget = budget;
+    o.seed = static_cast<std::uint64_t>(seed);
+    o.threads = threads;
+    o.only = only;
+    o.cancel = cancel;
+    io::make_output_folder(out_dir, "tune");  // made before the work, as a sweep's
+    o.journal_dir = out_dir;
+    o.fingerprint = fingerprint;
+    const auto tunings = tune::tune(plan, o);
+    std::string command =
+        "elbench.tune(" + file + ", budget=" + std::to_string(budget) + ", seed=" + std::to_string(seed) + ")";
+    const tune::TuneInfo info = tune::tune_info(plan, command, budget, o.seed);
+    tune::write_tune_outputs(out_dir, info, tunings, plan.train().dofs());
+    return tune::tune_summary_json(info, tunings);
+  });
 }
 
 }  // namespace
@@ -125,6 +130,8 @@ PYBIND11_MODULE(_elbench, m) {
   m.def("sweep", &sweep_scenario);
   m.def("tune", &tune_scenario);
   m.def("register_controller", &python::register_controller);
+  // Before Python cuts its threads down at exit, the work in flight stops.
+  py::module_::import("atexit").attr("register")(py::cpp_function(&python::stop_work_in_flight));
   python::bind_plant(m);
   python::bind_law_model(m);
 }

@@ -120,13 +120,14 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
 }
 
 DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, const std::string& law,
-                 const std::vector<std::string>& sets, unsigned threads) {
+                 const std::vector<std::string>& sets, unsigned threads, const std::atomic<bool>* cancel) {
   const auto n = static_cast<std::size_t>(draws.runs());
   DrawScores out;
   out.costs.assign(n, std::numeric_limits<double>::infinity());
   out.objective_terms.assign(n, 2.0 * kInfeasiblePenalty);
   experiment::CellLoop loop;
   loop.threads = threads;
+  loop.cancel = cancel;
   experiment::run_cells(
       n,
       [&](std::size_t i) {
@@ -234,7 +235,7 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
         // The start is the law's own default, exactly (not its round trip through the cube).
         const auto gains = k == 0 ? t.default_gains : to_gains(t.space, unit);
         const auto sets = gain_sets(law, t.space, gains, base.dofs());
-        e.cost = objective(score(plan, plan.train(), law, sets, options.threads), plan.cvar_level());
+        e.cost = objective(score(plan, plan.train(), law, sets, options.threads, options.cancel), plan.cvar_level());
       }
       done.push_back(e);
       if (!journal.empty() && k >= replay.size()) {
@@ -251,9 +252,11 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
     t.tuned_gains = best_index == 0 ? t.default_gains : to_gains(t.space, best.unit);
     t.train_default = t.evaluations.front().cost;
     t.train_tuned = best.cost;
-    t.test_default = score(plan, plan.test(), law, gain_sets(law, t.space, t.default_gains, base.dofs()), options.threads);
+    t.test_default = score(plan, plan.test(), law, gain_sets(law, t.space, t.default_gains, base.dofs()), options.threads,
+                           options.cancel);
     done_runs(test_runs, false);
-    t.test_tuned = score(plan, plan.test(), law, gain_sets(law, t.space, t.tuned_gains, base.dofs()), options.threads);
+    t.test_tuned = score(plan, plan.test(), law, gain_sets(law, t.space, t.tuned_gains, base.dofs()), options.threads,
+                         options.cancel);
     done_runs(test_runs, false);
     out.push_back(std::move(t));
   }

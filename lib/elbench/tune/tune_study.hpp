@@ -3,6 +3,7 @@
 // and its tuned gains on test draws it never saw.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -44,9 +45,10 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
                                    const std::vector<double>& gains, int dofs);
 
 /// Runs `law` with `sets` on every draw of `draws`, on `threads` threads
-/// (the result does not depend on their number).
+/// (the result does not depend on their number); throws Cancelled once
+/// `cancel` is set.
 DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, const std::string& law,
-                 const std::vector<std::string>& sets, unsigned threads);
+                 const std::vector<std::string>& sets, unsigned threads, const std::atomic<bool>* cancel = nullptr);
 
 struct LawTuning {
   std::string law, type;
@@ -75,6 +77,9 @@ struct TuneOptions {
   /// Told after each evaluation and each test score, with its simulations;
   /// `replayed`: an evaluation read back from the journal, not run.
   std::function<void(long simulations, bool replayed)> on_done;
+  /// Set from another thread: the runs stop at their next logged sample and
+  /// tune throws Cancelled (the journal keeps what finished). Null: never.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Evaluations a budget buys: ⌊budget / training draws⌋ (at least 1).
