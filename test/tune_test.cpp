@@ -230,3 +230,53 @@ TEST_CASE("a tune whose best point is its start reports the default gains exactl
   REQUIRE(t[0].evaluations.size() == 1);
   CHECK(t[0].tuned_gains == t[0].default_gains);  // not exp(log(x)) of them
 }
+
+TEST_CASE("tune.seeds runs independent searches, each the single search of its seed, and keeps the median's gains",
+          "[tune]") {
+  const std::string text = scenario::read_scenario_file(kSmall);
+  // A looser bound: the law keeps it on most draws, so the searches' scores differ.
+  const std::vector<std::string> looser{"bounds.rho_ss_deg=[30,40]"};
+  std::vector<std::string> seeded = looser;
+  seeded.push_back("tune.seeds=3");
+  const auto plan = tune::TunePlan::parse(text, kSmall, seeded);
+  REQUIRE(plan.seeds() == 3);
+  tune::TuneOptions o;
+  o.budget = 4 * 12;
+  o.only = {"pd_gravity"};
+  o.fingerprint = "test";
+  o.seed = 7;
+  long total = 0, counted = 0;
+  o.on_start = [&](long t) { total = t; };
+  o.on_done = [&](long simulations, bool) { counted += simulations; };
+  const auto three = tune::tune(plan, o);
+  REQUIRE(three[0].searches.size() == 3);
+  // The progress count covers every search (a search may stop short of its budget).
+  long evaluated = 0;
+  for (const auto& s : three[0].searches) evaluated += static_cast<long>(s.evaluations.size());
+  CHECK(counted == evaluated * plan.train().runs() + 4 * plan.test().runs());
+  CHECK(counted <= total);
+  CHECK(three[0].simulations == evaluated * plan.train().runs());
+  // Each search is the one-seed tune from its seed, bit for bit.
+  const auto single = tune::TunePlan::parse(text, kSmall, looser);
+  std::vector<double> objectives;
+  for (std::size_t k = 0; k < 3; ++k) {
+    tune::TuneOptions one = o;
+    one.seed = 7 + k;
+    one.on_start = nullptr;
+    one.on_done = nullptr;
+    const auto alone = tune::tune(single, one);
+    const tune::SeedSearch& s = three[0].searches[k];
+    CHECK(s.seed == 7 + k);
+    CHECK(s.tuned_gains == alone[0].tuned_gains);
+    CHECK(s.test_tuned.costs == alone[0].test_tuned.costs);
+    CHECK(s.test_objective == tune::objective(alone[0].test_tuned, single.cvar_level()));
+    objectives.push_back(s.test_objective);
+  }
+  // The kept search is the median by test objective, the earlier seed on a tie.
+  std::vector<std::size_t> order{0, 1, 2};
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return objectives[a] < objectives[b]; });
+  CHECK(three[0].median_search == order[1]);
+  CHECK(three[0].tuned_gains == three[0].searches[order[1]].tuned_gains);
+  // More than 100, or a fraction, is refused with the key.
+  CHECK_THROWS_WITH(tune::TunePlan::parse(text, kSmall, {"tune.seeds=2.5"}), Catch::Contains("tune.seeds"));
+}

@@ -24,7 +24,7 @@ inline constexpr const char* kUsage =
     "       elbench merge DIR... [--out DIR]\n"
     "       elbench break SCENARIO.yaml --axis KEY --from A --to B [--log] [--steps K] [--replicas R] [--share S]\n"
     "                                   [--perturbation-deg D] [--controllers ...] [--set ...] [--json FILE]\n"
-    "       elbench tune SCENARIO.yaml --budget N [--out DIR] [--controllers ...] [--threads N] [--seed S]\n"
+    "       elbench tune SCENARIO.yaml --budget N [--out DIR] [--controllers ...] [--threads N] [--seed S] [--seeds K]\n"
     "                                  [--set ...] | elbench tune --list\n"
     "       elbench suite SUITE.yaml [--out DIR] [--threads N] [--shard K/N]\n"
     "       elbench report INPUT... -o REPORT.html [--title TEXT]\n"

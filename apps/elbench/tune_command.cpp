@@ -37,6 +37,7 @@ po::options_description tune_options() {
       "controllers", po::value<std::string>(), "comma-separated laws to tune (default: every tunable law)")(
       "threads", threads_value(), "worker threads (0: one per core)")(
       "seed", po::value<long>()->default_value(1), "the global search's seed")(
+      "seeds", po::value<long>(), "independent searches per law, from --seed, --seed + 1, ... (tune.seeds; default 1)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a scenario or tune value, repeatable")(
       "plugin", po::value<std::vector<std::string>>()->composing(), kPluginHelp)(
       "list", "list every law's tunable gains and exit")("quiet,q", "print no table")(
@@ -63,7 +64,8 @@ int tune_command(const std::vector<std::string>& args) {
   const long seed = vm["seed"].as<long>();
   if (seed < 0) throw UsageError("--seed: must be >= 0");
   const std::string file = vm["scenario"].as<std::string>();
-  const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  if (vm.count("seeds")) sets.push_back("tune.seeds=" + std::to_string(vm["seeds"].as<long>()));  // checked as the key
   const std::string text = scenario::read_scenario_file(file);
   const tune::TunePlan plan = tune::TunePlan::parse(text, file, sets);
 
@@ -104,7 +106,8 @@ int tune_command(const std::vector<std::string>& args) {
   tune::write_tune_outputs(out_dir, info, tunings, plan.train().dofs());
   if (!vm.count("quiet")) {
     tune::print_tune_table(std::cout, info, tunings);
-    std::cout << "wrote " << out_dir << "/tuned_sets.txt, summary.json, evaluations-LAW.csv\n";
+    std::cout << "wrote " << out_dir << "/tuned_sets.txt, summary.json, evaluations-LAW"
+              << (plan.seeds() > 1 ? "-seedS" : "") << ".csv\n";
   }
   return 0;
 }

@@ -80,6 +80,20 @@ std::string file_named_by(const fs::path& dir, const std::string& name, const st
   return file.string();
 }
 
+/// The journal of a tune summary's law whose search it kept:
+/// evaluations-LAW, or with several searches evaluations-LAW-seedS (S the
+/// kept search's seed, a whole number, else none is read).
+std::string journal_stem(const nlohmann::json& law) {
+  const std::string stem = "evaluations-" + law.value("name", std::string());
+  const auto searches = law.find("searches");
+  if (searches == law.end() || !searches->is_array() || searches->size() < 2) return stem;
+  const auto kept = law.find("kept_search");
+  if (kept == law.end() || !kept->is_number_unsigned() || kept->get<std::size_t>() >= searches->size()) return stem;
+  const auto& search = (*searches)[kept->get<std::size_t>()];
+  if (!search.is_object() || !search.contains("seed") || !search["seed"].is_number_unsigned()) return stem;
+  return stem + "-seed" + std::to_string(search["seed"].get<std::uint64_t>());
+}
+
 }  // namespace
 
 Input recognised_input(const std::string& path);
@@ -204,7 +218,7 @@ Input recognised_input(const std::string& path) {
     in.kind = InputKind::tune;
     for (const auto& law : in.summary["laws"]) {
       check_plain_name(law.value("name", std::string()), summary.string());
-      in.tables.push_back(file_named_by(dir, "evaluations-" + law.value("name", std::string()), ".csv", summary.string()));
+      in.tables.push_back(file_named_by(dir, journal_stem(law), ".csv", summary.string()));
     }
   } else if (is_suite_summary(in.summary)) {
     in.kind = InputKind::suite;

@@ -478,6 +478,9 @@ Markup tune_section(const Input& input, std::vector<ReadFile>& files) {
            "test feasible, default", "test median, default", "95 %, default", "test feasible, tuned",
            "test median, tuned", "95 %, tuned"},
           {}};
+  // Several searches per law (tune.seeds): the kept gains are the median search's; its spread is a column.
+  const bool seeded = s["seeds"].is_number() && number(s["seeds"]) > 1;
+  if (seeded) t.headers.push_back("test objective over searches: median [95 %] (min–max)");
   for (auto& law : s["laws"]) {
     std::string gains;
     for (auto& g : law["gains"]) {
@@ -493,6 +496,13 @@ Markup tune_section(const Input& input, std::vector<ReadFile>& files) {
       row.push_back(text_cell(score["median_interval_95"].is_array()
                                   ? "[" + sig(at(score["median_interval_95"], 0)) + ", " + sig(at(score["median_interval_95"], 1)) + "]"
                                   : "—"));
+    }
+    if (seeded) {
+      json& o = law["over_seeds"];
+      row.push_back(text_cell(o.is_object() ? sig(number(o["median_test_objective"])) + " [" + sig(at(o["interval_95"], 0)) +
+                                                  ", " + sig(at(o["interval_95"], 1)) + "] (" + sig(number(o["min"])) +
+                                                  "–" + sig(number(o["max"])) + ")"
+                                            : "—"));
     }
     t.add(std::move(row));
   }

@@ -45,6 +45,19 @@ std::string test_cell(const DrawScores& s, const io::ColumnFormat& format) {
          (m.n ? format(m.estimate) + " [" + format(m.lo) + ", " + format(m.hi) + "]" : std::string("—"));
 }
 
+/// A law's test objectives over its searches: the median with its 95 %
+/// bootstrap interval over seeds, and the least and largest.
+struct OverSeeds {
+  stats::Interval median;
+  double min = 0.0, max = 0.0;
+};
+
+OverSeeds over_seeds(const LawTuning& t) {
+  std::vector<double> v;
+  for (const SeedSearch& s : t.searches) v.push_back(s.test_objective);
+  return {stats::bootstrap_median(v), *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+}
+
 /// One format for the training objectives of every law, one for every test figure.
 io::ColumnFormat train_format(const std::vector<LawTuning>& tunings, double floor) {
   std::vector<double> values;
@@ -118,6 +131,30 @@ void print_text_table(std::ostream& out, const std::vector<std::vector<std::stri
   }
 }
 
+/// Every search of a law: its seed, tuned gains, best training objective,
+/// and its gains on the test draws (objective and figures).
+nlohmann::json searches_json(const LawTuning& t, const std::string& objective) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const SeedSearch& s : t.searches) {
+    out.push_back({{"seed", s.seed},
+                   {"tuned", s.tuned_gains},
+                   {"evaluations", s.evaluations.size()},
+                   {"train_objective", s.train_tuned},
+                   {"test_objective", s.test_objective},
+                   {"test", scores_json(s.test_tuned, objective)}});
+  }
+  return out;
+}
+
+nlohmann::json over_seeds_json(const LawTuning& t) {
+  const OverSeeds o = over_seeds(t);
+  return {{"searches", t.searches.size()},
+          {"median_test_objective", o.median.estimate},
+          {"interval_95", {o.median.lo, o.median.hi}},
+          {"min", o.min},
+          {"max", o.max}};
+}
+
 std::string global_name(GlobalSearch g) { return g == GlobalSearch::crs2 ? "crs2" : "esch"; }
 
 }  // namespace
@@ -134,6 +171,7 @@ TuneInfo tune_info(const tune::TunePlan& plan, const std::string& command, long 
   info.seed = seed;
   info.cvar_level = plan.cvar_level();
   info.objective = plan.objective().key();
+  info.seeds = plan.seeds();
   info.torque_p99 = plan.torque_p99();
   info.torque_rms = plan.torque_rms();
   info.global_search = plan.global_search();
@@ -165,6 +203,17 @@ void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector
       {"law", "gains: default -> tuned", "train objective", "test, default", "test, tuned"}};
   const double floor = penalised_floor(info.cvar_level, info.train_draws);
   const io::ColumnFormat train = train_format(tunings, floor), test = test_format(tunings);
+  // Over seeds: each search's objective on the test draws, its own floor (the test draws' count).
+  const double test_floor = penalised_floor(info.cvar_level, info.test_draws);
+  std::vector<double> seed_values;
+  for (const LawTuning& t : tunings) {
+    for (const SeedSearch& s : t.searches) {
+      if (s.test_objective < test_floor) seed_values.push_back(s.test_objective);
+    }
+  }
+  const io::ColumnFormat seed_format(seed_values, 3, 10);
+  const bool seeded = info.seeds > 1;
+  if (seeded) rows.front().push_back("test objective over " + std::to_string(info.seeds) + " seeds: median [95 %] (min-max)");
   for (const LawTuning& t : tunings) {
     std::string gains;
     for (std::size_t i = 0; i < t.space.size(); ++i) {
@@ -172,15 +221,30 @@ void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector
     }
     rows.push_back({t.law, gains, objective_text(t.train_default, floor, train) + " -> " + objective_text(t.train_tuned, floor, train),
                     test_cell(t.test_default, test), test_cell(t.test_tuned, test)});
+    if (seeded) {
+      const OverSeeds o = over_seeds(t);
+      const auto text = [&](double v) { return objective_text(v, test_floor, seed_format); };
+      rows.back().push_back(text(o.median.estimate) + " [" + text(o.median.lo) + ", " + text(o.median.hi) + "] (" +
+                            text(o.min) + "-" + text(o.max) + ")");
+    }
   }
-  if (text_table_width(rows, {0, 1, 2, 3, 4}) <= io::kTerminalWidth) {
-    print_text_table(out, rows, {0, 1, 2, 3, 4});
+  std::vector<std::size_t> all{0, 1, 2, 3, 4}, scores{0, 2, 3, 4};
+  if (seeded) all.push_back(5), scores.push_back(5);
+  if (text_table_width(rows, all) <= io::kTerminalWidth) {
+    print_text_table(out, rows, all);
     return;
   }
   // Too wide for the terminal: the gains first, wrapped in their column, then the scores.
   print_text_table(out, rows, {0, 1});
   out << "\n";
-  print_text_table(out, rows, {0, 2, 3, 4});
+  if (seeded && text_table_width(rows, scores) > io::kTerminalWidth) {  // then the seeds apart too
+    scores.pop_back();
+    print_text_table(out, rows, scores);
+    out << "\n";
+    print_text_table(out, rows, {0, 5});
+    return;
+  }
+  print_text_table(out, rows, scores);
 }
 
 std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>& tunings) {
@@ -199,7 +263,10 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                     {"simulations", t.simulations},
                     {"train_objective", {{"default", t.train_default}, {"tuned", t.train_tuned}}},
                     {"test", {{"default", scores_json(t.test_default, info.objective)},
-                              {"tuned", scores_json(t.test_tuned, info.objective)}}}});
+                              {"tuned", scores_json(t.test_tuned, info.objective)}}},
+                    {"searches", searches_json(t, info.objective)},
+                    {"kept_search", t.median_search},
+                    {"over_seeds", over_seeds_json(t)}});
   }
   const nlohmann::json j = {{"scenario", info.scenario},
                             {"command", info.command},
@@ -207,6 +274,7 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                             {"train", {{"draws", info.train_draws}, {"seed", info.train_seed}}},
                             {"test", {{"draws", info.test_draws}, {"seed", info.test_seed}}},
                             {"seed", info.seed},
+                            {"seeds", info.seeds},
                             {"objective", info.objective},
                             {"cvar_level", info.cvar_level},
                             {"torque_p99", budget_json(info.torque_p99)},

@@ -22,6 +22,7 @@ struct TuneInfo {
   std::string objective = "rms_e_deg";  ///< the objective's metric (experiment::Objective::key)
   std::optional<Vector> torque_p99, torque_rms;  ///< the torque budgets (N·m per joint), where set
   GlobalSearch global_search = GlobalSearch::crs2;
+  long seeds = 1;  ///< independent searches per law (tune.seeds)
 };
 
 /// The info of a tune of `plan` made by `command`.

@@ -61,7 +61,7 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   const YamlNode top(root, "", base.state().source, root.Mark());
   const auto block = top.find("tune");
   if (!block || block->is_null()) top.fail("no 'tune:' block: elbench tune needs one (see docs/fairness.md)");
-  block->expect_keys({"train", "test", "objective", "cvar", "torque_p99", "torque_rms", "global", "work_budget"});
+  block->expect_keys({"train", "test", "seeds", "objective", "cvar", "torque_p99", "torque_rms", "global", "work_budget"});
   const auto sweep = top.find("sweep");
   if (!sweep || sweep->is_null() || !sweep->find("draws")) {
     block->fail("tuning draws its training and test scenarios from the 'sweep:' block's draws: it has none");
@@ -94,6 +94,11 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
     return sweep::SweepPlan::parse(text, file, sets);
   };
   TunePlan plan(plan_for(train), plan_for(test));
+  if (const auto k = block->find("seeds")) {
+    const double v = k->number();
+    if (!(v >= 1 && v <= 100 && v == std::floor(v))) k->fail("must be a whole number from 1 to 100, got " + describe(v));
+    plan.seeds_ = static_cast<long>(v);
+  }
   if (const auto o = block->find("objective")) {
     try {
       plan.objective_ = experiment::objective_named(o->text());

@@ -36,6 +36,9 @@ class TunePlan {
   /// the same forms; default none). A p99 budget lets rare bursts through;
   /// this one counts them by their energy.
   const std::optional<Vector>& torque_rms() const { return torque_rms_; }
+  /// Independent searches per law (tune.seeds, 1 to 100, default 1), from
+  /// search seeds --seed, --seed + 1, ...
+  long seeds() const { return seeds_; }
   /// The search's global stage (tune.global: crs2, the default, or esch).
   GlobalSearch global_search() const { return global_search_; }
 
@@ -44,6 +47,7 @@ class TunePlan {
   sweep::SweepPlan train_, test_;
   experiment::Objective objective_{};
   double cvar_level_ = 0.9;
+  long seeds_ = 1;
   std::optional<Vector> torque_p99_, torque_rms_;
   GlobalSearch global_search_ = GlobalSearch::crs2;
 };

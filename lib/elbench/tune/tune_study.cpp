@@ -186,6 +186,81 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
 
 long evaluations_for(long budget, long training_draws) { return std::max(1L, budget / training_draws); }
 
+namespace {
+
+/// What one law's searches share: the law, its space and defaults, the
+/// tune's plan and options, and how a finished batch of runs is told.
+struct LawSearch {
+  const tune::TunePlan& plan;
+  const TuneOptions& options;
+  const scenario::Scenario& base;
+  const LawTuning& law;
+  std::function<void(long simulations, bool replayed)> done_runs;
+};
+
+/// One search of the law's gains from search seed `seed`, journalled in
+/// `journal` (replayed from it where it holds this search's evaluations),
+/// its best gains scored on the test draws.
+SeedSearch run_search(const LawSearch& ls, std::uint64_t seed, const std::filesystem::path& journal,
+                      const std::string& fingerprint) {
+  const LawTuning& t = ls.law;
+  const long train_runs = ls.plan.train().runs();
+  SeedSearch out;
+  out.seed = seed;
+  const std::vector<Evaluation> replay =
+      journal.empty() ? std::vector<Evaluation>{} : read_journal(journal, fingerprint, t.space.size());
+  std::vector<Evaluation> done;  // this search's evaluations so far, journalled as each finishes
+  const auto cost = [&](const std::vector<double>& unit, const std::string& stage) {
+    const std::size_t k = done.size();
+    Evaluation e{unit, 0.0, stage};
+    const bool replayed = k < replay.size();
+    if (replayed) {
+      if (replay[k].unit != unit) {
+        throw std::runtime_error(journal.string() + ": evaluation " + std::to_string(k) +
+                                 " is not the one this tune asks for; remove the journal or choose another --out");
+      }
+      e.cost = replay[k].cost;
+      ++out.replayed;
+    } else {
+      // The start is the law's own default, exactly (not its round trip through the cube).
+      const auto gains = k == 0 ? t.default_gains : to_gains(t.space, unit);
+      const auto sets = gain_sets(t.law, t.space, gains, ls.base.dofs());
+      e.cost = objective(score(ls.plan, ls.plan.train(), t.law, sets, ls.options.threads, ls.options.cancel),
+                         ls.plan.cvar_level());
+    }
+    done.push_back(e);
+    if (!journal.empty() && k >= replay.size()) {
+      io::write_file_atomically(journal, journal_text(fingerprint, t.space, t.default_gains, done));
+    }
+    ls.done_runs(train_runs, replayed);
+    return e.cost;
+  };
+  const long evaluations = evaluations_for(ls.options.budget, train_runs);
+  out.evaluations = search(to_unit(t.space, t.default_gains), evaluations, seed, ls.plan.global_search(), cost);
+  const std::size_t best_index = best_of(out.evaluations);
+  // The start is the default exactly, as it was run (not its round trip through the cube).
+  out.tuned_gains = best_index == 0 ? t.default_gains : to_gains(t.space, out.evaluations[best_index].unit);
+  out.train_tuned = out.evaluations[best_index].cost;
+  out.test_tuned = score(ls.plan, ls.plan.test(), t.law, gain_sets(t.law, t.space, out.tuned_gains, ls.base.dofs()),
+                         ls.options.threads, ls.options.cancel);
+  out.test_objective = objective(out.test_tuned, ls.plan.cvar_level());
+  ls.done_runs(ls.plan.test().runs(), false);
+  return out;
+}
+
+/// The search whose gains a law keeps: the median by test objective, the
+/// lower one of an even count, ties to the earlier seed.
+std::size_t median_search(const std::vector<SeedSearch>& searches) {
+  std::vector<std::size_t> order(searches.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return searches[a].test_objective < searches[b].test_objective;
+  });
+  return order[(order.size() - 1) / 2];
+}
+
+}  // namespace
+
 std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& options) {
   const scenario::Scenario base = plan.train().scenario(0, 0);
   std::vector<std::string> laws = options.only;
@@ -195,9 +270,9 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
     }
   }
   const long evaluations = evaluations_for(options.budget, plan.train().runs());
-  const long train_runs = plan.train().runs(), test_runs = plan.test().runs();
+  const long train_runs = plan.train().runs(), test_runs = plan.test().runs(), seeds = plan.seeds();
   if (options.on_start) {
-    options.on_start(static_cast<long>(laws.size()) * (evaluations * train_runs + 2 * test_runs));
+    options.on_start(static_cast<long>(laws.size()) * (seeds * (evaluations * train_runs + test_runs) + test_runs));
   }
   const auto done_runs = [&](long simulations, bool replayed) {
     if (options.on_done) options.on_done(simulations, replayed);
@@ -213,50 +288,28 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
     control::check_tunable(spec.type, t.space);  // a plugin's declaration is its own
     for (const auto& g : t.space) t.default_gains.push_back(g.default_value);
 
-    const std::filesystem::path journal =
-        options.journal_dir.empty() ? "" : std::filesystem::path(options.journal_dir) / ("evaluations-" + law + ".csv");
-    // Another law's journal is another journal, whatever its file is called.
-    const std::string fingerprint = experiment::identity_of(options.fingerprint, "law", law + " (" + spec.type + ")");
-    const std::vector<Evaluation> replay =
-        journal.empty() ? std::vector<Evaluation>{} : read_journal(journal, fingerprint, t.space.size());
-    std::vector<Evaluation> done;  // this law's evaluations so far, journalled as each finishes
-    const auto cost = [&](const std::vector<double>& unit, const std::string& stage) {
-      const std::size_t k = done.size();
-      Evaluation e{unit, 0.0, stage};
-      const bool replayed = k < replay.size();
-      if (replayed) {
-        if (replay[k].unit != unit) {
-          throw std::runtime_error(journal.string() + ": evaluation " + std::to_string(k) +
-                                   " is not the one this tune asks for; remove the journal or choose another --out");
-        }
-        e.cost = replay[k].cost;
-        ++t.replayed;
-      } else {
-        // The start is the law's own default, exactly (not its round trip through the cube).
-        const auto gains = k == 0 ? t.default_gains : to_gains(t.space, unit);
-        const auto sets = gain_sets(law, t.space, gains, base.dofs());
-        e.cost = objective(score(plan, plan.train(), law, sets, options.threads, options.cancel), plan.cvar_level());
-      }
-      done.push_back(e);
-      if (!journal.empty() && k >= replay.size()) {
-        io::write_file_atomically(journal, journal_text(fingerprint, t.space, t.default_gains, done));
-      }
-      done_runs(train_runs, replayed);
-      return e.cost;
-    };
-    t.evaluations = search(to_unit(t.space, t.default_gains), evaluations, options.seed, plan.global_search(), cost);
-    t.simulations = static_cast<long>(t.evaluations.size()) * plan.train().runs();
-    const std::size_t best_index = best_of(t.evaluations);
-    const Evaluation& best = t.evaluations[best_index];
-    // The start is the default exactly, as it was run (not its round trip through the cube).
-    t.tuned_gains = best_index == 0 ? t.default_gains : to_gains(t.space, best.unit);
-    t.train_default = t.evaluations.front().cost;
-    t.train_tuned = best.cost;
+    const LawSearch ls{plan, options, base, t, done_runs};
+    for (long k = 0; k < seeds; ++k) {
+      const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(k);
+      // One search, one journal: EVALUATIONS-LAW.csv alone, or one per search seed.
+      const std::string stem = "evaluations-" + law + (seeds > 1 ? "-seed" + std::to_string(seed) : "") + ".csv";
+      const std::filesystem::path journal =
+          options.journal_dir.empty() ? "" : std::filesystem::path(options.journal_dir) / stem;
+      // Another law's (or search's) journal is another journal, whatever its file is called.
+      const std::string name = law + " (" + spec.type + ")" + (k > 0 ? ", search seed " + std::to_string(seed) : "");
+      t.searches.push_back(run_search(ls, seed, journal, experiment::identity_of(options.fingerprint, "law", name)));
+      t.replayed += t.searches.back().replayed;
+      t.simulations += static_cast<long>(t.searches.back().evaluations.size()) * train_runs;
+    }
+    t.median_search = median_search(t.searches);
+    const SeedSearch& kept = t.searches[t.median_search];
+    t.evaluations = kept.evaluations;
+    t.tuned_gains = kept.tuned_gains;
+    t.train_default = kept.evaluations.front().cost;
+    t.train_tuned = kept.train_tuned;
+    t.test_tuned = kept.test_tuned;
     t.test_default = score(plan, plan.test(), law, gain_sets(law, t.space, t.default_gains, base.dofs()), options.threads,
                            options.cancel);
-    done_runs(test_runs, false);
-    t.test_tuned = score(plan, plan.test(), law, gain_sets(law, t.space, t.tuned_gains, base.dofs()), options.threads,
-                         options.cancel);
     done_runs(test_runs, false);
     out.push_back(std::move(t));
   }

@@ -50,15 +50,33 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
 DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, const std::string& law,
                  const std::vector<std::string>& sets, unsigned threads, const std::atomic<bool>* cancel = nullptr);
 
+/// One search of a law's gains, from one search seed.
+struct SeedSearch {
+  std::uint64_t seed = 0;
+  std::vector<Evaluation> evaluations;  ///< in the order they were made (the best-cost curve)
+  std::vector<double> tuned_gains;
+  double train_tuned = 0.0;  ///< the best training objective
+  DrawScores test_tuned;     ///< the tuned gains on the test draws
+  double test_objective = 0.0;  ///< the objective on the test draws (CVaR_α): the searches' order
+  long replayed = 0;            ///< evaluations read back from a journal instead of run
+};
+
+/// A law's tune: tune.seeds independent searches, and the gains it keeps,
+/// those of the median search by test objective (the lower median of an
+/// even count): one search is one draw of a search's outcome.
 struct LawTuning {
   std::string law, type;
   std::vector<control::TunableGain> space;
-  std::vector<double> default_gains, tuned_gains;
-  std::vector<Evaluation> evaluations;  ///< in the order they were made (the best-cost curve)
-  long simulations = 0;                 ///< training runs spent: evaluations × training draws
-  long replayed = 0;                    ///< evaluations read back from a journal instead of run
+  std::vector<double> default_gains;
+  std::vector<SeedSearch> searches;  ///< in seed order: --seed, --seed + 1, ...
+  std::size_t median_search = 0;     ///< the search whose gains the law keeps
+  // The kept search's, for the table, the outputs and tuned_sets.txt:
+  std::vector<double> tuned_gains;
+  std::vector<Evaluation> evaluations;
   double train_default = 0.0, train_tuned = 0.0;  ///< the objective on the training draws
   DrawScores test_default, test_tuned;
+  long simulations = 0;  ///< training runs spent, every search: evaluations × training draws
+  long replayed = 0;     ///< evaluations read back from a journal instead of run, every search
 };
 
 struct TuneOptions {
