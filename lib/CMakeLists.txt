@@ -82,6 +82,7 @@ add_library(elbench_core
   elbench/stats/sample_quantile.cpp
   elbench/stats/upper_quantile.cpp
   elbench/stats/cvar.cpp
+  elbench/stats/tuned_ranking.cpp
   elbench/stats/wilcoxon.cpp
   elbench/study/run_study.cpp
   elbench/study/ensemble.cpp

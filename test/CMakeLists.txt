@@ -13,6 +13,7 @@ add_executable(elbench_tests
   urdf_branches_test.cpp
   urdf_bounds_test.cpp
   table_test.cpp
+  tuned_ranking_test.cpp
   mujoco_cross_check_test.cpp
   model/mjcf_plant_test.cpp
   base/wrapped_text_test.cpp

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/stats/cvar.hpp"
 #include "elbench/study/run_study.hpp"
+#include "elbench/tune/tune_output.hpp"
 #include "elbench/tune/tune_study.hpp"
 
 using namespace elbench;
@@ -279,4 +281,30 @@ TEST_CASE("tune.seeds runs independent searches, each the single search of its s
   CHECK(three[0].tuned_gains == three[0].searches[order[1]].tuned_gains);
   // More than 100, or a fraction, is refused with the key.
   CHECK_THROWS_WITH(tune::TunePlan::parse(text, kSmall, {"tune.seeds=2.5"}), Catch::Contains("tune.seeds"));
+}
+
+TEST_CASE("a tune with several searches per law ranks the laws with intervals in its summary and table", "[tune]") {
+  const std::string text = scenario::read_scenario_file(kSmall);
+  const auto plan = tune::TunePlan::parse(text, kSmall, {"bounds.rho_ss_deg=[30,40]", "tune.seeds=2"});
+  tune::TuneOptions o;
+  o.budget = 4 * 3;
+  o.fingerprint = "test";
+  const auto tunings = tune::tune(plan, o);
+  REQUIRE(tunings.size() == 2);
+  const tune::TuneInfo info = tune::tune_info(plan, "test", o.budget, o.seed);
+  const auto j = nlohmann::json::parse(tune::tune_summary_json(info, tunings));
+  REQUIRE(j["ranking"].is_object());
+  CHECK(j["ranking"]["laws"] == nlohmann::json({"asmc", "pd_gravity"}));
+  double ranks = 0.0;
+  for (const auto& r : j["ranking"]["rank"]) {
+    ranks += r["estimate"].get<double>();
+    CHECK(r["interval_95"][0].get<double>() <= r["estimate"].get<double>());
+    CHECK(r["interval_95"][1].get<double>() >= r["estimate"].get<double>());
+  }
+  CHECK(ranks == 3.0);  // 1 + 2, or two shared 1.5s
+  const auto& p = j["ranking"]["probability_of_improvement"];
+  CHECK(p[0][1]["estimate"].get<double>() + p[1][0]["estimate"].get<double>() == Approx(1.0));
+  std::ostringstream table;
+  tune::print_tune_table(table, info, tunings);
+  CHECK_THAT(table.str(), Catch::Contains("ranking over 2 searches per law"));
 }

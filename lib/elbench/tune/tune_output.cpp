@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,6 +15,7 @@
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/text_cells.hpp"
 #include "elbench/stats/intervals.hpp"
+#include "elbench/stats/tuned_ranking.hpp"
 
 namespace elbench::tune {
 namespace {
@@ -155,6 +158,37 @@ nlohmann::json over_seeds_json(const LawTuning& t) {
           {"max", o.max}};
 }
 
+/// The laws' ranking over their searches and the test draws, where a tune
+/// has several searches per law and two laws or more; none otherwise.
+std::optional<stats::TunedRanking> ranking_of(const TuneInfo& info, const std::vector<LawTuning>& tunings) {
+  if (info.seeds < 2 || tunings.size() < 2) return std::nullopt;
+  std::vector<stats::SearchTerms> laws;
+  for (const LawTuning& t : tunings) {
+    stats::SearchTerms terms;
+    for (const SeedSearch& s : t.searches) terms.push_back(s.test_tuned.objective_terms);
+    laws.push_back(std::move(terms));
+  }
+  return stats::rank_tuned_laws(laws, info.cvar_level);
+}
+
+nlohmann::json interval_json(const stats::Interval& i) {
+  return {{"estimate", i.estimate}, {"interval_95", {i.lo, i.hi}}};
+}
+
+nlohmann::json ranking_json(const TuneInfo& info, const std::vector<LawTuning>& tunings) {
+  const auto r = ranking_of(info, tunings);
+  if (!r) return nullptr;
+  nlohmann::json laws = nlohmann::json::array(), ranks = nlohmann::json::array(), p = nlohmann::json::array();
+  for (std::size_t a = 0; a < tunings.size(); ++a) {
+    laws.push_back(tunings[a].law);
+    ranks.push_back(interval_json(r->rank[a]));
+    nlohmann::json row = nlohmann::json::array();
+    for (std::size_t b = 0; b < tunings.size(); ++b) row.push_back(interval_json(r->improvement[a][b]));
+    p.push_back(row);
+  }
+  return {{"laws", laws}, {"rank", ranks}, {"probability_of_improvement", p}};
+}
+
 std::string global_name(GlobalSearch g) { return g == GlobalSearch::crs2 ? "crs2" : "esch"; }
 
 }  // namespace
@@ -188,7 +222,44 @@ void write_tune_outputs(const std::string& dir, const TuneInfo& info, const std:
   io::write_file_atomically(d / "summary.json", tune_summary_json(info, tunings));
 }
 
-void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings) {
+namespace {
+
+/// After the table: each law's rank over its searches and the test draws
+/// with its interval, and P(row's tune beats column's), starred where its
+/// interval leaves out 0.5 (one law's tunes better than the other's).
+void print_ranking_section(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings) {
+  const auto r = ranking_of(info, tunings);
+  if (!r) return;
+  out << "\n"
+      << io::wrapped("ranking over " + std::to_string(info.seeds) + " searches per law and the test draws (bootstrap, "
+                     "95 %): rank [interval], and P(the row's tune scores below the column's), * where its interval "
+                     "leaves out 0.5",
+                     io::kTerminalWidth, 2, false)
+      << "\n";
+  std::vector<std::vector<std::string>> rows{{"law", "rank [95 %]"}};
+  for (std::size_t b = 0; b < tunings.size(); ++b) rows.front().push_back(std::to_string(b + 1));
+  const auto f = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", v);
+    return std::string(text);
+  };
+  for (std::size_t a = 0; a < tunings.size(); ++a) {
+    std::vector<std::string> row{std::to_string(a + 1) + " " + tunings[a].law,
+                                 f(r->rank[a].estimate) + " [" + f(r->rank[a].lo) + ", " + f(r->rank[a].hi) + "]"};
+    for (std::size_t b = 0; b < tunings.size(); ++b) {
+      const stats::Interval& p = r->improvement[a][b];
+      row.push_back(a == b ? "-" : f(p.estimate) + (p.lo > 0.5 || p.hi < 0.5 ? "*" : ""));
+    }
+    rows.push_back(std::move(row));
+  }
+  std::vector<std::size_t> columns(rows.front().size());
+  for (std::size_t c = 0; c < columns.size(); ++c) columns[c] = c;
+  print_text_table(out, rows, columns);
+}
+
+/// The header and a row per law: gains, training objective, test scores
+/// (and over searches), in sections where wider than the terminal.
+void print_law_rows(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings) {
   std::ostringstream head;
   head << info.scenario << ": every law tuned with " << info.budget << " simulations (" << info.train_draws
        << " training draws, seed " << info.train_seed << "), scored on " << info.test_draws << " test draws (seed "
@@ -247,6 +318,13 @@ void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector
   print_text_table(out, rows, scores);
 }
 
+}  // namespace
+
+void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings) {
+  print_law_rows(out, info, tunings);
+  print_ranking_section(out, info, tunings);
+}
+
 std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>& tunings) {
   nlohmann::json laws = nlohmann::json::array();
   for (const LawTuning& t : tunings) {
@@ -280,7 +358,8 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                             {"torque_p99", budget_json(info.torque_p99)},
                             {"torque_rms", budget_json(info.torque_rms)},
                             {"global_search", global_name(info.global_search)},
-                            {"laws", laws}};
+                            {"laws", laws},
+                            {"ranking", ranking_json(info, tunings)}};
   return j.dump(2) + "\n";
 }
 
