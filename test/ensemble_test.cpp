@@ -119,3 +119,32 @@ TEST_CASE("an ensemble summary counts the verdicts and pairs replicas against th
   CHECK_THROWS_WITH(study::summarize_ensemble(runs, "c"),
                     "unknown controller 'c' to compare against; this run has: a, b");
 }
+
+TEST_CASE("replicas that agree to 1e-9 are said identical, and replicas that differ are not", "[study][ensemble]") {
+  // Constructed runs: "same" repeats one figure to 1e-12 relative; "moved" differs at 1e-6; "ended" agrees
+  // in its figures but one replica stopped early (another end: not the same run).
+  const auto run = [](const std::string& name, double rms_deg, bool completed, int replica) {
+    study::ControllerRun r;
+    r.name = name;
+    r.result.constraint.kept = true;
+    r.result.end.reason = completed ? sim::EndReason::completed : sim::EndReason::step_floor;
+    r.metrics.window_samples = 10;
+    r.metrics.run_samples = 10;
+    for (auto& v : r.metrics.values) v = Vector::Constant(2, 0.5);
+    r.metrics.values[metrics::rms_e][0] = rms_deg / kDegPerRad;
+    // A whole-run figure holds the nudge of q(0) itself: it does not count.
+    r.metrics.values[metrics::max_bound_ratio_run][0] = 0.75 + 1e-6 * replica;
+    return r;
+  };
+  std::vector<std::vector<study::ControllerRun>> runs;
+  for (int k = 0; k < 3; ++k) {
+    runs.push_back({run("same", 2.0 * (1.0 + 1e-12 * k), true, k), run("moved", 2.0 * (1.0 + 1e-6 * k), true, k),
+                    run("ended", 2.0, k != 2, k)});
+  }
+  const study::EnsembleSummary e = study::summarize_ensemble(runs, "");
+  CHECK(e.controllers[0].identical);
+  CHECK_FALSE(e.controllers[1].identical);
+  CHECK_FALSE(e.controllers[2].identical);
+  // One replica is no ensemble: nothing to call identical.
+  CHECK_FALSE(study::summarize_ensemble({runs[0]}, "").controllers[0].identical);
+}

@@ -62,30 +62,54 @@ void print_ensemble(std::ostream& out, const study::EnsembleSummary& e, const st
                     const std::vector<std::string>& joints) {
   char head[320];
   std::snprintf(head, sizeof head,
-                "\nensemble of %d replicas: q(0) moved by a uniform draw within ±%g deg per joint, each replica its own "
+                "ensemble of %d replicas: q(0) moved by a uniform draw within ±%g deg per joint, each replica its own "
                 "sensor noise;\nmedians over the replicas that completed, with 95 %% percentile-bootstrap intervals "
-                "(B = %d); shares with 95 %% Clopper-Pearson intervals\n",
+                "(B = %d); shares with 95 %% Clopper-Pearson intervals",
                 e.replicas, repeat.perturbation * kDegPerRad, stats::kBootstrapResamples);
-  out << head;
+  out << "\n" << wrapped(head, kTerminalWidth, 2, false) << "\n";
   const std::size_t n = e.controllers.empty() ? 0 : e.controllers[0].metrics[metrics::rms_e].size();
   const auto joint = [&](std::size_t j) { return j < joints.size() ? joints[j] : "θ" + std::to_string(j + 1); };
   std::vector<std::vector<std::string>> rows{{"controller", "true constraint kept", "completed"}};
   for (std::size_t j = 0; j < n; ++j) rows[0].push_back("RMS e " + joint(j) + " (deg)");
+  bool any_identical = false;
   for (const auto& c : e.controllers) {
     std::vector<std::string> r{c.name, share(c.kept), share(c.completed)};
-    for (const auto& m : c.metrics[metrics::rms_e]) r.push_back(median(m));
+    // Replicas the nudge does not move: a point, not an interval.
+    for (const auto& m : c.metrics[metrics::rms_e]) r.push_back(c.identical ? number(m.estimate) + " (identical)" : median(m));
     rows.push_back(r);
+    any_identical = any_identical || c.identical;
   }
   print_rows(out, rows);
+  if (any_identical) {
+    out << wrapped("identical: every replica of the law ended alike with every figure equal to 1e-9 relative (the "
+                   "nudge of q(0) does not move it): no interval, and no test against it; draw a real uncertainty "
+                   "with a sweep's draws (docs/sweeps.md)",
+                   kTerminalWidth, 2, false)
+        << "\n";
+  }
   if (e.controllers.size() < 2) return;
-  out << "\nagainst " << e.reference << ", over the replicas both completed: median of (law − " << e.reference
-      << ") [95 %], replicas where the law is lower, Wilcoxon signed-rank p\n";
+  const auto identical_to_reference = [&](const study::ControllerEnsemble& c) {
+    for (const auto& r : e.controllers) {
+      if (r.name == e.reference) return c.identical && r.identical;
+    }
+    return false;
+  };
+  out << "\n"
+      << wrapped("against " + e.reference + ", over the replicas both completed: median of (law − " + e.reference +
+                     ") [95 %], replicas where the law is lower, Wilcoxon signed-rank p",
+                 kTerminalWidth, 2, false)
+      << "\n";
   rows = {{"controller"}};
   for (std::size_t j = 0; j < n; ++j) rows[0].push_back("RMS e " + joint(j) + " (deg)");
   for (const auto& c : e.controllers) {
     if (c.name == e.reference) continue;
     std::vector<std::string> r{c.name};
-    for (const auto& p : c.against[metrics::rms_e]) r.push_back(paired(p));
+    for (const auto& p : c.against[metrics::rms_e]) {
+      // Two laws whose replicas are each one run differ by a number, not by a test.
+      r.push_back(identical_to_reference(c) && p.pairs > 0
+                      ? (p.difference.estimate > 0 ? "+" : "") + number(p.difference.estimate) + "  (identical: no test)"
+                      : paired(p));
+    }
     rows.push_back(r);
   }
   print_rows(out, rows);

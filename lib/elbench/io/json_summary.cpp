@@ -168,7 +168,7 @@ Json ensemble_json(const EnsembleReport& e) {
                           {"metrics", metrics_json(r.metrics)}});
     }
     Json row = {{"name", ce.name}, {"kept", share_json(ce.kept)}, {"completed", share_json(ce.completed)},
-                {"metrics", medians}};
+                {"replicas_identical", ce.identical}, {"metrics", medians}};
     if (!against.empty()) row["against_reference"] = against;
     row["replicas"] = replicas;
     controllers.push_back(row);

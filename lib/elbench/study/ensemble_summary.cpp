@@ -1,5 +1,6 @@
 #include "elbench/study/ensemble_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -20,6 +21,32 @@ std::vector<double> values_of(const std::vector<std::vector<ControllerRun>>& run
     out.push_back(has ? r.metrics[id][j] * scale : std::numeric_limits<double>::quiet_NaN());
   }
   return out;
+}
+
+/// Whether controller c's replicas all ended as the first did and every
+/// metric over the window they have agrees to kIdentical relative (the
+/// whole run's figures hold the nudge of q(0) itself, at t = 0).
+bool replicas_identical(const std::vector<std::vector<ControllerRun>>& runs, std::size_t c, int dofs) {
+  const ControllerRun& first = runs[0][c];
+  for (const auto& replica : runs) {
+    const ControllerRun& r = replica[c];
+    if (r.result.end.reason != first.result.end.reason || r.result.constraint.kept != first.result.constraint.kept) {
+      return false;
+    }
+  }
+  for (int m = 0; m < metrics::kMetricCount; ++m) {
+    if (!metrics::kMetrics[static_cast<std::size_t>(m)].window) continue;
+    for (int j = 0; j < dofs; ++j) {
+      const std::vector<double> v = values_of(runs, c, m, j);
+      double lo = HUGE_VAL, hi = -HUGE_VAL, scale = 0.0;
+      for (const double x : v) {
+        if (std::isnan(x)) continue;
+        lo = std::min(lo, x), hi = std::max(hi, x), scale = std::max(scale, std::abs(x));
+      }
+      if (hi > lo && hi - lo > kIdentical * scale) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -61,6 +88,7 @@ EnsembleSummary summarize_ensemble(const std::vector<std::vector<ControllerRun>>
         }
       }
     }
+    e.identical = out.replicas > 1 && replicas_identical(runs, c, dofs);
     out.controllers.push_back(std::move(e));
   }
   return out;

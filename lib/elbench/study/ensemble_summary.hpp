@@ -24,7 +24,15 @@ struct ControllerEnsemble {
   /// Per metric, per joint: this law − the reference law, over the
   /// replicas both completed; empty for the reference itself.
   std::array<std::vector<stats::PairedComparison>, metrics::kMetricCount> against;
+  /// Every replica ended alike (reason and verdict) with every metric over
+  /// the window equal to kIdentical relative: a law the replicas' nudge does not move. Its
+  /// intervals are then points and its tests are of nothing: the tables
+  /// say "replicas identical" instead of them.
+  bool identical = false;
 };
+
+/// Replicas whose figures differ by no more than this (relative) are the same run.
+inline constexpr double kIdentical = 1e-9;
 
 struct EnsembleSummary {
   int replicas = 0;
