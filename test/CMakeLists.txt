@@ -582,7 +582,7 @@ add_test(NAME cli.json_summary_shape
 add_test(NAME cli.break_brackets COMMAND elbench break ${configs}/pick_place.yaml --axis bounds.rho_ss_deg --from 30 --to 0.5
                                          --controllers pd_gravity --replicas 1 --steps 3 --perturbation-deg 0)
 set_tests_properties(cli.break_brackets PROPERTIES PASS_REGULAR_EXPRESSION
-  "along bounds.rho_ss_deg.*pd_gravity +breaks between [0-9.]+ \\(holds\\) and [0-9.]+.*kept / replicas at 30: 1/1, 0.5: 0/1")
+  "along bounds.rho_ss_deg.*over runs of 150 s \\(a longer run may break sooner.*pd_gravity +breaks between [0-9.]+ \\(holds\\) and [0-9.]+.*kept / replicas at 30: 1/1, 0.5: 0/1")
 # A midpoint the scenario refuses (half a control period of delay) ends the
 # bisection with the bracket so far, saying why.
 add_test(NAME cli.break_stops_on_a_refused_midpoint COMMAND elbench break ${configs}/pick_place_realistic.yaml

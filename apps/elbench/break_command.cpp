@@ -2,11 +2,13 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
 #include "elbench/base/exact_text.hpp"
 #include "elbench/base/units.hpp"
+#include "elbench/base/wrapped_text.hpp"
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/stats_json.hpp"
@@ -36,8 +38,16 @@ Json provenance_json(const io::Provenance& provenance) {
   return p;
 }
 
+/// The runs' length a breaking point is for (s), or none where the axis is
+/// the run length itself.
+std::optional<double> run_length(const scenario::Scenario& s, const std::string& axis) {
+  if (axis == "simulation.duration") return std::nullopt;
+  return s.simulation.duration;
+}
+
 Json result_json(const std::string& scenario, const std::string& axis, const study::AxisSearch& search,
-                 const std::vector<study::BreakingPoint>& found, const io::Provenance& provenance) {
+                 const std::vector<study::BreakingPoint>& found, const io::Provenance& provenance,
+                 std::optional<double> duration) {
   Json controllers = Json::array();
   for (const auto& b : found) {
     Json points = Json::array();
@@ -58,17 +68,25 @@ Json result_json(const std::string& scenario, const std::string& axis, const stu
           {"replicas", search.repeat.replicas},
           {"perturbation_deg", search.repeat.perturbation * kDegPerRad},
           {"share", search.share},
+          {"duration_s", duration ? Json(*duration) : Json(nullptr)},
           {"controllers", controllers},
           {"provenance", provenance_json(provenance)}};
 }
 
 void print_result(std::ostream& out, const std::string& scenario, const std::string& axis,
-                  const study::AxisSearch& search, const std::vector<study::BreakingPoint>& found) {
-  out << "breaking points of " << scenario << " along " << axis << ", from " << number(search.from) << " to "
-      << number(search.to) << (search.log ? " (log scale)" : "") << "; " << search.repeat.replicas
-      << " replicas a value (q(0) within ±" << number(search.repeat.perturbation * kDegPerRad)
-      << " deg); a law holds where at least " << number(100 * search.share)
-      << " % of them complete with the true bound kept\n\n";
+                  const study::AxisSearch& search, const std::vector<study::BreakingPoint>& found,
+                  std::optional<double> duration) {
+  // A breaking point is for a run length: a law that holds over 60 s may stop within 150 s.
+  const std::string length =
+      duration ? "; over runs of " + number(*duration) + " s (a longer run may break sooner: --set simulation.duration)"
+               : "";
+  out << wrapped("breaking points of " + scenario + " along " + axis + ", from " + number(search.from) + " to " +
+                     number(search.to) + (search.log ? " (log scale)" : "") + "; " +
+                     std::to_string(search.repeat.replicas) + " replicas a value (q(0) within ±" +
+                     number(search.repeat.perturbation * kDegPerRad) + " deg); a law holds where at least " +
+                     number(100 * search.share) + " % of them complete with the true bound kept" + length,
+                 kTerminalWidth, 2, false)
+      << "\n\n";
   for (const auto& b : found) {
     std::string verdict;
     if (b.verdict == study::BreakVerdict::bracketed) {
@@ -166,11 +184,13 @@ int break_command(const std::vector<std::string>& args) {
   if (!json_path.empty()) io::check_file_target(json_path);
   if (dry_run()) return dry_run_done("break");
   const auto found = study::find_breaking_points(scenario_at, controllers, search, thread_option(vm));
-  if (!vm.count("quiet")) print_result(std::cout, s.name, axis, search, found);
+  if (!vm.count("quiet")) print_result(std::cout, s.name, axis, search, found, run_length(s, axis));
   if (!json_path.empty()) {
     const std::string command = command_line("break", args);
     io::write_file_atomically(json_path,
-                              result_json(s.name, axis, search, found, {io::sha256_hex(text), sets, text, command}).dump(2) + "\n");
+                              result_json(s.name, axis, search, found, {io::sha256_hex(text), sets, text, command}, run_length(s, axis))
+                                      .dump(2) +
+                                  "\n");
   }
   return 0;
 }
