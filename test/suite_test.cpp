@@ -25,7 +25,7 @@ TEST_CASE("ranks share tied places and put every failed law last", "[suite]") {
   CHECK(r[0] == std::vector<double>{1, 2, 3});
   CHECK(r[1] == std::vector<double>{2.5, 2.5, 1});
   CHECK(r[2] == std::vector<double>{2.5, 1, 2.5});  // two failures tie for places 2 and 3
-  const suite::Ranking k = suite::rank_laws(scores, 500, 3);
+  const suite::Ranking k = suite::rank_laws(scores, {}, 500, 3);
   CHECK(k.mean_rank[0] == Approx(6.0 / 3));
   CHECK(k.mean_rank[1] == Approx(5.5 / 3));
   CHECK(k.mean_rank[2] == Approx(6.5 / 3));
@@ -100,4 +100,58 @@ TEST_CASE("a cell's identity follows an MJCF model's included files, a URDF's by
   // A URDF's part of the key is its bytes alone, as in earlier builds' caches.
   const std::string urdf = std::string(ELBENCH_SOURCE_DIR) + "/models/two_link.urdf";
   CHECK(model::description_bytes(urdf) == read_regular_file(urdf));
+}
+
+TEST_CASE("families weigh as one: a family's scenarios share its weight in ranks, profile and improvement", "[suite]") {
+  // Law 0 wins the four scenarios of family 0, law 1 the one of family 1.
+  const suite::ScoreTable scores{{1, 2}, {1, 2}, {1, 2}, {1, 2}, {2, 1}};
+  const suite::Families families{0, 0, 0, 0, 1};
+  const suite::Ranking by_family = suite::rank_laws(scores, families, 500, 3);
+  CHECK(by_family.mean_rank[0] == Approx(1.5));  // (1 + 2) / 2 families
+  CHECK(by_family.mean_rank[1] == Approx(1.5));
+  CHECK(by_family.improvement[0][1] == Approx(0.5));
+  CHECK(by_family.improvement[0][0] == Approx(0.5));
+  for (std::size_t l = 0; l < 2; ++l) {
+    CHECK(by_family.lo[l] <= by_family.mean_rank[l]);
+    CHECK(by_family.hi[l] >= by_family.mean_rank[l]);
+  }
+  // Resampling two families: both from family 0 (law 0 first), both from 1, or one of each.
+  CHECK(by_family.lo[0] == Approx(1.0));
+  CHECK(by_family.hi[0] == Approx(2.0));
+  CHECK(by_family.improvement_lo[0][1] == Approx(0.0));
+  CHECK(by_family.improvement_hi[0][1] == Approx(1.0));
+  // Each scenario its own family: the mean over scenarios, as before.
+  const suite::Ranking by_scenario = suite::rank_laws(scores, {}, 500, 3);
+  CHECK(by_scenario.mean_rank[0] == Approx(6.0 / 5));
+  CHECK(by_scenario.improvement[0][1] == Approx(0.8));
+  const auto rho = suite::performance_profile(scores, {1.0}, families);
+  CHECK(rho[0][0] == Approx(0.5));
+  CHECK(rho[1][0] == Approx(0.5));
+}
+
+TEST_CASE("a suite's scenarios fall into families by arm and task, or as their entries name them", "[suite]") {
+  const auto dir = std::filesystem::temp_directory_path() / "elbench_suite_families";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string base = read_regular_file(kSmall);
+  const auto write = [&](const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; };
+  write("a.yaml", base);
+  // Another variant of the same task (a longer run, another disturbance): the same family.
+  std::string longer = base;
+  longer.replace(longer.find("duration: 2"), 11, "duration: 3");
+  longer.replace(longer.find("amplitude: [2, 2]"), 17, "amplitude: [1, 1]");
+  write("b.yaml", longer);
+  // Another move: another task of the same arm.
+  std::string other = base;
+  other.replace(other.find("to_deg: [20, -30]"), 17, "to_deg: [10, -10]");
+  write("c.yaml", other);
+  std::string named = base;  // the same task again, another scenario (its name), in a family its entry names
+  named.replace(named.find("name: tune_small"), 16, "name: tune_small_d");
+  write("d.yaml", named);
+  write("suite.yaml", "name: families\nscenarios: [a.yaml, b.yaml, c.yaml, {file: d.yaml, family: mine}]\n"
+                      "controllers: [asmc]\n");
+  const auto plan = suite::SuitePlan::parse(read_regular_file(dir / "suite.yaml"), (dir / "suite.yaml").string());
+  CHECK(plan.families() == std::vector<std::string>{"two_link", "two_link (task 2)", "mine"});
+  CHECK(plan.family_index() == std::vector<std::size_t>{0, 0, 1, 2});
+  std::filesystem::remove_all(dir);
 }

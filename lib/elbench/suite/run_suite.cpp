@@ -34,7 +34,9 @@ using nlohmann::json;
 void read_cell(const std::string& text, CellResult& cell) {
   const json j = json::parse(text);
   const json& c = j.at("controllers").at(0);
-  cell.feasible = c.at("constraint").value("kept", false) && c.at("end").value("reason", "") == "completed";
+  cell.kept = c.at("constraint").value("kept", false);
+  cell.end = c.at("end").value("reason", "");
+  cell.feasible = cell.kept && cell.end == "completed";
   cell.worst.assign(metrics::kMetricCount, std::numeric_limits<double>::quiet_NaN());
   for (int m = 0; m < metrics::kMetricCount; ++m) {
     const auto v = c.at("metrics").find(metrics::kMetrics[m].json_key);
@@ -86,6 +88,21 @@ double median(std::vector<double> v) {
 }
 
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+/// The families and each one's scenarios (indices into "scenarios").
+json families_json(const suite::SuitePlan& plan) {
+  json out = json::array();
+  const auto index = plan.family_index();
+  const auto names = plan.families();
+  for (std::size_t f = 0; f < names.size(); ++f) {
+    json members = json::array();
+    for (std::size_t s = 0; s < index.size(); ++s) {
+      if (index[s] == f) members.push_back(s);
+    }
+    out.push_back({{"name", names[f]}, {"scenarios", members}});
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -204,15 +221,15 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
       rows.push_back(r);
     }
     scores[metric.key()] = rows;
-    by_metric[metric.key()] = rank_laws(t).mean_rank;
+    by_metric[metric.key()] = rank_laws(t, plan.family_index()).mean_rank;
   }
   const ScoreTable t = score_table(plan, result, plan.metric);
-  const Ranking r = rank_laws(t);
+  const Ranking r = rank_laws(t, plan.family_index());
   const auto taus = profile_taus();
   json cells = json::array();
   for (const auto& c : result.cells) {
     cells.push_back({{"scenario", c.scenario}, {"law", c.law}, {"replica", c.replica}, {"key", c.key},
-                     {"reused", c.reused}, {"feasible", c.feasible}});
+                     {"reused", c.reused}, {"feasible", c.feasible}, {"kept", c.kept}, {"end", c.end}});
   }
   const json j = {{"suite", plan.name},
                   {"metric", plan.metric.key()},
@@ -222,8 +239,13 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
                   {"ran", result.ran},
                   {"reused", result.reused},
                   {"scores", scores},
-                  {"ranking", {{"mean_rank", r.mean_rank}, {"interval_95", {r.lo, r.hi}}, {"wins", r.wins}}},
-                  {"profile", {{"tau", taus}, {"rho", performance_profile(t, taus)}}},
+                  {"families", families_json(plan)},
+                  {"ranking", {{"mean_rank", r.mean_rank},
+                               {"interval_95", {r.lo, r.hi}},
+                               {"wins", r.wins},
+                               {"probability_of_improvement",
+                                {{"estimate", r.improvement}, {"lo", r.improvement_lo}, {"hi", r.improvement_hi}}}}},
+                  {"profile", {{"tau", taus}, {"rho", performance_profile(t, taus, plan.family_index())}}},
                   {"mean_rank_by_metric", by_metric},
                   {"cells", cells},
                   {"provenance", io::build_json()}};
@@ -232,19 +254,30 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
 
 void print_suite_table(std::ostream& out, const suite::SuitePlan& plan, const SuiteResult& result) {
   const ScoreTable t = score_table(plan, result, plan.metric);
-  const Ranking r = rank_laws(t);
-  const auto rho = performance_profile(t, {1.0, 2.0, 10.0});
+  const Ranking r = rank_laws(t, plan.family_index());
+  const auto rho = performance_profile(t, {1.0, 2.0, 10.0}, plan.family_index());
   const std::vector<experiment::Objective> compared = compared_metrics(plan);
   std::vector<Ranking> by;
   std::string by_names;
   for (const auto& metric : compared) {
-    by.push_back(rank_laws(score_table(plan, result, metric)));
+    by.push_back(rank_laws(score_table(plan, result, metric), plan.family_index()));
     by_names += (by_names.empty() ? "" : " / ") + metric.key();
   }
   out << io::wrapped(plan.name + ": " + std::to_string(plan.controllers.size()) + " laws on " +
                          std::to_string(plan.scenarios.size()) + " scenarios, " + std::to_string(plan.replicas) +
                          " replica(s); ranked by the worst joint's " + plan.metric.key() +
                          " (a law that left its bound or stopped ranks last)",
+                     io::kTerminalWidth, 2, false)
+      << "\n";
+  std::string families;
+  const auto index = plan.family_index();
+  const auto names = plan.families();
+  for (std::size_t f = 0; f < names.size(); ++f) {
+    const auto n = std::count(index.begin(), index.end(), f);
+    families += (f ? ", " : "") + names[f] + (n > 1 ? " (" + std::to_string(n) + " scenarios)" : "");
+  }
+  out << io::wrapped("task families, each weighing as one in the ranks and their intervals (families resampled, then "
+                     "scenarios in them): " + families,
                      io::kTerminalWidth, 2, false)
       << "\ncells: " << result.ran << " run, " << result.reused << " reused\n\n"
       << std::left << std::setw(18) << "law" << std::setw(22) << "mean rank [95 %]" << std::setw(8) << "best"

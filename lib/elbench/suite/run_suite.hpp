@@ -21,6 +21,8 @@ struct CellResult {
   std::string key;      ///< SHA-256 of the cell's identity (suite::cell_identity, replica, elbench build)
   bool reused = false;  ///< read from DIR/cells/KEY.json, not run
   bool feasible = false;  ///< the true arm kept its bound and the run completed
+  bool kept = false;      ///< the true arm kept its bound up to the run's end (a stopped run may have)
+  std::string end;        ///< why the run ended: "completed", or what stopped it (a step floor is no violation)
   std::vector<double> worst;  ///< per metric of the schema (its order), the worst joint's value; NaN: none
 };
 

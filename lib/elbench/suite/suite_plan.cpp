@@ -1,10 +1,13 @@
 #include "elbench/suite/suite_plan.hpp"
 
+#include <algorithm>
+#include <map>
 #include <cmath>
 #include <filesystem>
 #include <optional>
 #include <sstream>
 
+#include "elbench/base/exact_text.hpp"
 #include "elbench/model/description_bytes.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/scenario/node_rules.hpp"
@@ -26,7 +29,60 @@ std::string plant_bytes(const std::string& plant_file) {
   return std::string("\0plant file\0", 12) + (plant_file.empty() ? "" : model::description_bytes(plant_file));
 }
 
+/// The default family's key of a scenario: its arm (the plant model and
+/// its file, not the model's variant) and its reference's start and moves.
+std::string task_of(const Scenario& s) {
+  std::string key = s.plant->type() + std::string("\0", 1) + s.plant_file;
+  const auto add = [&](const Vector& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i) key += std::string("\0", 1) + exact_text(v[i]);
+  };
+  add(s.problem.reference.start());
+  for (const auto& m : s.problem.reference.moves()) {
+    key += std::string("\0move\0", 6) + exact_text(m.at) + "," + exact_text(m.duration);
+    add(m.to);
+  }
+  return key;
+}
+
+/// Names each scenario's family that its entry does not: after its arm
+/// (the plant model, and its file's name), "(task 2)" and on where one arm
+/// does several tasks.
+void name_families(SuitePlan& plan, const std::vector<std::string>& tasks) {
+  std::map<std::string, int> tasks_of_arm;
+  std::map<std::string, std::string> name_of;
+  for (std::size_t i = 0; i < plan.scenarios.size(); ++i) {
+    SuiteScenario& sc = plan.scenarios[i];
+    if (!sc.family.empty()) continue;
+    if (const auto known = name_of.find(tasks[i]); known != name_of.end()) {
+      sc.family = known->second;
+      continue;
+    }
+    std::string arm = sc.scenario.plant->type();
+    if (!sc.scenario.plant_file.empty()) arm += " " + std::filesystem::path(sc.scenario.plant_file).filename().string();
+    const int k = ++tasks_of_arm[arm];
+    sc.family = k == 1 ? arm : arm + " (task " + std::to_string(k) + ")";
+    name_of[tasks[i]] = sc.family;
+  }
+}
+
 }  // namespace
+std::vector<std::string> SuitePlan::families() const {
+  std::vector<std::string> out;
+  for (const auto& s : scenarios) {
+    if (std::find(out.begin(), out.end(), s.family) == out.end()) out.push_back(s.family);
+  }
+  return out;
+}
+
+std::vector<std::size_t> SuitePlan::family_index() const {
+  const auto names = families();
+  std::vector<std::size_t> out;
+  for (const auto& s : scenarios) {
+    out.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), s.family) - names.begin()));
+  }
+  return out;
+}
+
 SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
   const YAML::Node root = parse_yaml_document(text, file);
   const Source source{file, {}, nullptr};
@@ -49,18 +105,26 @@ SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
   // A scenario is its content, not its path: x.yaml, ./x.yaml and ../D/x.yaml
   // (or a copy) are one scenario, which a ranking must count once.
   std::vector<std::string> contents;
-  for (const YamlNode& s : list.elements()) {
+  std::vector<std::string> tasks;    // per scenario: the arm and the reference's moves, the default family's key
+  std::vector<std::string> written;  // per scenario: its file as the suite writes it
+  for (const YamlNode& item : list.elements()) {
+    // An entry is a file, or {file: F, family: NAME}.
+    if (item.is_map()) item.expect_keys({"file", "family"});
+    const YamlNode s = item.is_map() ? item.get("file") : item;
+    const auto named = item.is_map() ? item.find("family") : std::nullopt;
     std::filesystem::path p(s.text());
+    written.push_back(s.text());
     if (p.is_relative()) p = here / p;
-    SuiteScenario entry{p.string(), "", {}};
+    SuiteScenario entry{p.string(), named ? named->text() : "", "", {}};
     try {
       entry.text = read_scenario_file(entry.file);
       entry.scenario = parse_scenario(entry.text, entry.file);
+      tasks.push_back(task_of(entry.scenario));
       std::string content = effective_text(entry.text, entry.file, {}) + plant_bytes(entry.scenario.plant_file);
       for (std::size_t k = 0; k < contents.size(); ++k) {
         if (contents[k] == content) {
           s.fail("'" + s.text() + "' is the scenario of entry " + std::to_string(k) + " ('" +
-                 list.elements()[k].text() + "') again (the same content): a suite ranks each scenario once");
+                 written[k] + "') again (the same content): a suite ranks each scenario once");
         }
       }
       contents.push_back(std::move(content));
@@ -75,6 +139,7 @@ SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
     }
     plan.scenarios.push_back(std::move(entry));
   }
+  name_families(plan, tasks);
   if (const auto r = top.find("replicas")) {
     const double v = r->number();
     if (v < 1 || v > 1000 || v != std::floor(v)) r->fail("must be a whole number from 1 to 1000, got " + describe(v));

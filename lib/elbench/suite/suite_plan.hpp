@@ -12,6 +12,12 @@ namespace elbench::suite {
 
 struct SuiteScenario {
   std::string file;   ///< as the suite names it, resolved against the suite file's folder
+  /// The task family it belongs to: scenarios of one arm doing one task
+  /// (a variant, realism or solver of it) are not independent draws of the
+  /// suite's tasks, and the ranking resamples families, then scenarios in
+  /// them. The entry's `family:`, else the arm (plant model and file, not
+  /// its variant) and the reference's moves, named after the arm.
+  std::string family;
   std::string text;   ///< the file's text, read once
   scenario::Scenario scenario;  ///< loaded once, when the suite is checked; its cells run on it
 };
@@ -25,6 +31,11 @@ struct SuitePlan {
   /// What the ranking is by (`metric:`, any cost of the metric schema): the
   /// worst joint's value over the window, its median over replicas.
   experiment::Objective metric{};
+
+  /// Each scenario's family's index in `families()`, in scenario order.
+  std::vector<std::size_t> family_index() const;
+  /// The families' names, in order of first appearance.
+  std::vector<std::string> families() const;
 
   /// Reads the suite file `text` (at `file`); every scenario must load and
   /// hold every controller. Throws ScenarioError (FILE:LINE:COL, the key).
