@@ -10,6 +10,7 @@
 #include "elbench/model/description_bytes.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/suite/ranking.hpp"
+#include "elbench/suite/run_suite.hpp"
 #include "elbench/suite/suite_plan.hpp"
 
 using namespace elbench;
@@ -153,5 +154,39 @@ TEST_CASE("a suite's scenarios fall into families by arm and task, or as their e
   const auto plan = suite::SuitePlan::parse(read_regular_file(dir / "suite.yaml"), (dir / "suite.yaml").string());
   CHECK(plan.families() == std::vector<std::string>{"two_link", "two_link (task 2)", "mine"});
   CHECK(plan.family_index() == std::vector<std::size_t>{0, 0, 1, 2});
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a suite cell is feasible only within its scenario's torque budgets", "[suite]") {
+  const auto dir = std::filesystem::temp_directory_path() / "elbench_suite_budgets";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string base = read_regular_file(kSmall);
+  std::string loose = base, tight = base;
+  loose.replace(loose.find("name: tune_small"), 16, "name: loose");
+  tight.replace(tight.find("name: tune_small"), 16, "name: tight");
+  loose.replace(loose.find("tune:\n"), 6, "tune:\n  torque_rms: 1.0e+6\n");
+  tight.replace(tight.find("tune:\n"), 6, "tune:\n  torque_rms: 1.0e-3\n");
+  std::ofstream(dir / "loose.yaml") << loose;
+  std::ofstream(dir / "tight.yaml") << tight;
+  std::ofstream(dir / "plain.yaml") << base;
+  std::ofstream(dir / "suite.yaml") << "name: budgets\nscenarios: [plain.yaml, loose.yaml, tight.yaml]\n"
+                                       "controllers: [pd_gravity]\n";
+  const auto plan = suite::SuitePlan::parse(read_regular_file(dir / "suite.yaml"), (dir / "suite.yaml").string());
+  CHECK(plan.scenarios[0].budgets.source == "none");
+  CHECK(plan.scenarios[1].budgets.source == "tune block");
+  suite::SuiteOptions options;
+  options.out_dir = (dir / "out").string();
+  const auto result = suite::run_suite(plan, options);
+  const auto scores = suite::score_table(plan, result, plan.metric);
+  // pd_gravity keeps the bound and completes on every draw of the plain scenario (as tune_small's tests find).
+  REQUIRE(result.cells.size() == 3);
+  CHECK(result.cells[0].within_budget);
+  CHECK(result.cells[1].within_budget);
+  CHECK_FALSE(result.cells[2].within_budget);
+  CHECK_FALSE(result.cells[2].feasible);
+  CHECK(result.cells[1].feasible == result.cells[0].feasible);
+  CHECK(scores[1][0] == scores[0][0]);  // a budget it stays within changes nothing
+  CHECK(std::isinf(scores[2][0]));      // one it breaks fails the scenario
   std::filesystem::remove_all(dir);
 }

@@ -31,12 +31,31 @@ using nlohmann::json;
 
 /// What the ranking reads of a cell's JSON summary (fresh or cached alike):
 /// its verdicts, and the worst joint's value of every metric of the schema.
-void read_cell(const std::string& text, CellResult& cell) {
+void read_cell(const std::string& text, const tune::TorqueBudgets& budgets, CellResult& cell) {
   const json j = json::parse(text);
   const json& c = j.at("controllers").at(0);
   cell.kept = c.at("constraint").value("kept", false);
   cell.end = c.at("end").value("reason", "");
-  cell.feasible = cell.kept && cell.end == "completed";
+  const auto per_joint = [&](const char* key) {
+    std::vector<double> out;
+    const auto v = c.at("metrics").find(key);
+    if (v == c.at("metrics").end() || !v->is_array()) return out;
+    for (const auto& x : *v) out.push_back(x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN());
+    return out;
+  };
+  cell.p99_tau = per_joint("p99_tau");
+  cell.rms_tau = per_joint("rms_tau");
+  // Within a budget: every joint's figure at most its budget (a figure the run lacks is within none).
+  const auto within = [](const std::optional<Vector>& budget, const std::vector<double>& values) {
+    if (!budget) return true;
+    if (values.size() != static_cast<std::size_t>(budget->size())) return false;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!(values[i] <= (*budget)[static_cast<Eigen::Index>(i)])) return false;
+    }
+    return true;
+  };
+  cell.within_budget = within(budgets.p99, cell.p99_tau) && within(budgets.rms, cell.rms_tau);
+  cell.feasible = cell.kept && cell.end == "completed" && cell.within_budget;
   cell.worst.assign(metrics::kMetricCount, std::numeric_limits<double>::quiet_NaN());
   for (int m = 0; m < metrics::kMetricCount; ++m) {
     const auto v = c.at("metrics").find(metrics::kMetrics[m].json_key);
@@ -88,6 +107,18 @@ double median(std::vector<double> v) {
 }
 
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+/// Each scenario's torque budgets: where they come from and their values.
+json budgets_json(const suite::SuitePlan& plan) {
+  json out = json::array();
+  const auto values = [](const std::optional<Vector>& v) {
+    return v ? json(std::vector<double>(v->data(), v->data() + v->size())) : json(nullptr);
+  };
+  for (const auto& s : plan.scenarios) {
+    out.push_back({{"source", s.budgets.source}, {"p99_tau", values(s.budgets.p99)}, {"rms_tau", values(s.budgets.rms)}});
+  }
+  return out;
+}
 
 /// The families and each one's scenarios (indices into "scenarios").
 json families_json(const suite::SuitePlan& plan) {
@@ -143,7 +174,7 @@ SuiteResult run_suite(const suite::SuitePlan& plan, const SuiteOptions& options)
     }
     const std::string text = verified_cell(file, out.cells[i].key);
     try {
-      read_cell(text, out.cells[i]);
+      read_cell(text, plan.scenarios[out.cells[i].scenario].budgets, out.cells[i]);
     } catch (const json::exception& e) {  // verified, so written by another elbench
       throw std::runtime_error(file.string() + ": a damaged cell (remove it and rerun to run it again): " + e.what());
     }
@@ -169,7 +200,7 @@ SuiteResult run_suite(const suite::SuitePlan& plan, const SuiteOptions& options)
                                                   {io::sha256_hex(source.text), {}, "",
                                                    "elbench suite, replica " + std::to_string(cell.replica)});
         io::write_file_atomically(cells_dir / (cell.key + ".json"), cell_file_text(text, cell.key));
-        read_cell(text, cell);
+        read_cell(text, source.budgets, cell);
       },
       loop);
   progress.finish();
@@ -229,7 +260,8 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
   json cells = json::array();
   for (const auto& c : result.cells) {
     cells.push_back({{"scenario", c.scenario}, {"law", c.law}, {"replica", c.replica}, {"key", c.key},
-                     {"reused", c.reused}, {"feasible", c.feasible}, {"kept", c.kept}, {"end", c.end}});
+                     {"reused", c.reused}, {"feasible", c.feasible}, {"kept", c.kept}, {"end", c.end},
+                     {"within_budget", c.within_budget}});
   }
   const json j = {{"suite", plan.name},
                   {"metric", plan.metric.key()},
@@ -240,6 +272,7 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
                   {"reused", result.reused},
                   {"scores", scores},
                   {"families", families_json(plan)},
+                  {"torque_budgets", budgets_json(plan)},
                   {"ranking", {{"mean_rank", r.mean_rank},
                                {"interval_95", {r.lo, r.hi}},
                                {"wins", r.wins},
@@ -276,8 +309,16 @@ void print_suite_table(std::ostream& out, const suite::SuitePlan& plan, const Su
     const auto n = std::count(index.begin(), index.end(), f);
     families += (f ? ", " : "") + names[f] + (n > 1 ? " (" + std::to_string(n) + " scenarios)" : "");
   }
+  long unbudgeted = 0;
+  for (const auto& sc : plan.scenarios) unbudgeted += sc.budgets.source == "none";
   out << io::wrapped("task families, each weighing as one in the ranks and their intervals (families resampled, then "
                      "scenarios in them): " + families,
+                     io::kTerminalWidth, 2, false)
+      << "\n"
+      << io::wrapped("a cell is feasible when the true arm kept its bound, the run completed, and every joint's p99 "
+                     "and RMS |tau| are within the scenario's torque budgets (its tune: block's, else its torque "
+                     "limit); " + std::to_string(unbudgeted) + " of " + std::to_string(plan.scenarios.size()) +
+                         " scenarios state none",
                      io::kTerminalWidth, 2, false)
       << "\ncells: " << result.ran << " run, " << result.reused << " reused\n\n"
       << std::left << std::setw(18) << "law" << std::setw(22) << "mean rank [95 %]" << std::setw(8) << "best"

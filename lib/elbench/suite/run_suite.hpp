@@ -20,10 +20,12 @@ struct CellResult {
   int replica = 0;
   std::string key;      ///< SHA-256 of the cell's identity (suite::cell_identity, replica, elbench build)
   bool reused = false;  ///< read from DIR/cells/KEY.json, not run
-  bool feasible = false;  ///< the true arm kept its bound and the run completed
+  bool feasible = false;  ///< kept, completed, and within the scenario's torque budgets
+  bool within_budget = true;  ///< every joint's p99 and RMS |τ| within the scenario's budgets (none: true)
   bool kept = false;      ///< the true arm kept its bound up to the run's end (a stopped run may have)
   std::string end;        ///< why the run ended: "completed", or what stopped it (a step floor is no violation)
   std::vector<double> worst;  ///< per metric of the schema (its order), the worst joint's value; NaN: none
+  std::vector<double> p99_tau, rms_tau;  ///< per joint (N·m), for the budgets; NaN: none
 };
 
 struct SuiteOptions {

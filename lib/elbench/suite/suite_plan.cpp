@@ -115,10 +115,11 @@ SuitePlan SuitePlan::parse(const std::string& text, const std::string& file) {
     std::filesystem::path p(s.text());
     written.push_back(s.text());
     if (p.is_relative()) p = here / p;
-    SuiteScenario entry{p.string(), named ? named->text() : "", "", {}};
+    SuiteScenario entry{p.string(), named ? named->text() : "", "", {}, {}};
     try {
       entry.text = read_scenario_file(entry.file);
       entry.scenario = parse_scenario(entry.text, entry.file);
+      entry.budgets = tune::torque_budgets(entry.text, entry.file, entry.scenario);
       tasks.push_back(task_of(entry.scenario));
       std::string content = effective_text(entry.text, entry.file, {}) + plant_bytes(entry.scenario.plant_file);
       for (std::size_t k = 0; k < contents.size(); ++k) {

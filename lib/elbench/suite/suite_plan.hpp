@@ -7,6 +7,7 @@
 
 #include "elbench/experiment/objective.hpp"
 #include "elbench/scenario/scenario.hpp"
+#include "elbench/tune/tune_plan.hpp"
 
 namespace elbench::suite {
 
@@ -20,6 +21,9 @@ struct SuiteScenario {
   std::string family;
   std::string text;   ///< the file's text, read once
   scenario::Scenario scenario;  ///< loaded once, when the suite is checked; its cells run on it
+  /// The torque budgets a cell must stay within to be feasible, as tune
+  /// judges a draw: the scenario's tune: block's, else its torque limit.
+  tune::TorqueBudgets budgets;
 };
 
 struct SuitePlan {

@@ -54,6 +54,22 @@ std::optional<Vector> torque_budget(const YamlNode& t, const Scenario& scenario)
 
 }  // namespace
 
+TorqueBudgets torque_budgets(const std::string& text, const std::string& file, const Scenario& scenario) {
+  TorqueBudgets out;
+  out.p99 = scenario.problem.torque_limit;
+  const ScenarioTemplate base(text, file, {});
+  const YAML::Node& root = base.state().tree->root();
+  const YamlNode top(root, "", base.state().source, root.Mark());
+  if (const auto block = top.find("tune"); block && !block->is_null()) {
+    if (const auto t = block->find("torque_p99")) out.p99 = torque_budget(*t, scenario);
+    if (const auto t = block->find("torque_rms")) out.rms = torque_budget(*t, scenario);
+    if (block->find("torque_p99") || block->find("torque_rms")) out.source = "tune block";
+  }
+  if (out.source.empty()) out.source = out.p99 ? "torque limit" : "none";
+  if (!out.p99 && !out.rms) out.source = "none";
+  return out;
+}
+
 TunePlan TunePlan::parse(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
   const ScenarioTemplate base(text, file, overrides);
   const Scenario scenario = base.variant();  // the base must be valid

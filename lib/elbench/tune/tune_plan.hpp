@@ -13,6 +13,19 @@
 
 namespace elbench::tune {
 
+/// The torque budgets a scenario states for judging a run (its tune:
+/// block's torque_p99 and torque_rms, else its torque_limit as the p99
+/// budget), and where they come from.
+struct TorqueBudgets {
+  std::optional<Vector> p99, rms;  ///< N·m per joint, where stated
+  std::string source;              ///< "tune block", "torque limit", or "none"
+};
+
+/// The budgets of scenario `text` (at `file`, loaded as `scenario`),
+/// without its draws: a scenario with no sweep: block has them too.
+/// Throws ScenarioError (FILE:LINE:COL) for a bad budget.
+TorqueBudgets torque_budgets(const std::string& text, const std::string& file, const scenario::Scenario& scenario);
+
 class TunePlan {
  public:
   /// Reads `text` (the file) with `overrides` applied first. Throws
