@@ -250,7 +250,8 @@ ChainLinks chain_links(const urdf::ModelInterface& model, const UrdfChainRequest
 /// `found`. A link_inertia entry must name a moving link.
 void treat_inertials(const std::vector<urdf::LinkConstSharedPtr>& moving, const InertiaRemedies& remedies,
                      double reach, bool refuse, std::vector<LinkFinding>& found) {
-  for (const auto& [name, entries] : remedies.link_inertia) {
+  for (const auto& entry : remedies.link_inertia) {
+    const std::string& name = entry.first;  // a named variable: clang 14 does not capture a structured binding
     if (std::none_of(moving.begin(), moving.end(), [&](const auto& link) { return link->name == name; })) {
       throw ParameterError("link_inertia." + name, "no link '" + name + "' moves on this chain");
     }
