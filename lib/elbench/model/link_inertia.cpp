@@ -28,45 +28,52 @@ std::string give_inertia(const std::string& link) {
   return "link_inertia: {" + link + ": [ixx, iyy, izz, ixy, ixz, iyz]} gives its inertia";
 }
 
-/// What is wrong with an inertial no remedy has mended, "" when nothing;
-/// `triangle`: only the principal moments' triangle inequality.
+/// What is wrong with an inertial no remedy has mended, "" when nothing,
+/// and which rule it breaks (what decides the remedies that pass it).
 struct InertiaProblem {
+  enum class Rule { none, mass, finite, massless, positive_definite, triangle };
   std::string why;
-  bool triangle = false;
+  Rule rule = Rule::none;
 };
 
 /// Positive mass with a positive-definite inertia whose principal moments
 /// meet the triangle inequality (each at most the sum of the other two), or
 /// a massless frame.
 InertiaProblem inertia_problem(const urdf::Inertial& in) {
-  if (!(in.mass >= 0.0) || !std::isfinite(in.mass)) return {"mass " + describe(in.mass) + " kg is not >= 0"};
+  using R = InertiaProblem::Rule;
+  if (!(in.mass >= 0.0) || !std::isfinite(in.mass)) return {"mass " + describe(in.mass) + " kg is not >= 0", R::mass};
   if (in.mass != 0.0 && !(in.mass >= kUrdfLinkMass.low && in.mass <= kUrdfLinkMass.high)) {
     return {"mass " + describe(in.mass) + " kg is neither 0 (a frame) nor within [" + describe(kUrdfLinkMass.low) +
-            ", " + describe(kUrdfLinkMass.high) + "] kg (" + kUrdfLinkMass.why + ")"};
+                ", " + describe(kUrdfLinkMass.high) + "] kg (" + kUrdfLinkMass.why + ")",
+            R::mass};
   }
   const Eigen::Matrix3d i = matrix_of(in);
-  if (!i.allFinite()) return {"its inertia is not finite"};
-  if (in.mass == 0.0) return {i.isZero(0.0) ? "" : "it has inertia but no mass"};
+  if (!i.allFinite()) return {"its inertia is not finite", R::finite};
+  if (in.mass == 0.0) return i.isZero(0.0) ? InertiaProblem{} : InertiaProblem{"it has inertia but no mass", R::massless};
   const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i, Eigen::EigenvaluesOnly).eigenvalues();
-  if (!(p.minCoeff() > 0.0)) return {"its inertia is not positive definite (principal moments " + moments(p) + ")"};
+  if (!(p.minCoeff() > 0.0)) {
+    return {"its inertia is not positive definite (principal moments " + moments(p) + ")", R::positive_definite};
+  }
   // Sorted ascending: the binding inequality is p0 + p1 ≥ p2. A relative
   // slack of 1e-9 lets a thin rod through (p0 tiny but > 0, p1 = p2); an
   // ideal rod (p0 = 0) is not positive definite and is refused above.
   if (p[0] + p[1] < p[2] * (1.0 - 1e-9)) {
     return {"its principal moments " + moments(p) + " break the triangle inequality (" + describe(p[0]) + " + " +
                 describe(p[1]) + " < " + describe(p[2]) + "): no rigid body has this inertia",
-            true};
+            R::triangle};
   }
   return {};
 }
 
 /// The remedies that would pass an inertia problem, in the scenario's words.
 std::string remedies_for(const InertiaProblem& problem, const urdf::Link& link) {
-  const urdf::Inertial& in = *link.inertial;
-  if (!(in.mass >= 0.0) || !std::isfinite(in.mass) || in.mass > kUrdfLinkMass.high) return "correct the file's <mass>";
+  using R = InertiaProblem::Rule;
+  if (problem.rule == R::mass) return "correct the file's <mass>";
   std::string r;
-  if (problem.triangle) r += "balance_inertia: true sets its principal moments to their mean, as MuJoCo's balanceinertia does; ";
-  if (problem.why.find("positive definite") != std::string::npos) {
+  if (problem.rule == R::triangle) {
+    r += "balance_inertia: true sets its principal moments to their mean, as MuJoCo's balanceinertia does; ";
+  }
+  if (problem.rule == R::positive_definite) {
     r += "bound_inertia: X raises its principal moments to at least X kg·m², as MuJoCo's boundinertia does; ";
   }
   return r + "allow_inconsistent_inertia: true accepts it as given, with a warning; " +
@@ -125,13 +132,13 @@ std::vector<LinkFinding> treat_inertial(urdf::Link& link, const InertiaRemedies&
   }
 
   if (const InertiaProblem problem = inertia_problem(in); !problem.why.empty()) {
-    if (r.balance_inertia && problem.triangle) {
+    if (r.balance_inertia && problem.rule == InertiaProblem::Rule::triangle) {
       // The three principal moments set to their mean, so the inertia about
       // the centre of mass is isotropic, tr(I)/3 · 1, whatever its axes were.
       const double mean = (in.ixx + in.iyy + in.izz) / 3.0;
       set_matrix(in, Eigen::Matrix3d::Identity() * mean);
       find(problem.why, "balanced: its principal moments set to their mean, " + describe(mean) + " kg·m² (balance_inertia)");
-    } else if (r.allow_inconsistent_inertia && in.mass <= kUrdfLinkMass.high && std::isfinite(in.mass) && in.mass >= 0) {
+    } else if (r.allow_inconsistent_inertia && problem.rule != InertiaProblem::Rule::mass) {  // a mass no option accepts
       find(problem.why, kTakenAsGiven);
     } else {
       find(problem.why, "refused", remedies_for(problem, link), true);

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "elbench/base/exact_text.hpp"
+#include "elbench/base/printable.hpp"
 #include "elbench/base/read_file.hpp"
 #include "elbench/base/units.hpp"
 #include "elbench/experiment/run_cells.hpp"
@@ -307,7 +308,8 @@ void print_suite_table(std::ostream& out, const suite::SuitePlan& plan, const Su
   const auto names = plan.families();
   for (std::size_t f = 0; f < names.size(); ++f) {
     const auto n = std::count(index.begin(), index.end(), f);
-    families += (f ? ", " : "") + names[f] + (n > 1 ? " (" + std::to_string(n) + " scenarios)" : "");
+    // A family is named after a file the suite names: control characters escaped.
+    families += (f ? ", " : "") + printable(names[f]) + (n > 1 ? " (" + std::to_string(n) + " scenarios)" : "");
   }
   long unbudgeted = 0;
   for (const auto& sc : plan.scenarios) unbudgeted += sc.budgets.source == "none";
