@@ -326,7 +326,7 @@ endforeach()
 add_test(NAME cli.run_says_slow_loops
          COMMAND elbench run ${configs}/fr3_pick_place.yaml --set "plant.armature=[0, 0, 0, 0, 0, 0, 0]")
 set_tests_properties(cli.run_says_slow_loops PROPERTIES ENVIRONMENT ELBENCH_DRY_RUN=1 PASS_REGULAR_EXPRESSION
-  "note: fr3_pick_place: slow runs ahead.*ppc \\(loop rate [0-9.e+]+ 1/s: at least [0-9]+ s\\).*elbench check says why")
+  "note: fr3_pick_place: slow runs ahead.*ppc \\(loop rate [0-9.e+]+ 1/s: [0-9.e+]+ steps, at least [0-9]+ s here\\).*elbench check says why")
 add_test(NAME cli.run_shipped_fr3_not_slow COMMAND elbench run ${configs}/fr3_pick_place.yaml)
 set_tests_properties(cli.run_shipped_fr3_not_slow PROPERTIES ENVIRONMENT ELBENCH_DRY_RUN=1
                      PASS_REGULAR_EXPRESSION "checked" FAIL_REGULAR_EXPRESSION "slow runs ahead|stiff")

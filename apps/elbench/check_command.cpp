@@ -127,9 +127,8 @@ void print_laws(std::ostream& out, const scenario::Scenario& s) {
       out << "  not evaluated: the law is undefined on the reference\n";
       continue;
     }
-    const double steps = std::ceil(s.simulation.duration / std::min(s.simulation.max_step, loop.explicit_step()));
     out << cell(number(loop.rate), 12) << cell(number(loop.time), 9) << cell(number(loop.explicit_step()), 19)
-        << cell(number(steps), 13) << cell(number(loop.rhs_cost * 1e6), 10)
+        << cell(number(scenario::least_steps(s, loop)), 13) << cell(number(loop.rhs_cost * 1e6), 10)
         << cell(number(scenario::least_run_time(s, loop)), 10) << "\n";
   }
   say(out, "(at least: the adaptive states' own rates, an error off the reference and rejected steps come on top; an "

@@ -108,10 +108,11 @@ std::vector<LoopStiffness> loop_stiffness(const Scenario& s, const std::vector<C
   return out;
 }
 
-double least_run_time(const Scenario& s, const LoopStiffness& loop) {
-  const double step = std::min(s.simulation.max_step, loop.explicit_step());
-  return std::ceil(s.simulation.duration / step) * 6 * loop.rhs_cost;
+double least_steps(const Scenario& s, const LoopStiffness& loop) {
+  return std::ceil(s.simulation.duration / std::min(s.simulation.max_step, loop.explicit_step()));
 }
+
+double least_run_time(const Scenario& s, const LoopStiffness& loop) { return least_steps(s, loop) * 6 * loop.rhs_cost; }
 
 std::string slow_loop_note(const Scenario& s, const std::vector<ControllerSpec>& laws) {
   std::vector<ControllerSpec> explicit_laws;
@@ -120,10 +121,11 @@ std::string slow_loop_note(const Scenario& s, const std::vector<ControllerSpec>&
   }
   std::string slow;
   for (const LoopStiffness& loop : loop_stiffness(s, explicit_laws)) {
-    if (!loop.evaluated || least_run_time(s, loop) < kSlowRun) continue;
+    if (!loop.evaluated || least_steps(s, loop) < kSlowSteps) continue;
     char text[160];
-    std::snprintf(text, sizeof text, "%s%s (loop rate %.3g 1/s: at least %.0f s)", slow.empty() ? "" : ", ",
-                  printable(loop.law).c_str(), loop.rate, least_run_time(s, loop));
+    std::snprintf(text, sizeof text, "%s%s (loop rate %.3g 1/s: %.2g steps, at least %.0f s here)",
+                  slow.empty() ? "" : ", ", printable(loop.law).c_str(), loop.rate, least_steps(s, loop),
+                  least_run_time(s, loop));
     slow += text;
   }
   if (slow.empty()) return "";

@@ -31,20 +31,25 @@ struct LoopStiffness {
 std::vector<LoopStiffness> loop_stiffness(const Scenario& s, const std::vector<ControllerSpec>& laws);
 inline std::vector<LoopStiffness> loop_stiffness(const Scenario& s) { return loop_stiffness(s, s.controllers); }
 
-/// The least time (s) a run of `loop`'s law takes under dopri5: its steps
-/// (3.3/rate, at most simulation.max_step, over the run) at 6 right-hand
-/// sides each.
+/// The least steps a run of `loop`'s law takes under dopri5: its length
+/// over the step its rate allows (3.3/rate, at most simulation.max_step).
+double least_steps(const Scenario& s, const LoopStiffness& loop);
+
+/// The least time (s) that takes here: 6 right-hand sides a step at their
+/// measured cost (the actual time is that and more: adaptive states,
+/// rejected steps; an FR3 without armature: 2.7 s predicted, 34 s taken).
 double least_run_time(const Scenario& s, const LoopStiffness& loop);
 
-/// A run whose least time is this long (s) or more is said before it
-/// starts: the actual time is that and more (adaptive states, rejected
-/// steps; an FR3 without armature: 2.7 s predicted, 34 s taken).
-inline constexpr double kSlowRun = 10.0;
+/// A run that needs this many explicit steps or more is said before it
+/// starts: slow on any machine (seconds at the least), and a count of the
+/// loop's own, not of this machine's speed, so what is said does not
+/// depend on where it runs (a sanitizer build is ten times slower).
+inline constexpr double kSlowSteps = 1e6;
 
 /// One note naming each of `laws` integrated by dopri5 (the explicit
 /// adaptive scheme; rk4's step is fixed, cvode_bdf is not held to the
-/// rate) whose least run time is kSlowRun or more, with its rate and that
-/// time; "" when none is.
+/// rate) that needs kSlowSteps or more, with its rate and least time here;
+/// "" when none does.
 std::string slow_loop_note(const Scenario& s, const std::vector<ControllerSpec>& laws);
 
 }  // namespace elbench::scenario
