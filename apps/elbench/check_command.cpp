@@ -13,6 +13,7 @@
 #include "cli_support.hpp"
 #include "elbench/base/printable.hpp"
 #include "elbench/base/wrapped_text.hpp"
+#include "elbench/io/text_cells.hpp"
 #include "elbench/model/parameter_error.hpp"
 #include "elbench/model/mjcf_chain.hpp"
 #include "elbench/model/urdf_chain.hpp"
@@ -86,11 +87,6 @@ int check_urdf(const po::variables_map& vm, const std::string& file) {
   return 0;
 }
 
-/// `text` right-aligned in `width` display columns.
-std::string cell(const std::string& text, int width) {
-  return std::string(static_cast<std::size_t>(std::max(0, width - display_width(text))), ' ') + text;
-}
-
 std::string number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", v);
@@ -102,13 +98,13 @@ void print_joints(std::ostream& out, const scenario::Scenario& s) {
            "m_eff = 1/(M⁻¹)_ii is under " + describe(scenario::kStiffInertia) +
            " kg·m², where a unit gain (1 N·m per rad/s) gives its loop a rate over 1e3 1/s",
       2);
-  out << "  " << cell("joint", -16) << std::string(11, ' ') << cell("m_eff (kg·m²)", 14) << cell("at (s)", 9)
-      << cell("unit-gain rate (1/s)", 22) << cell("disturbance/m_eff", 19) << cell("armature to lift", 18) << "\n";
+  out << "  " << "joint" << std::string(11, ' ') << io::pad("m_eff (kg·m²)", 14) << io::pad("at (s)", 9)
+      << io::pad("unit-gain rate (1/s)", 22) << io::pad("disturbance/m_eff", 19) << io::pad("armature to lift", 18) << "\n";
   for (const auto& j : scenario::joint_stiffness(s)) {
     const std::string name = printable(j.joint);
     out << "  " << name << std::string(static_cast<std::size_t>(std::max(1, 27 - display_width(name))), ' ')
-        << cell(number(j.inertia), 14) << cell(number(j.time), 9) << cell(number(j.rate()), 22)
-        << cell(number(j.acceleration), 19) << cell(j.stiff() ? number(j.armature_to_lift()) : "-", 18)
+        << io::pad(number(j.inertia), 14) << io::pad(number(j.time), 9) << io::pad(number(j.rate()), 22)
+        << io::pad(number(j.acceleration), 19) << io::pad(j.stiff() ? number(j.armature_to_lift()) : "-", 18)
         << (j.stiff() ? "  stiff" : "") << "\n";
   }
 }
@@ -118,8 +114,8 @@ void print_laws(std::ostream& out, const scenario::Scenario& s) {
            "explicit scheme's step to 3.3/rate (dopri5's stability bound), at most simulation.max_step " +
            describe(s.simulation.max_step) + " s; the time is 6 right-hand sides a step at their cost measured here",
       2);
-  out << "  " << "law" << std::string(24, ' ') << cell("rate (1/s)", 12) << cell("at (s)", 9)
-      << cell("explicit step (s)", 19) << cell("steps a run", 13) << cell("RHS (µs)", 10) << cell("run (s)", 10) << "\n";
+  out << "  " << "law" << std::string(24, ' ') << io::pad("rate (1/s)", 12) << io::pad("at (s)", 9)
+      << io::pad("explicit step (s)", 19) << io::pad("steps a run", 13) << io::pad("RHS (µs)", 10) << io::pad("run (s)", 10) << "\n";
   for (const auto& loop : scenario::loop_stiffness(s)) {
     const std::string name = printable(loop.law);
     out << "  " << name << std::string(static_cast<std::size_t>(std::max(1, 27 - display_width(name))), ' ');
@@ -127,9 +123,9 @@ void print_laws(std::ostream& out, const scenario::Scenario& s) {
       out << "  not evaluated: the law is undefined on the reference\n";
       continue;
     }
-    out << cell(number(loop.rate), 12) << cell(number(loop.time), 9) << cell(number(loop.explicit_step()), 19)
-        << cell(number(scenario::least_steps(s, loop)), 13) << cell(number(loop.rhs_cost * 1e6), 10)
-        << cell(number(scenario::least_run_time(s, loop)), 10) << "\n";
+    out << io::pad(number(loop.rate), 12) << io::pad(number(loop.time), 9) << io::pad(number(loop.explicit_step()), 19)
+        << io::pad(number(scenario::least_steps(s, loop)), 13) << io::pad(number(loop.rhs_cost * 1e6), 10)
+        << io::pad(number(scenario::least_run_time(s, loop)), 10) << "\n";
   }
   say(out, "(at least: the adaptive states' own rates, an error off the reference and rejected steps come on top; an "
            "implicit scheme, simulation.integrator: cvode_bdf, is not held to the step)",
