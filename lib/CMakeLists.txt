@@ -97,6 +97,7 @@ add_library(elbench_core
   elbench/io/ensemble_table.cpp
   elbench/experiment/inputs.cpp
   elbench/experiment/objective.cpp
+  elbench/experiment/stop_rule.cpp
   elbench/experiment/run_cell.cpp
   elbench/experiment/build.cpp
   elbench/io/table.cpp

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -16,10 +17,13 @@
 #include "elbench/base/exact_text.hpp"
 #include "elbench/control/pd_gravity.hpp"
 #include "elbench/scenario/load_scenario.hpp"
+#include "elbench/sim/metrics_window.hpp"
+#include "elbench/sim/simulate.hpp"
 #include "elbench/stats/cvar.hpp"
 #include "elbench/study/run_study.hpp"
 #include "elbench/tune/tune_output.hpp"
 #include "elbench/tune/tune_study.hpp"
+#include "sim_support.hpp"
 
 using namespace elbench;
 
@@ -71,8 +75,9 @@ TEST_CASE("CVaR is the mean of the worst share, fractional weights included", "[
 }
 
 TEST_CASE("the search finds a known minimum, the same one for a seed", "[tune]") {
-  const auto bowl = [](const std::vector<double>& u, const std::string&) {
-    return (u[0] - 0.3) * (u[0] - 0.3) + 4 * (u[1] - 0.7) * (u[1] - 0.7) + (u[2] - 0.55) * (u[2] - 0.55) + 1.0;
+  const auto bowl = [](const std::vector<double>& u, const std::string&, double = 0.0) {
+    return tune::Answer{
+        (u[0] - 0.3) * (u[0] - 0.3) + 4 * (u[1] - 0.7) * (u[1] - 0.7) + (u[2] - 0.55) * (u[2] - 0.55) + 1.0};
   };
   const auto a = tune::search({0.5, 0.5, 0.5}, 80, 7, tune::GlobalSearch::crs2, bowl);
   CHECK(a.size() <= 80);
@@ -88,13 +93,15 @@ TEST_CASE("the search finds a known minimum, the same one for a seed", "[tune]")
   CHECK(tune::search({0.5, 0.5, 0.5}, 80, 8, tune::GlobalSearch::crs2, bowl)[1].unit != a[1].unit);  // another seed, another search
   // One dimension (COBYLA for the local stage), a minimum at the edge.
   const auto line = tune::search({0.5}, 30, 1, tune::GlobalSearch::crs2,
-                                 [](const std::vector<double>& u, const std::string&) { return 2.0 - u[0]; });
+                                 [](const std::vector<double>& u, const std::string&, double) {
+                                   return tune::Answer{2.0 - u[0]};
+                                 });
   CHECK(line[tune::best_of(line)].unit[0] == Approx(1.0).margin(1e-3));
   // ESCH as the global stage: other points, the same minimum, and each
   // point's cost told which stage asked (what a journal's rows record).
   std::vector<std::string> asked;
   const auto esch = tune::search({0.5, 0.5, 0.5}, 80, 7, tune::GlobalSearch::esch,
-                                 [&](const std::vector<double>& u, const std::string& stage) {
+                                 [&](const std::vector<double>& u, const std::string& stage, double) {
                                    asked.push_back(stage);
                                    return bowl(u, stage);
                                  });
@@ -106,6 +113,56 @@ TEST_CASE("the search finds a known minimum, the same one for a seed", "[tune]")
   REQUIRE(asked.size() == esch.size());
   for (std::size_t i = 0; i < esch.size(); ++i) CHECK(asked[i] == esch[i].stage);
   CHECK(std::count(asked.begin(), asked.end(), "global") > 0);
+}
+
+TEST_CASE("a race leaves CRS2's search point for point and prunes what cannot matter", "[tune][race]") {
+  // A bumpy bowl, so that many trials are worse than the population's worst.
+  const auto value = [](const std::vector<double>& u) {
+    double v = 1.0;
+    for (std::size_t i = 0; i < u.size(); ++i) v += (u[i] - 0.3) * (u[i] - 0.3) + 0.05 * std::sin(40.0 * u[i]);
+    return v;
+  };
+  const auto exact = [&](const std::vector<double>& u, const std::string&, double) { return tune::Answer{value(u)}; };
+  std::vector<double> asked_above;
+  const auto racing = [&](const std::vector<double>& u, const std::string& stage, double above) {
+    if (stage == "global") asked_above.push_back(above);
+    const double v = value(u);
+    return v >= above ? tune::Answer{above, true} : tune::Answer{v};
+  };
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    asked_above.clear();
+    const auto plain = tune::search({0.5, 0.5, 0.5}, 120, seed, tune::GlobalSearch::crs2, exact);
+    const auto raced = tune::search({0.5, 0.5, 0.5}, 120, seed, tune::GlobalSearch::crs2, racing, tune::Prune::race);
+    long pruned = 0, global = 0;
+    for (std::size_t i = 0; i < plain.size() && plain[i].stage != "local"; ++i) {
+      REQUIRE(i < raced.size());
+      CHECK(raced[i].unit == plain[i].unit);  // the global stage: the same points, bit for bit
+      CHECK(raced[i].stage == plain[i].stage);
+      if (raced[i].pruned) {
+        ++pruned;
+        CHECK(plain[i].cost >= raced[i].cost);  // a pruned cost is a lower bound of the true one
+      } else {
+        CHECK(raced[i].cost == plain[i].cost);
+      }
+      global += raced[i].stage == "global";
+    }
+    // The first population (4 (d + 1) = 16 with the start) is never raced; then every trial is.
+    REQUIRE(asked_above.size() >= 16);
+    for (std::size_t k = 0; k < 15; ++k) CHECK(std::isinf(asked_above[k]));
+    CHECK(std::isfinite(asked_above[15]));
+    CHECK(pruned * 5 >= global);  // the race saves work, or it would say nothing
+    // The best of the global stage is the unpruned one's, so the local stage starts where it did.
+    std::size_t last_global = 0;
+    while (plain[last_global + 1].stage == "global") ++last_global;
+    const std::vector<tune::Evaluation> a(plain.begin(), plain.begin() + last_global + 1);
+    const std::vector<tune::Evaluation> b(raced.begin(), raced.begin() + last_global + 1);
+    CHECK(a[tune::best_of(a)].unit == b[tune::best_of(b)].unit);
+    // A local-stage candidate is raced against the incumbent, so none it prunes is below the best found.
+    const double best = raced[tune::best_of(raced)].cost;
+    for (const auto& e : raced) {
+      if (e.pruned) CHECK(e.cost >= best);
+    }
+  }
 }
 
 TEST_CASE("an RMS torque budget makes runs over it infeasible, as the p99 budget does", "[tune]") {
@@ -127,11 +184,37 @@ TEST_CASE("an RMS torque budget makes runs over it infeasible, as the p99 budget
     largest = std::max(largest, run.metrics[metrics::rms_tau].maxCoeff());
   }
   CHECK(scored(exact_text(1.01 * largest)).infeasible == 0);
-  const tune::DrawScores over = scored(exact_text(0.99 * largest));
+  const double budget = 0.99 * largest;
+  const tune::DrawScores over = scored(exact_text(budget));
   CHECK(over.infeasible >= 1);
-  // The draw with the largest RMS |τ| is over by 1/0.99 − 1, and no draw by more.
+  // A run over the budget ends at the first window sample from which its
+  // RMS |τ| cannot end within it (the window's energy so far over the whole
+  // window's sample count), and costs by the share of the run after it:
+  // found here on each draw's whole run, sample by sample.
+  double latest_share = 0.0;
+  for (long i = 0; i < plan.train().runs(); ++i) {
+    const auto s = plan.train().scenario(i, 0, stiff);
+    const auto spec = study::select_controllers(s, {"pd_gravity"}).front();
+    test::Recorder whole;
+    sim::SimulationOptions options = s.simulation;
+    options.window_start = s.window_start;
+    options.window_end = s.window_end;
+    sim::simulate(*s.plant, *spec.law, s.problem, options, whole);
+    const auto in_window = [&](const sim::Sample& x) { return sim::in_metrics_window(x.t, s.window_start, s.window_end); };
+    const auto n = static_cast<double>(std::count_if(whole.samples.begin(), whole.samples.end(), in_window));
+    Vector energy = Vector::Zero(s.dofs());
+    for (const sim::Sample& x : whole.samples) {
+      if (!in_window(x)) continue;
+      energy += x.tau.cwiseAbs2();
+      if ((energy / n).cwiseSqrt().maxCoeff() > budget) {
+        latest_share = std::max(latest_share, 1.0 - x.t / s.simulation.duration);
+        break;
+      }
+    }
+  }
+  REQUIRE(latest_share > 0.0);
   CHECK(*std::max_element(over.objective_terms.begin(), over.objective_terms.end()) ==
-        Approx(1e6 * (1 + 0.01 / 0.99)).epsilon(1e-9));
+        Approx(1e6 * (1 + latest_share)).epsilon(1e-12));
 }
 
 TEST_CASE("a one-gain law's best gain, found by bisection, is what tune finds", "[tune]") {

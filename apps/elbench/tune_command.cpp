@@ -99,6 +99,7 @@ int tune_command(const std::vector<std::string>& args) {
   o.on_done = [&](long simulations, bool replayed) { progress->step(static_cast<std::size_t>(simulations), replayed); };
   const auto tunings = tune::tune(plan, o);
   if (progress) progress->finish();
+  if (!vm.count("quiet")) std::cerr << tune::work_text(tunings, plan) << "\n";
 
   std::string command = "elbench tune " + file + " --budget " + std::to_string(budget) + " --seed " + std::to_string(seed);
   for (const auto& s : sets) command += " --set '" + s + "'";

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "elbench/metrics/csv_trace.hpp"
+#include "elbench/sim/log_grid.hpp"
 #include "elbench/sim/simulate.hpp"
 
 namespace elbench::experiment {
@@ -19,7 +20,7 @@ namespace {
 /// CVODE's callbacks).
 class FanOut final : public sim::SampleObserver {
  public:
-  FanOut(std::array<sim::SampleObserver*, 4> to, const std::atomic<bool>* cancel) : to_(to), cancel_(cancel) {}
+  FanOut(std::array<sim::SampleObserver*, 5> to, const std::atomic<bool>* cancel) : to_(to), cancel_(cancel) {}
   void on_sample(const sim::Sample& s) override {
     if (cancel_ && cancel_->load(std::memory_order_relaxed)) throw Cancelled();
     for (sim::SampleObserver* o : to_) {
@@ -28,7 +29,7 @@ class FanOut final : public sim::SampleObserver {
   }
 
  private:
-  std::array<sim::SampleObserver*, 4> to_;
+  std::array<sim::SampleObserver*, 5> to_;
   const std::atomic<bool>* cancel_;
 };
 
@@ -72,7 +73,7 @@ std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenari
 
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
                              const std::string& csv_dir, const std::atomic<bool>* cancel,
-                             const metrics::TraceSpec& trace_spec) {
+                             const metrics::TraceSpec& trace_spec, const StopRule& stop) {
   const auto start = std::chrono::steady_clock::now();
   metrics::MetricsPlan plan;
   plan.t0 = s.window_start;
@@ -96,13 +97,22 @@ ControllerRun run_controller(const scenario::Scenario& s, const scenario::Contro
   if (s.problem.task_bound) tip.emplace(*s.plant->tip(), s.window_start, s.window_end);
   ControllerRun run;
   MotionRecorder motion(run.motion, s.simulation.duration);
-  FanOut observer({&metrics, tip ? &*tip : nullptr, traced ? &*traced : nullptr, trace_spec.motion ? &motion : nullptr},
+  // The watch reads the metrics' sums: it comes after them.
+  std::optional<StopWatch> watch;
+  if (stop.any()) {
+    const long window = sim::LogGrid(s.simulation.log_rate, s.simulation.duration).count_in_window(s.window_start,
+                                                                                                  s.window_end);
+    watch.emplace(stop, metrics, window, s.window_start, s.window_end);
+  }
+  FanOut observer({&metrics, tip ? &*tip : nullptr, traced ? &*traced : nullptr, trace_spec.motion ? &motion : nullptr,
+                   watch ? &*watch : nullptr},
                   cancel);
   run.name = spec.name;
   run.type = spec.type;
   run.model_payload = spec.model_payload;
   sim::SimulationOptions options = s.simulation;
   if (!spec.integrator.empty()) options.integrator = spec.integrator;
+  options.stop_at_violation = options.stop_at_violation || stop.at_violation;
   options.window_start = s.window_start;
   options.window_end = s.window_end;
   run.integrator = options.integrator;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "elbench/experiment/stop_rule.hpp"
 #include "elbench/metrics/trace_file.hpp"
 #include "elbench/metrics/tip_metrics.hpp"
 #include "elbench/metrics/tracking_metrics.hpp"
@@ -50,10 +51,11 @@ std::vector<scenario::ControllerSpec> select_controllers(const scenario::Scenari
                                                          const std::vector<std::string>& only);
 
 /// Runs law `spec` of `s`; traces to CSV_DIR/NAME.csv (or .npy, at the
-/// spec's rate) when `csv_dir` is set; throws Cancelled once `cancel` is
-/// set, and a law's own exception (a plugin's) with the controller named.
+/// spec's rate) when `csv_dir` is set; ends where `stop` decides the run
+/// (none: at its end); throws Cancelled once `cancel` is set, and a law's
+/// own exception (a plugin's) with the controller named.
 ControllerRun run_controller(const scenario::Scenario& s, const scenario::ControllerSpec& spec,
                              const std::string& csv_dir = "", const std::atomic<bool>* cancel = nullptr,
-                             const metrics::TraceSpec& trace = {});
+                             const metrics::TraceSpec& trace = {}, const StopRule& stop = {});
 
 }  // namespace elbench::experiment

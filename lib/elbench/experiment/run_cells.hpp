@@ -18,12 +18,14 @@
 namespace elbench::experiment {
 
 /// A cell: a scenario variant, one of its laws, a replica of it (the
-/// variant has it applied), and where its traces go.
+/// variant has it applied), where its traces go, and when its run may end
+/// before its end (a design's stop rule; none for a table's runs).
 struct Cell {
   std::shared_ptr<const scenario::Scenario> scenario;
   scenario::ControllerSpec law;
   int replica = 0;
   std::string trace_dir;  ///< "" for none
+  StopRule stop{};
 };
 
 /// A scenario the caller keeps alive for the whole loop, shared by its
@@ -70,7 +72,7 @@ void run_cells(std::size_t groups, CellsOf&& cells_of, Keep&& keep, const CellLo
         // thousands of replicas would otherwise hold thousands of drawings.
         metrics::TraceSpec trace = loop.trace;
         trace.motion = trace.motion && cell.replica == 0;
-        out.run = run_controller(*cell.scenario, cell.law, cell.trace_dir, loop.cancel, trace);
+        out.run = run_controller(*cell.scenario, cell.law, cell.trace_dir, loop.cancel, trace, cell.stop);
       } catch (const Cancelled&) {
         throw;  // the whole loop stops; no outcome is made of it
       } catch (const std::exception& e) {

@@ -89,4 +89,20 @@ TrackingMetrics MetricsAccumulator::result(const sim::ConstraintVerdict& constra
   return m;
 }
 
+std::optional<Vector> MetricsAccumulator::floor_of(Metric m, long window_samples) const {
+  const double n = static_cast<double>(std::max(window_samples, m_.window_samples));
+  // A sum over the window only grows, and the whole window's count divides it.
+  const auto rms = [&](const Vector& sum) -> Vector { return n > 0 ? (sum / n).cwiseSqrt() : Vector(sum * 0.0); };
+  switch (m) {
+    case rms_e: return rms(sum_e2_);
+    case rms_ed: return rms(sum_ed2_);
+    case rms_tau: return rms(sum_tau2_);
+    case peak_e:
+    case peak_ed:
+    case peak_tau:
+    case tv_tau: return m_.values[m];
+    default: return std::nullopt;
+  }
+}
+
 }  // namespace elbench::metrics

@@ -70,6 +70,12 @@ class MetricsAccumulator final : public sim::SampleObserver {
   /// The figures so far (a failed run's are those up to its failure), with
   /// the bound figures of the run's constraint check.
   TrackingMetrics result(const sim::ConstraintVerdict& constraint) const;
+  /// What the finished run's metric m will be at least, per joint (SI),
+  /// from the samples so far, for a window of `window_samples` samples in
+  /// all: the window's sums over that count, its maxima as they stand.
+  /// None for a metric no partial run bounds (a share, a percentile, the
+  /// constraint's figures).
+  std::optional<Vector> floor_of(Metric m, long window_samples) const;
 
  private:
   double t0_, t1_;

@@ -23,13 +23,22 @@ enum class EndReason {
   /// (SimulationOptions::stop_at_violation): the run's use was decided
   /// then; its figures cover [0, t] only.
   stopped_at_violation,
+  /// Stopped at the log sample where a torque budget of the design was
+  /// broken for good (the completed run's p99 or RMS |τ| could no longer
+  /// be within it): infeasible then; its figures cover [0, t] only.
+  stopped_over_budget,
+  /// Stopped at the log sample where the design's race decided it: the
+  /// run's cost could no longer beat the design's threshold (a tuning
+  /// candidate that cannot become the incumbent); its figures cover [0, t].
+  stopped_by_race,
 };
 
 /// Every end reason, in enum order.
 inline constexpr EndReason kEndReasons[] = {EndReason::completed,        EndReason::law_domain_exit,
                                             EndReason::step_floor,       EndReason::budget_exhausted,
                                             EndReason::diverged,         EndReason::infeasible,
-                                            EndReason::stopped_at_violation};
+                                            EndReason::stopped_at_violation, EndReason::stopped_over_budget,
+                                            EndReason::stopped_by_race};
 
 inline const char* to_string(EndReason r) {
   switch (r) {
@@ -40,6 +49,8 @@ inline const char* to_string(EndReason r) {
     case EndReason::diverged: return "diverged";
     case EndReason::infeasible: return "infeasible";
     case EndReason::stopped_at_violation: return "stopped_at_violation";
+    case EndReason::stopped_over_budget: return "stopped_over_budget";
+    case EndReason::stopped_by_race: return "stopped_by_race";
   }
   return "?";
 }

@@ -180,10 +180,9 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
   if (sampled) {
     if (const StageFailure f = loop.hold(x, t, tick); f != StageFailure::none) return finish(held(f));
   }
-  grid.emit_until(t, [&](double tl) { sink.log(tl, x); return true; });
-
   EventClock events(problem.payloads, opt);
   try {
+    grid.emit_until(t, [&](double tl) { sink.log(tl, x); return true; });
     while (t < opt.duration) {
       const double t_end = events.next(t);
       if (const auto s = scheme->advance(loop, t, x, t_end, sink, result)) return finish(stopped(*s));
@@ -212,6 +211,9 @@ RunResult run(const model::Plant& plant, const control::Controller& controller, 
                                                            std::to_string(v.joint + 1)) +
                        "): the stop rule ends the run there",
                    {}});
+  } catch (const StopRun& decided) {  // an observer's stop rule, at a log sample
+    t = decided.t;
+    return finish({decided.reason, t, decided.detail, {}});
   }
   return finish({});
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <nlopt.hpp>
 
 namespace elbench::tune {
@@ -17,6 +18,8 @@ struct Stage {
   std::string name;
   nlopt::opt* optimizer = nullptr;
   std::exception_ptr error;
+  /// The race's threshold for the next candidate (+inf: none).
+  std::function<double()> race_above = [] { return HUGE_VAL; };
 };
 
 double call(unsigned n, const double* x, double*, void* data) {
@@ -27,12 +30,16 @@ double call(unsigned n, const double* x, double*, void* data) {
   }
   Evaluation e{std::vector<double>(x, x + n), 0.0, stage.name};
   // A point asked for again (CRS2 takes the start into its population)
-  // costs what it cost: no simulation, and no share of the budget.
+  // costs what it cost: no simulation, and no share of the budget. (A
+  // pruned one's threshold was at least any threshold since: the stage
+  // treats it as it treated it then.)
   for (const Evaluation& seen : *stage.evaluations) {
     if (seen.unit == e.unit) return seen.cost;
   }
   try {
-    e.cost = (*stage.cost)(e.unit, stage.name);
+    const Answer a = (*stage.cost)(e.unit, stage.name, stage.race_above());
+    e.cost = a.cost;
+    e.pruned = a.pruned;
   } catch (...) {
     stage.error = std::current_exception();
     stage.optimizer->force_stop();
@@ -42,9 +49,29 @@ double call(unsigned n, const double* x, double*, void* data) {
   return e.cost;
 }
 
-/// Runs `algorithm` from x for at most `evaluations` more evaluations.
+/// The best cost of `out` (+inf when empty).
+double incumbent(const std::vector<Evaluation>& out) {
+  double best = HUGE_VAL;
+  for (const Evaluation& e : out) best = std::min(best, e.cost);
+  return best;
+}
+
+/// CRS2's population's worst once it is whole: the population is the x it
+/// started from (out[first - 1]) and its first `population` − 1 points, and
+/// each later point replaces the worst if below it, so the worst is the
+/// population-th smallest cost of all of them. +inf before.
+double crs2_worst(const std::vector<Evaluation>& out, std::size_t first, unsigned population) {
+  if (first == 0 || out.size() - first + 1 < population) return HUGE_VAL;
+  std::vector<double> costs;
+  for (std::size_t i = first - 1; i < out.size(); ++i) costs.push_back(out[i].cost);
+  std::nth_element(costs.begin(), costs.begin() + (population - 1), costs.end());
+  return costs[population - 1];
+}
+
+/// Runs `algorithm` from x for at most `evaluations` more evaluations (a
+/// global stage's x is the start, out's last evaluation).
 void run_stage(nlopt::algorithm algorithm, const std::string& name, std::vector<double> x, long evaluations,
-               const SearchCost& cost, std::vector<Evaluation>& out) {
+               const SearchCost& cost, std::vector<Evaluation>& out, Prune prune) {
   const auto d = static_cast<unsigned>(x.size());
   nlopt::opt opt(algorithm, d);
   Stage stage{&cost, &out, static_cast<long>(out.size()) + evaluations, name, &opt, nullptr};
@@ -57,8 +84,14 @@ void run_stage(nlopt::algorithm algorithm, const std::string& name, std::vector<
     // NLopt's default population, 10 (d + 1) for CRS2, would spend a small
     // budget on the first population alone; 4 (d + 1) leaves it room to
     // contract (ESCH: as many parents, 1.5 times as many offspring).
-    opt.set_population(std::clamp<unsigned>(4 * (d + 1), d + 2, static_cast<unsigned>(evaluations)));
+    const unsigned population = std::clamp<unsigned>(4 * (d + 1), d + 2, static_cast<unsigned>(evaluations));
+    opt.set_population(population);
+    if (prune == Prune::race && algorithm == nlopt::GN_CRS2_LM) {
+      const std::size_t first = out.size();
+      stage.race_above = [&out, first, population] { return crs2_worst(out, first, population); };
+    }
   } else {
+    if (prune == Prune::race) stage.race_above = [&out] { return incumbent(out); };
     opt.set_initial_step(std::vector<double>(d, 0.1));
   }
   double f = 0.0;
@@ -102,9 +135,10 @@ std::size_t best_of(const std::vector<Evaluation>& evaluations) {
 }
 
 std::vector<Evaluation> search(const std::vector<double>& start, long budget, std::uint64_t seed, GlobalSearch global,
-                               const SearchCost& cost) {
+                               const SearchCost& cost, Prune prune) {
   std::vector<Evaluation> out;
-  out.push_back({start, cost(start, "start"), "start"});
+  const Answer first = cost(start, "start", HUGE_VAL);
+  out.push_back({start, first.cost, "start", first.pruned});
   const long left = budget - 1;
   const long global_budget = static_cast<long>(std::floor(kGlobalShare * static_cast<double>(left)));
   const long d = static_cast<long>(start.size());
@@ -113,13 +147,13 @@ std::vector<Evaluation> search(const std::vector<double>& start, long budget, st
   nlopt::srand(static_cast<unsigned long>(seed));
   if (global_budget >= d + 2) {
     run_stage(global == GlobalSearch::crs2 ? nlopt::GN_CRS2_LM : nlopt::GN_ESCH, "global", start, global_budget,
-              cost, out);
+              cost, out, prune);
   }
   const long local = budget - static_cast<long>(out.size());
   // BOBYQA needs d + 2 interpolation points before its first step, and two
   // dimensions (Powell's method); one gain gets COBYLA's linear model.
   if (local >= d + 2) {
-    run_stage(d >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, "local", out[best_of(out)].unit, local, cost, out);
+    run_stage(d >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, "local", out[best_of(out)].unit, local, cost, out, prune);
   }
   return out;
 }

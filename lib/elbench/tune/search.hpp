@@ -24,12 +24,21 @@ std::vector<double> to_unit(const std::vector<control::TunableGain>& space, cons
 /// One evaluation of the objective: where, what it cost, and which stage asked.
 struct Evaluation {
   std::vector<double> unit;
-  double cost = 0.0;
+  double cost = 0.0;  ///< pruned: the race's threshold, which its cost is at least
   std::string stage;  ///< "start", "global" or "local"
+  bool pruned = false;  ///< the race ended it once it could not beat the threshold
 };
 
-/// What a search asks its cost for: a point of the cube, and which stage asks.
-using SearchCost = std::function<double(const std::vector<double>& unit, const std::string& stage)>;
+/// What a search asks its cost for: a point of the cube, which stage asks,
+/// and the race's threshold (+inf: none). A cost sure to be at least
+/// `race_above` may be answered by `race_above` itself, as the stage treats
+/// every such cost alike (see search()); the answer says whether it was.
+struct Answer {
+  double cost = 0.0;
+  bool pruned = false;
+};
+using SearchCost =
+    std::function<Answer(const std::vector<double>& unit, const std::string& stage, double race_above)>;
 
 /// Share of the budget after the start point that the global stage gets;
 /// the local stage refines with the rest.
@@ -39,8 +48,20 @@ inline constexpr double kGlobalShare = 0.6;
 /// most `budget` (≥ 1) evaluations: `start` first, then the global stage,
 /// then the local one from the best point so far. Returns every evaluation
 /// in order. An exception from `cost` stops the search and is rethrown.
+///
+/// Under Prune::race a candidate is asked with a threshold:
+/// - CRS2's trials, once its population is whole: the population's worst.
+///   CRS2 keeps a trial only if it is below that, and its population is the
+///   best of all it has seen, so a trial at or above it is discarded
+///   whatever its value: the search is the unpruned one, point for point.
+/// - The local stage's candidates: the incumbent (the best so far). A
+///   candidate that cannot beat it is answered with its value; BOBYQA's
+///   model then holds a lower bound there, not the value (the measured
+///   effect is in docs/tuning.md).
+/// - The start, CRS2's first population and ESCH's candidates: none (each
+///   value is used).
 std::vector<Evaluation> search(const std::vector<double>& start, long budget, std::uint64_t seed, GlobalSearch global,
-                               const SearchCost& cost);
+                               const SearchCost& cost, Prune prune = Prune::none);
 
 /// The index of the lowest cost (the first, among equals).
 std::size_t best_of(const std::vector<Evaluation>& evaluations);

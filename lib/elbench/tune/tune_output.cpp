@@ -209,6 +209,7 @@ TuneInfo tune_info(const tune::TunePlan& plan, const std::string& command, long 
   info.torque_p99 = plan.torque_p99();
   info.torque_rms = plan.torque_rms();
   info.global_search = plan.global_search();
+  info.prune = plan.prune();
   return info;
 }
 
@@ -267,7 +268,9 @@ void print_law_rows(std::ostream& out, const TuneInfo& info, const std::vector<L
        << " over the draws of the worst joint's " << info.objective << "; an infeasible draw (bound left, run stopped"
        << (info.torque_p99 ? ", p99 |tau| over budget" : "") << (info.torque_rms ? ", RMS |tau| over budget" : "")
        << ") costs 1e6 to 2e6 by how far (\"infeasible\" below; summary.json has each value); search: "
-       << global_name(info.global_search) << ", then local\n"
+       << global_name(info.global_search) << ", then local"
+       << (info.prune == Prune::race ? ", racing (a candidate's runs end once it cannot matter to the search)" : "")
+       << "\n"
        << "test: feasible draws and the median worst joint's " << info.objective << " [95 % bootstrap]";
   out << io::wrapped(head.str(), io::kTerminalWidth, 2, false) << "\n\n";
   std::vector<std::vector<std::string>> rows{
@@ -339,6 +342,7 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                     {"gains", gains},
                     {"evaluations", t.evaluations.size()},
                     {"simulations", t.simulations},
+                    {"pruned", t.pruned},
                     {"train_objective", {{"default", t.train_default}, {"tuned", t.train_tuned}}},
                     {"test", {{"default", scores_json(t.test_default, info.objective)},
                               {"tuned", scores_json(t.test_tuned, info.objective)}}},
@@ -358,6 +362,7 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                             {"torque_p99", budget_json(info.torque_p99)},
                             {"torque_rms", budget_json(info.torque_rms)},
                             {"global_search", global_name(info.global_search)},
+                            {"prune", info.prune == Prune::race ? "race" : "none"},
                             {"laws", laws},
                             {"ranking", ranking_json(info, tunings)}};
   return j.dump(2) + "\n";
@@ -369,6 +374,26 @@ std::string tuned_sets_text(const TuneInfo& info, const std::vector<LawTuning>& 
     for (const std::string& s : gain_sets(t.law, t.space, t.tuned_gains, dofs)) out += s + "\n";
   }
   return out;
+}
+
+std::string work_text(const std::vector<LawTuning>& tunings, const TunePlan& plan) {
+  const double duration = plan.train().scenario(0, 0).simulation.duration;
+  double simulated = 0.0, whole = 0.0;
+  long evaluations = 0, pruned = 0, replayed = 0;
+  for (const LawTuning& t : tunings) {
+    simulated += t.simulated_s;
+    for (const SeedSearch& s : t.searches) evaluations += static_cast<long>(s.evaluations.size());
+    pruned += t.pruned;
+    replayed += t.replayed;
+    // Every training run, and the test runs: each search's tuned gains and the defaults.
+    whole += duration * static_cast<double>(t.simulations + plan.test().runs() * (static_cast<long>(t.searches.size()) + 1));
+  }
+  std::ostringstream out;
+  out << "work: " << std::llround(simulated) << " simulated s run, " << std::llround(100.0 * simulated / whole)
+      << " % of every run to its end (" << std::llround(whole) << " s); the race pruned " << pruned << " of "
+      << evaluations << " evaluations";
+  if (replayed > 0) out << "; " << replayed << " replayed from the journals";
+  return out.str();
 }
 
 }  // namespace elbench::tune

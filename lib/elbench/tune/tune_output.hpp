@@ -22,6 +22,7 @@ struct TuneInfo {
   std::string objective = "rms_e_deg";  ///< the objective's metric (experiment::Objective::key)
   std::optional<Vector> torque_p99, torque_rms;  ///< the torque budgets (N·m per joint), where set
   GlobalSearch global_search = GlobalSearch::crs2;
+  Prune prune = Prune::race;
   long seeds = 1;  ///< independent searches per law (tune.seeds)
 };
 
@@ -48,5 +49,11 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
 /// a comment naming the command: `elbench run X.yaml $(grep -v '^#' FILE | sed 's/^/--set /')`
 /// runs the scenario with them (comment lines start with '#').
 std::string tuned_sets_text(const TuneInfo& info, const std::vector<LawTuning>& tunings, int dofs);
+
+/// This execution's work in a line: the simulated seconds run, against
+/// what every run of the tune would take to its end, and the evaluations
+/// the race pruned. Not in summary.json: it depends on the threads and on
+/// what a journal replayed.
+std::string work_text(const std::vector<LawTuning>& tunings, const TunePlan& plan);
 
 }  // namespace elbench::tune

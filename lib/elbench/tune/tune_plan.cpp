@@ -77,7 +77,8 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   const YamlNode top(root, "", base.state().source, root.Mark());
   const auto block = top.find("tune");
   if (!block || block->is_null()) top.fail("no 'tune:' block: elbench tune needs one (see docs/fairness.md)");
-  block->expect_keys({"train", "test", "seeds", "objective", "cvar", "torque_p99", "torque_rms", "global", "work_budget"});
+  block->expect_keys({"train", "test", "seeds", "objective", "cvar", "torque_p99", "torque_rms", "global", "prune",
+                      "work_budget"});
   const auto sweep = top.find("sweep");
   if (!sweep || sweep->is_null() || !sweep->find("draws")) {
     block->fail("tuning draws its training and test scenarios from the 'sweep:' block's draws: it has none");
@@ -138,6 +139,16 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
       plan.global_search_ = GlobalSearch::esch;
     } else {
       g->fail("must be crs2 or esch, got '" + name + "'");
+    }
+  }
+  if (const auto p = block->find("prune")) {
+    const std::string name = p->text();
+    if (name == "race") {
+      plan.prune_ = Prune::race;
+    } else if (name == "none") {
+      plan.prune_ = Prune::none;
+    } else {
+      p->fail("must be race or none, got '" + name + "'");
     }
   }
   return plan;

@@ -54,6 +54,9 @@ class TunePlan {
   long seeds() const { return seeds_; }
   /// The search's global stage (tune.global: crs2, the default, or esch).
   GlobalSearch global_search() const { return global_search_; }
+  /// Whether candidates race (tune.prune: race, the default, or none):
+  /// a candidate's runs end once it cannot beat the search's threshold.
+  Prune prune() const { return prune_; }
 
  private:
   TunePlan(sweep::SweepPlan train, sweep::SweepPlan test) : train_(std::move(train)), test_(std::move(test)) {}
@@ -63,6 +66,7 @@ class TunePlan {
   long seeds_ = 1;
   std::optional<Vector> torque_p99_, torque_rms_;
   GlobalSearch global_search_ = GlobalSearch::crs2;
+  Prune prune_ = Prune::race;
 };
 
 }  // namespace elbench::tune

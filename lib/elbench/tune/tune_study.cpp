@@ -37,14 +37,14 @@ std::string row_check(const std::string& fingerprint, const std::string& row) {
 std::string journal_text(const std::string& fingerprint, const std::vector<control::TunableGain>& space,
                          const std::vector<double>& start_gains, const std::vector<Evaluation>& evaluations) {
   std::ostringstream out;
-  out << "# elbench tune journal " << fingerprint << "\n" << "evaluation,stage,cost";
+  out << "# elbench tune journal " << fingerprint << "\n" << "evaluation,stage,cost,pruned";
   for (const auto& g : space) out << ",unit_" << g.key;
   for (const auto& g : space) out << "," << g.key;
   out << ",check\n";
   for (std::size_t i = 0; i < evaluations.size(); ++i) {
     const Evaluation& e = evaluations[i];
     std::ostringstream row;
-    row << i << "," << e.stage << "," << exact_text(e.cost);
+    row << i << "," << e.stage << "," << exact_text(e.cost) << "," << (e.pruned ? 1 : 0);
     for (const double u : e.unit) row << "," << exact_text(u);
     for (const double g : i == 0 ? start_gains : to_gains(space, e.unit)) row << "," << exact_text(g);
     out << row.str() << "," << row_check(fingerprint, row.str()) << "\n";
@@ -80,14 +80,15 @@ std::vector<Evaluation> read_journal(const std::filesystem::path& path, const st
     std::vector<std::string> f;
     std::istringstream row(line.substr(0, comma));
     for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
-    if (f.size() != 3 + 2 * dimensions || f[0] != std::to_string(out.size())) {
+    if (f.size() != 4 + 2 * dimensions || f[0] != std::to_string(out.size()) || (f[3] != "0" && f[3] != "1")) {
       throw std::runtime_error(where + ": a malformed row: " + line);
     }
     Evaluation e;
     e.stage = f[1];
     try {
       e.cost = std::stod(f[2]);  // "inf" reads back
-      for (std::size_t k = 0; k < dimensions; ++k) e.unit.push_back(std::stod(f[3 + k]));
+      e.pruned = f[3] == "1";
+      for (std::size_t k = 0; k < dimensions; ++k) e.unit.push_back(std::stod(f[4 + k]));
     } catch (const std::exception&) {
       throw std::runtime_error(where + ": a malformed row: " + line);
     }
@@ -100,9 +101,17 @@ std::vector<Evaluation> read_journal(const std::filesystem::path& path, const st
 
 double objective(const DrawScores& scores, double alpha) { return stats::cvar(scores.objective_terms, alpha); }
 
-double penalised_floor(double alpha, long draws) {
-  return kInfeasiblePenalty * std::min(1.0, 1.0 / ((1.0 - alpha) * static_cast<double>(draws)));
+namespace {
+
+/// The least weight CVaR_α of `draws` values gives its worst one: the
+/// objective is at least this times any one draw's value (all are ≥ 0).
+double worst_weight(double alpha, long draws) {
+  return std::min(1.0, 1.0 / ((1.0 - alpha) * static_cast<double>(draws)));
 }
+
+}  // namespace
+
+double penalised_floor(double alpha, long draws) { return kInfeasiblePenalty * worst_weight(alpha, draws); }
 
 std::vector<std::string> gain_sets(const std::string& law, const std::vector<control::TunableGain>& space,
                                    const std::vector<double>& gains, int dofs) {
@@ -120,34 +129,55 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
 }
 
 DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, const std::string& law,
-                 const std::vector<std::string>& sets, unsigned threads, const std::atomic<bool>* cancel) {
+                 const std::vector<std::string>& sets, unsigned threads, const std::atomic<bool>* cancel,
+                 double race_above) {
   const auto n = static_cast<std::size_t>(draws.runs());
   DrawScores out;
   out.costs.assign(n, std::numeric_limits<double>::infinity());
   out.objective_terms.assign(n, 2.0 * kInfeasiblePenalty);
+  // A draw's value decides the race once the objective, at least its
+  // weight times it, cannot be below the threshold.
+  const double decides = race_above / worst_weight(plan.cvar_level(), draws.runs());
+  std::atomic<bool> decided{false};
+  std::vector<double> simulated(n, 0.0);
+  // A draw whose bound is left, or whose torque budget is broken, costs by
+  // how long it held, whatever follows: the rest of its run is not
+  // simulated. Its cost is the full run's, bit for bit (the run is the same
+  // up to there).
+  experiment::StopRule stop;
+  stop.at_violation = true;
+  stop.torque_p99 = plan.torque_p99();
+  stop.torque_rms = plan.torque_rms();
+  if (std::isfinite(race_above)) {
+    stop.race = plan.objective();
+    stop.race_above = decides;
+    stop.decided = &decided;
+  }
   experiment::CellLoop loop;
   loop.threads = threads;
   loop.cancel = cancel;
   experiment::run_cells(
       n,
       [&](std::size_t i) {
+        if (decided.load()) return std::vector<experiment::Cell>{};  // the race is decided: not run
         std::shared_ptr<scenario::Scenario> s;
         try {
           s = std::make_shared<scenario::Scenario>(draws.scenario(static_cast<long>(i), 0, sets));
         } catch (const scenario::ScenarioError&) {
           return std::vector<experiment::Cell>{};  // a refused draw: infeasible for every gain alike
         }
-        // A draw whose bound is left costs by how long it held, whatever
-        // follows: the rest of its run is not simulated. Its cost is the
-        // full run's, bit for bit (the run is the same up to that step).
-        s->simulation.stop_at_violation = true;
         auto spec = study::select_controllers(*s, {law}).front();
-        return std::vector<experiment::Cell>{{std::move(s), std::move(spec), 0, ""}};
+        return std::vector<experiment::Cell>{{std::move(s), std::move(spec), 0, "", stop}};
       },
       [&](std::size_t i, std::size_t, const experiment::Cell& cell, experiment::CellOutcome&& outcome) {
         const scenario::Scenario& s = *cell.scenario;
         const study::ControllerRun& run = outcome.run;
         const sim::RunResult& r = run.result;
+        simulated[i] = r.end.t;
+        if (r.end.reason == sim::EndReason::stopped_by_race) {  // this draw's floor, or another draw, decided it
+          decided = true;
+          return;
+        }
         double excess = 0.0;  // how far from feasible, in [0, 1]
         if (!r.completed() || !r.constraint.kept) {
           const double held = r.constraint.kept ? r.end.t : std::min(r.constraint.violated_at, r.end.t);
@@ -168,18 +198,22 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
         }
         if (excess > 0.0) {
           out.objective_terms[i] = kInfeasiblePenalty * (1.0 + excess);
-          return;
+        } else {
+          const double cost = plan.objective().worst_joint(run.metrics);
+          if (!(cost < penalised_floor(plan.cvar_level(), draws.runs()))) {
+            throw std::runtime_error("tune.objective " + plan.objective().key() + ": a feasible draw's value " +
+                                     describe(cost) + " is as large as the penalty of an infeasible one (" +
+                                     describe(penalised_floor(plan.cvar_level(), draws.runs())) +
+                                     "): a search could not tell them apart; tune by another metric");
+          }
+          out.costs[i] = out.objective_terms[i] = cost;
         }
-        const double cost = plan.objective().worst_joint(run.metrics);
-        if (!(cost < penalised_floor(plan.cvar_level(), draws.runs()))) {
-          throw std::runtime_error("tune.objective " + plan.objective().key() + ": a feasible draw's value " +
-                                   describe(cost) + " is as large as the penalty of an infeasible one (" +
-                                   describe(penalised_floor(plan.cvar_level(), draws.runs())) +
-                                   "): a search could not tell them apart; tune by another metric");
-        }
-        out.costs[i] = out.objective_terms[i] = cost;
+        if (out.objective_terms[i] >= decides) decided = true;
       },
       loop);
+  // Decided by some draw's own value, whichever ran first: the same for any thread count.
+  out.pruned = decided.load();
+  for (const double t : simulated) out.simulated_s += t;
   out.infeasible = std::count_if(out.costs.begin(), out.costs.end(), [](double c) { return !std::isfinite(c); });
   return out;
 }
@@ -210,7 +244,7 @@ SeedSearch run_search(const LawSearch& ls, std::uint64_t seed, const std::filesy
   const std::vector<Evaluation> replay =
       journal.empty() ? std::vector<Evaluation>{} : read_journal(journal, fingerprint, t.space.size());
   std::vector<Evaluation> done;  // this search's evaluations so far, journalled as each finishes
-  const auto cost = [&](const std::vector<double>& unit, const std::string& stage) {
+  const auto cost = [&](const std::vector<double>& unit, const std::string& stage, double race_above) {
     const std::size_t k = done.size();
     Evaluation e{unit, 0.0, stage};
     const bool replayed = k < replay.size();
@@ -220,23 +254,28 @@ SeedSearch run_search(const LawSearch& ls, std::uint64_t seed, const std::filesy
                                  " is not the one this tune asks for; remove the journal or choose another --out");
       }
       e.cost = replay[k].cost;
+      e.pruned = replay[k].pruned;
       ++out.replayed;
     } else {
       // The start is the law's own default, exactly (not its round trip through the cube).
       const auto gains = k == 0 ? t.default_gains : to_gains(t.space, unit);
       const auto sets = gain_sets(t.law, t.space, gains, ls.base.dofs());
-      e.cost = objective(score(ls.plan, ls.plan.train(), t.law, sets, ls.options.threads, ls.options.cancel),
-                         ls.plan.cvar_level());
+      const DrawScores scores =
+          score(ls.plan, ls.plan.train(), t.law, sets, ls.options.threads, ls.options.cancel, race_above);
+      out.simulated_s += scores.simulated_s;
+      e.pruned = scores.pruned;
+      e.cost = scores.pruned ? race_above : objective(scores, ls.plan.cvar_level());
     }
     done.push_back(e);
     if (!journal.empty() && k >= replay.size()) {
       io::write_file_atomically(journal, journal_text(fingerprint, t.space, t.default_gains, done));
     }
     ls.done_runs(train_runs, replayed);
-    return e.cost;
+    return Answer{e.cost, e.pruned};
   };
   const long evaluations = evaluations_for(ls.options.budget, train_runs);
-  out.evaluations = search(to_unit(t.space, t.default_gains), evaluations, seed, ls.plan.global_search(), cost);
+  out.evaluations = search(to_unit(t.space, t.default_gains), evaluations, seed, ls.plan.global_search(), cost,
+                           ls.plan.prune());
   const std::size_t best_index = best_of(out.evaluations);
   // The start is the default exactly, as it was run (not its round trip through the cube).
   out.tuned_gains = best_index == 0 ? t.default_gains : to_gains(t.space, out.evaluations[best_index].unit);
@@ -244,6 +283,7 @@ SeedSearch run_search(const LawSearch& ls, std::uint64_t seed, const std::filesy
   out.test_tuned = score(ls.plan, ls.plan.test(), t.law, gain_sets(t.law, t.space, out.tuned_gains, ls.base.dofs()),
                          ls.options.threads, ls.options.cancel);
   out.test_objective = objective(out.test_tuned, ls.plan.cvar_level());
+  out.simulated_s += out.test_tuned.simulated_s;
   ls.done_runs(ls.plan.test().runs(), false);
   return out;
 }
@@ -300,6 +340,8 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
       t.searches.push_back(run_search(ls, seed, journal, experiment::identity_of(options.fingerprint, "law", name)));
       t.replayed += t.searches.back().replayed;
       t.simulations += static_cast<long>(t.searches.back().evaluations.size()) * train_runs;
+      t.simulated_s += t.searches.back().simulated_s;
+      for (const Evaluation& e : t.searches.back().evaluations) t.pruned += e.pruned ? 1 : 0;
     }
     t.median_search = median_search(t.searches);
     const SeedSearch& kept = t.searches[t.median_search];
@@ -310,6 +352,7 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
     t.test_tuned = kept.test_tuned;
     t.test_default = score(plan, plan.test(), law, gain_sets(law, t.space, t.default_gains, base.dofs()), options.threads,
                            options.cancel);
+    t.simulated_s += t.test_default.simulated_s;
     done_runs(test_runs, false);
     out.push_back(std::move(t));
   }

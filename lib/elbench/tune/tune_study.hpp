@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,10 @@
 
 namespace elbench::tune {
 
-/// One gain vector's runs over a set of draws.
+/// One gain vector's runs over a set of draws. Each run ends where its use
+/// is decided: where the true arm leaves its bound, where a torque budget
+/// is broken for good (experiment::StopRule), or, in a race, where the
+/// candidate cannot beat the race's threshold.
 struct DrawScores {
   /// Per draw: its objective (the plan's, in file units: the worst joint's
   /// RMS tracking error in deg by default); +inf where the run is infeasible: the true arm left its bound,
@@ -23,12 +27,17 @@ struct DrawScores {
   std::vector<double> costs;
   /// Per draw, what the objective takes: the cost where feasible, else
   /// 1e6 (1 + s), s ∈ [0, 1] how far from feasible: the share of the run
-  /// after the bound was left or the run stopped, or the torque budgets'
+  /// after the bound was left, a budget was broken or the run stopped, or,
+  /// for a budget that only the completed run's figures break, their
   /// larger relative excess (capped at 1); 2e6 for a refused draw. Every
   /// infeasible draw outweighs every feasible one (penalised_floor),
   /// and among infeasible gains the search still sees which are nearer.
   std::vector<double> objective_terms;
   long infeasible = 0;
+  /// The race decided it: its objective is at least the threshold, and
+  /// costs and objective_terms are partial (the runs it took to know).
+  bool pruned = false;
+  double simulated_s = 0.0;  ///< the simulated time its runs took, every draw (s)
 };
 
 /// Constraint first: CVaR_α of the draws' objective terms.
@@ -46,9 +55,14 @@ std::vector<std::string> gain_sets(const std::string& law, const std::vector<con
 
 /// Runs `law` with `sets` on every draw of `draws`, on `threads` threads
 /// (the result does not depend on their number); throws Cancelled once
-/// `cancel` is set.
+/// `cancel` is set. With a finite `race_above`, the race: a draw whose
+/// value alone puts the objective at or above it (its CVaR weight times
+/// the value, penalised_floor's weight) decides the candidate, pruned, and
+/// ends the runs still going. Which draws ran then depends on the threads;
+/// whether it is pruned does not.
 DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, const std::string& law,
-                 const std::vector<std::string>& sets, unsigned threads, const std::atomic<bool>* cancel = nullptr);
+                 const std::vector<std::string>& sets, unsigned threads, const std::atomic<bool>* cancel = nullptr,
+                 double race_above = std::numeric_limits<double>::infinity());
 
 /// One search of a law's gains, from one search seed.
 struct SeedSearch {
@@ -59,6 +73,7 @@ struct SeedSearch {
   DrawScores test_tuned;     ///< the tuned gains on the test draws
   double test_objective = 0.0;  ///< the objective on the test draws (CVaR_α): the searches' order
   long replayed = 0;            ///< evaluations read back from a journal instead of run
+  double simulated_s = 0.0;     ///< its runs' simulated time, those replayed excluded (s)
 };
 
 /// A law's tune: tune.seeds independent searches, and the gains it keeps,
@@ -76,6 +91,12 @@ struct LawTuning {
   double train_default = 0.0, train_tuned = 0.0;  ///< the objective on the training draws
   DrawScores test_default, test_tuned;
   long simulations = 0;  ///< training runs spent, every search: evaluations × training draws
+  long pruned = 0;       ///< evaluations the race ended, every search
+  /// Simulated time of the runs made, every search and the test scores (s):
+  /// this execution's work, not the result's (a journal's replayed
+  /// evaluations make none, and a pruned evaluation's sibling runs stop
+  /// where the threads had them).
+  double simulated_s = 0.0;
   long replayed = 0;     ///< evaluations read back from a journal instead of run, every search
 };
 
