@@ -185,6 +185,11 @@ TEST_CASE("a suite cell is feasible only within its scenario's torque budgets", 
   CHECK(result.cells[1].within_budget);
   CHECK_FALSE(result.cells[2].within_budget);
   CHECK_FALSE(result.cells[2].feasible);
+  // Decided at the window's first sample over it (1 mN·m): ended there, with the time and the reason.
+  CHECK(result.cells[2].end == "stopped_over_budget");
+  CHECK(result.cells[2].end_t == Approx(plan.scenarios[2].scenario.window_start).margin(0.01));
+  CHECK(result.cells[0].end == "completed");
+  CHECK(result.cells[0].end_t == plan.scenarios[0].scenario.simulation.duration);
   CHECK(result.cells[1].feasible == result.cells[0].feasible);
   CHECK(scores[1][0] == scores[0][0]);  // a budget it stays within changes nothing
   CHECK(std::isinf(scores[2][0]));      // one it breaks fails the scenario

@@ -192,6 +192,7 @@ TEST_CASE("an RMS torque budget makes runs over it infeasible, as the p99 budget
   // window's sample count), and costs by the share of the run after it:
   // found here on each draw's whole run, sample by sample.
   double latest_share = 0.0;
+  long over_budget = 0;
   for (long i = 0; i < plan.train().runs(); ++i) {
     const auto s = plan.train().scenario(i, 0, stiff);
     const auto spec = study::select_controllers(s, {"pd_gravity"}).front();
@@ -208,10 +209,15 @@ TEST_CASE("an RMS torque budget makes runs over it infeasible, as the p99 budget
       energy += x.tau.cwiseAbs2();
       if ((energy / n).cwiseSqrt().maxCoeff() > budget) {
         latest_share = std::max(latest_share, 1.0 - x.t / s.simulation.duration);
+        // Recorded as it ended: when, and why.
+        CHECK(over.ends[static_cast<std::size_t>(i)] == "stopped_over_budget");
+        CHECK(over.end_t[static_cast<std::size_t>(i)] == x.t);
+        ++over_budget;
         break;
       }
     }
   }
+  CHECK(over_budget == over.infeasible);
   REQUIRE(latest_share > 0.0);
   CHECK(*std::max_element(over.objective_terms.begin(), over.objective_terms.end()) ==
         Approx(1e6 * (1 + latest_share)).epsilon(1e-12));

@@ -37,6 +37,7 @@ void read_cell(const std::string& text, const tune::TorqueBudgets& budgets, Cell
   const json& c = j.at("controllers").at(0);
   cell.kept = c.at("constraint").value("kept", false);
   cell.end = c.at("end").value("reason", "");
+  cell.end_t = c.at("end").value("t", 0.0);
   const auto per_joint = [&](const char* key) {
     std::vector<double> out;
     const auto v = c.at("metrics").find(key);
@@ -55,7 +56,9 @@ void read_cell(const std::string& text, const tune::TorqueBudgets& budgets, Cell
     }
     return true;
   };
-  cell.within_budget = within(budgets.p99, cell.p99_tau) && within(budgets.rms, cell.rms_tau);
+  // A run the stop rule ended over a budget has partial figures: over it, whatever they say.
+  cell.within_budget = cell.end != "stopped_over_budget" && within(budgets.p99, cell.p99_tau) &&
+                       within(budgets.rms, cell.rms_tau);
   cell.feasible = cell.kept && cell.end == "completed" && cell.within_budget;
   cell.worst.assign(metrics::kMetricCount, std::numeric_limits<double>::quiet_NaN());
   for (int m = 0; m < metrics::kMetricCount; ++m) {
@@ -65,6 +68,16 @@ void read_cell(const std::string& text, const tune::TorqueBudgets& budgets, Cell
     for (const auto& x : *v) joints.push_back(x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN());
     cell.worst[static_cast<std::size_t>(m)] = experiment::Objective::worst_of(joints);
   }
+}
+
+/// A cell's run ends where it is decided infeasible, as the ranking takes
+/// it: where the true arm leaves its bound or a torque budget is broken.
+experiment::StopRule stop_rule(const suite::SuiteScenario& scenario) {
+  experiment::StopRule rule;
+  rule.at_violation = true;
+  rule.torque_p99 = scenario.budgets.p99;
+  rule.torque_rms = scenario.budgets.rms;
+  return rule;
 }
 
 /// A cell's file: its run's JSON summary with "cell": {key, sha256}, the
@@ -148,7 +161,8 @@ SuiteResult run_suite(const suite::SuitePlan& plan, const SuiteOptions& options)
     for (std::size_t l = 0; l < plan.controllers.size(); ++l) {
       const std::string identity =
           suite::cell_identity(plan.scenarios[s].text, plan.scenarios[s].file, plan.scenarios[s].scenario.plant_file,
-                                  plan.controllers[l]);
+                               plan.controllers[l]) +
+          std::string("\0stop\0", 6) + stop_rule(plan.scenarios[s]).identity();
       for (int r = 0; r < plan.replicas; ++r) {
         CellResult cell;
         cell.scenario = s;
@@ -192,7 +206,8 @@ SuiteResult run_suite(const suite::SuitePlan& plan, const SuiteOptions& options)
         auto s = std::make_shared<const scenario::Scenario>(study::replica_of(
             plan.scenarios[cell.scenario].scenario, cell.replica, plan.perturbation_deg / kDegPerRad));
         auto spec = study::select_controllers(*s, {plan.controllers[cell.law]}).front();
-        return std::vector<experiment::Cell>{{std::move(s), std::move(spec), cell.replica, ""}};
+        return std::vector<experiment::Cell>{
+            {std::move(s), std::move(spec), cell.replica, "", stop_rule(plan.scenarios[cell.scenario])}};
       },
       [&](std::size_t k, std::size_t, const experiment::Cell& c, experiment::CellOutcome&& outcome) {
         CellResult& cell = out.cells[pending[k]];
@@ -261,7 +276,7 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
   json cells = json::array();
   for (const auto& c : result.cells) {
     cells.push_back({{"scenario", c.scenario}, {"law", c.law}, {"replica", c.replica}, {"key", c.key},
-                     {"reused", c.reused}, {"feasible", c.feasible}, {"kept", c.kept}, {"end", c.end},
+                     {"reused", c.reused}, {"feasible", c.feasible}, {"kept", c.kept}, {"end", c.end}, {"end_t", c.end_t},
                      {"within_budget", c.within_budget}});
   }
   const json j = {{"suite", plan.name},

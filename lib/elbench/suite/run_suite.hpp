@@ -24,6 +24,7 @@ struct CellResult {
   bool within_budget = true;  ///< every joint's p99 and RMS |τ| within the scenario's budgets (none: true)
   bool kept = false;      ///< the true arm kept its bound up to the run's end (a stopped run may have)
   std::string end;        ///< why the run ended: "completed", or what stopped it (a step floor is no violation)
+  double end_t = 0.0;     ///< s: when (a run the stop rule ended is decided infeasible there)
   std::vector<double> worst;  ///< per metric of the schema (its order), the worst joint's value; NaN: none
   std::vector<double> p99_tau, rms_tau;  ///< per joint (N·m), for the budgets; NaN: none
 };

@@ -94,7 +94,9 @@ nlohmann::json scores_json(const DrawScores& s, const std::string& objective) {
           {"draws", s.costs.size()},
           {"median_" + objective, m.n ? nlohmann::json(m.estimate) : nlohmann::json(nullptr)},
           {"median_interval_95", m.n ? nlohmann::json::array({m.lo, m.hi}) : nlohmann::json(nullptr)},
-          {"worst_joint_" + objective, costs}};
+          {"worst_joint_" + objective, costs},
+          {"end", s.ends},
+          {"end_t", s.end_t}};
 }
 
 nlohmann::json budget_json(const std::optional<Vector>& budget) {

@@ -135,6 +135,8 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
   DrawScores out;
   out.costs.assign(n, std::numeric_limits<double>::infinity());
   out.objective_terms.assign(n, 2.0 * kInfeasiblePenalty);
+  out.ends.assign(n, "not run");
+  out.end_t.assign(n, 0.0);
   // A draw's value decides the race once the objective, at least its
   // weight times it, cannot be below the threshold.
   const double decides = race_above / worst_weight(plan.cvar_level(), draws.runs());
@@ -164,7 +166,8 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
         try {
           s = std::make_shared<scenario::Scenario>(draws.scenario(static_cast<long>(i), 0, sets));
         } catch (const scenario::ScenarioError&) {
-          return std::vector<experiment::Cell>{};  // a refused draw: infeasible for every gain alike
+          out.ends[i] = "refused";  // a refused draw: infeasible for every gain alike
+          return std::vector<experiment::Cell>{};
         }
         auto spec = study::select_controllers(*s, {law}).front();
         return std::vector<experiment::Cell>{{std::move(s), std::move(spec), 0, "", stop}};
@@ -173,7 +176,8 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
         const scenario::Scenario& s = *cell.scenario;
         const study::ControllerRun& run = outcome.run;
         const sim::RunResult& r = run.result;
-        simulated[i] = r.end.t;
+        simulated[i] = out.end_t[i] = r.end.t;
+        out.ends[i] = sim::to_string(r.end.reason);
         if (r.end.reason == sim::EndReason::stopped_by_race) {  // this draw's floor, or another draw, decided it
           decided = true;
           return;

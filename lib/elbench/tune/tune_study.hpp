@@ -34,6 +34,11 @@ struct DrawScores {
   /// and among infeasible gains the search still sees which are nearer.
   std::vector<double> objective_terms;
   long infeasible = 0;
+  /// Per draw, how and when its run ended ("completed", or the stop that
+  /// decided it: stopped_at_violation, stopped_over_budget, ...); "refused"
+  /// at 0 for a drawn scenario refused, "not run" for a draw a race skipped.
+  std::vector<std::string> ends;
+  std::vector<double> end_t;  ///< s
   /// The race decided it: its objective is at least the threshold, and
   /// costs and objective_terms are partial (the runs it took to know).
   bool pruned = false;
