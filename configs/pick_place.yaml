@@ -81,3 +81,4 @@ tune:
   cvar: 0.9
   torque_p99: [40, 30]   # N·m: the realistic scenario's actuators (configs/pick_place_realistic.yaml)
   torque_rms: [20, 15]   # N·m: their continuous rating, taken as half the peak: a budget on bursts' energy
+  integrator: auto       # tuned high-gain loops turn stiff: dopri5 until then, BDF after (docs/scenario.md)

@@ -39,6 +39,7 @@ add_library(elbench_core
   elbench/model/chain_plant.cpp
   elbench/control/controller_types.cpp
   elbench/sim/constraint_monitor.cpp
+  elbench/sim/auto_scheme.cpp
   elbench/sim/cvode_bdf.cpp
   elbench/sim/dopri5.cpp
   elbench/sim/rk4.cpp

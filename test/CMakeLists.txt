@@ -50,6 +50,7 @@ add_executable(elbench_tests
   experiment/run_cells_test.cpp
   sim/stop_rule_test.cpp
   experiment/stop_rule_test.cpp
+  sim/auto_scheme_test.cpp
 )
 target_link_libraries(elbench_tests PRIVATE elbench::core Catch2::Catch2 ${MUJOCO_LIBRARY} elbench_warnings)
 target_include_directories(elbench_tests PRIVATE ${MUJOCO_INCLUDE_DIR})

@@ -11,6 +11,7 @@
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 namespace elbench::sim {
 namespace {
@@ -35,7 +36,8 @@ class DenseOutput final : public StepInterpolant {
 
 class Dopri5 final : public Scheme {
  public:
-  explicit Dopri5(const SimulationOptions& o) : opt_(o), h_(o.first_step) {}
+  explicit Dopri5(const SimulationOptions& o, std::optional<StiffnessRule> rule = std::nullopt, bool* stiff = nullptr)
+      : opt_(o), h_(o.first_step), rule_(rule), stiff_(stiff) {}
 
   std::optional<Stop> advance(OdeSystem& sys, double& t, OdeSystem::State& x, double t_end, StepSink& sink,
                               RunResult& counters) override {
@@ -85,6 +87,10 @@ class Dopri5 final : public Scheme {
       dxdt_.swap(dxdt_new_);
       // A step cut short by the segment end does not shrink the next one.
       if (h_try == h_ || factor < 1.0) h_ = h_try * factor;
+      if (rule_ && turned_stiff(t)) {
+        *stiff_ = true;
+        return std::nullopt;  // t < t_end: the caller goes on with another scheme
+      }
     }
     t = t_end;
     return std::nullopt;
@@ -93,11 +99,27 @@ class Dopri5 final : public Scheme {
   void restart() override { fresh_ = false; }
 
  private:
+  /// Counts the step just accepted, ending at t, into the rule's windows.
+  bool turned_stiff(double t) {
+    ++window_steps_;
+    const double span = t - window_start_;
+    if (span < rule_->window) return false;
+    stiff_windows_ = static_cast<double>(window_steps_) / span > rule_->steps_per_second ? stiff_windows_ + 1 : 0;
+    window_start_ = t;
+    window_steps_ = 0;
+    return stiff_windows_ >= rule_->windows;
+  }
+
   SimulationOptions opt_;
   Stepper stepper_;
   OdeSystem::State dxdt_, x_new_, dxdt_new_, x_err_;
   double h_;
   bool fresh_ = false;  // dxdt_ is f(t, x) of the current system
+  std::optional<StiffnessRule> rule_;
+  bool* stiff_;
+  double window_start_ = 0.0;
+  long window_steps_ = 0;
+  int stiff_windows_ = 0;
 };
 
 }  // namespace
@@ -106,6 +128,10 @@ SchemeType dopri5_type() {
   return {"dopri5", "Dormand-Prince 5(4), RMS error control, dense output (rtol, atol, max_step, first_step)",
           [](const SimulationOptions& o) -> std::unique_ptr<Scheme> { return std::make_unique<Dopri5>(o); },
           adaptive_settings};
+}
+
+std::unique_ptr<Scheme> dopri5_until_stiff(const SimulationOptions& options, StiffnessRule rule, bool& stiff) {
+  return std::make_unique<Dopri5>(options, rule, &stiff);
 }
 
 }  // namespace elbench::sim

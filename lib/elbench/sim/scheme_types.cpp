@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "elbench/sim/auto_scheme.hpp"
 #include "elbench/sim/cvode_bdf.hpp"
 #include "elbench/sim/dopri5.hpp"
 #include "elbench/sim/rk4.hpp"
@@ -16,6 +17,7 @@ Registry<SchemeType>& scheme_types() {
     r.add(dopri5_type());
     r.add(rk4_type());
     r.add(cvode_bdf_type());
+    r.add(auto_scheme_type());
     return r;
   }();
   return types;

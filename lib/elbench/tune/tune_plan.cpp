@@ -1,5 +1,7 @@
 #include "elbench/tune/tune_plan.hpp"
 
+#include "elbench/sim/scheme.hpp"
+
 #include <stdexcept>
 
 #include <cmath>
@@ -78,7 +80,7 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   const auto block = top.find("tune");
   if (!block || block->is_null()) top.fail("no 'tune:' block: elbench tune needs one (see docs/fairness.md)");
   block->expect_keys({"train", "test", "seeds", "objective", "cvar", "torque_p99", "torque_rms", "global", "prune",
-                      "work_budget"});
+                      "work_budget", "integrator"});
   const auto sweep = top.find("sweep");
   if (!sweep || sweep->is_null() || !sweep->find("draws")) {
     block->fail("tuning draws its training and test scenarios from the 'sweep:' block's draws: it has none");
@@ -102,6 +104,15 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
     const double v = w->number();
     if (!(v > 0.0)) w->fail("must be > 0 (right-hand-side evaluations per simulated second), got " + describe(v));
     work.push_back("simulation.work_budget=" + exact_text(v));
+  }
+  // The scheme of every tuning run whose law names none of its own: a
+  // tuned loop turns stiff where the defaults are not (`auto`).
+  if (const auto i = block->find("integrator")) {
+    const std::string name = i->text();
+    if (!sim::scheme_types().find(name)) {
+      i->fail("unknown integrator '" + name + "'; valid integrators: " + sim::scheme_types().names());
+    }
+    work.push_back("simulation.integrator=" + name);
   }
   const auto plan_for = [&](const DrawSet& d) {
     std::vector<std::string> sets = overrides;
