@@ -44,14 +44,17 @@ simulation: {duration: 150, integrator: dopri5, rtol: 1.0e-7, atol: 1.0e-9,
 metrics: {window: [20, 150]}   # the paper's "after t = 20 s", for every controller
 controllers:                   # tuned by the command above; the rest of the file is configs/pick_place.yaml's
   - {type: proposed, Phi: [0.9954257956083011, 0.9954257956083011], Lambda: [1.377963382013687, 1.377963382013687], K0: 0.1, eta: 0.0018924123965722254, boundary_layer: 0.05, integrator: cvode_bdf}
-  - {type: ablf, k1: [185.71404407877878, 185.71404407877878], k2: [4.364287514682384, 4.364287514682384], beta: 0.001, gamma: 144.75333825873057, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
-  - {type: asmc, lambda: [173.15289313352704, 173.15289313352704], K: [5.004659125873291, 5.004659125873291], gamma: 142.85874897978042, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
-  - {type: pd_gravity, Kp: [2823.779068450615, 2823.779068450615], Kd: [303.61594523701024, 303.61594523701024]}
-  - {type: computed_torque, Kp: [659.6469163790007, 659.6469163790007], Kd: [283.7284837085476, 283.7284837085476]}
-  - {type: ppc, k1: [4.428487398646883, 4.428487398646883], k2: [2789.1459807121914, 2789.1459807121914], rho_v0: [20, 20], rho_vinf: [1, 1], l_v: [0.5, 0.5]}
-  - {type: funnel, gain: [39.73155108044537, 39.73155108044537], psi0: [100, 100], psi_inf: [1, 1], lambda: [11.367330868455557, 11.367330868455557]}
-  - {type: blf_model, kappa: [7.522948682988708, 7.522948682988708], K2: [1260.695205369916, 1260.695205369916], beta: 0.001}
-  - {type: cbf, k1: 20, k0: 100, Kp: [180.73476818407042, 180.73476818407042], Kd: [933.2606438769359, 933.2606438769359]}
+  - {type: ablf, k1: [119.58550050659748, 119.58550050659748], k2: [4.358620829225135, 4.358620829225135], beta: 0.001, gamma: 410.57953579526395, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
+  - {type: asmc, lambda: [125.11742789817666, 125.11742789817666], K: [4.541480064183051, 4.541480064183051], gamma: 377.96526988835507, sigma: 0.1, K0: 0.1, boundary_layer: 0.05}
+  - {type: pd_gravity, Kp: [2825.3093980660615, 2825.3093980660615], Kd: [289.7366777447868, 289.7366777447868]}
+  - {type: computed_torque, Kp: [5722.470245641638, 5722.470245641638], Kd: [227.34661737912452, 227.34661737912452]}
+  - {type: ppc, k1: [3.9562736276812984, 3.9562736276812984], k2: [1837.377895346135, 1837.377895346135], rho_v0: [20, 20], rho_vinf: [1, 1], l_v: [0.5, 0.5]}
+  - {type: funnel, gain: [100.00000000000004, 100.00000000000004], psi0: [100, 100], psi_inf: [1, 1], lambda: [11.367330868956229, 11.367330868956229]}
+  - {type: blf_model, kappa: [106.4430093029868, 106.4430093029868], K2: [289.7366777447868, 289.7366777447868], beta: 0.001}
+  - {type: cbf, k1: 20, k0: 100, Kp: [177.42140854546602, 177.42140854546602], Kd: [144.86833887239337, 144.86833887239337]}
+  - {type: cbf_qp, k1: 20, k0: 100, Kp: [177.42140854546602, 177.42140854546602], Kd: [144.86833887239337, 144.86833887239337], tau_max: [40, 30]}
+  - {type: slotine_li, Lambda: [35.576633121194874, 35.576633121194874], Kd: [1999.9999999999998, 1999.9999999999998], gamma: 0.12559432157547903}
+  - {type: mpc, N: 10, step: 0.02, Q: [999999.9999999995, 999999.9999999995], Qd: [199.99999999999991, 199.99999999999991], R: [1, 1], tau_max: [40, 30]}
 published:
   source: "Table 1 of the seed paper (Simulink; ABLF figures over 20-69 s only)"
   note: "reproduce the paper's ABLF window with --set metrics.window=[20,69]"
@@ -76,3 +79,4 @@ tune:
   cvar: 0.9
   torque_p99: [40, 30]   # N·m: the realistic scenario's actuators (configs/pick_place_realistic.yaml)
   torque_rms: [20, 15]   # N·m: their continuous rating, taken as half the peak: a budget on bursts' energy
+  integrator: auto       # tuned high-gain loops turn stiff: dopri5 until then, BDF after (docs/scenario.md)

@@ -54,3 +54,4 @@ tune:
   torque_rms: [8, 38, 12, 0.5, 0.5, 0.5]     # N·m: half of those, a continuous rating as in configs/pick_place.yaml
   work_budget: 5.0e4                         # rhs evaluations per simulated second, 5x what the most costly default law needs (funnel, 9.9e3):
                                              # gains stiffer than that end budget_exhausted, so no evaluation takes minutes
+  integrator: auto                           # dopri5 until a tuned loop turns stiff, BDF after (docs/scenario.md)
