@@ -3,6 +3,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <array>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -24,8 +26,6 @@ std::set<std::string>& python_types() {
   return names;
 }
 
-
-py::array_t<double> array_of(ConstVecRef v) { return py::array_t<double>(v.size(), v.data()); }
 
 /// What a Python law returns as a vector: `size` numbers (a list or a 1-d
 /// array of integers or floats), or a runtime_error saying `what` it should
@@ -72,6 +72,33 @@ Vector initial_state(const py::object& law) {
   return z;
 }
 
+/// This thread's Python thread state, kept from its first law call until
+/// the thread ends. For a thread Python did not start, taking the GIL makes
+/// a thread state and giving it back frees it: about 50 µs a call
+/// (bench/python_law.py). Held by one more PyGILState_Ensure, it stays.
+class KeptThreadState {
+ public:
+  KeptThreadState() : gil_(PyGILState_Ensure()), saved_(PyEval_SaveThread()) {}
+  ~KeptThreadState() {
+    if (!Py_IsInitialized()) return;  // Python has gone (a thread outliving it): nothing to give back
+    PyEval_RestoreThread(saved_);
+    PyGILState_Release(gil_);
+  }
+  KeptThreadState(const KeptThreadState&) = delete;
+  KeptThreadState& operator=(const KeptThreadState&) = delete;
+
+ private:
+  PyGILState_STATE gil_;
+  PyThreadState* saved_;
+};
+
+/// Keeps this thread's state (above), on a thread that does not hold the
+/// GIL: one that holds it (Python's own, calling in) has a state already.
+void keep_thread_state() {
+  if (PyGILState_Check()) return;
+  thread_local KeptThreadState kept;
+}
+
 /// The law: a Python object, called under the GIL (the study runs laws on
 /// worker threads with the GIL released). A law with `z0` keeps adaptive
 /// state z that the simulator integrates with the plant's state, as a C++
@@ -82,6 +109,9 @@ class PythonController final : public control::Controller {
       : type_(std::move(type)), law_(std::move(law)), n_(n), z0_(initial_state(law_)) {}
   ~PythonController() override {
     py::gil_scoped_acquire gil;
+    torque_ = py::object();
+    for (auto& a : inputs_) a = py::object();
+    z_in_ = py::object();
     law_ = py::object();
   }
 
@@ -95,22 +125,30 @@ class PythonController final : public control::Controller {
 
   control::ControlStatus evaluate(const control::ControlInput& in, ConstVecRef z, VecRef tau,
                                   VecRef z_rate) const override {
+    keep_thread_state();
     py::gil_scoped_acquire gil;
     try {
-      const py::object torque = law_.attr("torque");
-      const auto args = py::make_tuple(in.t, array_of(in.q), array_of(in.qd), array_of(in.q_ref), array_of(in.qd_ref),
-                                       array_of(in.qdd_ref), array_of(in.b));
+      if (!torque_) {  // once per run: the bound method and the arrays it is handed
+        torque_ = law_.attr("torque");
+        for (auto& a : inputs_) a = py::array_t<double>(n_);
+        z_in_ = py::array_t<double>(z0_.size());
+      }
+      // Refilled at every call, not made: the law reads them during its call (and copies what it keeps).
+      const ConstVecRef values[] = {in.q, in.qd, in.q_ref, in.qd_ref, in.qdd_ref, in.b};
+      for (std::size_t k = 0; k < inputs_.size(); ++k) fill(inputs_[k], values[k]);
+      const auto args = py::make_tuple(in.t, inputs_[0], inputs_[1], inputs_[2], inputs_[3], inputs_[4], inputs_[5]);
       if (z0_.size() == 0) {
-        copy(vector_of(torque(*args), n_, "torque()"), tau);
+        read_numbers(torque_(*args), "torque()", tau);
         return control::ControlStatus::ok;
       }
-      const py::object result = torque(*args, array_of(z));
+      fill(z_in_, z);
+      const py::object result = torque_(*args, z_in_);
       if (!py::isinstance<py::tuple>(result) || py::len(result) != 2) {
         throw std::runtime_error("a law with z0 returns (torques, z_rate) from torque()");
       }
       const auto pair = py::reinterpret_borrow<py::tuple>(result);
-      copy(vector_of(pair[0], n_, "torque()'s torques"), tau);
-      copy(vector_of(pair[1], z0_.size(), "torque()'s z_rate"), z_rate);
+      read_numbers(pair[0], "torque()'s torques", tau);
+      read_numbers(pair[1], "torque()'s z_rate", z_rate);
     } catch (const py::error_already_set& e) {  // carried out of the worker thread as a C++ error
       throw std::runtime_error("controller '" + type_ + "': " + e.what());
     } catch (const std::runtime_error& e) {  // a result of the wrong shape
@@ -120,14 +158,44 @@ class PythonController final : public control::Controller {
   }
 
  private:
-  static void copy(const py::array_t<double, py::array::c_style | py::array::forcecast>& from, VecRef to) {
-    for (Eigen::Index i = 0; i < to.size(); ++i) to[i] = from.at(i);
+  static void fill(const py::object& to, ConstVecRef from) {
+    auto a = py::reinterpret_borrow<py::array_t<double>>(to);
+    std::copy(from.data(), from.data() + from.size(), a.mutable_data());
+  }
+
+  /// `value`'s to.size() numbers into `to`. The common answers (a float64
+  /// array, a list of floats) are read directly; anything else goes through
+  /// vector_of, which converts or says what is wrong.
+  static void read_numbers(const py::handle& value, const std::string& what, VecRef to) {
+    const auto n = static_cast<py::ssize_t>(to.size());
+    if (py::isinstance<py::array_t<double>>(value)) {
+      const auto a = py::reinterpret_borrow<py::array_t<double>>(value);
+      if (a.ndim() == 1 && a.shape(0) == n && (a.flags() & py::array::c_style)) {
+        std::copy(a.data(), a.data() + n, to.data());
+        return;
+      }
+    } else if (PyList_Check(value.ptr()) && PyList_GET_SIZE(value.ptr()) == n) {
+      bool floats = true;
+      for (py::ssize_t i = 0; i < n && floats; ++i) {
+        PyObject* item = PyList_GET_ITEM(value.ptr(), i);
+        floats = PyFloat_CheckExact(item);
+        if (floats) to[i] = PyFloat_AS_DOUBLE(item);
+      }
+      if (floats) return;
+    }
+    const auto converted = vector_of(value, n, what);
+    for (py::ssize_t i = 0; i < n; ++i) to[i] = converted.at(i);
   }
 
   std::string type_;
   py::object law_;
   int n_;
   Vector z0_;
+  // Made at the first call, under the GIL; one controller serves one run, on one thread.
+  mutable py::object torque_;
+  // (py::object: a null handle until then, as a controller may be built without the GIL.)
+  mutable std::array<py::object, 6> inputs_;
+  mutable py::object z_in_;
 };
 
 /// What a model-based Python law is handed: its own model of the plant and

@@ -76,6 +76,50 @@ worst = max(abs(a - b) / max(abs(a), 1e-12)
             for a, b in zip(c_law["metrics"][key], py_law["metrics"][key]))
 check(py_law["status"] == "ok" and worst < 1e-9, f"python_pd equals pd_gravity without gravity (worst relative {worst:.1e})")
 
+
+# However the torques come back (a float64 array, a list of floats, a
+# strided view, integers, float32), the run is the same: the fast paths
+# that read an array or a list directly agree with the general conversion.
+class AsGiven(PythonPd):
+    def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref, b):
+        return self.shape(super().torque(t, q, qd, q_ref, qd_ref, qdd_ref, b))
+
+
+shapes = {"list": lambda tau: [float(x) for x in tau], "strided": lambda tau: np.repeat(tau, 2)[::2],
+          "float32": lambda tau: tau.astype(np.float32), "tuple": lambda tau: tuple(float(x) for x in tau)}
+reference = py_law["metrics"]
+for name, shape in shapes.items():
+    law = type("AsGiven_" + name, (AsGiven,), {"shape": staticmethod(shape)})
+    elbench.register_controller("python_pd_" + name, law, "test: PD returning " + name)
+    got = elbench.run(elbench.load(config, dict(short, **{"plant.gravity": 0, "controllers.9": {
+        "type": "python_pd_" + name, "Kp": [100, 100], "Kd": [20, 20]}})), controllers=["python_pd_" + name])
+    metrics = got["controllers"][0]["metrics"]
+    exact = name != "float32"  # float32 rounds each torque to 7 digits
+    same = all((a == b) if exact else abs(a - b) <= 1e-4 * max(abs(a), 1e-9)
+               for key in ("rms_e_deg", "peak_e_deg") for a, b in zip(reference[key], metrics[key]))
+    check(same, f"torques returned as {name} give the array's run" + ("" if exact else " to float32's precision"))
+
+
+# The arrays a law is handed are refilled at every call: one that keeps one
+# sees it change (documented: copy what you keep); one that copies does not.
+class Keeper(PythonPd):
+    def __init__(self, gains, dofs):
+        super().__init__(gains, dofs)
+        self.first, self.first_copy = None, None
+
+    def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref, b):
+        if self.first is None:
+            self.first, self.first_copy = q, q.copy()
+            Keeper.last = self
+        return super().torque(t, q, qd, q_ref, qd_ref, qdd_ref, b)
+
+
+elbench.register_controller("python_keeper", Keeper, "test: keeps its first q")
+elbench.run(elbench.load(config, dict(short, **{"controllers.9": {"type": "python_keeper"}})),
+            controllers=["python_keeper"])
+check(not np.array_equal(Keeper.last.first, Keeper.last.first_copy),
+      "an input array kept past its call has been refilled (laws copy what they keep)")
+
 # Its cost per right-hand-side evaluation, for the docs (printed, not asserted: this machine is shared).
 for c in both["controllers"]:
     print(f"     {c['name']}: {1e6 * c['wall_s'] / c['steps']['rhs_evaluations']:.2f} us per rhs evaluation "
