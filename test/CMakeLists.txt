@@ -67,13 +67,14 @@ target_compile_definitions(elbench_allocation_tests PRIVATE ELBENCH_SOURCE_DIR="
 # Slow: 7 s in Release (its runs are 31 s and 50 s long, twice per law and scheme), 150 s under ASan,
 # where its allocation counts say nothing the quick set's runs do not.
 catch_discover_tests(elbench_allocation_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS slow)
-# Its own binary: thousands of short runs (the race's quality over 100 repeats), a few seconds in
-# Release; under ASan it would say nothing the quick set's race tests do not.
-add_executable(elbench_race_tests test_main.cpp race_quality_test.cpp)
-target_link_libraries(elbench_race_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
-target_compile_definitions(elbench_race_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(elbench_race_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS slow)
-foreach(binary elbench_tests elbench_allocation_tests elbench_race_tests)
+# Its own binary: measurements by repetition (the race's quality over 100 repeats of thousands of
+# short runs, 9 s; the ranking's coverage over 2000 simulated studies, 30 s) in Release; under ASan
+# they would say nothing the quick set's tests of the same code do not.
+add_executable(elbench_slow_tests test_main.cpp race_quality_test.cpp ranking_coverage_test.cpp)
+target_link_libraries(elbench_slow_tests PRIVATE elbench::core Catch2::Catch2 elbench_warnings)
+target_compile_definitions(elbench_slow_tests PRIVATE ELBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(elbench_slow_tests EXTRA_ARGS -w NoTests PROPERTIES LABELS slow)
+foreach(binary elbench_tests elbench_allocation_tests elbench_slow_tests)
   add_test(NAME tests.every_case_of_${binary}_runs
            COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:${binary}> -DCTEST=${CMAKE_CTEST_COMMAND}
                    -DTESTS_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/data/check_discovered.cmake)

@@ -4,7 +4,7 @@
 // and order, the race keeps the true best (by its test objective) as often
 // as evaluating every candidate in full does (at least 95 %), picks the
 // same winner every time (its bound is exact), and takes far fewer
-// simulated seconds. Slow (thousands of short runs): its own binary.
+// simulated seconds. Slow (thousands of short runs): the slow binary.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
