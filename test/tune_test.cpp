@@ -397,3 +397,18 @@ TEST_CASE("a tune with several searches per law ranks the laws with intervals in
   tune::print_tune_table(table, info, tunings);
   CHECK_THAT(table.str(), Catch::Contains("ranking over 2 searches per law"));
 }
+
+TEST_CASE("a tuned loop that turns stiff is counted per draw, a default one is not", "[tune]") {
+  const std::string text = scenario::read_scenario_file(kSmall);
+  const auto plan = tune::TunePlan::parse(text, kSmall, {"tune.integrator=auto"});
+  // asmc with the gains a pick_place tune found: its loop holds dopri5 under 0.5 ms steps.
+  const std::vector<std::string> tuned{"controllers.asmc.lambda=[125,125]", "controllers.asmc.K=[4.5,4.5]",
+                                       "controllers.asmc.gamma=378"};
+  const tune::DrawScores stiff = tune::score(plan, plan.train(), "asmc", tuned, 2);
+  const tune::DrawScores plain = tune::score(plan, plan.train(), "asmc", {}, 2);
+  CHECK(stiff.stiff == plan.train().runs());
+  CHECK(plain.stiff == 0);
+  // Under dopri5 the same tuned loop is caught by its mean step instead.
+  const auto explicit_plan = tune::TunePlan::parse(text, kSmall, {});
+  CHECK(tune::score(explicit_plan, explicit_plan.train(), "asmc", tuned, 2).stiff == plan.train().runs());
+}

@@ -3,6 +3,7 @@
 // fewer steps and the same figures to the tolerances.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "elbench/experiment/run_cell.hpp"
 #include "elbench/scenario/load_scenario.hpp"
@@ -28,6 +29,7 @@ TEST_CASE("integrator auto is dopri5, bit for bit, on a loop that is not stiff",
   CHECK(b.integrator == "auto");
   CHECK(a.result.accepted_steps == b.result.accepted_steps);
   CHECK(a.result.rhs_evaluations == b.result.rhs_evaluations);
+  CHECK(std::isnan(b.result.stiff_at));
   for (int m = 0; m < metrics::kMetricCount; ++m) CHECK(a.metrics.values[m] == b.metrics.values[m]);
 }
 
@@ -40,6 +42,8 @@ TEST_CASE("integrator auto hands a stiff loop to BDF: far fewer steps, the same 
   const auto automatic = run_with("auto", stiff);
   REQUIRE(explicit_run.result.completed());
   REQUIRE(automatic.result.completed());
+  CHECK(automatic.result.stiff_at > 0.0);  // where it handed over, recorded
+  CHECK(std::isnan(explicit_run.result.stiff_at));
   // Measured: 3.8 M right-hand sides under dopri5 over these 40 s, 61 k under auto (0.37 s, 0.020 s).
   CHECK(automatic.result.rhs_evaluations * 10 < explicit_run.result.rhs_evaluations);
   // Each scheme meets rtol 1e-7 locally; the window's RMS error agrees to 1e-5 relative.

@@ -16,6 +16,7 @@ class AutoScheme final : public Scheme {
     if (!stiff_) {
       auto stop = explicit_->advance(sys, t, x, t_end, sink, counters);
       if (stop || !stiff_) return stop;
+      counters.stiff_at = t;
       implicit_ = cvode_bdf_type().make(opt_);  // starts from (t, x), as after an event
     }
     return implicit_->advance(sys, t, x, t_end, sink, counters);

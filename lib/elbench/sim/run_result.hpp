@@ -99,6 +99,10 @@ struct RunResult {
   long accepted_steps = 0;
   long rejected_steps = 0;   ///< error-control and domain rejections (dopri5)
   long rhs_evaluations = 0;  ///< closed-loop (or plant, in sampled mode) evaluations
+  /// s: where `integrator: auto` found the loop stiff and handed it to BDF
+  /// (dopri5's steps under 1/2000 s, sim/dopri5.hpp's StiffnessRule); NaN:
+  /// it never did, or another scheme ran.
+  double stiff_at = std::numeric_limits<double>::quiet_NaN();
 
   bool completed() const { return end.reason == EndReason::completed; }
 };

@@ -96,7 +96,8 @@ nlohmann::json scores_json(const DrawScores& s, const std::string& objective) {
           {"median_interval_95", m.n ? nlohmann::json::array({m.lo, m.hi}) : nlohmann::json(nullptr)},
           {"worst_joint_" + objective, costs},
           {"end", s.ends},
-          {"end_t", s.end_t}};
+          {"end_t", s.end_t},
+          {"turned_stiff", s.stiff}};
 }
 
 nlohmann::json budget_json(const std::optional<Vector>& budget) {
@@ -325,8 +326,28 @@ void print_law_rows(std::ostream& out, const TuneInfo& info, const std::vector<L
 
 }  // namespace
 
+/// The laws whose tuned loop turned stiff on test draws, flagged: gains a
+/// real (sampled) controller could not run as they ran here.
+void print_stiff_note(std::ostream& out, const std::vector<LawTuning>& tunings) {
+  std::string laws;
+  for (const LawTuning& t : tunings) {
+    if (t.test_tuned.stiff == 0) continue;
+    laws += (laws.empty() ? "" : ", ") + t.law + " (" + std::to_string(t.test_tuned.stiff) + "/" +
+            std::to_string(t.test_tuned.costs.size()) + ")";
+  }
+  if (laws.empty()) return;
+  out << "\n"
+      << io::wrapped("stiff: the tuned loops of " + laws +
+                         " turned stiff on the test draws (explicit steps under 0.5 ms): dynamics faster than a "
+                         "1 kHz digital controller could act on; gains tuned under sampled control are gains one "
+                         "can run (docs/tuning.md)",
+                     io::kTerminalWidth, 2, false)
+      << "\n";
+}
+
 void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings) {
   print_law_rows(out, info, tunings);
+  print_stiff_note(out, tunings);
   print_ranking_section(out, info, tunings);
 }
 

@@ -16,6 +16,7 @@
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/scenario_error.hpp"
+#include "elbench/sim/dopri5.hpp"
 #include "elbench/stats/cvar.hpp"
 #include "elbench/study/run_study.hpp"
 
@@ -103,6 +104,15 @@ double objective(const DrawScores& scores, double alpha) { return stats::cvar(sc
 
 namespace {
 
+/// A run's loop turned stiff: integrator auto handed it to BDF, or a
+/// dopri5 run's mean step is under the same 1/2000 s.
+bool turned_stiff(const study::ControllerRun& run) {
+  const sim::RunResult& r = run.result;
+  if (std::isfinite(r.stiff_at)) return true;
+  return run.integrator == "dopri5" && r.accepted_steps > 0 &&
+         r.end.t / static_cast<double>(r.accepted_steps) < 1.0 / sim::StiffnessRule{}.steps_per_second;
+}
+
 /// The least weight CVaR_α of `draws` values gives its worst one: the
 /// objective is at least this times any one draw's value (all are ≥ 0).
 double worst_weight(double alpha, long draws) {
@@ -142,6 +152,7 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
   const double decides = race_above / worst_weight(plan.cvar_level(), draws.runs());
   std::atomic<bool> decided{false};
   std::vector<double> simulated(n, 0.0);
+  std::vector<char> stiff(n, 0);
   // A draw whose bound is left, or whose torque budget is broken, costs by
   // how long it held, whatever follows: the rest of its run is not
   // simulated. Its cost is the full run's, bit for bit (the run is the same
@@ -178,6 +189,7 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
         const sim::RunResult& r = run.result;
         simulated[i] = out.end_t[i] = r.end.t;
         out.ends[i] = sim::to_string(r.end.reason);
+        stiff[i] = turned_stiff(run);
         if (r.end.reason == sim::EndReason::stopped_by_race) {  // this draw's floor, or another draw, decided it
           decided = true;
           return;
@@ -218,6 +230,7 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
   // Decided by some draw's own value, whichever ran first: the same for any thread count.
   out.pruned = decided.load();
   for (const double t : simulated) out.simulated_s += t;
+  out.stiff = std::count(stiff.begin(), stiff.end(), 1);
   out.infeasible = std::count_if(out.costs.begin(), out.costs.end(), [](double c) { return !std::isfinite(c); });
   return out;
 }

@@ -39,6 +39,10 @@ struct DrawScores {
   /// at 0 for a drawn scenario refused, "not run" for a draw a race skipped.
   std::vector<std::string> ends;
   std::vector<double> end_t;  ///< s
+  /// Runs whose loop turned stiff: `integrator: auto` handed them to BDF,
+  /// or dopri5's mean step was under 1/2000 s. A tuned loop that does
+  /// needs dynamics faster than a 1 kHz digital controller could act on.
+  long stiff = 0;
   /// The race decided it: its objective is at least the threshold, and
   /// costs and objective_terms are partial (the runs it took to know).
   bool pruned = false;
