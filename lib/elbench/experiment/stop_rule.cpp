@@ -34,7 +34,8 @@ std::string StopRule::identity() const {
 
 StopWatch::StopWatch(const StopRule& rule, const metrics::MetricsAccumulator& metrics, long window_samples,
                      double t0, double t1)
-    : rule_(rule), metrics_(metrics), window_samples_(window_samples), t0_(t0), t1_(t1) {
+    : rule_(rule), metrics_(metrics), window_samples_(window_samples), t0_(t0), t1_(t1),
+      floor_(Vector::Zero(metrics.dofs())) {
   if (rule.torque_p99) {
     above_p99_.assign(static_cast<std::size_t>(rule.torque_p99->size()), 0);
     // The type-7 quantile of N values lies at or above the order statistic
@@ -61,9 +62,9 @@ void StopWatch::on_sample(const sim::Sample& s) {
     }
   }
   if (const auto& budget = rule_.torque_rms) {
-    const Vector floor = *metrics_.floor_of(metrics::rms_tau, window_samples_);
+    metrics_.floor_of(metrics::rms_tau, window_samples_, floor_);
     for (Eigen::Index j = 0; j < budget->size(); ++j) {
-      if (floor[j] > (*budget)[j]) {
+      if (floor_[j] > (*budget)[j]) {
         throw sim::StopRun{sim::EndReason::stopped_over_budget, s.t,
                            joint_text(j) + ": the window's |tau| energy so far puts its RMS over the budget of " +
                                describe((*budget)[j]) + " N·m"};
@@ -71,9 +72,9 @@ void StopWatch::on_sample(const sim::Sample& s) {
     }
   }
   if (std::isfinite(rule_.race_above)) {
-    if (const auto floor = metrics_.floor_of(rule_.race.metric, window_samples_)) {
+    if (metrics_.floor_of(rule_.race.metric, window_samples_, floor_)) {
       const double scale = metrics::file_scale(metrics::kMetrics[rule_.race.metric].unit);
-      const double worst = floor->maxCoeff() * scale;
+      const double worst = floor_.maxCoeff() * scale;
       if (worst >= rule_.race_above) {
         throw sim::StopRun{sim::EndReason::stopped_by_race, s.t,
                            rule_.race.key() + " is at least " + describe(worst) + ", not below the race's " +

@@ -61,6 +61,7 @@ class StopWatch final : public sim::SampleObserver {
   /// make the completed run's type-7 99th percentile exceed it.
   std::vector<long> above_p99_;
   long decides_p99_ = 0;
+  Vector floor_;  // a metric's floor so far, per joint (sized once)
 };
 
 }  // namespace elbench::experiment

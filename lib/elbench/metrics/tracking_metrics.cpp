@@ -89,10 +89,13 @@ TrackingMetrics MetricsAccumulator::result(const sim::ConstraintVerdict& constra
   return m;
 }
 
-std::optional<Vector> MetricsAccumulator::floor_of(Metric m, long window_samples) const {
+bool MetricsAccumulator::floor_of(Metric m, long window_samples, Vector& floor) const {
   const double n = static_cast<double>(std::max(window_samples, m_.window_samples));
   // A sum over the window only grows, and the whole window's count divides it.
-  const auto rms = [&](const Vector& sum) -> Vector { return n > 0 ? (sum / n).cwiseSqrt() : Vector(sum * 0.0); };
+  const auto rms = [&](const Vector& sum) {
+    for (Eigen::Index i = 0; i < sum.size(); ++i) floor[i] = n > 0 ? std::sqrt(sum[i] / n) : 0.0;
+    return true;
+  };
   switch (m) {
     case rms_e: return rms(sum_e2_);
     case rms_ed: return rms(sum_ed2_);
@@ -100,8 +103,8 @@ std::optional<Vector> MetricsAccumulator::floor_of(Metric m, long window_samples
     case peak_e:
     case peak_ed:
     case peak_tau:
-    case tv_tau: return m_.values[m];
-    default: return std::nullopt;
+    case tv_tau: floor = m_.values[m]; return true;
+    default: return false;
   }
 }
 

@@ -67,15 +67,17 @@ class MetricsAccumulator final : public sim::SampleObserver {
   /// The window [t0, t1] (s) alone: no saturation, no bursts unless log_rate (Hz) is given.
   MetricsAccumulator(int dofs, double t0, double t1, double log_rate = 0.0);
   void on_sample(const sim::Sample& s) override;
+  int dofs() const { return static_cast<int>(sum_e2_.size()); }
   /// The figures so far (a failed run's are those up to its failure), with
   /// the bound figures of the run's constraint check.
   TrackingMetrics result(const sim::ConstraintVerdict& constraint) const;
   /// What the finished run's metric m will be at least, per joint (SI),
   /// from the samples so far, for a window of `window_samples` samples in
-  /// all: the window's sums over that count, its maxima as they stand.
-  /// None for a metric no partial run bounds (a share, a percentile, the
-  /// constraint's figures).
-  std::optional<Vector> floor_of(Metric m, long window_samples) const;
+  /// all, into `floor` (sized n; no allocation: called per sample): the
+  /// window's sums over that count, its maxima as they stand. False, and
+  /// `floor` untouched, for a metric no partial run bounds (a share, a
+  /// percentile, the constraint's figures).
+  bool floor_of(Metric m, long window_samples, Vector& floor) const;
 
  private:
   double t0_, t1_;

@@ -151,7 +151,6 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
   // weight times it, cannot be below the threshold.
   const double decides = race_above / worst_weight(plan.cvar_level(), draws.runs());
   std::atomic<bool> decided{false};
-  std::vector<double> simulated(n, 0.0);
   std::vector<char> stiff(n, 0);
   // A draw whose bound is left, or whose torque budget is broken, costs by
   // how long it held, whatever follows: the rest of its run is not
@@ -187,7 +186,7 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
         const scenario::Scenario& s = *cell.scenario;
         const study::ControllerRun& run = outcome.run;
         const sim::RunResult& r = run.result;
-        simulated[i] = out.end_t[i] = r.end.t;
+        out.end_t[i] = r.end.t;
         out.ends[i] = sim::to_string(r.end.reason);
         stiff[i] = turned_stiff(run);
         if (r.end.reason == sim::EndReason::stopped_by_race) {  // this draw's floor, or another draw, decided it
@@ -229,7 +228,7 @@ DrawScores score(const tune::TunePlan& plan, const sweep::SweepPlan& draws, cons
       loop);
   // Decided by some draw's own value, whichever ran first: the same for any thread count.
   out.pruned = decided.load();
-  for (const double t : simulated) out.simulated_s += t;
+  for (const double t : out.end_t) out.simulated_s += t;  // a draw not run: 0
   out.stiff = std::count(stiff.begin(), stiff.end(), 1);
   out.infeasible = std::count_if(out.costs.begin(), out.costs.end(), [](double c) { return !std::isfinite(c); });
   return out;
