@@ -54,6 +54,16 @@ std::optional<Vector> torque_budget(const YamlNode& t, const Scenario& scenario)
   return per_joint(t, scenario.dofs(), 1.0, positive, true);
 }
 
+/// The choice a node names, of two; fails with both names otherwise.
+template <class Choice>
+Choice named(const YamlNode& node, const std::pair<const char*, Choice> (&choices)[2]) {
+  const std::string name = node.text();
+  for (const auto& [text, choice] : choices) {
+    if (name == text) return choice;
+  }
+  node.fail(std::string("must be ") + choices[0].first + " or " + choices[1].first + ", got '" + name + "'");
+}
+
 }  // namespace
 
 TorqueBudgets torque_budgets(const std::string& text, const std::string& file, const Scenario& scenario) {
@@ -143,25 +153,9 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   if (const auto t = block->find("torque_p99")) plan.torque_p99_ = torque_budget(*t, scenario);
   if (const auto t = block->find("torque_rms")) plan.torque_rms_ = torque_budget(*t, scenario);
   if (const auto g = block->find("global")) {
-    const std::string name = g->text();
-    if (name == "crs2") {
-      plan.global_search_ = GlobalSearch::crs2;
-    } else if (name == "esch") {
-      plan.global_search_ = GlobalSearch::esch;
-    } else {
-      g->fail("must be crs2 or esch, got '" + name + "'");
-    }
+    plan.global_search_ = named<GlobalSearch>(*g, {{"crs2", GlobalSearch::crs2}, {"esch", GlobalSearch::esch}});
   }
-  if (const auto p = block->find("prune")) {
-    const std::string name = p->text();
-    if (name == "race") {
-      plan.prune_ = Prune::race;
-    } else if (name == "none") {
-      plan.prune_ = Prune::none;
-    } else {
-      p->fail("must be race or none, got '" + name + "'");
-    }
-  }
+  if (const auto p = block->find("prune")) plan.prune_ = named<Prune>(*p, {{"race", Prune::race}, {"none", Prune::none}});
   return plan;
 }
 
