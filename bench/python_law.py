@@ -5,8 +5,9 @@ Zero torque in Python (returning a preallocated array, so the law's own
 arithmetic is nothing) against pd_gravity with Kp = Kd = 1e-12 on an arm
 without gravity (zero torque to 1e-12 N·m): the same run, the same right-hand-side
 evaluations, one thread. The overhead per call is the difference of their
-wall times over the evaluations; a Python ASMC (adaptive state, a handful
-of NumPy operations) is timed the same way against the C++ asmc.
+wall times over the evaluations; the Python ASMC of examples/python_law
+(adaptive state, a handful of NumPy operations) is timed the same way
+against the C++ asmc.
 Medians of 5 runs. Not a test: speed is measured here, not asserted.
 
   bench/python_law.py [BUILD]   (default build/)
@@ -22,6 +23,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build"), "python"))
 import elbench  # noqa: E402
 
+sys.path.insert(0, os.path.join(ROOT, "examples", "python_law"))
+from python_asmc import PythonAsmc  # noqa: E402  (the law test/python_test.py checks against asmc)
+
 
 class Zero:
     def __init__(self, gains, dofs):
@@ -29,20 +33,6 @@ class Zero:
 
     def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref, b):
         return self.tau
-
-
-class PythonAsmc:
-    """asmc as test/python_test.py writes it: s = ė + λe, τ = −K s − K̂ s/max(‖s‖, ϖ), K̂̇ = γ‖s‖ − σK̂."""
-
-    def __init__(self, gains, dofs):
-        self.lam, self.k = np.full(dofs, 1.2), np.full(dofs, 4.0)
-        self.gamma, self.sigma, self.layer = 5.0, 0.1, 0.05
-        self.z0 = [0.1]
-
-    def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref, b, z):
-        s = (qd - qd_ref) + self.lam * (q - q_ref)
-        norm = np.sqrt(s @ s)
-        return -self.k * s - z[0] * s / max(norm, self.layer), [self.gamma * norm - self.sigma * z[0]]
 
 
 elbench.register_controller("python_zero", Zero, "bench: zero torque in Python")

@@ -8,6 +8,7 @@ round-off; a bad gain or a Python exception is an error naming the
 controller; a Python law's tunable gains tune as the C++ law it equals; a
 sweep from Python is byte-identical to `elbench sweep`."""
 import os
+import sys
 import subprocess
 import tempfile
 
@@ -149,19 +150,8 @@ except RuntimeError as e:
     check("controller 'broken'" in str(e) and "oops" in str(e), f"a Python exception names the controller: {e}")
 
 
-class PythonAsmc:
-    """asmc in Python, its adaptive gain K̂ the law's state z (z0 = [K0]):
-    s = ė + λe, τ = −K s − K̂ s/max(‖s‖, ϖ), K̂̇ = γ‖s‖ − σK̂."""
-
-    def __init__(self, gains, dofs):
-        self.lam, self.k = np.full(dofs, 1.2), np.full(dofs, 4.0)
-        self.gamma, self.sigma, self.layer = 5.0, 0.1, 0.05
-        self.z0 = [0.1]
-
-    def torque(self, t, q, qd, q_ref, qd_ref, qdd_ref, b, z):
-        s = (qd - qd_ref) + self.lam * (q - q_ref)
-        norm = np.sqrt(s @ s)
-        return -self.k * s - z[0] * s / max(norm, self.layer), [self.gamma * norm - self.sigma * z[0]]
+sys.path.insert(0, os.path.join(source, "examples", "python_law"))
+from python_asmc import PythonAsmc  # noqa: E402  (shared with bench/python_law.py)
 
 
 class PythonComputedTorque:
