@@ -2,14 +2,17 @@
 // studies with a known answer, as issue 34 asks: 5 laws whose tuned scores
 // differ by 0 to 2 noise standard deviations, 5 search seeds each, 32 test
 // draws, 2000 simulated studies. Each law's rank interval must cover its
-// true (mid-)rank in at least 94 % of them. The probability-of-improvement
-// intervals' false alarms where no law differs are measured and printed:
-// 7.3 % of pairs against a nominal 5 % (issue 34 keeps that open).
-// Slow (2000 bootstraps of 500 resamples each, twice): the slow binary.
+// true (mid-)rank in at least 94 % of them, and where no law differs a pair
+// may be declared different (its probability-of-improvement interval leaves
+// out 0.5) in at most 5 % of pairs: the nominal percentile gave 7.3 %, the
+// expanded one 1.8 %. The suite's hierarchical intervals the same, on a null
+// suite of 5 families × 3 scenarios.
+// Slow (2000 bootstraps of 500 resamples each, three times): the slow binary.
 #include <catch2/catch.hpp>
 #include <random>
 
 #include "elbench/stats/tuned_ranking.hpp"
+#include "elbench/suite/ranking.hpp"
 
 using namespace elbench;
 
@@ -69,5 +72,45 @@ TEST_CASE("rank intervals cover each law's true rank in at least 94 % of 2000 si
     }
     WARN("effect step " << step << ": rank coverage " << c.rank[0] << " " << c.rank[1] << " " << c.rank[2] << " "
                         << c.rank[3] << " " << c.rank[4] << "; pairs declared different " << c.different);
+    // Equal laws: a pair declared different is a false alarm, at most the 5 % a 95 % interval allows.
+    if (step == 0.0) CHECK(c.different <= 0.05);
   }
+}
+
+TEST_CASE("a null suite's intervals: a pair declared different in at most 5 % of pairs, ranks covering 3",
+          "[stats][ranking][coverage][suite]") {
+  // 5 exchangeable laws on 5 families of 3 scenarios: per law and family an
+  // effect N(0, 1) its scenarios share (one task), per scenario N(0, 0.5²).
+  // Every law's true mean rank is 3; no pair differs.
+  constexpr int kLaws = 5, kFamilies = 5, kPerFamily = 3, kStudies = 2000;
+  std::mt19937_64 rng(20261226);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  suite::Families families;
+  for (int f = 0; f < kFamilies; ++f) families.insert(families.end(), kPerFamily, static_cast<std::size_t>(f));
+  long pairs = 0, different = 0, covered = 0;
+  for (int k = 0; k < kStudies; ++k) {
+    suite::ScoreTable scores(kFamilies * kPerFamily, std::vector<double>(kLaws));
+    for (int f = 0; f < kFamilies; ++f) {
+      for (int l = 0; l < kLaws; ++l) {
+        const double task = normal(rng);
+        for (int s = 0; s < kPerFamily; ++s) {
+          scores[static_cast<std::size_t>(f * kPerFamily + s)][static_cast<std::size_t>(l)] = task + 0.5 * normal(rng);
+        }
+      }
+    }
+    const suite::Ranking r = suite::rank_laws(scores, families, 500, static_cast<std::uint64_t>(k));
+    for (int a = 0; a < kLaws; ++a) {
+      covered += r.lo[static_cast<std::size_t>(a)] <= 3.0 && 3.0 <= r.hi[static_cast<std::size_t>(a)];
+      for (int b = a + 1; b < kLaws; ++b) {
+        ++pairs;
+        different += r.improvement_lo[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] > 0.5 ||
+                     r.improvement_hi[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] < 0.5;
+      }
+    }
+  }
+  const double share = static_cast<double>(different) / static_cast<double>(pairs);
+  const double coverage = static_cast<double>(covered) / static_cast<double>(kStudies * kLaws);
+  WARN("null suite: pairs declared different " << share << ", rank coverage " << coverage);
+  CHECK(share <= 0.05);
+  CHECK(coverage >= 0.94);
 }

@@ -93,6 +93,55 @@ TEST_CASE("the bootstrap interval covers a known median about 95 % of the time",
   CHECK(covered <= 198);
 }
 
+TEST_CASE("the order-statistic interval of a median is the sign test's, with its exact coverage", "[stats]") {
+  // n = 20: P(Bin(20, 1/2) <= 5) = 21700 / 2^20, so [x(6), x(15)] covers
+  // 1 - 2 * 21700 / 2^20 = 95.86 % (SciPy: 1 - 2 * binom.cdf(5, 20, 0.5)); k = 7
+  // would cover 1 - 2 * binom.cdf(6, 20, 0.5) = 88.5 %, under 95 %.
+  std::vector<double> x(20);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<double>((7 * i) % 20);  // 0..19 shuffled
+  const stats::Interval m = stats::median_interval(x);
+  CHECK(m.estimate == 9.5);
+  CHECK(m.lo == 5.0);  // x(6) of 0..19
+  CHECK(m.hi == 14.0);  // x(15)
+  CHECK(m.n == 20);
+  CHECK(stats::median_coverage(20) == Approx(1.0 - 2.0 * 21700.0 / 1048576.0).epsilon(1e-12));
+  // Below 6 values the range is the widest there is: 1 - 2^(1-n).
+  const stats::Interval five = stats::median_interval({4.0, 1.0, 3.0, 5.0, 2.0});
+  CHECK((five.lo == 1.0 && five.hi == 5.0 && five.estimate == 3.0));
+  CHECK(stats::median_coverage(5) == Approx(0.9375).epsilon(1e-12));
+  CHECK(stats::median_coverage(6) == Approx(0.96875).epsilon(1e-12));  // n = 6: the range covers 1 - 2/64
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK(stats::median_interval({nan, 0.7}).n == 1);
+  CHECK(stats::median_interval({nan}).n == 0);
+}
+
+TEST_CASE("the order-statistic interval covers a known median at least 95 % of the time", "[stats]") {
+  // 2000 samples of 20 uniforms, true median 0.5: the exact coverage is 95.86 %,
+  // whose binomial SE over 2000 trials is 0.45 points; 95 % is 1.9 SE below it.
+  // The percentile bootstrap covered 93.6-94.4 % here (issue 34).
+  int covered = 0;
+  constexpr int kTrials = 2000, kSize = 20;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    std::vector<double> sample(kSize);
+    for (int i = 0; i < kSize; ++i) {
+      sample[static_cast<std::size_t>(i)] = counter_uniform(11, 1, static_cast<std::uint64_t>(trial), static_cast<std::uint64_t>(i));
+    }
+    const stats::Interval ci = stats::median_interval(sample);
+    covered += ci.lo <= 0.5 && 0.5 <= ci.hi;
+  }
+  CHECK(covered >= 1880);  // 94 %: 4 SE below the exact 95.86 %
+  CHECK(covered <= 1950);  // 97.5 %: 3.6 SE above
+}
+
+TEST_CASE("the expanded percentile's tail equals Hesterberg's formula computed by SciPy", "[stats]") {
+  // scipy.stats.norm.cdf(-sqrt(n / (n - 1)) * scipy.stats.t.ppf(0.975, n - 1)).
+  CHECK(stats::expanded_percentile_tail(5) == Approx(0.0009541005518824723).epsilon(1e-9));
+  CHECK(stats::expanded_percentile_tail(4) == Approx(0.00011903073915292735).epsilon(1e-9));
+  CHECK(stats::expanded_percentile_tail(20) == Approx(0.01588082992034985).epsilon(1e-9));
+  CHECK(stats::expanded_percentile_tail(100000) == Approx(0.025).epsilon(1e-4));  // the nominal tail, in the limit
+  CHECK(std::isnan(stats::expanded_percentile_tail(1)));
+}
+
 TEST_CASE("the Wilcoxon signed-rank test equals SciPy 1.10's scipy.stats.wilcoxon", "[stats]") {
   struct Case {
     const char* name;

@@ -63,9 +63,10 @@ void print_ensemble(std::ostream& out, const study::EnsembleSummary& e, const st
   char head[320];
   std::snprintf(head, sizeof head,
                 "ensemble of %d replicas: q(0) moved by a uniform draw within ±%g deg per joint, each replica its own "
-                "sensor noise;\nmedians over the replicas that completed, with 95 %% percentile-bootstrap intervals "
-                "(B = %d); shares with 95 %% Clopper-Pearson intervals",
-                e.replicas, repeat.perturbation * kDegPerRad, stats::kBootstrapResamples);
+                "sensor noise;\nmedians over the replicas that completed, with exact order-statistic intervals "
+                "(%.1f %% at %d replicas); shares with 95 %% Clopper-Pearson intervals",
+                e.replicas, repeat.perturbation * kDegPerRad, 100.0 * stats::median_coverage(e.replicas),
+                e.replicas);
   out << "\n" << wrapped(head, kTerminalWidth, 2, false) << "\n";
   const std::size_t n = e.controllers.empty() ? 0 : e.controllers[0].metrics[metrics::rms_e].size();
   const auto joint = [&](std::size_t j) { return j < joints.size() ? joints[j] : "θ" + std::to_string(j + 1); };

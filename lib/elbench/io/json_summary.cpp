@@ -176,7 +176,8 @@ Json ensemble_json(const EnsembleReport& e) {
   return {{"replicas", e.summary.replicas},
           {"perturbation_deg", e.repeat.perturbation * kDegPerRad},
           {"level", stats::kLevel},
-          {"bootstrap", {{"resamples", stats::kBootstrapResamples}, {"seed", stats::kBootstrapSeed}}},
+          {"median_interval",
+           {{"method", "order statistics"}, {"coverage", stats::median_coverage(e.summary.replicas)}}},
           {"reference", e.summary.reference},
           {"controllers", controllers}};
 }

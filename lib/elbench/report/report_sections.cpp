@@ -201,7 +201,7 @@ Markup run_section(const Input& input, std::vector<ReadFile>& files) {
     const auto interval = [](json& m) { return "[" + sig(number(m["lo"]), 4) + ", " + sig(number(m["hi"]), 4) + "]"; };
     Table t{"Over " + str(e["replicas"]) + " replicas (q(0) moved by at most " + sig(number(e["perturbation_deg"])) +
                 " deg): the share that kept the bound and that completed with their " + sig(100 * number(e["level"])) +
-                " % intervals, and each figure's median over replicas with its bootstrap interval",
+                " % intervals, and each figure's median over replicas with its order-statistic interval",
             {"controller", "joint", "kept the bound", "interval", "completed", "interval", "RMS e median (deg)",
              "interval", "peak e median (deg)", "interval", "τ p99 median (N·m)", "interval"},
             {}};
@@ -473,7 +473,7 @@ Markup tune_section(const Input& input, std::vector<ReadFile>& files) {
     << budget_text("torque_p99") << ", RMS |τ| over " << budget_text("torque_rms") << "</dd><dt>search</dt><dd>"
     << (s.contains("global_search") ? str(s["global_search"]) : std::string("crs2")) << ", then a local stage</dd></dl>\n";
   Table t{"Default against tuned gains; test: feasible draws, and the median worst joint's " + objective +
-              " over the feasible ones with its 95 % bootstrap interval",
+              " over the feasible ones with its 95 % order-statistic interval",
           {"law", "gains: default → tuned", "evaluations", "train objective, default", "train objective, tuned",
            "test feasible, default", "test median, default", "95 %, default", "test feasible, tuned",
            "test median, tuned", "95 %, tuned"},
@@ -556,8 +556,8 @@ Markup suite_section(const Input& input) {
     }
     return at(s["profile"]["rho"][l], best);
   };
-  Table t{"Ranking across scenarios: mean rank with its 95 % interval (bootstrap over scenarios); ρ(τ): the share of "
-          "scenarios where the law is within τ times the best; the mean rank by each metric (how the ranking moves with it)",
+  Table t{"Ranking across scenarios: mean rank with its 95 % interval (bootstrap over families, then scenarios); "
+          "ρ(τ): the share of scenarios where the law is within τ times the best; the mean rank by each metric (how the ranking moves with it)",
           {"law", "mean rank", "95 %", "ρ(1): best", "ρ(2)", "ρ(10)"},
           {}};
   json& by = s["mean_rank_by_metric"];

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <boost/math/distributions/binomial.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <limits>
 
@@ -27,6 +29,43 @@ Interval bootstrap_median(const std::vector<double>& values, int resamples, std:
   std::vector<std::vector<double>> singletons;
   for (const double v : values) singletons.push_back({v});
   return cluster_bootstrap_median(singletons, resamples, seed, level);
+}
+
+namespace {
+
+/// The largest k with 1 − 2 P(Bin(n, ½) ≤ k − 1) ≥ level, or 1 where none is.
+long order_statistic_rank(long n, double level) {
+  const boost::math::binomial_distribution<> half(static_cast<double>(n), 0.5);
+  long k = 1;
+  while (2 * (k + 1) <= n + 1 && 1.0 - 2.0 * boost::math::cdf(half, static_cast<double>(k)) >= level) ++k;
+  return k;
+}
+
+}  // namespace
+
+Interval median_interval(const std::vector<double>& values, double level) {
+  std::vector<double> x;
+  for (const double v : values) {
+    if (!std::isnan(v)) x.push_back(v);
+  }
+  if (x.empty()) return {kNaN, kNaN, kNaN, 0};
+  std::sort(x.begin(), x.end());
+  const long n = static_cast<long>(x.size()), k = order_statistic_rank(n, level);
+  return {median(x), x[static_cast<std::size_t>(k - 1)], x[static_cast<std::size_t>(n - k)], n};
+}
+
+double median_coverage(long n, double level) {
+  if (n <= 0) return 0.0;
+  const long k = order_statistic_rank(n, level);
+  return 1.0 - 2.0 * boost::math::cdf(boost::math::binomial_distribution<>(static_cast<double>(n), 0.5),
+                                      static_cast<double>(k - 1));
+}
+
+double expanded_percentile_tail(long units, double level) {
+  if (units < 2) return kNaN;
+  const double n = static_cast<double>(units), alpha = (1.0 - level) / 2.0;
+  const double t = boost::math::quantile(boost::math::students_t(n - 1.0), 1.0 - alpha);
+  return boost::math::cdf(boost::math::normal(), -std::sqrt(n / (n - 1.0)) * t);
 }
 
 namespace {

@@ -1,5 +1,7 @@
-// Confidence intervals of an ensemble's figures: a share (exact binomial)
-// and a median (percentile bootstrap). 95 % throughout, as the tables say.
+// Confidence intervals of an ensemble's figures: a share (exact binomial),
+// a median (exact order statistics; a cluster's by percentile bootstrap) and
+// the tail a bootstrap over few units reads. 95 % throughout, as the tables
+// say, except where fewer than 6 values cannot give it (median_coverage).
 #pragma once
 
 #include <cstdint>
@@ -35,6 +37,27 @@ Interval clopper_pearson(long successes, long trials, double level = kLevel);
 /// are left out (a figure a run did not reach).
 Interval bootstrap_median(const std::vector<double>& values, int resamples = kBootstrapResamples,
                           std::uint64_t seed = kBootstrapSeed, double level = kLevel);
+
+/// The sample median with its exact distribution-free interval, the sign
+/// test's: the order statistics [x(k), x(n+1−k)] with the largest k whose
+/// coverage 1 − 2 P(Bin(n, ½) < k) is at least `level` (at n = 20, [x(6),
+/// x(15)] at 95.9 %; the percentile bootstrap covered 93.6–94.4 % there).
+/// Below 6 values no k reaches 95 %: the interval is then the range, whose
+/// coverage median_coverage gives (93.75 % at 5). Ties only raise the
+/// coverage. NaN values are left out.
+Interval median_interval(const std::vector<double>& values, double level = kLevel);
+
+/// The coverage of median_interval's interval from n continuous values.
+double median_coverage(long n, double level = kLevel);
+
+/// The tail probability at which a percentile bootstrap over `units`
+/// independent units reads a `level` interval: Hesterberg's expanded
+/// percentile (The American Statistician 69, 2015), which widens the nominal
+/// (1 − level) / 2 by the factor √(n/(n−1)) t_{n−1} / z that a percentile
+/// interval of a mean of n units lacks (its "narrowness bias"). At n = 5 the
+/// 95 % interval reads the 0.1 % and 99.9 % points. NaN below 2 units: one
+/// unit says nothing of its spread.
+double expanded_percentile_tail(long units, double level = kLevel);
 
 /// The median of values that come in clusters (the replicas of one sweep
 /// run, which differ only below sensor resolution and are not independent

@@ -16,7 +16,7 @@ PairedComparison compare_paired(const std::vector<double>& law, const std::vecto
     c.wins += higher_is_better ? law[k] > reference[k] : law[k] < reference[k];
   }
   c.pairs = static_cast<long>(d.size());
-  c.difference = bootstrap_median(d);
+  c.difference = median_interval(d);
   c.test = wilcoxon_signed_rank(d);
   return c;
 }

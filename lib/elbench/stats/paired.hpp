@@ -12,7 +12,8 @@
 namespace elbench::stats {
 
 struct PairedComparison {
-  Interval difference;  ///< median of law − reference over the replicas, with its bootstrap interval
+  /// median of law − reference over the replicas, with its order-statistic interval (stats::median_interval)
+  Interval difference;
   long wins = 0;        ///< replicas where the law's value is better (lower, unless higher is better)
   long pairs = 0;       ///< replicas where both values exist
   SignedRankTest test;

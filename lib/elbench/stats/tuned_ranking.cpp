@@ -1,6 +1,7 @@
 #include "elbench/stats/tuned_ranking.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -57,9 +58,9 @@ std::vector<std::vector<double>> objectives(const std::vector<SearchTerms>& laws
   return out;
 }
 
-Interval with_interval(double estimate, std::vector<double>& resampled) {
+/// The interval between the `tail` and 1 − `tail` points of the resamples.
+Interval with_interval(double estimate, std::vector<double>& resampled, double tail = (1.0 - kLevel) / 2.0) {
   std::sort(resampled.begin(), resampled.end());
-  const double tail = (1.0 - kLevel) / 2.0;
   return {estimate, sample_quantile(resampled, tail), sample_quantile(resampled, 1.0 - tail),
           static_cast<long>(resampled.size())};
 }
@@ -122,9 +123,17 @@ TunedRanking rank_tuned_laws(const std::vector<SearchTerms>& laws, double alpha,
   TunedRanking out;
   for (std::size_t l = 0; l < n; ++l) out.rank.push_back(with_interval(point_rank[l], ranks[l]));
   out.improvement.assign(n, std::vector<Interval>(n, Interval{0.5, 0.5, 0.5, 0}));
+  // A probability of improvement compares a handful of searches a side:
+  // read at the expanded percentile of the fewer (the nominal one starred
+  // 7.3 % of pairs of equal laws at 5 searches a side, not 5 %). With one
+  // search a side nothing is known of the spread: [0, 1].
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t c = 0; c < n; ++c) {
-      if (a != c) out.improvement[a][c] = with_interval(improvement(point[a], point[c]), pairs[a][c]);
+      if (a == c) continue;
+      const double p = improvement(point[a], point[c]);
+      const double tail = expanded_percentile_tail(static_cast<long>(std::min(laws[a].size(), laws[c].size())));
+      out.improvement[a][c] = std::isnan(tail) ? Interval{p, 0.0, 1.0, static_cast<long>(resamples)}
+                                               : with_interval(p, pairs[a][c], tail);
     }
   }
   return out;

@@ -21,8 +21,9 @@ struct TunedRanking {
   /// of their places) with the 95 % percentile interval of its bootstrap ranks.
   std::vector<Interval> rank;
   /// improvement[a][b]: P(a search of law a scores below one of law b, ties
-  /// counting half) on the test draws, with its 95 % bootstrap interval;
-  /// improvement[a][a] is 0.5.
+  /// counting half) on the test draws, with its 95 % bootstrap interval read
+  /// at the expanded percentile of the fewer searches (stats::
+  /// expanded_percentile_tail; [0, 1] with one search); improvement[a][a] is 0.5.
   std::vector<std::vector<Interval>> improvement;
 };
 

@@ -81,7 +81,7 @@ EnsembleSummary summarize_ensemble(const std::vector<std::vector<ControllerRun>>
     for (int m = 0; m < metrics::kMetricCount; ++m) {
       for (int j = 0; j < dofs; ++j) {
         const std::vector<double> v = values_of(runs, c, m, j);
-        e.metrics[static_cast<std::size_t>(m)].push_back(stats::bootstrap_median(v));
+        e.metrics[static_cast<std::size_t>(m)].push_back(stats::median_interval(v));
         if (c != ref) {
           e.against[static_cast<std::size_t>(m)].push_back(stats::compare_paired(
               v, values_of(runs, ref, m, j), metrics::kMetrics[static_cast<std::size_t>(m)].higher_is_better));

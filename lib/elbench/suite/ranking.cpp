@@ -6,6 +6,9 @@
 #include <numeric>
 #include <random>
 
+#include "elbench/stats/intervals.hpp"
+#include "elbench/stats/sample_quantile.hpp"
+
 namespace elbench::suite {
 
 std::vector<std::vector<double>> ranks(const ScoreTable& scores) {
@@ -73,7 +76,7 @@ void weighted_figures(const std::vector<std::vector<double>>& r, const std::vect
 
 double quantile_of(std::vector<double>& v, double q) {
   std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)))];
+  return stats::sample_quantile(v, q);
 }
 
 }  // namespace
@@ -112,14 +115,20 @@ Ranking rank_laws(const ScoreTable& scores, const Families& families, int resamp
       for (std::size_t c = 0; c < laws; ++c) pairs[l][c].push_back(better[l][c]);
     }
   }
+  // Read at the expanded percentile of the top level's units (a suite has a
+  // handful of families; the nominal 2.5 % point is too narrow there). One
+  // scenario alone says nothing of the spread: ranks [1, laws], shares [0, 1].
+  const std::size_t units = members.size() > 1 ? members.size() : members.front().size();
+  const double tail = stats::expanded_percentile_tail(static_cast<long>(units));
   out.improvement_lo = out.improvement_hi = out.improvement;
   for (std::size_t l = 0; l < laws; ++l) {
-    out.lo.push_back(means[l].empty() ? out.mean_rank[l] : quantile_of(means[l], 0.025));
-    out.hi.push_back(means[l].empty() ? out.mean_rank[l] : quantile_of(means[l], 0.975));
+    const bool known = !std::isnan(tail) && !means[l].empty();
+    out.lo.push_back(known ? quantile_of(means[l], tail) : 1.0);
+    out.hi.push_back(known ? quantile_of(means[l], 1.0 - tail) : static_cast<double>(laws));
     for (std::size_t c = 0; c < laws; ++c) {
-      if (pairs[l][c].empty()) continue;
-      out.improvement_lo[l][c] = quantile_of(pairs[l][c], 0.025);
-      out.improvement_hi[l][c] = quantile_of(pairs[l][c], 0.975);
+      if (l == c) continue;
+      out.improvement_lo[l][c] = known ? quantile_of(pairs[l][c], tail) : 0.0;
+      out.improvement_hi[l][c] = known ? quantile_of(pairs[l][c], 1.0 - tail) : 1.0;
     }
   }
   out.wins.assign(laws, std::vector<int>(laws, 0));

@@ -26,7 +26,7 @@ using Families = std::vector<std::size_t>;
 
 struct Ranking {
   std::vector<double> mean_rank;       ///< per law: the mean over families of its mean rank in each
-  std::vector<double> lo, hi;          ///< its 95 % percentile interval, resampling families, then scenarios
+  std::vector<double> lo, hi;          ///< its 95 % interval, resampling families, then scenarios (expanded percentile)
   std::vector<std::vector<int>> wins;  ///< wins[a][b]: scenarios where a scored strictly below b
   /// improvement[a][b]: the family-weighted share of scenarios where a
   /// ranks above b (ties half), with its 95 % interval from the same

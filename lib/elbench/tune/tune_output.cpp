@@ -43,13 +43,13 @@ std::string objective_text(double v, double floor, const io::ColumnFormat& forma
 
 std::string test_cell(const DrawScores& s, const io::ColumnFormat& format) {
   const auto f = feasible(s);
-  const stats::Interval m = stats::bootstrap_median(f);
+  const stats::Interval m = stats::median_interval(f);
   return std::to_string(f.size()) + "/" + std::to_string(s.costs.size()) + "  " +
          (m.n ? format(m.estimate) + " [" + format(m.lo) + ", " + format(m.hi) + "]" : std::string("—"));
 }
 
-/// A law's test objectives over its searches: the median with its 95 %
-/// bootstrap interval over seeds, and the least and largest.
+/// A law's test objectives over its searches: the median with its exact
+/// order-statistic interval over seeds, and the least and largest.
 struct OverSeeds {
   stats::Interval median;
   double min = 0.0, max = 0.0;
@@ -58,7 +58,7 @@ struct OverSeeds {
 OverSeeds over_seeds(const LawTuning& t) {
   std::vector<double> v;
   for (const SeedSearch& s : t.searches) v.push_back(s.test_objective);
-  return {stats::bootstrap_median(v), *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+  return {stats::median_interval(v), *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
 }
 
 /// One format for the training objectives of every law, one for every test figure.
@@ -76,7 +76,7 @@ io::ColumnFormat test_format(const std::vector<LawTuning>& tunings) {
   std::vector<double> values;
   for (const LawTuning& t : tunings) {
     for (const DrawScores* s : {&t.test_default, &t.test_tuned}) {
-      const stats::Interval m = stats::bootstrap_median(feasible(*s));
+      const stats::Interval m = stats::median_interval(feasible(*s));
       if (m.n) values.insert(values.end(), {m.estimate, m.lo, m.hi});
     }
   }
@@ -87,7 +87,7 @@ io::ColumnFormat test_format(const std::vector<LawTuning>& tunings) {
 /// worst_joint_rms_e_deg for the default one.
 nlohmann::json scores_json(const DrawScores& s, const std::string& objective) {
   const auto f = feasible(s);
-  const stats::Interval m = stats::bootstrap_median(f);
+  const stats::Interval m = stats::median_interval(f);
   nlohmann::json costs = nlohmann::json::array();
   for (const double c : s.costs) costs.push_back(std::isfinite(c) ? nlohmann::json(c) : nlohmann::json(nullptr));
   return {{"feasible", f.size()},
@@ -157,6 +157,7 @@ nlohmann::json over_seeds_json(const LawTuning& t) {
   return {{"searches", t.searches.size()},
           {"median_test_objective", o.median.estimate},
           {"interval_95", {o.median.lo, o.median.hi}},
+          {"interval_coverage", stats::median_coverage(static_cast<long>(t.searches.size()))},
           {"min", o.min},
           {"max", o.max}};
 }
@@ -237,7 +238,7 @@ void print_ranking_section(std::ostream& out, const TuneInfo& info, const std::v
   out << "\n"
       << io::wrapped("ranking over " + std::to_string(info.seeds) + " searches per law and the test draws (bootstrap, "
                      "95 %): rank [interval], and P(the row's tune scores below the column's), * where its interval "
-                     "leaves out 0.5",
+                     "(an expanded percentile, for few searches) leaves out 0.5",
                      io::kTerminalWidth, 2, false)
       << "\n";
   std::vector<std::vector<std::string>> rows{{"law", "rank [95 %]"}};
@@ -274,7 +275,7 @@ void print_law_rows(std::ostream& out, const TuneInfo& info, const std::vector<L
        << global_name(info.global_search) << ", then local"
        << (info.prune == Prune::race ? ", racing (a candidate's runs end once it cannot matter to the search)" : "")
        << "\n"
-       << "test: feasible draws and the median worst joint's " << info.objective << " [95 % bootstrap]";
+       << "test: feasible draws and the median worst joint's " << info.objective << " [95 % order-statistic interval]";
   out << io::wrapped(head.str(), io::kTerminalWidth, 2, false) << "\n\n";
   std::vector<std::vector<std::string>> rows{
       {"law", "gains: default -> tuned", "train objective", "test, default", "test, tuned"}};
@@ -290,7 +291,13 @@ void print_law_rows(std::ostream& out, const TuneInfo& info, const std::vector<L
   }
   const io::ColumnFormat seed_format(seed_values, 3, 10);
   const bool seeded = info.seeds > 1;
-  if (seeded) rows.front().push_back("test objective over " + std::to_string(info.seeds) + " seeds: median [95 %] (min-max)");
+  if (seeded) {
+    // Below 6 searches no order-statistic interval reaches 95 %: its own coverage is said.
+    char seeds_head[96];
+    std::snprintf(seeds_head, sizeof seeds_head, "test objective over %ld seeds: median [%.3g %%] (min-max)",
+                  info.seeds, 100.0 * stats::median_coverage(info.seeds));
+    rows.front().push_back(seeds_head);
+  }
   for (const LawTuning& t : tunings) {
     std::string gains;
     for (std::size_t i = 0; i < t.space.size(); ++i) {
