@@ -69,6 +69,7 @@ add_library(elbench_core
   elbench/tune/search.cpp
   elbench/tune/tune_study.cpp
   elbench/tune/tune_output.cpp
+  elbench/tune/budget_curve.cpp
   elbench/suite/suite_plan.cpp
   elbench/suite/ranking.cpp
   elbench/suite/run_suite.cpp

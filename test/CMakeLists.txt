@@ -27,6 +27,7 @@ add_executable(elbench_tests
   npy_reader_test.cpp
   scenario_template_test.cpp
   tune_test.cpp
+  budget_curve_test.cpp
   suite_test.cpp
   registry_test.cpp
   realism_test.cpp
@@ -374,6 +375,9 @@ add_test(NAME golden.compare_refuses_what_it_guards
 # per joint what elbench's bursts metric counts on pick_place (docs/verdicts.md).
 add_test(NAME count_bursts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/count_bursts_test.py
                                    ${PROJECT_SOURCE_DIR}/scripts/count-bursts $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
+# elbench tune --budget 16,32: a tune per budget, and a curve recomputed from their summaries.
+add_test(NAME tune.budget_curve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/budget_curve_cli_test.py
+                                   $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
 # elbench tune on the PUMA: tuned_sets.txt given to a sweep of the test seed scores the test draws as the tune did.
 add_test(NAME tune.puma_tuned_sets_rescored COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tune_puma_test.py
                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})

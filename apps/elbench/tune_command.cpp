@@ -11,6 +11,7 @@
 #include "elbench/io/json_summary.hpp"
 #include "elbench/scenario/load_scenario.hpp"
 #include "elbench/tune/tune_plan.hpp"
+#include "elbench/tune/budget_curve.hpp"
 #include "elbench/tune/tune_output.hpp"
 
 namespace elbench::cli {
@@ -32,7 +33,9 @@ void print_tunables(std::ostream& out) {
 
 po::options_description tune_options() {
   po::options_description o("tune options");
-  o.add_options()("budget", po::value<long>(), "closed-loop simulations per law (required)")(
+  o.add_options()("budget", po::value<std::string>(),
+                  "closed-loop simulations per law (required); several, increasing and comma-separated, "
+                  "make a budget curve")(
       "out", po::value<std::string>(), "output directory (default: tune-NAME); a rerun resumes from its journals")(
       "controllers", po::value<std::string>(), "comma-separated laws to tune (default: every tunable law)")(
       "threads", threads_value(), "worker threads (0: one per core)")(
@@ -44,6 +47,30 @@ po::options_description tune_options() {
       "no-progress", kNoProgressHelp)("help,h", "print this help");
   return o;
 }
+
+namespace {
+
+/// --budget's values: one budget, or the increasing budgets of a curve.
+std::vector<long> budgets_option(const std::string& text) {
+  std::vector<long> out;
+  for (const std::string& item : split_commas(text)) {
+    long b = 0;
+    try {
+      std::size_t used = 0;
+      b = std::stol(item, &used);
+      if (used != item.size()) b = 0;
+    } catch (const std::exception&) {
+      b = 0;
+    }
+    if (b < 1 || b > 10000000) throw UsageError("--budget: '" + item + "' must be a whole number from 1 to 10000000");
+    if (!out.empty() && b <= out.back()) throw UsageError("--budget: a budget curve's budgets must increase");
+    out.push_back(b);
+  }
+  if (out.empty()) throw UsageError("--budget: must be a whole number from 1 to 10000000");
+  return out;
+}
+
+}  // namespace
 
 int tune_command(const std::vector<std::string>& args) {
   const po::options_description opts = tune_options();
@@ -59,8 +86,7 @@ int tune_command(const std::vector<std::string>& args) {
   }
   if (!vm.count("scenario")) throw UsageError("tune needs a SCENARIO.yaml");
   if (!vm.count("budget")) throw UsageError("tune needs --budget N (closed-loop simulations per law)");
-  const long budget = vm["budget"].as<long>();
-  if (budget < 1 || budget > 10000000) throw UsageError("--budget: must be a whole number from 1 to 10000000");
+  const std::vector<long> budgets = budgets_option(vm["budget"].as<std::string>());
   const long seed = vm["seed"].as<long>();
   if (seed < 0) throw UsageError("--seed: must be >= 0");
   const std::string file = vm["scenario"].as<std::string>();
@@ -70,7 +96,6 @@ int tune_command(const std::vector<std::string>& args) {
   const tune::TunePlan plan = tune::TunePlan::parse(text, file, sets);
 
   tune::TuneOptions o;
-  o.budget = budget;
   o.seed = static_cast<std::uint64_t>(seed);
   o.threads = thread_option(vm);
   if (vm.count("controllers")) {
@@ -81,34 +106,60 @@ int tune_command(const std::vector<std::string>& args) {
     }
   }
   const std::string out_dir = vm.count("out") ? path_option(vm, "out") : default_folder("tune", plan.train().name());
+  // A curve's budgets each tune in a folder of their own, DIR/budget-B, beside DIR/budget_curve.json.
+  const bool curve = budgets.size() > 1;
+  const auto folder_of = [&](long budget) {
+    return curve ? (std::filesystem::path(out_dir) / ("budget-" + std::to_string(budget))).string() : out_dir;
+  };
   if (dry_run()) {
     io::check_output_folder(out_dir, "tune");
     return dry_run_done("tune");
   }
   io::make_output_folder(out_dir, "tune");  // made before the work, as a sweep's
-  o.journal_dir = out_dir;
-  // A journal made with another plugin build, plant file or elbench build is another tune's.
-  o.fingerprint = tune::tune_fingerprint(experiment::identity(study_inputs(vm, text, file, sets)), budget, o.seed);
-  // One count over the whole tune, in simulations: every law's search and test scores; a resumed
-  // journal's evaluations count as done without weighing on the rate (issue 36).
+  for (const long budget : budgets) io::make_output_folder(folder_of(budget), "tune");
+  const std::string inputs = experiment::identity(study_inputs(vm, text, file, sets));
   const io::ProgressStyle style = progress_option(vm);
-  std::unique_ptr<io::Progress> progress;
-  o.on_start = [&](long total) {
-    progress = std::make_unique<io::Progress>("simulations", static_cast<std::size_t>(total), style, std::cerr);
-  };
-  o.on_done = [&](long simulations, bool replayed) { progress->step(static_cast<std::size_t>(simulations), replayed); };
-  const auto tunings = tune::tune(plan, o);
-  if (progress) progress->finish();
-  if (!vm.count("quiet")) std::cerr << tune::work_text(tunings, plan) << "\n";
+  std::vector<tune::BudgetPoint> points;
+  std::vector<std::string> laws;
+  tune::TuneInfo info;
+  for (const long budget : budgets) {
+    o.budget = budget;
+    o.journal_dir = folder_of(budget);
+    // A journal made with another plugin build, plant file or elbench build is another tune's.
+    o.fingerprint = tune::tune_fingerprint(inputs, budget, o.seed);
+    // One count over the whole tune, in simulations: every law's search and test scores; a resumed
+    // journal's evaluations count as done without weighing on the rate (issue 36).
+    std::unique_ptr<io::Progress> progress;
+    o.on_start = [&](long total) {
+      progress = std::make_unique<io::Progress>("simulations", static_cast<std::size_t>(total), style, std::cerr);
+    };
+    o.on_done = [&](long simulations, bool replayed) { progress->step(static_cast<std::size_t>(simulations), replayed); };
+    const auto tunings = tune::tune(plan, o);
+    if (progress) progress->finish();
+    if (!vm.count("quiet")) std::cerr << tune::work_text(tunings, plan) << "\n";
 
-  std::string command = "elbench tune " + file + " --budget " + std::to_string(budget) + " --seed " + std::to_string(seed);
-  for (const auto& s : sets) command += " --set '" + s + "'";
-  const tune::TuneInfo info = tune::tune_info(plan, command, budget, o.seed);
-  tune::write_tune_outputs(out_dir, info, tunings, plan.train().dofs());
-  if (!vm.count("quiet")) {
-    tune::print_tune_table(std::cout, info, tunings);
-    std::cout << "wrote " << out_dir << "/tuned_sets.txt, summary.json, evaluations-LAW"
-              << (plan.seeds() > 1 ? "-seedS" : "") << ".csv\n";
+    std::string command = "elbench tune " + file + " --budget " + std::to_string(budget) + " --seed " + std::to_string(seed);
+    for (const auto& s : sets) command += " --set '" + s + "'";
+    info = tune::tune_info(plan, command, budget, o.seed);
+    tune::write_tune_outputs(folder_of(budget), info, tunings, plan.train().dofs());
+    if (!vm.count("quiet")) {
+      tune::print_tune_table(std::cout, info, tunings);
+      std::cout << "wrote " << folder_of(budget) << "/tuned_sets.txt, summary.json, evaluations-LAW"
+                << (plan.seeds() > 1 ? "-seedS" : "") << ".csv\n";
+    }
+    points.push_back(tune::budget_point(info, tunings));
+    laws.clear();
+    for (const auto& t : tunings) laws.push_back(t.law);
+  }
+  if (curve) {
+    const tune::BudgetCurve c =
+        tune::budget_curve(laws, points, tune::penalised_floor(info.cvar_level, info.test_draws));
+    io::write_file_atomically(std::filesystem::path(out_dir) / "budget_curve.json",
+                              tune::budget_curve_json(c, info.objective));
+    if (!vm.count("quiet")) {
+      tune::print_budget_curve(std::cout, c, info.objective);
+      std::cout << "wrote " << out_dir << "/budget_curve.json\n";
+    }
   }
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "elbench/stats/tuned_ranking.hpp"
 
 #include <algorithm>
+#include <boost/math/special_functions/binomial.hpp>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -125,15 +126,20 @@ TunedRanking rank_tuned_laws(const std::vector<SearchTerms>& laws, double alpha,
   out.improvement.assign(n, std::vector<Interval>(n, Interval{0.5, 0.5, 0.5, 0}));
   // A probability of improvement compares a handful of searches a side:
   // read at the expanded percentile of the fewer (the nominal one starred
-  // 7.3 % of pairs of equal laws at 5 searches a side, not 5 %). With one
-  // search a side nothing is known of the spread: [0, 1].
+  // 7.3 % of pairs of equal laws at 5 searches a side, not 5 %). Where even
+  // a complete separation of the two laws' searches would not be significant
+  // by the exact rank test (2 / C(m + n, m) > 5 %: fewer than 4 a side), the
+  // bootstrap cannot know either, and the interval is [0, 1].
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t c = 0; c < n; ++c) {
       if (a == c) continue;
       const double p = improvement(point[a], point[c]);
-      const double tail = expanded_percentile_tail(static_cast<long>(std::min(laws[a].size(), laws[c].size())));
-      out.improvement[a][c] = std::isnan(tail) ? Interval{p, 0.0, 1.0, static_cast<long>(resamples)}
-                                               : with_interval(p, pairs[a][c], tail);
+      const std::size_t m = laws[a].size(), k = laws[c].size();
+      const bool decidable = 2.0 / boost::math::binomial_coefficient<double>(static_cast<unsigned>(m + k),
+                                                                           static_cast<unsigned>(m)) <= 1.0 - kLevel;
+      const double tail = expanded_percentile_tail(static_cast<long>(std::min(m, k)));
+      out.improvement[a][c] =
+          decidable ? with_interval(p, pairs[a][c], tail) : Interval{p, 0.0, 1.0, static_cast<long>(resamples)};
     }
   }
   return out;

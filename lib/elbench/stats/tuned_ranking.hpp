@@ -23,7 +23,9 @@ struct TunedRanking {
   /// improvement[a][b]: P(a search of law a scores below one of law b, ties
   /// counting half) on the test draws, with its 95 % bootstrap interval read
   /// at the expanded percentile of the fewer searches (stats::
-  /// expanded_percentile_tail; [0, 1] with one search); improvement[a][a] is 0.5.
+  /// expanded_percentile_tail), or [0, 1] where so few searches that no
+  /// exact rank test could tell the laws apart (fewer than 4 a side);
+  /// improvement[a][a] is 0.5.
   std::vector<std::vector<Interval>> improvement;
 };
 

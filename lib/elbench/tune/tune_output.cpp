@@ -162,8 +162,8 @@ nlohmann::json over_seeds_json(const LawTuning& t) {
           {"max", o.max}};
 }
 
-/// The laws' ranking over their searches and the test draws, where a tune
-/// has several searches per law and two laws or more; none otherwise.
+}  // namespace
+
 std::optional<stats::TunedRanking> ranking_of(const TuneInfo& info, const std::vector<LawTuning>& tunings) {
   if (info.seeds < 2 || tunings.size() < 2) return std::nullopt;
   std::vector<stats::SearchTerms> laws;
@@ -174,6 +174,8 @@ std::optional<stats::TunedRanking> ranking_of(const TuneInfo& info, const std::v
   }
   return stats::rank_tuned_laws(laws, info.cvar_level);
 }
+
+namespace {
 
 nlohmann::json interval_json(const stats::Interval& i) {
   return {{"estimate", i.estimate}, {"interval_95", {i.lo, i.hi}}};

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "elbench/stats/tuned_ranking.hpp"
 #include "elbench/tune/tune_study.hpp"
 
 namespace elbench::tune {
@@ -34,12 +35,16 @@ TuneInfo tune_info(const tune::TunePlan& plan, const std::string& command, long 
 /// adds the law (tune_study.cpp).
 std::string tune_fingerprint(const std::string& inputs_identity, long budget, std::uint64_t seed);
 
+/// The laws' ranking over their searches and the test draws, where a tune
+/// has several searches per law and two laws or more; none otherwise.
+std::optional<stats::TunedRanking> ranking_of(const TuneInfo& info, const std::vector<LawTuning>& tunings);
+
 /// Writes DIR/tuned_sets.txt and DIR/summary.json, each atomically.
 void write_tune_outputs(const std::string& dir, const TuneInfo& info, const std::vector<LawTuning>& tunings, int dofs);
 
 /// One row per law: gains default → tuned, the training objective, and on
 /// the test draws the feasible share and the median worst-joint RMS e with
-/// its 95 % bootstrap interval, for the default and the tuned gains.
+/// its 95 % order-statistic interval, for the default and the tuned gains.
 void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings);
 
 /// summary.json's text: the info, and per law its gains, objective and test scores.
