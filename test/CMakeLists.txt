@@ -521,6 +521,10 @@ foreach(bad IN LISTS bad_tunes)
   set_tests_properties(bad_tune.${stem} PROPERTIES WORKING_DIRECTORY ${data}/bad_tune)
 endforeach()
 expect_exit(bad_tune.no_budget 2 "tune needs --budget N" $<TARGET_FILE:elbench> tune ${data}/tune_small.yaml)
+# A global stage named, and a budget too small for its population and as many trials: refused before any work.
+expect_exit(bad_tune.budget_under_population 2
+            "--budget 8: asmc gets 2 candidate.* for its 3 gains needs a population of 5 and as many trials, 10 of 18 candidates: at least 72"
+            $<TARGET_FILE:elbench> tune ${data}/tune_small.yaml --budget 8 --set tune.global=crs2 --out ${CMAKE_CURRENT_BINARY_DIR}/bad_tune_out)
 expect_exit(bad_tune.unknown_law 2 "--controllers: unknown controller 'nope'"
             $<TARGET_FILE:elbench> tune ${data}/tune_small.yaml --budget 8 --controllers nope)
 add_test(NAME cli.tune_lists_the_gains COMMAND elbench tune --list)

@@ -115,6 +115,31 @@ TEST_CASE("the search finds a known minimum, the same one for a seed", "[tune]")
   CHECK(std::count(asked.begin(), asked.end(), "global") > 0);
 }
 
+TEST_CASE("the global stage is a population method wherever it runs: a population and as many trials", "[tune]") {
+  // Half the stage where it holds less than two populations of 4 (d + 1); never under d + 2.
+  CHECK(tune::global_population(3, 11) == 5);   // budget 160 at 8 draws: 20 candidates, a stage of 11
+  CHECK(tune::global_population(3, 47) == 16);  // room for two: 4 (d + 1)
+  CHECK(tune::global_population(2, 8) == 4);
+  CHECK(tune::least_global_stage(3) == 10);
+  // kGlobalShare of the candidates after the start, where that reaches the least stage: floor(0.6 * 19) = 11;
+  // floor(0.6 * 16) = 9 < 10, so 17 candidates have none and 18 (floor(10.2) = 10) the first.
+  CHECK(tune::global_stage(20, 3) == 11);
+  CHECK(tune::global_stage(17, 3) == 0);
+  CHECK(tune::least_budget_with_global_stage(3) == 18);
+  CHECK(tune::least_budget_with_global_stage(2) == 15);  // floor(0.6 * 14) = 8 = 2 (2 + 2)
+  const auto bowl = [](const std::vector<double>& u, const std::string&, double) {
+    return tune::Answer{(u[0] - 0.3) * (u[0] - 0.3) + (u[1] - 0.7) * (u[1] - 0.7) + (u[2] - 0.55) * (u[2] - 0.55), false};
+  };
+  const auto stage_count = [](const std::vector<tune::Evaluation>& e, const char* stage) {
+    return std::count_if(e.begin(), e.end(), [&](const tune::Evaluation& x) { return x.stage == stage; });
+  };
+  const auto small = tune::search({0.5, 0.5, 0.5}, 17, 3, tune::GlobalSearch::crs2, bowl);
+  CHECK(stage_count(small, "global") == 0);
+  CHECK(stage_count(small, "local") > 0);
+  const auto enough = tune::search({0.5, 0.5, 0.5}, 18, 3, tune::GlobalSearch::crs2, bowl);
+  CHECK(stage_count(enough, "global") == 10);
+}
+
 TEST_CASE("a race leaves CRS2's search point for point and prunes what cannot matter", "[tune][race]") {
   // A bumpy bowl, so that many trials are worse than the population's worst.
   const auto value = [](const std::vector<double>& u) {
@@ -267,7 +292,7 @@ TEST_CASE("a tune is the same on one thread and two, and resumes from its journa
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   tune::TuneOptions o;
-  o.budget = 4 * 12;
+  o.budget = 4 * 18;  // 18 candidates: the least with a global stage for asmc's 3 gains
   o.only = {"asmc"};
   o.fingerprint = "test";
   o.threads = 1;

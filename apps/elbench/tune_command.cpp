@@ -111,6 +111,14 @@ int tune_command(const std::vector<std::string>& args) {
   const auto folder_of = [&](long budget) {
     return curve ? (std::filesystem::path(out_dir) / ("budget-" + std::to_string(budget))).string() : out_dir;
   };
+  for (const long budget : budgets) {  // a budget too small for the named global stage, before any work
+    try {
+      o.budget = budget;
+      tune::check_budget(plan, o);
+    } catch (const tune::BudgetError& e) {
+      throw UsageError(e.what());
+    }
+  }
   if (dry_run()) {
     io::check_output_folder(out_dir, "tune");
     return dry_run_done("tune");

@@ -1,11 +1,12 @@
 # elbench tune as a user runs it: one thread and two give the same
 # summary.json and tuned gains; a rerun into the same folder replays its
 # journals and writes the same again; a journal cut to its first rows (what a
-# kill leaves, each write being whole) resumes to the same result.
+# kill leaves, each write being whole) resumes to the same result. 72: 18
+# candidates, the least whose search has a global stage for asmc's 3 gains.
 set(out ${WORK}/tune_check)
 file(REMOVE_RECURSE ${out})
 foreach(t 1 2)
-  execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 48 --threads ${t} --out ${out}/t${t} --quiet
+  execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 72 --threads ${t} --out ${out}/t${t} --quiet
                   RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "elbench tune --threads ${t} exited ${rc}")
@@ -22,7 +23,7 @@ file(STRINGS ${out}/t1/evaluations-asmc.csv rows)
 list(SUBLIST rows 0 6 kept)
 list(JOIN kept "\n" text)
 file(WRITE ${out}/t1/evaluations-asmc.csv "${text}\n")
-execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 48 --threads 2 --out ${out}/t1 --quiet RESULT_VARIABLE rc)
+execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 72 --threads 2 --out ${out}/t1 --quiet RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the resumed tune exited ${rc}")
 endif()
@@ -34,7 +35,7 @@ endif()
 # The table, from the finished journal (no simulation): each column ends two
 # spaces before the next, however long its cell (a gain list once ran into
 # the objective: "eta 0.1->0.001891.06e+06").
-execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 48 --threads 2 --out ${out}/t1 --no-progress
+execute_process(COMMAND ${ELBENCH} tune ${SCENARIO} --budget 72 --threads 2 --out ${out}/t1 --no-progress
                 RESULT_VARIABLE rc OUTPUT_VARIABLE table)
 # A table wider than the terminal comes in two sections, the gains, then the scores.
 if(NOT rc EQUAL 0 OR NOT table MATCHES "\nasmc +lambda [^ ]+, K [^ ]+, gamma [0-9.e+-]+->[0-9.e+-]+(  +([0-9.]+|infeasible) -> |\n)"

@@ -68,6 +68,33 @@ double crs2_worst(const std::vector<Evaluation>& out, std::size_t first, unsigne
   return costs[population - 1];
 }
 
+}  // namespace
+
+unsigned global_population(unsigned d, long evaluations) {
+  // NLopt's default population, 10 (d + 1) for CRS2, would spend a small
+  // budget on the first population alone; 4 (d + 1) leaves it room to
+  // contract (ESCH: as many parents, 1.5 times as many offspring). Where the
+  // stage holds less than two such populations, half the stage: the other
+  // half is the method's own trials, not its random start.
+  const long half = evaluations / 2;
+  return static_cast<unsigned>(std::max<long>(d + 2, std::min<long>(4 * (d + 1), half)));
+}
+
+long least_global_stage(unsigned d) { return 2 * (static_cast<long>(d) + 2); }
+
+long global_stage(long budget, unsigned d) {
+  const auto g = static_cast<long>(std::floor(kGlobalShare * static_cast<double>(std::max(0L, budget - 1))));
+  return g >= least_global_stage(d) ? g : 0;
+}
+
+long least_budget_with_global_stage(unsigned d) {
+  long budget = 1;
+  while (global_stage(budget, d) == 0) ++budget;
+  return budget;
+}
+
+namespace {
+
 /// Runs `algorithm` from x for at most `evaluations` more evaluations (a
 /// global stage's x is the start, out's last evaluation).
 void run_stage(nlopt::algorithm algorithm, const std::string& name, std::vector<double> x, long evaluations,
@@ -81,10 +108,7 @@ void run_stage(nlopt::algorithm algorithm, const std::string& name, std::vector<
   opt.set_maxeval(static_cast<int>(evaluations));
   opt.set_xtol_abs(1e-6);  // a millionth of a range (a decade for log gains): no finer
   if (algorithm == nlopt::GN_CRS2_LM || algorithm == nlopt::GN_ESCH) {
-    // NLopt's default population, 10 (d + 1) for CRS2, would spend a small
-    // budget on the first population alone; 4 (d + 1) leaves it room to
-    // contract (ESCH: as many parents, 1.5 times as many offspring).
-    const unsigned population = std::clamp<unsigned>(4 * (d + 1), d + 2, static_cast<unsigned>(evaluations));
+    const unsigned population = global_population(d, evaluations);
     opt.set_population(population);
     if (prune == Prune::race && algorithm == nlopt::GN_CRS2_LM) {
       const std::size_t first = out.size();
@@ -139,13 +163,12 @@ std::vector<Evaluation> search(const std::vector<double>& start, long budget, st
   std::vector<Evaluation> out;
   const Answer first = cost(start, "start", HUGE_VAL);
   out.push_back({start, first.cost, "start", first.pruned});
-  const long left = budget - 1;
-  const long global_budget = static_cast<long>(std::floor(kGlobalShare * static_cast<double>(left)));
   const long d = static_cast<long>(start.size());
+  const long global_budget = global_stage(budget, static_cast<unsigned>(d));
   // NLopt's generator is process-wide: seeded here, just before the stage
   // that draws, so its points depend on the seed alone.
   nlopt::srand(static_cast<unsigned long>(seed));
-  if (global_budget >= d + 2) {
+  if (global_budget > 0) {
     run_stage(global == GlobalSearch::crs2 ? nlopt::GN_CRS2_LM : nlopt::GN_ESCH, "global", start, global_budget,
               cost, out, prune);
   }

@@ -44,6 +44,24 @@ using SearchCost =
 /// the local stage refines with the rest.
 inline constexpr double kGlobalShare = 0.6;
 
+/// The global stage's population for d gains and a stage of `evaluations`:
+/// 4 (d + 1) where the stage holds two such, else half the stage, so that at
+/// least half of it is the method's own trials; never under d + 2 (CRS2's
+/// simplex and a trial point).
+unsigned global_population(unsigned d, long evaluations);
+
+/// The least global stage that is a population method (a population of
+/// d + 2 and as many trials): 2 (d + 2) evaluations. Below it the search
+/// has no global stage.
+long least_global_stage(unsigned d);
+
+/// The global stage of a search of `budget` evaluations: kGlobalShare of
+/// those after the start, where that is at least least_global_stage(d); else 0.
+long global_stage(long budget, unsigned d);
+
+/// The fewest evaluations whose search has a global stage for d gains.
+long least_budget_with_global_stage(unsigned d);
+
 /// Minimises `cost` over the unit cube of dimension start.size() with at
 /// most `budget` (≥ 1) evaluations: `start` first, then the global stage,
 /// then the local one from the best point so far. Returns every evaluation

@@ -264,6 +264,18 @@ void print_ranking_section(std::ostream& out, const TuneInfo& info, const std::v
   print_text_table(out, rows, columns);
 }
 
+/// The laws whose budget held no global stage (search.hpp: too few
+/// candidates for a population and as many trials), said after the search.
+std::string local_only_text(const std::vector<LawTuning>& tunings) {
+  std::string laws;
+  for (const LawTuning& t : tunings) {
+    const bool global = std::any_of(t.evaluations.begin(), t.evaluations.end(),
+                                    [](const Evaluation& e) { return e.stage == "global"; });
+    if (!global) laws += (laws.empty() ? "" : ", ") + t.law;
+  }
+  return laws.empty() ? "" : " (" + laws + ": no global stage, too few candidates for a population and as many trials)";
+}
+
 /// The header and a row per law: gains, training objective, test scores
 /// (and over searches), in sections where wider than the terminal.
 void print_law_rows(std::ostream& out, const TuneInfo& info, const std::vector<LawTuning>& tunings) {
@@ -274,7 +286,7 @@ void print_law_rows(std::ostream& out, const TuneInfo& info, const std::vector<L
        << " over the draws of the worst joint's " << info.objective << "; an infeasible draw (bound left, run stopped"
        << (info.torque_p99 ? ", p99 |tau| over budget" : "") << (info.torque_rms ? ", RMS |tau| over budget" : "")
        << ") costs 1e6 to 2e6 by how far (\"infeasible\" below; summary.json has each value); search: "
-       << global_name(info.global_search) << ", then local"
+       << global_name(info.global_search) << ", then local" << local_only_text(tunings)
        << (info.prune == Prune::race ? ", racing (a candidate's runs end once it cannot matter to the search)" : "")
        << "\n"
        << "test: feasible draws and the median worst joint's " << info.objective << " [95 % order-statistic interval]";

@@ -154,6 +154,7 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   if (const auto t = block->find("torque_rms")) plan.torque_rms_ = torque_budget(*t, scenario);
   if (const auto g = block->find("global")) {
     plan.global_search_ = named<GlobalSearch>(*g, {{"crs2", GlobalSearch::crs2}, {"esch", GlobalSearch::esch}});
+    plan.global_search_named_ = true;
   }
   if (const auto p = block->find("prune")) plan.prune_ = named<Prune>(*p, {{"race", Prune::race}, {"none", Prune::none}});
   return plan;

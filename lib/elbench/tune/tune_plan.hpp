@@ -54,6 +54,9 @@ class TunePlan {
   long seeds() const { return seeds_; }
   /// The search's global stage (tune.global: crs2, the default, or esch).
   GlobalSearch global_search() const { return global_search_; }
+  /// Whether tune.global was given: a budget too small for its population
+  /// is then refused (check_budget), not searched by the local stage alone.
+  bool global_search_named() const { return global_search_named_; }
   /// Whether candidates race (tune.prune: race, the default, or none):
   /// a candidate's runs end once it cannot beat the search's threshold.
   Prune prune() const { return prune_; }
@@ -66,6 +69,7 @@ class TunePlan {
   long seeds_ = 1;
   std::optional<Vector> torque_p99_, torque_rms_;
   GlobalSearch global_search_ = GlobalSearch::crs2;
+  bool global_search_named_ = false;
   Prune prune_ = Prune::race;
 };
 

@@ -315,16 +315,42 @@ std::size_t median_search(const std::vector<SeedSearch>& searches) {
   return order[(order.size() - 1) / 2];
 }
 
-}  // namespace
-
-std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& options) {
-  const scenario::Scenario base = plan.train().scenario(0, 0);
+/// The laws a tune tunes: those named, else every law of the scenario with tunable gains.
+std::vector<std::string> laws_to_tune(const scenario::Scenario& base, const TuneOptions& options) {
   std::vector<std::string> laws = options.only;
   if (laws.empty()) {
     for (const auto& c : base.controllers) {
       if (!control::controller_types().find(c.type)->tunable.empty()) laws.push_back(c.name);
     }
   }
+  return laws;
+}
+
+}  // namespace
+
+void check_budget(const tune::TunePlan& plan, const TuneOptions& options) {
+  if (!plan.global_search_named()) return;
+  const scenario::Scenario base = plan.train().scenario(0, 0);
+  const long draws = plan.train().runs(), evaluations = evaluations_for(options.budget, draws);
+  for (const std::string& law : laws_to_tune(base, options)) {
+    const auto spec = study::select_controllers(base, {law}).front();
+    const auto d = static_cast<unsigned>(control::controller_types().find(spec.type)->tunable.size());
+    if (d == 0 || global_stage(evaluations, d) > 0) continue;
+    const long least = least_budget_with_global_stage(d);
+    throw BudgetError("--budget " + std::to_string(options.budget) + ": " + law + " gets " +
+                      std::to_string(evaluations) + " candidate(s) of " + std::to_string(draws) +
+                      " training draws; a global stage (tune.global) for its " + std::to_string(d) +
+                      " gains needs a population of " + std::to_string(d + 2) + " and as many trials, " +
+                      std::to_string(least_global_stage(d)) + " of " + std::to_string(least) +
+                      " candidates: at least " + std::to_string(least * draws) +
+                      " simulations (or leave tune.global out: the local stage alone)");
+  }
+}
+
+std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& options) {
+  check_budget(plan, options);
+  const scenario::Scenario base = plan.train().scenario(0, 0);
+  const std::vector<std::string> laws = laws_to_tune(base, options);
   const long evaluations = evaluations_for(options.budget, plan.train().runs());
   const long train_runs = plan.train().runs(), test_runs = plan.test().runs(), seeds = plan.seeds();
   if (options.on_start) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -133,9 +134,21 @@ struct TuneOptions {
 /// Evaluations a budget buys: ⌊budget / training draws⌋ (at least 1).
 long evaluations_for(long budget, long training_draws);
 
+/// A budget too small for the global stage a tune names (tune.global).
+struct BudgetError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Refuses, before any work, a budget whose searches could not have the
+/// global stage tune.global names (a population and as many trials, search.hpp:
+/// least_global_stage): throws BudgetError naming the law and the least
+/// budget. Without tune.global such a budget is searched by the local stage
+/// alone, as the table's header says.
+void check_budget(const tune::TunePlan& plan, const TuneOptions& options);
+
 /// Tunes every chosen law in scenario order. Throws std::invalid_argument
-/// for an unknown or untunable law, std::runtime_error for a journal that
-/// belongs to another tune.
+/// for an unknown or untunable law, BudgetError as check_budget does,
+/// std::runtime_error for a journal that belongs to another tune.
 std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& options);
 
 }  // namespace elbench::tune
