@@ -3,6 +3,7 @@ the built elbench, reading its JSON, formatting cells, and replacing a
 document's generated part."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -44,6 +45,25 @@ def build():
     subprocess.run([os.path.join(ROOT, "scripts", "setup")], check=True)
     subprocess.run(["cmake", "--build", os.path.join(ROOT, "build"), "-j2", "--target", "elbench"], check=True,
                    stdout=subprocess.DEVNULL)
+
+
+def tune_into(cmd, out, quiet=False):
+    """Runs `elbench tune ... --out OUT` (cmd). A journal in OUT that another
+    build or an edited scenario left is another tune's, which elbench refuses
+    (docs/tuning.md, Resume): the folder is then removed and the tune run
+    afresh; the same build resumes its own journals. `quiet` keeps elbench's
+    notes off stderr (its errors are shown)."""
+    def attempt():
+        return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    r = attempt()
+    if r.returncode != 0 and "a journal of another tune" in r.stderr and not DRY_RUN:
+        print(f"{os.path.basename(out)}: journals of another build or scenario; tuned afresh", file=sys.stderr)
+        shutil.rmtree(out)
+        r = attempt()
+    if r.returncode != 0 or DRY_RUN or not quiet:
+        sys.stderr.write(r.stderr)
+    if r.returncode != 0:
+        raise subprocess.CalledProcessError(r.returncode, cmd)
 
 
 def run(args, csv=None, scenario=SCENARIO):

@@ -167,10 +167,16 @@ TEST_CASE("a suite cell is feasible only within its scenario's torque budgets", 
   tight.replace(tight.find("name: tune_small"), 16, "name: tight");
   loose.replace(loose.find("tune:\n"), 6, "tune:\n  torque_rms: 1.0e+6\n");
   tight.replace(tight.find("tune:\n"), 6, "tune:\n  torque_rms: 1.0e-3\n");
+  // A bound of 0.01 deg throughout: the run stops at its violation, its figures partial.
+  std::string narrow = loose;
+  narrow.replace(narrow.find("name: loose"), 11, "name: narrow");
+  const std::string wide = "bounds: {rho0_deg: [30, 40], rho_ss_deg: [5, 5]";
+  narrow.replace(narrow.find(wide), wide.size(), "bounds: {rho0_deg: [0.01, 0.01], rho_ss_deg: [0.01, 0.01]");
   std::ofstream(dir / "loose.yaml") << loose;
   std::ofstream(dir / "tight.yaml") << tight;
+  std::ofstream(dir / "narrow.yaml") << narrow;
   std::ofstream(dir / "plain.yaml") << base;
-  std::ofstream(dir / "suite.yaml") << "name: budgets\nscenarios: [plain.yaml, loose.yaml, tight.yaml]\n"
+  std::ofstream(dir / "suite.yaml") << "name: budgets\nscenarios: [plain.yaml, loose.yaml, tight.yaml, narrow.yaml]\n"
                                        "controllers: [pd_gravity]\n";
   const auto plan = suite::SuitePlan::parse(read_regular_file(dir / "suite.yaml"), (dir / "suite.yaml").string());
   CHECK(plan.scenarios[0].budgets.source == "none");
@@ -180,11 +186,15 @@ TEST_CASE("a suite cell is feasible only within its scenario's torque budgets", 
   const auto result = suite::run_suite(plan, options);
   const auto scores = suite::score_table(plan, result, plan.metric);
   // pd_gravity keeps the bound and completes on every draw of the plain scenario (as tune_small's tests find).
-  REQUIRE(result.cells.size() == 3);
-  CHECK(result.cells[0].within_budget);
-  CHECK(result.cells[1].within_budget);
-  CHECK_FALSE(result.cells[2].within_budget);
+  REQUIRE(result.cells.size() == 4);
+  CHECK(result.cells[0].within_budget == std::optional<bool>(true));
+  CHECK(result.cells[1].within_budget == std::optional<bool>(true));
+  CHECK(result.cells[2].within_budget == std::optional<bool>(false));
   CHECK_FALSE(result.cells[2].feasible);
+  // Stopped at its violation: infeasible, and whether it kept the budget is not known (not "within").
+  CHECK(result.cells[3].end == "stopped_at_violation");
+  CHECK_FALSE(result.cells[3].within_budget.has_value());
+  CHECK_FALSE(result.cells[3].feasible);
   // Decided at the window's first sample over it (1 mN·m): ended there, with the time and the reason.
   CHECK(result.cells[2].end == "stopped_over_budget");
   CHECK(result.cells[2].end_t == Approx(plan.scenarios[2].scenario.window_start).margin(0.01));

@@ -56,10 +56,17 @@ void read_cell(const std::string& text, const tune::TorqueBudgets& budgets, Cell
     }
     return true;
   };
-  // A run the stop rule ended over a budget has partial figures: over it, whatever they say.
-  cell.within_budget = cell.end != "stopped_over_budget" && within(budgets.p99, cell.p99_tau) &&
-                       within(budgets.rms, cell.rms_tau);
-  cell.feasible = cell.kept && cell.end == "completed" && cell.within_budget;
+  // A run the stop rule ended over a budget has partial figures: over it, whatever they say. One that
+  // ended early otherwise (at a violation, a step floor) has partial figures too: whether the whole run
+  // would have kept within the budgets is not known.
+  if (cell.end == "stopped_over_budget") {
+    cell.within_budget = false;
+  } else if (cell.end != "completed") {
+    cell.within_budget = std::nullopt;
+  } else {
+    cell.within_budget = within(budgets.p99, cell.p99_tau) && within(budgets.rms, cell.rms_tau);
+  }
+  cell.feasible = cell.kept && cell.end == "completed" && cell.within_budget.value_or(false);
   cell.worst.assign(metrics::kMetricCount, std::numeric_limits<double>::quiet_NaN());
   for (int m = 0; m < metrics::kMetricCount; ++m) {
     const auto v = c.at("metrics").find(metrics::kMetrics[m].json_key);
@@ -277,7 +284,7 @@ std::string suite_summary_json(const suite::SuitePlan& plan, const SuiteResult& 
   for (const auto& c : result.cells) {
     cells.push_back({{"scenario", c.scenario}, {"law", c.law}, {"replica", c.replica}, {"key", c.key},
                      {"reused", c.reused}, {"feasible", c.feasible}, {"kept", c.kept}, {"end", c.end}, {"end_t", c.end_t},
-                     {"within_budget", c.within_budget}});
+                     {"within_budget", c.within_budget ? json(*c.within_budget) : json(nullptr)}});
   }
   const json j = {{"suite", plan.name},
                   {"metric", plan.metric.key()},

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <ostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,9 @@ struct CellResult {
   std::string key;      ///< SHA-256 of the cell's identity (suite::cell_identity, replica, elbench build)
   bool reused = false;  ///< read from DIR/cells/KEY.json, not run
   bool feasible = false;  ///< kept, completed, and within the scenario's torque budgets
-  bool within_budget = true;  ///< every joint's p99 and RMS |τ| within the scenario's budgets (none: true)
+  /// Every joint's p99 and RMS |τ| within the scenario's budgets (none: true);
+  /// unknown for a run ended early for another reason (its figures are partial).
+  std::optional<bool> within_budget = true;
   bool kept = false;      ///< the true arm kept its bound up to the run's end (a stopped run may have)
   std::string end;        ///< why the run ended: "completed", or what stopped it (a step floor is no violation)
   double end_t = 0.0;     ///< s: when (a run the stop rule ended is decided infeasible there)
