@@ -70,6 +70,7 @@ add_library(elbench_core
   elbench/tune/tune_study.cpp
   elbench/tune/tune_output.cpp
   elbench/tune/budget_curve.cpp
+  elbench/tune/transfer_output.cpp
   elbench/suite/suite_plan.cpp
   elbench/suite/ranking.cpp
   elbench/suite/run_suite.cpp

@@ -437,3 +437,53 @@ TEST_CASE("a tuned loop that turns stiff is counted per draw, a default one is n
   const auto explicit_plan = tune::TunePlan::parse(text, kSmall, {});
   CHECK(tune::score(explicit_plan, explicit_plan.train(), "asmc", tuned, 2).stiff == plan.train().runs());
 }
+
+TEST_CASE("tune.conditions: every run under them, and the tuned gains scored as written too", "[tune][conditions]") {
+  const std::string text = scenario::read_scenario_file(kSmall);
+  const std::vector<std::string> under{
+      "tune.conditions={simulation: {control: sampled, control_rate: 500, integrator: rk4, dt: 1.0e-4}, "
+      "actuation: {delay: 0.002}}",
+      "tune.test.runs=4"};
+  const auto plan = tune::TunePlan::parse(text, kSmall, under);
+  CHECK(plan.conditions() == std::vector<std::string>{"simulation.control=sampled", "simulation.control_rate=500",
+                                                     "simulation.integrator=rk4", "simulation.dt=1.0e-4",
+                                                     "actuation.delay=0.002"});
+  // Every training and test draw runs under them; the as-written test draws do not.
+  for (const auto* draws : {&plan.train(), &plan.test()}) {
+    const scenario::Scenario s = draws->scenario(0, 0);
+    CHECK(s.simulation.control == sim::ControlMode::sampled);
+    CHECK(s.simulation.control_rate == 500.0);
+    CHECK(s.problem.actuation.delay_periods == 1);  // 2 ms at 500 Hz
+  }
+  REQUIRE(plan.test_as_written().has_value());
+  const scenario::Scenario written = plan.test_as_written()->scenario(0, 0);
+  CHECK(written.simulation.control == sim::ControlMode::continuous);
+  CHECK(written.problem.actuation.delay_periods == 0);
+  CHECK_FALSE(tune::TunePlan::parse(text, kSmall, {}).test_as_written().has_value());
+
+  // The transfer is the tuned gains scored on the test draws of the plan without conditions, bit for bit.
+  tune::TuneOptions o;
+  o.budget = plan.train().runs() * 3;
+  o.only = {"pd_gravity"};
+  o.threads = 1;
+  const auto tuned = tune::tune(plan, o);
+  REQUIRE(tuned.size() == 1);
+  REQUIRE(tuned[0].transfer.has_value());
+  const auto plain = tune::TunePlan::parse(text, kSmall, {"tune.test.runs=4"});
+  const auto sets = tune::gain_sets("pd_gravity", tuned[0].space, tuned[0].tuned_gains, plain.train().dofs());
+  const tune::DrawScores again = tune::score(plain, plain.test(), "pd_gravity", sets, 1);
+  CHECK(tuned[0].transfer->costs == again.costs);
+  CHECK(tuned[0].transfer_objective == tune::objective(again, plain.cvar_level()));
+  CHECK(tuned[0].transfer->objective_terms == again.objective_terms);
+  // ... and the tune's own test scores are those under the conditions: a 500 Hz loop differs from the continuous one.
+  CHECK(tuned[0].test_tuned.objective_terms != again.objective_terms);
+
+  const tune::TuneInfo info = tune::tune_info(plan, "test", o.budget, o.seed);
+  const auto j = nlohmann::json::parse(tune::tune_summary_json(info, tuned));
+  CHECK(j["conditions"].size() == 5);
+  CHECK(j["laws"][0]["transfer"]["test_objective"].get<double>() == tuned[0].transfer_objective);
+  std::ostringstream table;
+  tune::print_tune_table(table, info, tuned);
+  CHECK(table.str().find("transfer: each law's tuned gains") != std::string::npos);
+  CHECK(table.str().find("every run under tune.conditions") != std::string::npos);
+}

@@ -16,6 +16,7 @@
 #include "elbench/io/text_cells.hpp"
 #include "elbench/stats/intervals.hpp"
 #include "elbench/stats/tuned_ranking.hpp"
+#include "elbench/tune/transfer_output.hpp"
 
 namespace elbench::tune {
 namespace {
@@ -216,6 +217,7 @@ TuneInfo tune_info(const tune::TunePlan& plan, const std::string& command, long 
   info.torque_rms = plan.torque_rms();
   info.global_search = plan.global_search();
   info.prune = plan.prune();
+  info.conditions = plan.conditions();
   return info;
 }
 
@@ -290,6 +292,10 @@ void print_law_rows(std::ostream& out, const TuneInfo& info, const std::vector<L
        << (info.prune == Prune::race ? ", racing (a candidate's runs end once it cannot matter to the search)" : "")
        << "\n"
        << "test: feasible draws and the median worst joint's " << info.objective << " [95 % order-statistic interval]";
+  if (!info.conditions.empty()) {
+    head << "\nevery run under tune.conditions, over the scenario's own:";
+    for (std::size_t i = 0; i < info.conditions.size(); ++i) head << (i ? ", " : " ") << info.conditions[i];
+  }
   out << io::wrapped(head.str(), io::kTerminalWidth, 2, false) << "\n\n";
   std::vector<std::vector<std::string>> rows{
       {"law", "gains: default -> tuned", "train objective", "test, default", "test, tuned"}};
@@ -370,6 +376,7 @@ void print_tune_table(std::ostream& out, const TuneInfo& info, const std::vector
   print_law_rows(out, info, tunings);
   print_stiff_note(out, tunings);
   print_ranking_section(out, info, tunings);
+  print_transfer_section(out, info, tunings);
 }
 
 std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>& tunings) {
@@ -392,7 +399,8 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                               {"tuned", scores_json(t.test_tuned, info.objective)}}},
                     {"searches", searches_json(t, info.objective)},
                     {"kept_search", t.median_search},
-                    {"over_seeds", over_seeds_json(t)}});
+                    {"over_seeds", over_seeds_json(t)},
+                    {"transfer", transfer_json(t, info.objective)}});
   }
   const nlohmann::json j = {{"scenario", info.scenario},
                             {"command", info.command},
@@ -407,6 +415,7 @@ std::string tune_summary_json(const TuneInfo& info, const std::vector<LawTuning>
                             {"torque_rms", budget_json(info.torque_rms)},
                             {"global_search", global_name(info.global_search)},
                             {"prune", info.prune == Prune::race ? "race" : "none"},
+                            {"conditions", info.conditions},
                             {"laws", laws},
                             {"ranking", ranking_json(info, tunings)}};
   return j.dump(2) + "\n";

@@ -25,6 +25,7 @@ struct TuneInfo {
   GlobalSearch global_search = GlobalSearch::crs2;
   Prune prune = Prune::race;
   long seeds = 1;  ///< independent searches per law (tune.seeds)
+  std::vector<std::string> conditions;  ///< tune.conditions as overrides; empty: none
 };
 
 /// The info of a tune of `plan` made by `command`.

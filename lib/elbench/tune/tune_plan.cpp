@@ -82,6 +82,28 @@ TorqueBudgets torque_budgets(const std::string& text, const std::string& file, c
   return out;
 }
 
+namespace {
+
+/// tune.conditions as overrides of the scenario's own settings: each key of
+/// its simulation, sensing and actuation mappings ("simulation.control=sampled").
+std::vector<std::string> condition_sets(const YamlNode& conditions, const YAML::Node& raw) {
+  conditions.expect_keys({"simulation", "sensing", "actuation"});
+  std::vector<std::string> sets;
+  for (const std::string& part : conditions.keys()) {
+    const YamlNode block = conditions.get(part);
+    if (!block.is_map()) block.fail("must be a mapping of the scenario's " + part + " keys");
+    for (const std::string& key : block.keys()) {
+      YAML::Emitter value;
+      value << YAML::Flow << raw[part][key];
+      sets.push_back(part + "." + key + "=" + value.c_str());
+    }
+  }
+  if (sets.empty()) conditions.fail("names no condition: give keys of simulation, sensing or actuation");
+  return sets;
+}
+
+}  // namespace
+
 TunePlan TunePlan::parse(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
   const ScenarioTemplate base(text, file, overrides);
   const Scenario scenario = base.variant();  // the base must be valid
@@ -90,7 +112,7 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
   const auto block = top.find("tune");
   if (!block || block->is_null()) top.fail("no 'tune:' block: elbench tune needs one (see docs/fairness.md)");
   block->expect_keys({"train", "test", "seeds", "objective", "cvar", "torque_p99", "torque_rms", "global", "prune",
-                      "work_budget", "integrator"});
+                      "work_budget", "integrator", "conditions"});
   const auto sweep = top.find("sweep");
   if (!sweep || sweep->is_null() || !sweep->find("draws")) {
     block->fail("tuning draws its training and test scenarios from the 'sweep:' block's draws: it has none");
@@ -124,14 +146,22 @@ TunePlan TunePlan::parse(const std::string& text, const std::string& file, const
     }
     work.push_back("simulation.integrator=" + name);
   }
-  const auto plan_for = [&](const DrawSet& d) {
+  // The conditions every training and test run meets, over the scenario's own.
+  std::vector<std::string> conditions;
+  if (const auto c = block->find("conditions"); c && !c->is_null()) {
+    conditions = condition_sets(*c, root["tune"]["conditions"]);
+  }
+  const auto plan_for = [&](const DrawSet& d, bool under_conditions) {
     std::vector<std::string> sets = overrides;
     sets.insert(sets.end(), work.begin(), work.end());
+    if (under_conditions) sets.insert(sets.end(), conditions.begin(), conditions.end());
     sets.push_back("sweep.runs=" + std::to_string(d.runs));
     sets.push_back("sweep.seed=" + std::to_string(d.seed));
     return sweep::SweepPlan::parse(text, file, sets);
   };
-  TunePlan plan(plan_for(train), plan_for(test));
+  TunePlan plan(plan_for(train, true), plan_for(test, true));
+  plan.conditions_ = conditions;
+  if (!conditions.empty()) plan.test_as_written_.emplace(plan_for(test, false));
   if (const auto k = block->find("seeds")) {
     const double v = k->number();
     if (!(v >= 1 && v <= 100 && v == std::floor(v))) k->fail("must be a whole number from 1 to 100, got " + describe(v));

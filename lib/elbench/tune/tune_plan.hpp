@@ -57,6 +57,12 @@ class TunePlan {
   /// Whether tune.global was given: a budget too small for its population
   /// is then refused (check_budget), not searched by the local stage alone.
   bool global_search_named() const { return global_search_named_; }
+  /// tune.conditions as the overrides every training and test run takes over
+  /// the scenario's own ("simulation.control=sampled"); empty: none.
+  const std::vector<std::string>& conditions() const { return conditions_; }
+  /// With conditions: the test draws as the scenario is written, where the
+  /// tuned gains are scored too (their transfer); none otherwise.
+  const std::optional<sweep::SweepPlan>& test_as_written() const { return test_as_written_; }
   /// Whether candidates race (tune.prune: race, the default, or none):
   /// a candidate's runs end once it cannot beat the search's threshold.
   Prune prune() const { return prune_; }
@@ -71,6 +77,8 @@ class TunePlan {
   GlobalSearch global_search_ = GlobalSearch::crs2;
   bool global_search_named_ = false;
   Prune prune_ = Prune::race;
+  std::vector<std::string> conditions_;
+  std::optional<sweep::SweepPlan> test_as_written_;
 };
 
 }  // namespace elbench::tune

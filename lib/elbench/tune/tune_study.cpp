@@ -354,7 +354,9 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
   const long evaluations = evaluations_for(options.budget, plan.train().runs());
   const long train_runs = plan.train().runs(), test_runs = plan.test().runs(), seeds = plan.seeds();
   if (options.on_start) {
-    options.on_start(static_cast<long>(laws.size()) * (seeds * (evaluations * train_runs + test_runs) + test_runs));
+    const long transfer_runs = plan.test_as_written() ? test_runs : 0;
+    options.on_start(static_cast<long>(laws.size()) *
+                     (seeds * (evaluations * train_runs + test_runs) + test_runs + transfer_runs));
   }
   const auto done_runs = [&](long simulations, bool replayed) {
     if (options.on_done) options.on_done(simulations, replayed);
@@ -396,6 +398,13 @@ std::vector<LawTuning> tune(const tune::TunePlan& plan, const TuneOptions& optio
                            options.cancel);
     t.simulated_s += t.test_default.simulated_s;
     done_runs(test_runs, false);
+    if (const auto& as_written = plan.test_as_written()) {
+      t.transfer = score(plan, *as_written, law, gain_sets(law, t.space, t.tuned_gains, base.dofs()), options.threads,
+                         options.cancel);
+      t.transfer_objective = objective(*t.transfer, plan.cvar_level());
+      t.simulated_s += t.transfer->simulated_s;
+      done_runs(test_runs, false);
+    }
     out.push_back(std::move(t));
   }
   return out;

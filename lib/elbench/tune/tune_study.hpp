@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -108,6 +109,11 @@ struct LawTuning {
   /// where the threads had them).
   double simulated_s = 0.0;
   long replayed = 0;     ///< evaluations read back from a journal instead of run, every search
+  /// With tune.conditions: the kept gains on the test draws as the scenario
+  /// is written (without the conditions), and their objective: how the gains
+  /// transfer to the setting they were not tuned in.
+  std::optional<DrawScores> transfer;
+  double transfer_objective = 0.0;
 };
 
 struct TuneOptions {
