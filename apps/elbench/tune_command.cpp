@@ -70,6 +70,22 @@ std::vector<long> budgets_option(const std::string& text) {
   return out;
 }
 
+/// One tune with one progress count over it, in simulations: every law's search and test scores; a
+/// resumed journal's evaluations count as done without weighing on the rate (issue 36). Then, unless
+/// quiet, the work line on stderr.
+std::vector<tune::LawTuning> tune_with_progress(const tune::TunePlan& plan, tune::TuneOptions o,
+                                                io::ProgressStyle style, bool quiet) {
+  std::unique_ptr<io::Progress> progress;
+  o.on_start = [&](long total) {
+    progress = std::make_unique<io::Progress>("simulations", static_cast<std::size_t>(total), style, std::cerr);
+  };
+  o.on_done = [&](long simulations, bool replayed) { progress->step(static_cast<std::size_t>(simulations), replayed); };
+  auto tunings = tune::tune(plan, o);
+  if (progress) progress->finish();
+  if (!quiet) std::cerr << tune::work_text(tunings, plan) << "\n";
+  return tunings;
+}
+
 }  // namespace
 
 int tune_command(const std::vector<std::string>& args) {
@@ -135,17 +151,7 @@ int tune_command(const std::vector<std::string>& args) {
     o.journal_dir = folder_of(budget);
     // A journal made with another plugin build, plant file or elbench build is another tune's.
     o.fingerprint = tune::tune_fingerprint(inputs, budget, o.seed);
-    // One count over the whole tune, in simulations: every law's search and test scores; a resumed
-    // journal's evaluations count as done without weighing on the rate (issue 36).
-    std::unique_ptr<io::Progress> progress;
-    o.on_start = [&](long total) {
-      progress = std::make_unique<io::Progress>("simulations", static_cast<std::size_t>(total), style, std::cerr);
-    };
-    o.on_done = [&](long simulations, bool replayed) { progress->step(static_cast<std::size_t>(simulations), replayed); };
-    const auto tunings = tune::tune(plan, o);
-    if (progress) progress->finish();
-    if (!vm.count("quiet")) std::cerr << tune::work_text(tunings, plan) << "\n";
-
+    const auto tunings = tune_with_progress(plan, o, style, vm.count("quiet") > 0);
     std::string command = "elbench tune " + file + " --budget " + std::to_string(budget) + " --seed " + std::to_string(seed);
     for (const auto& s : sets) command += " --set '" + s + "'";
     info = tune::tune_info(plan, command, budget, o.seed);

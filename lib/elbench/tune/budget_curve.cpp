@@ -106,10 +106,10 @@ void print_budget_curve(std::ostream& out, const BudgetCurve& curve, const std::
     out << line << "\n";
   }
   std::string verdict;
-  if (curve.points.size() < 2) {
-    verdict = "one budget: no curve";
+  if (curve.points.size() < 2 || curve.laws.empty()) {
+    verdict = "one budget (or no law): no curve";
   } else if (curve.points.front().rank.front().n == 0) {
-    verdict = "no rank intervals (one search per law: tune.seeds 2 or more gives them): stability not judged";
+    verdict = "no rank intervals (they need two laws or more, and tune.seeds 2 or more): stability not judged";
   } else if (curve.stable_from) {
     verdict = "the ranking holds from " + std::to_string(curve.points[*curve.stable_from].budget) +
               " simulations: at every larger budget each law's rank lies inside the interval it had there";

@@ -67,6 +67,7 @@ nlohmann::json transfer_json(const LawTuning& t, const std::string& objective) {
           {"feasible", feasible.size()},
           {"draws", t.transfer->costs.size()},
           {"median_" + objective, m.n ? nlohmann::json(m.estimate) : nlohmann::json(nullptr)},
+          {"median_interval_95", m.n ? nlohmann::json::array({m.lo, m.hi}) : nlohmann::json(nullptr)},
           {"worst_joint_" + objective, costs},
           {"end", t.transfer->ends}};
 }
