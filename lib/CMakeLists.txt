@@ -98,6 +98,7 @@ add_library(elbench_core
   elbench/sweep/sweep_memory.cpp
   elbench/sweep/sweep_summary.cpp
   elbench/io/ensemble_table.cpp
+  elbench/io/text_rows.cpp
   elbench/experiment/inputs.cpp
   elbench/experiment/objective.cpp
   elbench/experiment/stop_rule.cpp

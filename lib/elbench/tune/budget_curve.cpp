@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "elbench/io/text_cells.hpp"
+#include "elbench/io/text_rows.hpp"
 #include "elbench/stats/sample_quantile.hpp"
 
 namespace elbench::tune {
@@ -95,16 +96,7 @@ void print_budget_curve(std::ostream& out, const BudgetCurve& curve, const std::
     }
     rows.push_back(std::move(row));
   }
-  std::vector<int> widths(rows.front().size(), 0);
-  for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], io::width(row[c]));
-  }
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t c = 0; c < row.size(); ++c) line += io::pad(row[c], widths[c] + 2, false);
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    out << line << "\n";
-  }
+  io::print_text_rows(out, rows);
   std::string verdict;
   if (curve.points.size() < 2 || curve.laws.empty()) {
     verdict = "one budget (or no law): no curve";

@@ -14,6 +14,7 @@
 #include "elbench/io/atomic_output.hpp"
 #include "elbench/io/json_summary.hpp"
 #include "elbench/io/text_cells.hpp"
+#include "elbench/io/text_rows.hpp"
 #include "elbench/stats/intervals.hpp"
 #include "elbench/stats/tuned_ranking.hpp"
 #include "elbench/tune/transfer_output.hpp"
@@ -84,8 +85,8 @@ io::ColumnFormat test_format(const std::vector<LawTuning>& tunings) {
   return io::ColumnFormat(values, 3, 10);
 }
 
-/// A score's figures, named after the objective: median_rms_e_deg and
-/// worst_joint_rms_e_deg for the default one.
+}  // namespace
+
 nlohmann::json scores_json(const DrawScores& s, const std::string& objective) {
   const auto f = feasible(s);
   const stats::Interval m = stats::median_interval(f);
@@ -101,42 +102,13 @@ nlohmann::json scores_json(const DrawScores& s, const std::string& objective) {
           {"turned_stiff", s.stiff}};
 }
 
+namespace {
+
 nlohmann::json budget_json(const std::optional<Vector>& budget) {
   if (!budget) return nullptr;
   return std::vector<double>(budget->data(), budget->data() + budget->size());
 }
 
-/// A table's width with `columns` of `rows`, each as wide as its widest
-/// cell and two spaces apart.
-int text_table_width(const std::vector<std::vector<std::string>>& rows, const std::vector<std::size_t>& columns) {
-  int total = 0;
-  for (const std::size_t c : columns) {
-    int w = 0;
-    for (const auto& row : rows) w = std::max(w, io::width(row[c]));
-    total += w + 2;
-  }
-  return total - 2;
-}
-
-/// Prints `columns` of `rows` so: columns as wide as their widest cell and
-/// two spaces apart (a long gain list once ran into the objective), a last
-/// column past the terminal's width wrapped at its ", " under itself.
-void print_text_table(std::ostream& out, const std::vector<std::vector<std::string>>& rows,
-                      const std::vector<std::size_t>& columns) {
-  std::vector<int> widths;
-  for (const std::size_t c : columns) {
-    int w = 0;
-    for (const auto& row : rows) w = std::max(w, io::width(row[c]));
-    widths.push_back(w);
-  }
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t k = 0; k + 1 < columns.size(); ++k) line += io::pad(row[columns[k]], widths[k] + 2, false);
-    const int indent = io::width(line);
-    const std::string last = io::wrapped(line + row[columns.back()], io::kTerminalWidth, indent);
-    out << last << "\n";
-  }
-}
 
 /// Every search of a law: its seed, tuned gains, best training objective,
 /// and its gains on the test draws (objective and figures).
@@ -263,7 +235,7 @@ void print_ranking_section(std::ostream& out, const TuneInfo& info, const std::v
   }
   std::vector<std::size_t> columns(rows.front().size());
   for (std::size_t c = 0; c < columns.size(); ++c) columns[c] = c;
-  print_text_table(out, rows, columns);
+  io::print_text_rows(out, rows, columns);
 }
 
 /// The laws whose budget held no global stage (search.hpp: too few
@@ -334,21 +306,21 @@ void print_law_rows(std::ostream& out, const TuneInfo& info, const std::vector<L
   }
   std::vector<std::size_t> all{0, 1, 2, 3, 4}, scores{0, 2, 3, 4};
   if (seeded) all.push_back(5), scores.push_back(5);
-  if (text_table_width(rows, all) <= io::kTerminalWidth) {
-    print_text_table(out, rows, all);
+  if (io::text_rows_width(rows, all) <= io::kTerminalWidth) {
+    io::print_text_rows(out, rows, all);
     return;
   }
   // Too wide for the terminal: the gains first, wrapped in their column, then the scores.
-  print_text_table(out, rows, {0, 1});
+  io::print_text_rows(out, rows, {0, 1});
   out << "\n";
-  if (seeded && text_table_width(rows, scores) > io::kTerminalWidth) {  // then the seeds apart too
+  if (seeded && io::text_rows_width(rows, scores) > io::kTerminalWidth) {  // then the seeds apart too
     scores.pop_back();
-    print_text_table(out, rows, scores);
+    io::print_text_rows(out, rows, scores);
     out << "\n";
-    print_text_table(out, rows, {0, 5});
+    io::print_text_rows(out, rows, {0, 5});
     return;
   }
-  print_text_table(out, rows, scores);
+  io::print_text_rows(out, rows, scores);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // gains on the test draws, summary.json, and the tuned gains as --set lines.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -35,6 +36,11 @@ TuneInfo tune_info(const tune::TunePlan& plan, const std::string& command, long 
 /// (experiment::identity), the budget and the seed; each law's journal
 /// adds the law (tune_study.cpp).
 std::string tune_fingerprint(const std::string& inputs_identity, long budget, std::uint64_t seed);
+
+/// A score's figures for summary.json, named after the objective
+/// (median_rms_e_deg, median_interval_95, worst_joint_rms_e_deg for the
+/// default one), with the feasible count, each draw's end and the stiff count.
+nlohmann::json scores_json(const DrawScores& s, const std::string& objective);
 
 /// The laws' ranking over their searches and the test draws, where a tune
 /// has several searches per law and two laws or more; none otherwise.
