@@ -377,7 +377,7 @@ add_test(NAME count_bursts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/
                                    ${PROJECT_SOURCE_DIR}/scripts/count-bursts $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
 # elbench tune --budget 16,32: a tune per budget, and a curve recomputed from their summaries.
 add_test(NAME tune.budget_curve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/budget_curve_cli_test.py
-                                   $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})
+                                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 # elbench tune on the PUMA: tuned_sets.txt given to a sweep of the test seed scores the test draws as the tune did.
 add_test(NAME tune.puma_tuned_sets_rescored COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tune_puma_test.py
                                    $<TARGET_FILE:elbench> ${PROJECT_SOURCE_DIR})

@@ -7,18 +7,12 @@ import json
 import os
 import statistics
 import subprocess
-import sys
 import tempfile
 
-elbench, source = sys.argv[1], sys.argv[2]
+from pycheck import build, check, finish, source
+
+elbench = os.path.join(build, "apps", "elbench", "elbench")
 scenario = os.path.join(source, "test", "data", "tune_small.yaml")
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 def tune(out, budget, extra=()):
@@ -71,4 +65,4 @@ with tempfile.TemporaryDirectory() as d:
         r = tune(os.path.join(d, "bad"), bad)
         check(r.returncode == 2 and message in r.stderr, "--budget %s refused: %s" % (bad, r.stderr.splitlines()[0]))
 
-sys.exit(1 if failures else 0)
+finish()
